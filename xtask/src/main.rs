@@ -1,6 +1,8 @@
 //! Project automation. Run `cargo xtask help`.
 
 mod ci;
+mod output;
+mod pipeline;
 
 use anyhow::{Result, bail};
 
@@ -8,6 +10,7 @@ const HELP: &str = "\
 cargo xtask <command>
 
 Commands:
+  pipeline   the paper's experiments end to end, into target/pipeline (--out DIR)
   ci         fmt check, clippy (warnings denied), all tests, docs (warnings denied)
   help       this text
 ";
@@ -16,6 +19,7 @@ fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
         Some("ci") => ci::run(&args[1..]),
+        Some("pipeline") => pipeline::run(&args[1..]),
         Some("help") | None => {
             print!("{HELP}");
             Ok(())

@@ -1,0 +1,108 @@
+//! `cargo xtask pipeline`: reproduces the paper's experiments end to end into one
+//! output folder and writes `report.md`.
+//!
+//! Stages: the hand (URDF, cam profiles, cam-versus-pulley linearity) → report.
+
+mod hand;
+
+use crate::ci::workspace_root;
+use crate::output::write_atomic;
+use anyhow::{Context, Result, bail};
+use std::path::PathBuf;
+use std::time::Instant;
+
+const HELP: &str = "\
+cargo xtask pipeline [--out DIR]
+
+Runs every stage in release mode and writes all outputs to DIR
+(default: target/pipeline). Prints the path of report.md at the end.
+";
+
+/// Options of one run.
+pub(crate) struct Options {
+    pub(crate) out: PathBuf,
+}
+
+fn parse(args: &[String]) -> Result<Option<Options>> {
+    let mut out = workspace_root().join("target/pipeline");
+    let mut it = args.iter();
+    while let Some(arg) = it.next() {
+        match arg.as_str() {
+            "--out" => out = PathBuf::from(it.next().context("--out needs a folder")?),
+            "--help" | "-h" => {
+                print!("{HELP}");
+                return Ok(None);
+            }
+            other => bail!("unknown option `{other}`\n\n{HELP}"),
+        }
+    }
+    Ok(Some(Options { out }))
+}
+
+/// A section of the report, with the time its stage took.
+pub(crate) struct Section {
+    pub(crate) title: String,
+    pub(crate) body: String,
+    pub(crate) seconds: f64,
+}
+
+pub(crate) fn run(args: &[String]) -> Result<()> {
+    let Some(options) = parse(args)? else {
+        return Ok(());
+    };
+    if cfg!(debug_assertions) {
+        // The stages are numerical: re-run this command from a release build.
+        let status =
+            std::process::Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
+                .current_dir(workspace_root())
+                .args([
+                    "run",
+                    "--quiet",
+                    "--release",
+                    "--package",
+                    "xtask",
+                    "--",
+                    "pipeline",
+                ])
+                .args(args)
+                .status()
+                .context("cannot start the release build of xtask")?;
+        if !status.success() {
+            bail!("pipeline failed ({status})");
+        }
+        return Ok(());
+    }
+    let started = Instant::now();
+    std::fs::create_dir_all(&options.out)
+        .with_context(|| format!("cannot create {}", options.out.display()))?;
+    let sections = vec![timed("The hand", || hand::run(&options))?];
+    let report = render(&sections, started.elapsed().as_secs_f64());
+    let path = options.out.join("report.md");
+    write_atomic(&path, report.as_bytes())?;
+    println!("report: {}", path.display());
+    Ok(())
+}
+
+fn timed(title: &str, stage: impl FnOnce() -> Result<String>) -> Result<Section> {
+    println!("==> {title}");
+    let started = Instant::now();
+    let body = stage().with_context(|| format!("stage `{title}` failed"))?;
+    Ok(Section {
+        title: title.to_owned(),
+        body,
+        seconds: started.elapsed().as_secs_f64(),
+    })
+}
+
+fn render(sections: &[Section], total: f64) -> String {
+    let mut out = String::from("# STRAGEN pipeline report\n\n");
+    for s in sections {
+        out.push_str(&format!("## {}\n\n{}\n", s.title, s.body));
+    }
+    out.push_str("## Run times\n\n| stage | seconds |\n|---|---:|\n");
+    for s in sections {
+        out.push_str(&format!("| {} | {:.3} |\n", s.title, s.seconds));
+    }
+    out.push_str(&format!("| **total** | {total:.3} |\n"));
+    out
+}
