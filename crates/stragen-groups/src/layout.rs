@@ -1,0 +1,393 @@
+//! The column layout: named columns with units, in groups and subgroups.
+
+use serde::{Deserialize, Serialize};
+use std::collections::HashSet;
+use std::fmt;
+use std::ops::Range;
+
+/// Index of a group in a [`Layout`], 0-based: the paper's group V1 (ζ = 1) is `GroupId(0)`.
+///
+/// Ids are positions in the layout's group list and never change for a given layout.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub struct GroupId(pub u16);
+
+impl GroupId {
+    /// The position of the group in the layout.
+    pub const fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+impl fmt::Display for GroupId {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "group {}", self.0)
+    }
+}
+
+/// One column of the data: its name and physical unit.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Column {
+    /// Name, unique in the layout (a CSV header cell).
+    pub name: String,
+    /// Physical unit, free text (`m`, `rad`, `N·m`, …).
+    pub unit: String,
+}
+
+/// A homogeneous part of a group (one finger, one joint…): its columns, contiguous.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Subgroup {
+    name: String,
+    range: Range<usize>,
+}
+
+impl Subgroup {
+    /// The subgroup's name, unique in its group.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Its columns, as a range of column indices.
+    pub fn range(&self) -> Range<usize> {
+        self.range.clone()
+    }
+
+    /// Its dimension `D_ik`.
+    pub fn dim(&self) -> usize {
+        self.range.len()
+    }
+}
+
+/// A group of columns of one kind (positions, angles, torques…).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Group {
+    name: String,
+    range: Range<usize>,
+    subgroups: Vec<Subgroup>,
+}
+
+impl Group {
+    /// The group's name, unique in the layout.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Its columns, as a range of column indices.
+    pub fn range(&self) -> Range<usize> {
+        self.range.clone()
+    }
+
+    /// Its dimension `D_i`.
+    pub fn dim(&self) -> usize {
+        self.range.len()
+    }
+
+    /// Its subgroups, in order.
+    pub fn subgroups(&self) -> &[Subgroup] {
+        &self.subgroups
+    }
+}
+
+/// The serialized form of a layout (JSON): groups of subgroups of columns, in the
+/// order the columns take inside the library.
+///
+/// ```json
+/// { "groups": [
+///     { "name": "positions", "subgroups": [
+///         { "name": "A", "columns": [ { "name": "A.x", "unit": "m" } ] } ] } ] }
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LayoutSpec {
+    /// The groups, in order.
+    pub groups: Vec<GroupSpec>,
+}
+
+/// A group in a [`LayoutSpec`].
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GroupSpec {
+    /// Group name.
+    pub name: String,
+    /// Its subgroups, in order.
+    pub subgroups: Vec<SubgroupSpec>,
+}
+
+/// A subgroup in a [`GroupSpec`].
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SubgroupSpec {
+    /// Subgroup name.
+    pub name: String,
+    /// Its columns, in order.
+    pub columns: Vec<Column>,
+}
+
+/// Why a layout is rejected. Every variant names the group, subgroup or column.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum LayoutError {
+    /// The layout has no group.
+    #[error("the layout has no group")]
+    NoGroups,
+    /// A group has no subgroup.
+    #[error("group `{group}` has no subgroup")]
+    EmptyGroup {
+        /// The group.
+        group: String,
+    },
+    /// A subgroup has no column.
+    #[error("subgroup `{subgroup}` of group `{group}` has no column")]
+    EmptySubgroup {
+        /// The group.
+        group: String,
+        /// The subgroup.
+        subgroup: String,
+    },
+    /// A group, subgroup or column has an empty name.
+    #[error("{what} has an empty name")]
+    EmptyName {
+        /// Which item, e.g. `column 3 of subgroup A of group positions`.
+        what: String,
+    },
+    /// Two groups have one name.
+    #[error("two groups are named `{group}`")]
+    DuplicateGroup {
+        /// The name.
+        group: String,
+    },
+    /// Two subgroups of a group have one name.
+    #[error("group `{group}` has two subgroups named `{subgroup}`")]
+    DuplicateSubgroup {
+        /// The group.
+        group: String,
+        /// The name.
+        subgroup: String,
+    },
+    /// A column appears twice (in one subgroup or in two): groups would overlap.
+    #[error(
+        "column `{column}` appears twice (second time in subgroup `{subgroup}` of group `{group}`)"
+    )]
+    DuplicateColumn {
+        /// The column.
+        column: String,
+        /// Group of the second appearance.
+        group: String,
+        /// Subgroup of the second appearance.
+        subgroup: String,
+    },
+    /// More groups than a [`GroupId`] can number.
+    #[error("too many groups ({count}, at most {max})")]
+    TooManyGroups {
+        /// Groups given.
+        count: usize,
+        /// The limit.
+        max: usize,
+    },
+    /// The JSON text is malformed or has the wrong shape.
+    #[error("layout JSON, line {line}, column {column}: {message}")]
+    Json {
+        /// Line of the error (1-based).
+        line: usize,
+        /// Column of the error (1-based).
+        column: usize,
+        /// What serde_json said.
+        message: String,
+    },
+}
+
+/// A validated layout: D columns in m groups, each split into subgroups, every
+/// column in exactly one subgroup, groups and subgroups contiguous.
+///
+/// # Example
+/// ```
+/// use stragen_groups::{Layout, LayoutSpec};
+/// let json = r#"{"groups": [
+///   {"name": "positions", "subgroups": [
+///     {"name": "A", "columns": [{"name": "A.x", "unit": "m"}, {"name": "A.y", "unit": "m"}]}]},
+///   {"name": "angles", "subgroups": [
+///     {"name": "A", "columns": [{"name": "A.theta1", "unit": "rad"}]}]}]}"#;
+/// let layout = Layout::from_json(json).unwrap();
+/// assert_eq!(layout.dim(), 3);
+/// let angles = layout.group_id("angles").unwrap();
+/// assert_eq!(layout.group(angles).range(), 2..3);
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Layout {
+    columns: Vec<Column>,
+    groups: Vec<Group>,
+}
+
+impl Layout {
+    /// Validates a spec.
+    pub fn new(spec: LayoutSpec) -> Result<Layout, LayoutError> {
+        if spec.groups.is_empty() {
+            return Err(LayoutError::NoGroups);
+        }
+        if spec.groups.len() > usize::from(u16::MAX) {
+            return Err(LayoutError::TooManyGroups {
+                count: spec.groups.len(),
+                max: usize::from(u16::MAX),
+            });
+        }
+        let mut columns = Vec::new();
+        let mut groups = Vec::with_capacity(spec.groups.len());
+        let mut column_names = HashSet::new();
+        let mut group_names = HashSet::new();
+        for (gi, g) in spec.groups.into_iter().enumerate() {
+            if g.name.trim().is_empty() {
+                return Err(LayoutError::EmptyName {
+                    what: format!("group {}", gi + 1),
+                });
+            }
+            if !group_names.insert(g.name.clone()) {
+                return Err(LayoutError::DuplicateGroup { group: g.name });
+            }
+            if g.subgroups.is_empty() {
+                return Err(LayoutError::EmptyGroup { group: g.name });
+            }
+            let group_start = columns.len();
+            let mut subgroups = Vec::with_capacity(g.subgroups.len());
+            let mut subgroup_names = HashSet::new();
+            for (si, s) in g.subgroups.into_iter().enumerate() {
+                if s.name.trim().is_empty() {
+                    return Err(LayoutError::EmptyName {
+                        what: format!("subgroup {} of group `{}`", si + 1, g.name),
+                    });
+                }
+                if !subgroup_names.insert(s.name.clone()) {
+                    return Err(LayoutError::DuplicateSubgroup {
+                        group: g.name,
+                        subgroup: s.name,
+                    });
+                }
+                if s.columns.is_empty() {
+                    return Err(LayoutError::EmptySubgroup {
+                        group: g.name,
+                        subgroup: s.name,
+                    });
+                }
+                let start = columns.len();
+                for (ci, c) in s.columns.into_iter().enumerate() {
+                    if c.name.trim().is_empty() {
+                        return Err(LayoutError::EmptyName {
+                            what: format!(
+                                "column {} of subgroup `{}` of group `{}`",
+                                ci + 1,
+                                s.name,
+                                g.name
+                            ),
+                        });
+                    }
+                    if !column_names.insert(c.name.clone()) {
+                        return Err(LayoutError::DuplicateColumn {
+                            column: c.name,
+                            group: g.name,
+                            subgroup: s.name,
+                        });
+                    }
+                    columns.push(c);
+                }
+                subgroups.push(Subgroup {
+                    name: s.name,
+                    range: start..columns.len(),
+                });
+            }
+            groups.push(Group {
+                name: g.name,
+                range: group_start..columns.len(),
+                subgroups,
+            });
+        }
+        Ok(Layout { columns, groups })
+    }
+
+    /// Parses and validates a layout from JSON text.
+    pub fn from_json(text: &str) -> Result<Layout, LayoutError> {
+        let spec: LayoutSpec = serde_json::from_str(text).map_err(|e| LayoutError::Json {
+            line: e.line(),
+            column: e.column(),
+            message: e.to_string(),
+        })?;
+        Layout::new(spec)
+    }
+
+    /// The serializable form.
+    pub fn spec(&self) -> LayoutSpec {
+        LayoutSpec {
+            groups: self
+                .groups
+                .iter()
+                .map(|g| GroupSpec {
+                    name: g.name.clone(),
+                    subgroups: g
+                        .subgroups
+                        .iter()
+                        .map(|s| SubgroupSpec {
+                            name: s.name.clone(),
+                            columns: self.columns[s.range.clone()].to_vec(),
+                        })
+                        .collect(),
+                })
+                .collect(),
+        }
+    }
+
+    /// The layout as pretty-printed JSON.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(&self.spec()).expect("a layout spec always serializes")
+    }
+
+    /// Number of columns D.
+    pub fn dim(&self) -> usize {
+        self.columns.len()
+    }
+
+    /// All columns, in order.
+    pub fn columns(&self) -> &[Column] {
+        &self.columns
+    }
+
+    /// Index of the column named `name`.
+    pub fn column_index(&self, name: &str) -> Option<usize> {
+        self.columns.iter().position(|c| c.name == name)
+    }
+
+    /// All groups, in order.
+    pub fn groups(&self) -> &[Group] {
+        &self.groups
+    }
+
+    /// Group ids in order.
+    pub fn group_ids(&self) -> impl Iterator<Item = GroupId> + '_ {
+        (0..self.groups.len()).map(|i| GroupId(i as u16))
+    }
+
+    /// The group with this id.
+    ///
+    /// # Panics
+    /// If the id is not of this layout; use [`Layout::check_group`] on untrusted ids.
+    pub fn group(&self, id: GroupId) -> &Group {
+        &self.groups[id.index()]
+    }
+
+    /// `Some(id)` if `id` is a group of this layout.
+    pub fn check_group(&self, id: GroupId) -> Option<GroupId> {
+        (id.index() < self.groups.len()).then_some(id)
+    }
+
+    /// The id of the group named `name`.
+    pub fn group_id(&self, name: &str) -> Option<GroupId> {
+        self.groups
+            .iter()
+            .position(|g| g.name == name)
+            .map(|i| GroupId(i as u16))
+    }
+
+    /// The group a column belongs to.
+    pub fn group_of_column(&self, column: usize) -> Option<GroupId> {
+        self.groups
+            .iter()
+            .position(|g| g.range.contains(&column))
+            .map(|i| GroupId(i as u16))
+    }
+}

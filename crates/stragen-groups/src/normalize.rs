@@ -1,0 +1,163 @@
+//! Per-column min–max normalization to [0, 1].
+
+use serde::{Deserialize, Serialize};
+
+/// Why a normalization cannot be fitted.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum NormalizationError {
+    /// No rows, or zero columns.
+    #[error("no data to normalize ({rows} rows of {dim} columns)")]
+    Empty {
+        /// Rows given.
+        rows: usize,
+        /// Columns per row.
+        dim: usize,
+    },
+    /// The buffer is not a whole number of rows.
+    #[error("{len} values are not a whole number of rows of {dim}")]
+    Ragged {
+        /// Values given.
+        len: usize,
+        /// Columns per row.
+        dim: usize,
+    },
+    /// A value is NaN or infinite.
+    #[error("row {row}, column {column}: value {value} is not finite")]
+    NotFinite {
+        /// Row (0-based).
+        row: usize,
+        /// Column (0-based).
+        column: usize,
+        /// The value.
+        value: f64,
+    },
+}
+
+/// Each column mapped to [0, 1] by its own minimum and maximum; a constant column
+/// (max = min) maps to 0.5 and is reported by [`Normalization::constant_columns`].
+///
+/// # Example
+/// ```
+/// use stragen_groups::Normalization;
+/// let rows = [0.0, 5.0, 2.0, 5.0, 4.0, 5.0]; // 3 rows × 2 columns, column 1 constant
+/// let n = Normalization::fit(&rows, 2).unwrap();
+/// assert_eq!(n.normalize(0, 2.0), 0.5);
+/// assert_eq!(n.normalize(1, 5.0), 0.5);
+/// assert_eq!(n.constant_columns(), vec![1]);
+/// assert_eq!(n.denormalize(0, 0.25), 1.0);
+/// ```
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Normalization {
+    min: Vec<f64>,
+    max: Vec<f64>,
+}
+
+impl Normalization {
+    /// Fits the per-column minima and maxima of row-major `rows` with `dim` columns.
+    pub fn fit(rows: &[f64], dim: usize) -> Result<Normalization, NormalizationError> {
+        if dim == 0 || rows.is_empty() {
+            return Err(NormalizationError::Empty {
+                rows: rows.len().checked_div(dim).unwrap_or(0),
+                dim,
+            });
+        }
+        if !rows.len().is_multiple_of(dim) {
+            return Err(NormalizationError::Ragged {
+                len: rows.len(),
+                dim,
+            });
+        }
+        let mut min = vec![f64::INFINITY; dim];
+        let mut max = vec![f64::NEG_INFINITY; dim];
+        for (r, row) in rows.chunks_exact(dim).enumerate() {
+            for (j, &v) in row.iter().enumerate() {
+                if !v.is_finite() {
+                    return Err(NormalizationError::NotFinite {
+                        row: r,
+                        column: j,
+                        value: v,
+                    });
+                }
+                min[j] = min[j].min(v);
+                max[j] = max[j].max(v);
+            }
+        }
+        Ok(Normalization { min, max })
+    }
+
+    /// Builds from known minima and maxima (e.g. a stored map).
+    pub fn from_bounds(min: Vec<f64>, max: Vec<f64>) -> Option<Normalization> {
+        let ok = min.len() == max.len()
+            && !min.is_empty()
+            && min
+                .iter()
+                .zip(&max)
+                .all(|(a, b)| a.is_finite() && b.is_finite() && a <= b);
+        ok.then_some(Normalization { min, max })
+    }
+
+    /// Number of columns.
+    pub fn dim(&self) -> usize {
+        self.min.len()
+    }
+
+    /// Per-column minima.
+    pub fn min(&self) -> &[f64] {
+        &self.min
+    }
+
+    /// Per-column maxima.
+    pub fn max(&self) -> &[f64] {
+        &self.max
+    }
+
+    /// `max − min` of column `j` (0 for a constant column).
+    pub fn range(&self, j: usize) -> f64 {
+        self.max[j] - self.min[j]
+    }
+
+    /// Columns whose minimum equals their maximum.
+    pub fn constant_columns(&self) -> Vec<usize> {
+        (0..self.dim()).filter(|&j| self.range(j) == 0.0).collect()
+    }
+
+    /// Physical value → normalized value of column `j`.
+    pub fn normalize(&self, j: usize, value: f64) -> f64 {
+        let range = self.range(j);
+        if range == 0.0 {
+            0.5
+        } else {
+            (value - self.min[j]) / range
+        }
+    }
+
+    /// Normalized value → physical value of column `j` (a constant column gives its value).
+    pub fn denormalize(&self, j: usize, value: f64) -> f64 {
+        self.min[j] + value * self.range(j)
+    }
+
+    /// Normalizes one row into `out` (same length as the row, = D).
+    pub fn normalize_row(&self, row: &[f64], out: &mut [f64]) {
+        for (j, (o, &v)) in out.iter_mut().zip(row).enumerate() {
+            *o = self.normalize(j, v);
+        }
+    }
+
+    /// Denormalizes one row into `out`.
+    pub fn denormalize_row(&self, row: &[f64], out: &mut [f64]) {
+        for (j, (o, &v)) in out.iter_mut().zip(row).enumerate() {
+            *o = self.denormalize(j, v);
+        }
+    }
+
+    /// Normalizes row-major rows in place.
+    pub fn normalize_in_place(&self, rows: &mut [f64]) {
+        let dim = self.dim();
+        for row in rows.chunks_exact_mut(dim) {
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = self.normalize(j, *v);
+            }
+        }
+    }
+}
