@@ -1,8 +1,11 @@
 //! Project automation. Run `cargo xtask help`.
 
 mod ci;
+mod generate;
+mod measure;
 mod output;
 mod pipeline;
+mod release;
 
 use anyhow::{Result, bail};
 
@@ -11,6 +14,7 @@ cargo xtask <command>
 
 Commands:
   pipeline   the paper's experiments end to end, into target/pipeline (--out DIR)
+  generate   one Kanguera data set to CSV, with rows/s and peak memory (--help)
   ci         fmt check, clippy (warnings denied), all tests, docs (warnings denied)
   help       this text
 ";
@@ -20,6 +24,7 @@ fn main() -> Result<()> {
     match args.first().map(String::as_str) {
         Some("ci") => ci::run(&args[1..]),
         Some("pipeline") => pipeline::run(&args[1..]),
+        Some("generate") => generate::run(&args[1..]),
         Some("help") | None => {
             print!("{HELP}");
             Ok(())

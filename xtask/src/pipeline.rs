@@ -50,27 +50,8 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     let Some(options) = parse(args)? else {
         return Ok(());
     };
-    if cfg!(debug_assertions) {
-        // The stages are numerical: re-run this command from a release build.
-        let status =
-            std::process::Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
-                .current_dir(workspace_root())
-                .args([
-                    "run",
-                    "--quiet",
-                    "--release",
-                    "--package",
-                    "xtask",
-                    "--",
-                    "pipeline",
-                ])
-                .args(args)
-                .status()
-                .context("cannot start the release build of xtask")?;
-        if !status.success() {
-            bail!("pipeline failed ({status})");
-        }
-        return Ok(());
+    if let Some(done) = crate::release::rerun_in_release("pipeline", args) {
+        return done;
     }
     let started = Instant::now();
     std::fs::create_dir_all(&options.out)

@@ -1,0 +1,34 @@
+//! Numerical commands run from a release build: a debug `cargo xtask` re-runs them so.
+
+use crate::ci::workspace_root;
+use anyhow::{Context, Result, bail};
+
+/// In a debug build, runs `cargo run --release -p xtask -- <command> <args>` and
+/// returns its outcome; in a release build returns `None` (go on here).
+pub(crate) fn rerun_in_release(command: &str, args: &[String]) -> Option<Result<()>> {
+    if !cfg!(debug_assertions) {
+        return None;
+    }
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let status = std::process::Command::new(cargo)
+        .current_dir(workspace_root())
+        .args([
+            "run",
+            "--quiet",
+            "--release",
+            "--package",
+            "xtask",
+            "--",
+            command,
+        ])
+        .args(args)
+        .status()
+        .context("cannot start the release build of xtask");
+    Some(status.and_then(|s| {
+        if s.success() {
+            Ok(())
+        } else {
+            bail!("`cargo xtask {command}` failed ({s})")
+        }
+    }))
+}
