@@ -2,7 +2,6 @@
 
 mod ci;
 mod generate;
-mod measure;
 mod output;
 mod pipeline;
 mod release;
@@ -14,7 +13,7 @@ cargo xtask <command>
 
 Commands:
   pipeline   the paper's experiments end to end, into target/pipeline (--out DIR)
-  generate   one Kanguera data set to CSV, with rows/s and peak memory (--help)
+  generate   `stragen generate` in release, printing rows/s and peak memory (--help)
   ci         fmt check, clippy (warnings denied), all tests, docs (warnings denied)
   help       this text
 ";

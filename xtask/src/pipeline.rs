@@ -1,8 +1,10 @@
 //! `cargo xtask pipeline`: reproduces the paper's experiments end to end into one
 //! output folder and writes `report.md`.
 //!
-//! Stages: the hand (URDF, cam profiles, cam-versus-pulley linearity) → report.
+//! Stages: the hand (URDF, cam profiles, cam-versus-pulley linearity) → the two
+//! training sets → report.
 
+mod data;
 mod hand;
 
 use crate::ci::workspace_root;
@@ -56,7 +58,10 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     let started = Instant::now();
     std::fs::create_dir_all(&options.out)
         .with_context(|| format!("cannot create {}", options.out.display()))?;
-    let sections = vec![timed("The hand", || hand::run(&options))?];
+    let sections = vec![
+        timed("The hand", || hand::run(&options))?,
+        timed("Training sets", || data::run(&options))?,
+    ];
     let report = render(&sections, started.elapsed().as_secs_f64());
     let path = options.out.join("report.md");
     write_atomic(&path, report.as_bytes())?;

@@ -246,6 +246,9 @@ impl DatasetParams {
     }
 }
 
+/// Random 32-bit words reserved for each row (a row uses at most 2·16).
+const WORDS_PER_ROW: u128 = 64;
+
 /// A validated data set: a recipe for its rows, generated on demand in constant memory.
 #[derive(Clone, Debug)]
 pub struct Dataset {
@@ -281,13 +284,28 @@ impl Dataset {
         Rows {
             data: self,
             next: 0,
-            // A stream apart from the one the parallel mode's exponents came from.
-            rng: {
-                let mut rng = ChaCha8Rng::seed_from_u64(self.params.seed);
-                rng.set_stream(1);
-                rng
-            },
         }
+    }
+
+    /// Writes row `i` (0-based, `i < len`) into `out` (length [`DIM`]). Every row is a
+    /// pure function of the parameters and `i`: its random draws come from the seed's
+    /// generator at a position fixed by `i`, so rows can be made in any order or in
+    /// parallel and are the same bytes.
+    ///
+    /// # Panics
+    /// If `i ≥ len` or `out.len() ≠ DIM`.
+    pub fn row_into(&self, i: u64, out: &mut [f64]) {
+        assert!(
+            i < self.len(),
+            "row {i} of a data set of {} rows",
+            self.len()
+        );
+        assert_eq!(out.len(), DIM, "a Kanguera row has {DIM} values");
+        let mut rng = ChaCha8Rng::seed_from_u64(self.params.seed);
+        // A stream apart from the one the parallel mode's exponents came from.
+        rng.set_stream(1);
+        rng.set_word_pos(u128::from(i) * WORDS_PER_ROW);
+        self.fill(i, &mut rng, out);
     }
 
     fn closures(&self, i: u64, rng: &mut ChaCha8Rng) -> [f64; 5] {
@@ -344,7 +362,7 @@ impl Dataset {
         });
         let torques = self
             .hand
-            .static_torques(&q, &self.palm, forces.as_ref())
+            .static_torques_at(&frames, &self.palm, forces.as_ref())
             .expect("forces are finite (checked)");
         out[35..55].copy_from_slice(&torques);
     }
@@ -355,17 +373,15 @@ impl Dataset {
 pub struct Rows<'a> {
     data: &'a Dataset,
     next: u64,
-    rng: ChaCha8Rng,
 }
 
 impl Rows<'_> {
     /// Writes the next row into `out` (length [`DIM`]); `false` when there are no more.
     pub fn next_into(&mut self, out: &mut [f64]) -> bool {
-        assert_eq!(out.len(), DIM, "a Kanguera row has {DIM} values");
         if self.next >= self.data.len() {
             return false;
         }
-        self.data.fill(self.next, &mut self.rng, out);
+        self.data.row_into(self.next, out);
         self.next += 1;
         true
     }

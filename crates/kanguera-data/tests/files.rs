@@ -17,7 +17,7 @@ fn write(mode: Mode, samples: u64, seed: u64, csv: &Path) {
 fn csv_has_header_and_reads_back_exactly() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("sim.csv");
-    write(Mode::Independent, 300, 5, &csv);
+    write(Mode::Independent, 9000, 5, &csv);
     let mut reader = csv::Reader::from_path(&csv).unwrap();
     let header: Vec<String> = reader
         .headers()
@@ -29,7 +29,7 @@ fn csv_has_header_and_reads_back_exactly() {
     assert_eq!(header[0], "A.x");
     assert_eq!(header[15], "A.theta1");
     assert_eq!(header[54], "E.tau4");
-    let expected: Vec<_> = DatasetParams::new(Mode::Independent, 300)
+    let expected: Vec<_> = DatasetParams::new(Mode::Independent, 9000)
         .with_seed(5)
         .check(&Hand::kanguera())
         .unwrap()
@@ -41,7 +41,7 @@ fn csv_has_header_and_reads_back_exactly() {
         assert_eq!(values, row.to_vec());
         n += 1;
     }
-    assert_eq!(n, 300);
+    assert_eq!(n, 9000);
     let json = std::fs::read_to_string(layout_path_for(&csv)).unwrap();
     assert_eq!(stragen_groups::Layout::from_json(&json).unwrap(), layout());
 }

@@ -1,7 +1,7 @@
 //! Joint torques that hold a posture: gravity on the links and fingertip forces.
 
 use crate::kinematics::Link;
-use crate::{Digit, Hand, JointAngles, ModelError, NUM_JOINTS};
+use crate::{Digit, Hand, HandFrames, JointAngles, ModelError, NUM_JOINTS};
 use nalgebra::{Point3, UnitQuaternion, Vector3};
 
 /// How the palm is held: the rotation from the palm frame to the world frame, whose
@@ -108,28 +108,8 @@ impl Hand {
         palm: &PalmOrientation,
     ) -> [f64; NUM_JOINTS] {
         let g = palm.gravity_in_palm(self.params().gravity);
-        let mut torques = [0.0; NUM_JOINTS];
-        for digit in Digit::ALL {
-            let out = self.digit_gravity_torques(digit, &angles.digit(digit), &g);
-            torques[digit.index() * 4..digit.index() * 4 + 4].copy_from_slice(&out);
-        }
-        torques
-    }
-
-    pub(crate) fn digit_gravity_torques(
-        &self,
-        digit: Digit,
-        q: &[f64; 4],
-        g: &Vector3<f64>,
-    ) -> [f64; 4] {
-        let chain = self.chain(digit);
-        let frames = chain.frames(q);
-        let mut out = [0.0; 4];
-        for (k, link) in Link::PHALANGES.iter().enumerate() {
-            let p = frames[link.index()] * chain.com[k];
-            chain.add_point_force(&frames, *link, &p, &(-chain.mass[k] * g), &mut out);
-        }
-        out
+        self.accumulate(&self.forward(angles), Some(&g), None)
+            .expect("no forces, nothing to reject")
     }
 
     /// Joint torques (N·m) that make the fingertips exert `forces` (N, palm frame) on
@@ -139,22 +119,7 @@ impl Hand {
         angles: &JointAngles,
         forces: &FingertipForces,
     ) -> Result<[f64; NUM_JOINTS], ModelError> {
-        let mut torques = [0.0; NUM_JOINTS];
-        for digit in Digit::ALL {
-            let f = forces[digit.index()];
-            if !f.iter().all(|v| v.is_finite()) {
-                return Err(ModelError::InputNotFinite {
-                    what: format!("fingertip force of digit {digit}"),
-                });
-            }
-            let chain = self.chain(digit);
-            let frames = chain.frames(&angles.digit(digit));
-            let tip = Point3::from(frames[Link::Tip.index()].translation.vector);
-            let mut out = [0.0; 4];
-            chain.add_point_force(&frames, Link::Tip, &tip, &Vector3::from(f), &mut out);
-            torques[digit.index() * 4..digit.index() * 4 + 4].copy_from_slice(&out);
-        }
-        Ok(torques)
+        self.accumulate(&self.forward(angles), None, Some(forces))
     }
 
     /// Gravity torques plus, if given, fingertip-force torques.
@@ -164,10 +129,50 @@ impl Hand {
         palm: &PalmOrientation,
         forces: Option<&FingertipForces>,
     ) -> Result<[f64; NUM_JOINTS], ModelError> {
-        let mut torques = self.gravity_torques(angles, palm);
-        if let Some(forces) = forces {
-            let extra = self.fingertip_torques(angles, forces)?;
-            torques.iter_mut().zip(extra).for_each(|(t, e)| *t += e);
+        self.static_torques_at(&self.forward(angles), palm, forces)
+    }
+
+    /// [`Hand::static_torques`] from the link frames of a posture already computed by
+    /// [`Hand::forward`], so that a caller needing both pays for one forward pass.
+    pub fn static_torques_at(
+        &self,
+        frames: &HandFrames,
+        palm: &PalmOrientation,
+        forces: Option<&FingertipForces>,
+    ) -> Result<[f64; NUM_JOINTS], ModelError> {
+        let g = palm.gravity_in_palm(self.params().gravity);
+        self.accumulate(frames, Some(&g), forces)
+    }
+
+    /// Σ Jᵀ·F over the links' weights (if `gravity` is given) and the fingertip forces.
+    fn accumulate(
+        &self,
+        frames: &HandFrames,
+        gravity: Option<&Vector3<f64>>,
+        forces: Option<&FingertipForces>,
+    ) -> Result<[f64; NUM_JOINTS], ModelError> {
+        let mut torques = [0.0; NUM_JOINTS];
+        for digit in Digit::ALL {
+            let chain = self.chain(digit);
+            let f = frames.digit(digit);
+            let mut out = [0.0; 4];
+            if let Some(g) = gravity {
+                for (k, link) in Link::PHALANGES.iter().enumerate() {
+                    let p = f[link.index()] * chain.com[k];
+                    chain.add_point_force(f, *link, &p, &(-chain.mass[k] * g), &mut out);
+                }
+            }
+            if let Some(forces) = forces {
+                let force = forces[digit.index()];
+                if !force.iter().all(|v| v.is_finite()) {
+                    return Err(ModelError::InputNotFinite {
+                        what: format!("fingertip force of digit {digit}"),
+                    });
+                }
+                let tip = Point3::from(f[Link::Tip.index()].translation.vector);
+                chain.add_point_force(f, Link::Tip, &tip, &Vector3::from(force), &mut out);
+            }
+            torques[digit.index() * 4..digit.index() * 4 + 4].copy_from_slice(&out);
         }
         Ok(torques)
     }

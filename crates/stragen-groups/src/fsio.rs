@@ -56,7 +56,25 @@ pub fn write_atomic(
         write(&mut w).map_err(err)?;
         w.flush().map_err(err)?;
     }
+    // A temporary file is private (0600); the result gets the permissions of the file
+    // it replaces, or the usual 0644 for a new one.
+    let permissions = match std::fs::metadata(path) {
+        Ok(m) if m.is_file() => m.permissions(),
+        _ => default_permissions(tmp.as_file()).map_err(err)?,
+    };
+    tmp.as_file().set_permissions(permissions).map_err(err)?;
     tmp.as_file().sync_all().map_err(err)?;
     tmp.persist(path).map_err(|e| err(e.error))?;
     Ok(())
+}
+
+#[cfg(unix)]
+fn default_permissions(_file: &File) -> std::io::Result<std::fs::Permissions> {
+    use std::os::unix::fs::PermissionsExt;
+    Ok(std::fs::Permissions::from_mode(0o644))
+}
+
+#[cfg(not(unix))]
+fn default_permissions(file: &File) -> std::io::Result<std::fs::Permissions> {
+    Ok(file.metadata()?.permissions())
 }

@@ -142,6 +142,15 @@ fn failed_write_keeps_the_previous_file() {
     .unwrap_err();
     assert!(err.to_string().contains("data.csv"), "{err}");
     assert_eq!(std::fs::read(&path).unwrap(), b"old,content\n");
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let mode = std::fs::metadata(&path).unwrap().permissions().mode() & 0o777;
+        assert_eq!(
+            mode, 0o644,
+            "new files are readable by all, not private temporaries"
+        );
+    }
     // No temporary file is left behind.
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
     // Writing into a missing folder fails and creates nothing.
