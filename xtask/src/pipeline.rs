@@ -6,6 +6,7 @@
 
 mod data;
 mod hand;
+mod maps;
 
 use crate::ci::workspace_root;
 use crate::output::write_atomic;
@@ -61,6 +62,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     let sections = vec![
         timed("The hand", || hand::run(&options))?,
         timed("Training sets", || data::run(&options))?,
+        timed("Maps", || maps::run(&options))?,
     ];
     let report = render(&sections, started.elapsed().as_secs_f64());
     let path = options.out.join("report.md");

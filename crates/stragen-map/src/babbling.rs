@@ -1,0 +1,87 @@
+//! Motor Babbling, the input order p(ξ) (spec section 4).
+
+use crate::TrainingSet;
+use rand::RngExt;
+use rand_chacha::ChaCha8Rng;
+use std::ops::Range;
+use stragen_groups::squared_distance;
+
+/// Draws samples in Motor Babbling order.
+///
+/// An epoch presents every sample once. Each draw picks Q random candidates among the
+/// samples not yet presented in the epoch (all that remain, if fewer; without
+/// replacement) and returns the one nearest on group η to the last presented sample
+/// (clean, not noisy); ties go to the candidate drawn first. The first draw of a run
+/// is uniform. The last presented sample carries over from one epoch to the next.
+///
+/// # Example
+/// ```
+/// # use stragen_groups::Layout;
+/// # use stragen_map::{MotorBabbling, TrainingSet};
+/// # use rand::SeedableRng;
+/// # let layout = Layout::from_json(r#"{"groups": [{"name": "p", "subgroups": [
+/// #   {"name": "a", "columns": [{"name": "x", "unit": "m"}]}]}]}"#).unwrap();
+/// let data = TrainingSet::new(layout, (0..10).map(f64::from).collect()).unwrap();
+/// let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+/// let mut babbling = MotorBabbling::new(data.len(), 10);
+/// let order: Vec<usize> = (0..10).map(|_| babbling.next(&mut rng, &data, 0..1)).collect();
+/// // With Q ≥ L every draw is the nearest remaining sample: a walk along the line.
+/// let mut sorted = order.clone();
+/// sorted.sort();
+/// assert_eq!(sorted, (0..10).collect::<Vec<_>>());
+/// assert!(order.windows(2).all(|w| w[0].abs_diff(w[1]) <= 9));
+/// ```
+#[derive(Clone, Debug)]
+pub struct MotorBabbling {
+    samples: usize,
+    q: usize,
+    pool: Vec<u32>,
+    last: Option<u32>,
+    epochs: u64,
+}
+
+impl MotorBabbling {
+    /// A run over `samples` samples with `q` candidates per draw.
+    pub fn new(samples: usize, q: usize) -> MotorBabbling {
+        MotorBabbling {
+            samples,
+            q: q.max(1),
+            pool: Vec::new(),
+            last: None,
+            epochs: 0,
+        }
+    }
+
+    /// Epochs begun so far.
+    pub fn epochs(&self) -> u64 {
+        self.epochs
+    }
+
+    /// Draws the next sample's index.
+    pub fn next(&mut self, rng: &mut ChaCha8Rng, data: &TrainingSet, eta: Range<usize>) -> usize {
+        if self.pool.is_empty() {
+            self.pool.extend(0..self.samples as u32);
+            self.epochs += 1;
+        }
+        let chosen = match self.last {
+            None => rng.random_range(0..self.pool.len()),
+            Some(last) => {
+                let target = &data.row(last as usize)[eta.clone()];
+                let k = self.q.min(self.pool.len());
+                let mut best = (f64::INFINITY, 0);
+                for c in 0..k {
+                    let j = rng.random_range(c..self.pool.len());
+                    self.pool.swap(c, j);
+                    let d = squared_distance(&data.row(self.pool[c] as usize)[eta.clone()], target);
+                    if d < best.0 {
+                        best = (d, c);
+                    }
+                }
+                best.1
+            }
+        };
+        let sample = self.pool.swap_remove(chosen);
+        self.last = Some(sample);
+        sample as usize
+    }
+}

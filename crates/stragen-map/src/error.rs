@@ -1,0 +1,100 @@
+//! The crate's error types.
+
+use crate::ParamError;
+use std::path::PathBuf;
+use stragen_groups::NormalizationError;
+use stragen_groups::fsio::WriteError;
+
+/// Everything that can go wrong when building, training or pruning a map.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum MapError {
+    /// A parameter was rejected.
+    #[error(transparent)]
+    Params(#[from] ParamError),
+    /// The data could not be normalized (empty, ragged, not finite).
+    #[error(transparent)]
+    Normalization(#[from] NormalizationError),
+    /// Two things that must have one dimension do not.
+    #[error("{what} has dimension {got}, expected {expected}")]
+    DimensionMismatch {
+        /// What was compared.
+        what: &'static str,
+        /// The dimension expected.
+        expected: usize,
+        /// The dimension found.
+        got: usize,
+    },
+    /// The data's layout is not the map's.
+    #[error("the data's layout differs from the map's")]
+    LayoutMismatch,
+    /// No two samples differ, so the map cannot start.
+    #[error("all {0} samples are equal: the map needs two different samples to start")]
+    AllSamplesEqual(usize),
+    /// A map file could not be read.
+    #[error(transparent)]
+    File(#[from] MapFileError),
+    /// A map file could not be written (the previous file is intact).
+    #[error(transparent)]
+    Write(#[from] WriteError),
+}
+
+/// Why a map file could not be read. Every variant names the file.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum MapFileError {
+    /// The file could not be opened or read.
+    #[error("cannot read {}: {source}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The OS error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// The file does not start with the map magic number.
+    #[error("{} is not a STRAGEN map file (wrong magic number)", path.display())]
+    NotAMapFile {
+        /// The file.
+        path: PathBuf,
+    },
+    /// The file was written by a newer format version.
+    #[error("{} has map format version {found}; this build reads versions up to {supported}", path.display())]
+    NewerVersion {
+        /// The file.
+        path: PathBuf,
+        /// Version in the file.
+        found: u32,
+        /// Newest version this build reads.
+        supported: u32,
+    },
+    /// The file is shorter than its header says.
+    #[error("{} is truncated: {found} bytes of payload, the header says {expected}", path.display())]
+    Truncated {
+        /// The file.
+        path: PathBuf,
+        /// Payload bytes announced.
+        expected: u64,
+        /// Payload bytes present.
+        found: u64,
+    },
+    /// The content is damaged: checksum mismatch, undecodable payload, or a map that
+    /// breaks its own invariants.
+    #[error("{} is corrupted: {reason}", path.display())]
+    Corrupted {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        reason: String,
+    },
+    /// The header announces more than this build will load.
+    #[error("{} announces {size} bytes of payload, more than the {limit}-byte limit", path.display())]
+    TooLarge {
+        /// The file.
+        path: PathBuf,
+        /// Bytes announced.
+        size: u64,
+        /// The limit.
+        limit: u64,
+    },
+}

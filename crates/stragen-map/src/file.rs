@@ -1,0 +1,294 @@
+//! Map files: a header (magic number, format version, payload length, CRC-32) and a
+//! bincode 2 payload, written to a temporary file and renamed.
+//!
+//! ```text
+//! offset  size  field
+//! 0       8     magic "STRAGEN\x1a"
+//! 8       4     format version, little endian
+//! 12      8     payload length in bytes, little endian
+//! 20      4     CRC-32 of the payload, little endian
+//! 24      …     payload: bincode 2 (standard config) of the map's serde form
+//! ```
+
+use crate::graph::Graph;
+use crate::map::RngState;
+use crate::{Map, MapError, MapFileError, Params, PruneReport, TrainStats};
+use serde::{Deserialize, Serialize};
+use std::io::Write;
+use std::path::Path;
+use stragen_groups::fsio::write_atomic;
+use stragen_groups::{Layout, LayoutSpec, Normalization};
+
+/// The first bytes of every map file.
+pub const MAGIC: [u8; 8] = *b"STRAGEN\x1a";
+/// The format version this build writes (and the newest it reads).
+pub const FORMAT_VERSION: u32 = 1;
+/// Largest payload a map file may announce (4 GiB): a corrupted or hostile header
+/// cannot make the reader allocate more.
+pub const MAX_PAYLOAD: u64 = 1 << 32;
+const HEADER: usize = 24;
+
+#[derive(Serialize, Deserialize)]
+struct Payload {
+    layout: LayoutSpec,
+    normalization: Normalization,
+    params: Params,
+    dim: u32,
+    weights: Vec<f64>,
+    firings: Vec<u64>,
+    edges: Vec<(u32, u32)>,
+    rng: RngState,
+    stats: TrainStats,
+    prune: Option<PruneReport>,
+}
+
+fn config() -> impl bincode::config::Config {
+    bincode::config::standard().with_limit::<{ MAX_PAYLOAD as usize }>()
+}
+
+impl Map {
+    /// The map as the bytes of a map file.
+    pub fn to_bytes(&self) -> Vec<u8> {
+        let payload = Payload {
+            layout: self.layout.spec(),
+            normalization: self.normalization.clone(),
+            params: self.params.clone(),
+            dim: self.graph.dim as u32,
+            weights: self.graph.weights.clone(),
+            firings: self.graph.firings.clone(),
+            edges: self.graph.edges().collect(),
+            rng: self.rng,
+            stats: self.stats.clone(),
+            prune: self.prune.clone(),
+        };
+        let body = bincode::serde::encode_to_vec(&payload, config()).expect("a map always encodes");
+        let mut out = Vec::with_capacity(HEADER + body.len());
+        out.extend_from_slice(&MAGIC);
+        out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+        out.extend_from_slice(&(body.len() as u64).to_le_bytes());
+        out.extend_from_slice(&crc32fast::hash(&body).to_le_bytes());
+        out.extend_from_slice(&body);
+        out
+    }
+
+    /// Writes the map file atomically: a failure leaves any previous file intact.
+    pub fn save(&self, path: &Path) -> Result<(), MapError> {
+        let bytes = self.to_bytes();
+        write_atomic(path, |w| w.write_all(&bytes))?;
+        Ok(())
+    }
+
+    /// Reads a map file.
+    pub fn load(path: &Path) -> Result<Map, MapError> {
+        let bytes = std::fs::read(path).map_err(|source| MapFileError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Ok(Map::from_bytes(&bytes, path)?)
+    }
+
+    /// Decodes the bytes of a map file; `path` is only used in errors.
+    pub fn from_bytes(bytes: &[u8], path: &Path) -> Result<Map, MapFileError> {
+        let p = || path.to_path_buf();
+        let corrupted = |reason: String| MapFileError::Corrupted { path: p(), reason };
+        if bytes.len() < MAGIC.len() || bytes[..MAGIC.len()] != MAGIC {
+            return Err(MapFileError::NotAMapFile { path: p() });
+        }
+        if bytes.len() < HEADER {
+            return Err(MapFileError::Truncated {
+                path: p(),
+                expected: HEADER as u64,
+                found: bytes.len() as u64,
+            });
+        }
+        let word = |at: usize, n: usize| &bytes[at..at + n];
+        let version = u32::from_le_bytes(word(8, 4).try_into().expect("4 bytes"));
+        if version > FORMAT_VERSION {
+            return Err(MapFileError::NewerVersion {
+                path: p(),
+                found: version,
+                supported: FORMAT_VERSION,
+            });
+        }
+        if version == 0 {
+            return Err(corrupted("format version 0".to_owned()));
+        }
+        let length = u64::from_le_bytes(word(12, 8).try_into().expect("8 bytes"));
+        if length > MAX_PAYLOAD {
+            return Err(MapFileError::TooLarge {
+                path: p(),
+                size: length,
+                limit: MAX_PAYLOAD,
+            });
+        }
+        let body = &bytes[HEADER..];
+        if (body.len() as u64) < length {
+            return Err(MapFileError::Truncated {
+                path: p(),
+                expected: length,
+                found: body.len() as u64,
+            });
+        }
+        if body.len() as u64 > length {
+            return Err(corrupted(format!(
+                "{} bytes after the {length}-byte payload",
+                body.len() as u64 - length
+            )));
+        }
+        let crc = u32::from_le_bytes(word(20, 4).try_into().expect("4 bytes"));
+        if crc32fast::hash(body) != crc {
+            return Err(corrupted("checksum mismatch".to_owned()));
+        }
+        let (payload, used): (Payload, usize) =
+            bincode::serde::decode_from_slice(body, config())
+                .map_err(|e| corrupted(format!("undecodable payload: {e}")))?;
+        if used != body.len() {
+            return Err(corrupted("trailing bytes in the payload".to_owned()));
+        }
+        payload.into_map().map_err(corrupted)
+    }
+}
+
+impl Payload {
+    #[cfg(test)]
+    fn of(map: &Map) -> Payload {
+        let bytes = map.to_bytes();
+        bincode::serde::decode_from_slice(&bytes[HEADER..], config())
+            .expect("own bytes")
+            .0
+    }
+
+    #[cfg(test)]
+    fn signed(&self) -> Vec<u8> {
+        let body = bincode::serde::encode_to_vec(self, config()).expect("encodes");
+        let mut out = Vec::new();
+        out.extend_from_slice(&MAGIC);
+        out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+        out.extend_from_slice(&(body.len() as u64).to_le_bytes());
+        out.extend_from_slice(&crc32fast::hash(&body).to_le_bytes());
+        out.extend_from_slice(&body);
+        out
+    }
+
+    /// Rebuilds the map, checking every invariant a decoded file could break.
+    fn into_map(self) -> Result<Map, String> {
+        let layout = Layout::new(self.layout).map_err(|e| format!("invalid layout: {e}"))?;
+        let dim = layout.dim();
+        if self.dim as usize != dim {
+            return Err(format!(
+                "dimension {} but the layout has {dim} columns",
+                self.dim
+            ));
+        }
+        if self.normalization.dim() != dim {
+            return Err(format!(
+                "normalization of {} columns for {dim}",
+                self.normalization.dim()
+            ));
+        }
+        Normalization::from_bounds(
+            self.normalization.min().to_vec(),
+            self.normalization.max().to_vec(),
+        )
+        .ok_or("normalization bounds are not finite and ordered")?;
+        let params = self
+            .params
+            .given()
+            .check(&layout, 2)
+            .map_err(|e| format!("invalid parameters: {e}"))?;
+        let _ = params;
+        let nodes = self.firings.len();
+        if self.weights.len() != nodes * dim {
+            return Err(format!(
+                "{} weights for {nodes} nodes of {dim}",
+                self.weights.len()
+            ));
+        }
+        if self.weights.iter().any(|w| !w.is_finite()) {
+            return Err("a node weight is not finite".to_owned());
+        }
+        let mut graph = Graph::new(dim);
+        graph.weights = self.weights;
+        graph.firings = self.firings;
+        graph.adjacency = vec![Vec::new(); nodes];
+        for (a, b) in self.edges {
+            if a as usize >= nodes || b as usize >= nodes || a >= b {
+                return Err(format!(
+                    "edge ({a}, {b}) is not between two of the {nodes} nodes in order"
+                ));
+            }
+            if !graph.add_edge(a, b) {
+                return Err(format!("edge ({a}, {b}) appears twice"));
+            }
+        }
+        if let Some(report) = self.prune.as_ref().filter(|r| r.old_ids.len() != nodes) {
+            return Err(format!(
+                "pruning report lists {} nodes for {nodes}",
+                report.old_ids.len()
+            ));
+        }
+        let mut map = Map::empty(layout, self.normalization, self.params);
+        map.graph = graph;
+        map.rebuild_eta();
+        map.rng = self.rng;
+        map.stats = self.stats;
+        map.prune = self.prune;
+        Ok(map)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{MapParams, TrainingSet, train};
+
+    fn map() -> Map {
+        let layout = Layout::from_json(
+            r#"{"groups": [{"name": "p", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": ""}]}]}]}"#,
+        )
+        .unwrap();
+        let data = TrainingSet::new(layout, (0..50).map(f64::from).collect()).unwrap();
+        let params = MapParams::default()
+            .with_p(0.05)
+            .check(data.layout(), data.len())
+            .unwrap();
+        train(&data, &params).unwrap()
+    }
+
+    fn rejects(payload: &Payload, what: &str) {
+        match Map::from_bytes(&payload.signed(), Path::new("forged.stragen")) {
+            Err(MapFileError::Corrupted { reason, .. }) => {
+                assert!(reason.contains(what), "{reason}")
+            }
+            Err(other) => panic!("{other}"),
+            Ok(_) => panic!("a forged map with a valid checksum loaded ({what})"),
+        }
+    }
+
+    /// A file whose checksum is right but whose content breaks the map's invariants.
+    #[test]
+    fn signed_but_inconsistent_payloads_are_rejected() {
+        let map = map();
+        assert!(Map::from_bytes(&Payload::of(&map).signed(), Path::new("ok")).is_ok());
+        let n = map.node_count() as u32;
+        let mut p = Payload::of(&map);
+        p.edges.push((0, n));
+        rejects(&p, "edge");
+        let mut p = Payload::of(&map);
+        let e = p.edges[0];
+        p.edges.push(e);
+        rejects(&p, "twice");
+        let mut p = Payload::of(&map);
+        p.weights.pop();
+        rejects(&p, "weights");
+        let mut p = Payload::of(&map);
+        p.weights[0] = f64::NAN;
+        rejects(&p, "not finite");
+        let mut p = Payload::of(&map);
+        p.dim += 1;
+        rejects(&p, "dimension");
+        let mut p = Payload::of(&map);
+        p.layout.groups.clear();
+        rejects(&p, "layout");
+    }
+}

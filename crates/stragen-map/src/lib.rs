@@ -1,0 +1,57 @@
+//! The STRAGEN map: an incremental self-organizing map whose nodes hold grouped state
+//! vectors, grown from samples in Motor Babbling order and pruned to what is used
+//! (spec sections 2–6 and 9). It works for any [`stragen_groups::Layout`].
+//!
+//! The main types and functions:
+//! * [`MapParams`] — ζ, η, P, ε_b, α_f, σ_f, Q, t_max, noise, I, seed with the paper's
+//!   defaults; [`MapParams::check`] gives the validated [`Params`] or a [`ParamError`].
+//! * [`TrainingSet`] — the samples, normalized.
+//! * [`MotorBabbling`] — the input order, shared by training, pruning and validation.
+//! * [`train`], [`prune`], [`validate`] — the three phases, as free functions.
+//! * [`Map`] — nodes ([`NodeId`]), edges, statistics; [`Map::save`] / [`Map::load`]
+//!   write and read map files.
+//!
+//! Everything random comes from one seeded generator: the same data, parameters and
+//! seed give the same map, bit for bit.
+//!
+//! # Example
+//! ```
+//! use stragen_groups::Layout;
+//! use stragen_map::{MapParams, PruneOptions, TrainingSet, prune, train, validate};
+//! let layout = Layout::from_json(r#"{"groups": [{"name": "p", "subgroups": [
+//!   {"name": "a", "columns": [{"name": "x", "unit": "m"}, {"name": "y", "unit": "m"}]}]}]}"#)?;
+//! let rows: Vec<f64> = (0..500).flat_map(|i| [f64::from(i), f64::from(i % 50)]).collect();
+//! let data = TrainingSet::new(layout, rows)?;
+//! let params = MapParams::default().with_p(0.02).with_seed(7).check(data.layout(), data.len())?;
+//! let mut map = train(&data, &params)?;
+//! let options = PruneOptions::of(&map);
+//! let report = prune(&mut map, &data, options)?;
+//! let v = validate(&map, &data, 1000)?;
+//! assert_eq!(report.after_isolated.nodes, map.node_count());
+//! assert!(v.error.is_finite());
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+mod babbling;
+mod error;
+mod file;
+mod graph;
+mod map;
+mod params;
+mod prune;
+mod samples;
+mod stats;
+mod train;
+mod validate;
+
+pub use babbling::MotorBabbling;
+pub use error::{MapError, MapFileError};
+pub use file::{FORMAT_VERSION, MAGIC, MAX_PAYLOAD};
+pub use graph::NodeId;
+pub use map::Map;
+pub use params::{MapParams, ParamError, Params};
+pub use prune::{GraphCounts, PruneOptions, PruneReport, prune};
+pub use samples::TrainingSet;
+pub use stats::{EpochStats, HistoryPoint, TrainStats};
+pub use train::{train, train_with_progress};
+pub use validate::{GroupValidation, Validation, validate};

@@ -1,0 +1,232 @@
+//! The trained map: nodes in normalized units with their layout and normalization.
+
+use crate::graph::Graph;
+use crate::{NodeId, Params, PruneReport, TrainStats};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use std::ops::Range;
+use stragen_groups::{GroupSet, Layout, Normalization, squared_distance};
+
+/// The state of the map's random generator, so that pruning and validation continue
+/// the training's stream, also across map files.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub(crate) struct RngState {
+    pub(crate) seed: [u8; 32],
+    pub(crate) stream: u64,
+    pub(crate) word_pos: u128,
+}
+
+impl RngState {
+    pub(crate) fn of(rng: &ChaCha8Rng) -> RngState {
+        RngState {
+            seed: rng.get_seed(),
+            stream: rng.get_stream(),
+            word_pos: rng.get_word_pos(),
+        }
+    }
+
+    pub(crate) fn rng(&self) -> ChaCha8Rng {
+        let mut rng = ChaCha8Rng::from_seed(self.seed);
+        rng.set_stream(self.stream);
+        rng.set_word_pos(self.word_pos);
+        rng
+    }
+}
+
+/// A STRAGEN map: a graph whose nodes hold whole state vectors (normalized), grown by
+/// [`train`](crate::train), thinned by [`prune`](crate::prune).
+///
+/// Node weights are kept row-major; the neighbourhood group η is also kept in its own
+/// contiguous buffer, so best-matching search streams through memory.
+#[derive(Clone, Debug)]
+pub struct Map {
+    pub(crate) layout: Layout,
+    pub(crate) normalization: Normalization,
+    pub(crate) params: Params,
+    pub(crate) graph: Graph,
+    pub(crate) eta_range: Range<usize>,
+    pub(crate) eta: Vec<f64>,
+    pub(crate) rng: RngState,
+    pub(crate) stats: TrainStats,
+    pub(crate) prune: Option<PruneReport>,
+}
+
+impl Map {
+    pub(crate) fn empty(layout: Layout, normalization: Normalization, params: Params) -> Map {
+        let eta_range = layout.group(params.given().eta).range();
+        let rng = RngState::of(&ChaCha8Rng::seed_from_u64(params.given().seed));
+        Map {
+            graph: Graph::new(layout.dim()),
+            layout,
+            normalization,
+            params,
+            eta_range,
+            eta: Vec::new(),
+            rng,
+            stats: TrainStats::default(),
+            prune: None,
+        }
+    }
+
+    pub(crate) fn add_node(&mut self, w: &[f64]) -> u32 {
+        self.eta.extend_from_slice(&w[self.eta_range.clone()]);
+        self.graph.add_node(w)
+    }
+
+    /// Moves node `n` towards `xi` by `rate`, every group.
+    pub(crate) fn move_node(&mut self, n: u32, xi: &[f64], rate: f64) {
+        for (w, &x) in self.graph.weight_mut(n).iter_mut().zip(xi) {
+            *w += rate * (x - *w);
+        }
+        let d = self.eta_range.len();
+        let i = n as usize * d;
+        let w = &self.graph.weights[n as usize * self.graph.dim..][self.eta_range.clone()];
+        self.eta[i..i + d].copy_from_slice(w);
+    }
+
+    /// Rebuilds the η buffer from the weights (after nodes were removed).
+    pub(crate) fn rebuild_eta(&mut self) {
+        self.eta.clear();
+        for n in 0..self.graph.len() as u32 {
+            let w = &self.graph.weight(n)[self.eta_range.clone()];
+            self.eta.extend_from_slice(w);
+        }
+    }
+
+    /// Distance on η between two nodes.
+    pub(crate) fn eta_distance(&self, a: u32, b: u32) -> f64 {
+        let d = self.eta_range.len();
+        let (a, b) = (a as usize * d, b as usize * d);
+        squared_distance(&self.eta[a..a + d], &self.eta[b..b + d]).sqrt()
+    }
+
+    /// The best and second-best matching nodes of `x` (its η part, `D_η` values) by
+    /// brute force; ties go to the lower id. Needs at least two nodes.
+    pub(crate) fn two_nearest_eta(&self, x: &[f64]) -> (u32, u32) {
+        let d = self.eta_range.len();
+        let (mut b1, mut b2) = (f64::INFINITY, f64::INFINITY);
+        let (mut s1, mut s2) = (0, 0);
+        for (n, w) in self.eta.chunks_exact(d).enumerate() {
+            let dist = squared_distance(w, x);
+            if dist < b1 {
+                (b2, s2) = (b1, s1);
+                (b1, s1) = (dist, n as u32);
+            } else if dist < b2 {
+                (b2, s2) = (dist, n as u32);
+            }
+        }
+        (s1, s2)
+    }
+
+    /// The layout of the nodes' vectors.
+    pub fn layout(&self) -> &Layout {
+        &self.layout
+    }
+
+    /// The normalization between physical and normalized units.
+    pub fn normalization(&self) -> &Normalization {
+        &self.normalization
+    }
+
+    /// The parameters the map was trained with.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// Number of nodes.
+    pub fn node_count(&self) -> usize {
+        self.graph.len()
+    }
+
+    /// Number of edges.
+    pub fn edge_count(&self) -> usize {
+        self.graph.edge_count
+    }
+
+    /// All node ids.
+    pub fn node_ids(&self) -> impl Iterator<Item = NodeId> + use<> {
+        (0..self.graph.len() as u32).map(NodeId)
+    }
+
+    /// A node's whole vector, normalized.
+    pub fn weight(&self, n: NodeId) -> &[f64] {
+        self.graph.weight(n.0)
+    }
+
+    /// A node's whole vector in physical units, into `out` (length D).
+    pub fn weight_physical(&self, n: NodeId, out: &mut [f64]) {
+        self.normalization.denormalize_row(self.weight(n), out);
+    }
+
+    /// How many times a node has won (σ).
+    pub fn firings(&self, n: NodeId) -> u64 {
+        self.graph.firings[n.index()]
+    }
+
+    /// A node's neighbours, by increasing id.
+    pub fn neighbors(&self, n: NodeId) -> impl Iterator<Item = NodeId> + '_ {
+        self.graph.adjacency[n.index()].iter().map(|&m| NodeId(m))
+    }
+
+    /// A node's neighbours as raw indices, by increasing id (for graph algorithms).
+    pub fn neighbor_indices(&self, n: NodeId) -> &[u32] {
+        &self.graph.adjacency[n.index()]
+    }
+
+    /// Number of neighbours of a node.
+    pub fn degree(&self, n: NodeId) -> usize {
+        self.graph.adjacency[n.index()].len()
+    }
+
+    /// `true` if a and b are joined.
+    pub fn has_edge(&self, a: NodeId, b: NodeId) -> bool {
+        self.graph.has_edge(a.0, b.0)
+    }
+
+    /// Every edge once, (lower id, higher id), in increasing order.
+    pub fn edges(&self) -> impl Iterator<Item = (NodeId, NodeId)> + '_ {
+        self.graph.edges().map(|(a, b)| (NodeId(a), NodeId(b)))
+    }
+
+    /// The component of every node (numbered from 0 in order of their lowest node)
+    /// and the number of components.
+    pub fn components(&self) -> (Vec<u32>, usize) {
+        self.graph.components()
+    }
+
+    /// `hist[k]` = number of nodes of degree k.
+    pub fn degree_histogram(&self) -> Vec<usize> {
+        let mut hist = Vec::new();
+        for list in &self.graph.adjacency {
+            if hist.len() <= list.len() {
+                hist.resize(list.len() + 1, 0);
+            }
+            hist[list.len()] += 1;
+        }
+        hist
+    }
+
+    /// Training statistics.
+    pub fn stats(&self) -> &TrainStats {
+        &self.stats
+    }
+
+    /// The pruning report, if the map was pruned.
+    pub fn prune_report(&self) -> Option<&PruneReport> {
+        self.prune.as_ref()
+    }
+
+    /// The node nearest to `query` (a full normalized vector) on the groups of `groups`;
+    /// ties go to the lower id. `None` for an empty map.
+    pub fn nearest(&self, query: &[f64], groups: &GroupSet) -> Option<NodeId> {
+        let mut best = (f64::INFINITY, None);
+        for n in 0..self.graph.len() as u32 {
+            let d = groups.squared_distance(self.graph.weight(n), query);
+            if d < best.0 {
+                best = (d, Some(NodeId(n)));
+            }
+        }
+        best.1
+    }
+}

@@ -1,0 +1,513 @@
+//! Pruning (spec section 6).
+
+use crate::graph::Graph;
+use crate::map::RngState;
+use crate::{Map, MapError, MotorBabbling, NodeId, TrainingSet};
+use serde::{Deserialize, Serialize};
+use std::collections::HashSet;
+
+/// How to prune.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct PruneOptions {
+    /// I: Motor Babbling draws that decide what is used.
+    pub iterations: u64,
+    /// Keep an unused node when deleting it would separate used nodes of its component.
+    pub preserve_connectivity: bool,
+}
+
+impl PruneOptions {
+    /// The options in a map's parameters.
+    pub fn of(map: &Map) -> PruneOptions {
+        let p = map.params().given();
+        PruneOptions {
+            iterations: p.iterations,
+            preserve_connectivity: p.preserve_connectivity,
+        }
+    }
+}
+
+/// Nodes, edges and connected components at one point of pruning.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct GraphCounts {
+    /// Nodes.
+    pub nodes: usize,
+    /// Edges.
+    pub edges: usize,
+    /// Connected components.
+    pub components: usize,
+}
+
+impl GraphCounts {
+    fn of(g: &Graph) -> GraphCounts {
+        GraphCounts {
+            nodes: g.len(),
+            edges: g.edge_count,
+            components: g.components().1,
+        }
+    }
+}
+
+/// What pruning did, step by step.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PruneReport {
+    /// The options used.
+    pub options: PruneOptions,
+    /// Nodes that won at least one of the I draws.
+    pub used_nodes: usize,
+    /// Edges s1–s2 seen in the I draws.
+    pub used_edges: usize,
+    /// Before pruning.
+    pub before: GraphCounts,
+    /// After deleting the unused edges that do not disconnect (step 2).
+    pub after_edges: GraphCounts,
+    /// After deleting the unused nodes (step 3, first half).
+    pub after_unused_nodes: GraphCounts,
+    /// After deleting the isolated nodes (step 3, second half).
+    pub after_isolated: GraphCounts,
+    /// Unused nodes kept by `preserve_connectivity`.
+    pub preserved_nodes: usize,
+    /// The old id of every node of the pruned map.
+    pub old_ids: Vec<NodeId>,
+}
+
+/// Prunes `map` in place (spec section 6).
+///
+/// 1. I Motor Babbling draws of clean samples (a fresh run on the map's generator):
+///    each winner s1 is used, and the edge s1–s2 if it exists.
+/// 2. Every unused edge whose deletion does not disconnect its component is deleted,
+///    longest first (length on η; ties by the lower pair of ids): equivalently a
+///    union-find seeded with the used edges takes the unused edges shortest first and
+///    keeps those that join two sets. The components are exactly those before.
+/// 3. The unused nodes are deleted (with `preserve_connectivity`, visited in id order,
+///    one is kept when its deletion would separate used nodes of its component), then
+///    every isolated node.
+///
+/// # Arguments
+/// * `map` — a trained map; its nodes are renumbered (see [`NodeId`]).
+/// * `data` — the training set (same layout as the map).
+/// * `options` — I and `preserve_connectivity` ([`PruneOptions::of`] for the map's own).
+///
+/// # Returns
+/// The report, also kept in the map.
+///
+/// # Complexity
+/// O(I·N·D_η) for the draws, O(E log E) for the edges; without preservation O(N + E)
+/// for the nodes, with it O(U·(N + E)) in the worst case for U unused nodes.
+///
+/// # Example
+/// ```
+/// # use stragen_groups::Layout;
+/// # use stragen_map::{MapParams, PruneOptions, TrainingSet, prune, train};
+/// # let layout = Layout::from_json(r#"{"groups": [{"name": "p", "subgroups": [
+/// #   {"name": "a", "columns": [{"name": "x", "unit": "m"}]}]}]}"#).unwrap();
+/// let data = TrainingSet::new(layout, (0..300).map(|i| f64::from(i)).collect()).unwrap();
+/// let params = MapParams::default().with_p(0.02).check(data.layout(), data.len()).unwrap();
+/// let mut map = train(&data, &params).unwrap();
+/// let options = PruneOptions::of(&map);
+/// let report = prune(&mut map, &data, options).unwrap();
+/// assert_eq!(report.after_isolated.nodes, map.node_count());
+/// assert!(report.after_edges.components == report.before.components);
+/// ```
+pub fn prune(
+    map: &mut Map,
+    data: &TrainingSet,
+    options: PruneOptions,
+) -> Result<PruneReport, MapError> {
+    if data.layout() != map.layout() {
+        return Err(MapError::LayoutMismatch);
+    }
+    if options.iterations == 0 {
+        return Err(crate::ParamError::PruneIterations(0).into());
+    }
+    let mut rng = map.rng.rng();
+    let eta = map.eta_range.clone();
+    let mut babbling = MotorBabbling::new(data.len(), map.params().given().q);
+    let mut used_nodes = vec![false; map.node_count()];
+    let mut used_edges = HashSet::new();
+    for _ in 0..options.iterations {
+        let i = babbling.next(&mut rng, data, eta.clone());
+        let (s1, s2) = map.two_nearest_eta(&data.row(i)[eta.clone()]);
+        used_nodes[s1 as usize] = true;
+        if map.graph.has_edge(s1, s2) {
+            used_edges.insert((s1.min(s2), s1.max(s2)));
+        }
+    }
+    map.rng = RngState::of(&rng);
+    let lengths = |a: u32, b: u32| map.eta_distance(a, b);
+    let mut graph = map.graph.clone();
+    let mut report = prune_graph(
+        &mut graph,
+        &used_nodes,
+        &used_edges,
+        lengths,
+        options.preserve_connectivity,
+    );
+    report.options = options;
+    map.graph = graph;
+    map.rebuild_eta();
+    map.prune = Some(report.clone());
+    Ok(report)
+}
+
+/// Steps 2 and 3 on a graph with given used sets; `length` measures an edge.
+pub(crate) fn prune_graph(
+    graph: &mut Graph,
+    used_nodes: &[bool],
+    used_edges: &HashSet<(u32, u32)>,
+    length: impl Fn(u32, u32) -> f64,
+    preserve: bool,
+) -> PruneReport {
+    let before = GraphCounts::of(graph);
+    // Step 2: union-find seeded with the used edges, unused edges shortest first.
+    let mut sets = UnionFind::new(graph.len());
+    for &(a, b) in used_edges {
+        sets.union(a, b);
+    }
+    let mut unused: Vec<(f64, u32, u32)> = graph
+        .edges()
+        .filter(|e| !used_edges.contains(e))
+        .map(|(a, b)| (length(a, b), a, b))
+        .collect();
+    unused.sort_by(|x, y| x.0.total_cmp(&y.0).then((x.1, x.2).cmp(&(y.1, y.2))));
+    for &(_, a, b) in &unused {
+        if !sets.union(a, b) {
+            graph.remove_edge(a, b);
+        }
+    }
+    let after_edges = GraphCounts::of(graph);
+
+    // Step 3a: unused nodes.
+    let mut removed = vec![false; graph.len()];
+    let mut preserved = 0;
+    let mut search = Search::new(graph.len());
+    for v in 0..graph.len() as u32 {
+        if used_nodes[v as usize] {
+            continue;
+        }
+        if preserve && search.separates_used(graph, &removed, used_nodes, v) {
+            preserved += 1;
+        } else {
+            removed[v as usize] = true;
+        }
+    }
+    let keep: Vec<bool> = removed.iter().map(|r| !r).collect();
+    let old_after_unused = graph.retain(&keep);
+    let after_unused_nodes = GraphCounts::of(graph);
+
+    // Step 3b: isolated nodes.
+    let keep: Vec<bool> = graph.adjacency.iter().map(|l| !l.is_empty()).collect();
+    let old_after_isolated = graph.retain(&keep);
+    let after_isolated = GraphCounts::of(graph);
+
+    PruneReport {
+        options: PruneOptions {
+            iterations: 0,
+            preserve_connectivity: preserve,
+        },
+        used_nodes: used_nodes.iter().filter(|u| **u).count(),
+        used_edges: used_edges.len(),
+        before,
+        after_edges,
+        after_unused_nodes,
+        after_isolated,
+        preserved_nodes: preserved,
+        old_ids: old_after_isolated
+            .iter()
+            .map(|&i| NodeId(old_after_unused[i as usize]))
+            .collect(),
+    }
+}
+
+/// Disjoint sets with path halving and union by size.
+struct UnionFind {
+    parent: Vec<u32>,
+    size: Vec<u32>,
+}
+
+impl UnionFind {
+    fn new(n: usize) -> UnionFind {
+        UnionFind {
+            parent: (0..n as u32).collect(),
+            size: vec![1; n],
+        }
+    }
+
+    fn find(&mut self, mut x: u32) -> u32 {
+        while self.parent[x as usize] != x {
+            let grand = self.parent[self.parent[x as usize] as usize];
+            self.parent[x as usize] = grand;
+            x = grand;
+        }
+        x
+    }
+
+    /// Joins the sets of a and b; `false` if they were one already.
+    fn union(&mut self, a: u32, b: u32) -> bool {
+        let (mut a, mut b) = (self.find(a), self.find(b));
+        if a == b {
+            return false;
+        }
+        if self.size[a as usize] < self.size[b as usize] {
+            std::mem::swap(&mut a, &mut b);
+        }
+        self.parent[b as usize] = a;
+        self.size[a as usize] += self.size[b as usize];
+        true
+    }
+}
+
+/// Reusable breadth-first search state (generation-stamped marks, no clearing).
+struct Search {
+    mark: Vec<u32>,
+    generation: u32,
+    queue: Vec<u32>,
+}
+
+impl Search {
+    fn new(n: usize) -> Search {
+        Search {
+            mark: vec![0; n],
+            generation: 0,
+            queue: Vec::new(),
+        }
+    }
+
+    /// Marks everything reachable from `start` avoiding `removed` and `avoid`; returns
+    /// whether a used node was reached.
+    fn flood(
+        &mut self,
+        g: &Graph,
+        removed: &[bool],
+        used: &[bool],
+        avoid: u32,
+        start: u32,
+    ) -> bool {
+        let gen_ = self.generation;
+        self.mark[start as usize] = gen_;
+        self.queue.clear();
+        self.queue.push(start);
+        let mut found = used[start as usize];
+        while let Some(n) = self.queue.pop() {
+            for &m in &g.adjacency[n as usize] {
+                if m != avoid && !removed[m as usize] && self.mark[m as usize] != gen_ {
+                    self.mark[m as usize] = gen_;
+                    found |= used[m as usize];
+                    self.queue.push(m);
+                }
+            }
+        }
+        found
+    }
+
+    /// `true` if deleting `v` would leave used nodes of its component in two or more
+    /// separate pieces.
+    fn separates_used(&mut self, g: &Graph, removed: &[bool], used: &[bool], v: u32) -> bool {
+        self.generation += 1;
+        let neighbours: Vec<u32> = g.adjacency[v as usize]
+            .iter()
+            .copied()
+            .filter(|&m| !removed[m as usize])
+            .collect();
+        if neighbours.len() < 2 {
+            return false;
+        }
+        let mut pieces_with_used = 0;
+        for &start in &neighbours {
+            if self.mark[start as usize] == self.generation {
+                continue;
+            }
+            if self.flood(g, removed, used, v, start) {
+                pieces_with_used += 1;
+                if pieces_with_used >= 2 {
+                    return true;
+                }
+            }
+        }
+        false
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn graph_of(n: usize, edges: &[(u32, u32)]) -> Graph {
+        let mut g = Graph::new(1);
+        for i in 0..n {
+            g.add_node(&[i as f64]);
+        }
+        for &(a, b) in edges {
+            if a != b {
+                g.add_edge(a, b);
+            }
+        }
+        g
+    }
+
+    fn arb_case() -> impl Strategy<Value = (usize, Vec<(u32, u32)>, Vec<bool>, Vec<bool>, Vec<f64>)>
+    {
+        (2usize..40).prop_flat_map(|n| {
+            let edges = proptest::collection::vec((0..n as u32, 0..n as u32), 0..n * 3);
+            (
+                Just(n),
+                edges,
+                proptest::collection::vec(any::<bool>(), n),
+                proptest::collection::vec(any::<bool>(), n * 3),
+                proptest::collection::vec(0.0f64..1.0, n * 3),
+            )
+        })
+    }
+
+    /// Builds a case: the used edges are a random subset of the graph's edges, and
+    /// lengths are random per edge.
+    fn setup(
+        n: usize,
+        edges: &[(u32, u32)],
+        used_edge_flags: &[bool],
+    ) -> (Graph, HashSet<(u32, u32)>) {
+        let g = graph_of(n, edges);
+        let used = g
+            .edges()
+            .enumerate()
+            .filter(|(k, _)| used_edge_flags[*k % used_edge_flags.len()])
+            .map(|(_, e)| e)
+            .collect();
+        (g, used)
+    }
+
+    fn same_partition(a: &[u32], b: &[u32]) -> bool {
+        a.iter()
+            .zip(b)
+            .all(|(x, y)| a.iter().zip(b).all(|(p, q)| (x == p) == (y == q)))
+    }
+
+    proptest! {
+        #[test]
+        fn edge_step_keeps_components_and_deletes_only_unused(
+            (n, edges, used_nodes, flags, lens) in arb_case()
+        ) {
+            let (g0, used_edges) = setup(n, &edges, &flags);
+            let length = |a: u32, b: u32| lens[(a as usize * 7 + b as usize) % lens.len()];
+            let mut g = g0.clone();
+            // Only step 2: mark every node used so step 3 deletes nothing but isolated.
+            let all_used = vec![true; n];
+            let report = prune_graph(&mut g, &all_used, &used_edges, length, false);
+            prop_assert_eq!(report.after_edges.components, report.before.components);
+            // Rebuild the graph after step 2 to compare partitions (isolated nodes
+            // removed later renumber ids, so recompute from a fresh run of step 2).
+            let mut g2 = g0.clone();
+            let mut sets = UnionFind::new(n);
+            for &(a, b) in &used_edges { sets.union(a, b); }
+            let mut unused: Vec<_> = g0.edges().filter(|e| !used_edges.contains(e)).map(|(a, b)| (length(a, b), a, b)).collect();
+            unused.sort_by(|x, y| x.0.total_cmp(&y.0).then((x.1, x.2).cmp(&(y.1, y.2))));
+            for &(_, a, b) in &unused { if !sets.union(a, b) { g2.remove_edge(a, b); } }
+            prop_assert!(same_partition(&g0.components().0, &g2.components().0));
+            for e in g0.edges() {
+                if !g2.has_edge(e.0, e.1) {
+                    prop_assert!(!used_edges.contains(&e), "deleted a used edge {:?}", e);
+                }
+            }
+            for &e in &used_edges {
+                prop_assert!(g2.has_edge(e.0, e.1));
+            }
+            // The kept unused edges form a forest over the used structure: no cycle
+            // among them once used edges are contracted.
+            let kept_unused = g2.edges().filter(|e| !used_edges.contains(e)).count();
+            let used_components = {
+                let mut s = UnionFind::new(n);
+                let mut c = n;
+                for &(a, b) in &used_edges { if s.union(a, b) { c -= 1; } }
+                c
+            };
+            prop_assert_eq!(kept_unused, used_components - g0.components().1);
+            let _ = used_nodes;
+        }
+
+        #[test]
+        fn preserve_connectivity_keeps_used_nodes_connected(
+            (n, edges, used_nodes, flags, lens) in arb_case()
+        ) {
+            let (g0, used_edges) = setup(n, &edges, &flags);
+            let length = |a: u32, b: u32| lens[(a as usize * 7 + b as usize) % lens.len()];
+            let (labels0, _) = g0.components();
+            let mut g = g0.clone();
+            let report = prune_graph(&mut g, &used_nodes, &used_edges, length, true);
+            let old: Vec<u32> = report.old_ids.iter().map(|n| n.0).collect();
+            let (labels, _) = g.components();
+            // No edge refers to a removed node.
+            for (a, b) in g.edges() {
+                prop_assert!((a as usize) < g.len() && (b as usize) < g.len());
+                prop_assert!(g0.has_edge(old[a as usize], old[b as usize]));
+            }
+            // Any two used nodes connected before are connected after (a used node
+            // that was isolated from every other used node may be gone).
+            let survivors: std::collections::HashMap<u32, u32> =
+                old.iter().enumerate().map(|(new, &o)| (o, new as u32)).collect();
+            for a in 0..n as u32 {
+                for b in (a + 1)..n as u32 {
+                    if used_nodes[a as usize] && used_nodes[b as usize]
+                        && labels0[a as usize] == labels0[b as usize]
+                    {
+                        let (na, nb) = (survivors.get(&a), survivors.get(&b));
+                        prop_assert!(na.is_some() && nb.is_some(), "used nodes {} {} lost", a, b);
+                        prop_assert_eq!(labels[*na.unwrap() as usize], labels[*nb.unwrap() as usize]);
+                    }
+                }
+            }
+        }
+
+        #[test]
+        fn plain_pruning_removes_every_unused_and_isolated_node(
+            (n, edges, used_nodes, flags, lens) in arb_case()
+        ) {
+            let (g0, used_edges) = setup(n, &edges, &flags);
+            let length = |a: u32, b: u32| lens[(a as usize * 7 + b as usize) % lens.len()];
+            let mut g = g0.clone();
+            let report = prune_graph(&mut g, &used_nodes, &used_edges, length, false);
+            prop_assert_eq!(report.preserved_nodes, 0);
+            for (new, old) in report.old_ids.iter().enumerate() {
+                prop_assert!(used_nodes[old.index()]);
+                prop_assert!(!g.adjacency[new].is_empty());
+            }
+            for (a, b) in g.edges() {
+                prop_assert!(g0.has_edge(report.old_ids[a as usize].0, report.old_ids[b as usize].0));
+            }
+        }
+    }
+
+    /// The spec's example: an unused node that is the only bridge between used ones is
+    /// deleted by the paper's rule and kept with `preserve_connectivity`.
+    #[test]
+    fn bridge_node_is_kept_only_when_preserving() {
+        // 0 – 1 – 2, only 0 and 2 used.
+        let g0 = graph_of(3, &[(0, 1), (1, 2)]);
+        let used = [true, false, true];
+        let none = HashSet::new();
+        let mut g = g0.clone();
+        let plain = prune_graph(&mut g, &used, &none, |_, _| 1.0, false);
+        assert_eq!(
+            plain.after_isolated.nodes, 0,
+            "both used nodes end isolated"
+        );
+        let mut g = g0.clone();
+        let kept = prune_graph(&mut g, &used, &none, |_, _| 1.0, true);
+        assert_eq!(kept.preserved_nodes, 1);
+        assert_eq!(kept.after_isolated.nodes, 3);
+        assert_eq!(kept.after_isolated.components, 1);
+    }
+
+    #[test]
+    fn longest_unused_edge_goes_first() {
+        // Triangle 0-1-2 with no used edge: the longest (0, 2) is deleted.
+        let g0 = graph_of(3, &[(0, 1), (1, 2), (0, 2)]);
+        let mut g = g0.clone();
+        let len = |a: u32, b: u32| if (a, b) == (0, 2) { 5.0 } else { 1.0 };
+        prune_graph(&mut g, &[true; 3], &HashSet::new(), len, false);
+        assert!(g.has_edge(0, 1) && g.has_edge(1, 2) && !g.has_edge(0, 2));
+        // Ties: the lower pair of ids is kept first, so (1, 2) goes.
+        let mut g = g0.clone();
+        prune_graph(&mut g, &[true; 3], &HashSet::new(), |_, _| 1.0, false);
+        assert!(g.has_edge(0, 1) && g.has_edge(0, 2) && !g.has_edge(1, 2));
+    }
+}

@@ -1,0 +1,370 @@
+//! Training (spec section 5).
+
+use crate::map::RngState;
+use crate::stats::{EpochStats, HistoryPoint};
+use crate::{Map, MapError, MotorBabbling, Params, TrainingSet};
+use rand::RngExt;
+use rand_distr::StandardNormal;
+use stragen_groups::ActivityThresholds;
+
+/// Number of history points kept, about.
+const HISTORY_POINTS: u64 = 500;
+
+/// Grows a map from `data` (spec section 5).
+///
+/// Two nodes start at two random samples whose vectors differ, joined by an edge. Then
+/// for t = 1..t_max: draw ξ by Motor Babbling and add the noise to all D columns; find
+/// the best and second-best matching nodes s1, s2 on η (ties: lower id); σ_s1 += 1; add
+/// the edge s1–s2 if absent; if for some subgroup k of ζ the activity
+/// exp(−‖ξ_ζk − w_ζk,s1‖) is below exp(−P·√D_ζk), insert a node r at ξ (whole vector),
+/// remove s1–s2 and add the two shortest (on η) of r–s1, r–s2, s1–s2 (ties in the
+/// order listed); otherwise move only the winner: w_s1 += ρ(σ_s1)·(ξ − w_s1).
+///
+/// # Arguments
+/// * `data` — the normalized training set.
+/// * `params` — validated parameters (their seed drives every random draw).
+///
+/// # Returns
+/// The map, with its training statistics; or an error if the parameters do not fit
+/// the data or no two samples differ.
+///
+/// # Complexity
+/// O(t_max · (N·D_η + Q·D_η + D)) with N the number of nodes, by brute-force search.
+///
+/// # Example
+/// ```
+/// use stragen_groups::Layout;
+/// use stragen_map::{MapParams, TrainingSet, train};
+/// let layout = Layout::from_json(r#"{"groups": [{"name": "p", "subgroups": [
+///   {"name": "a", "columns": [{"name": "x", "unit": "m"}, {"name": "y", "unit": "m"}]}]}]}"#).unwrap();
+/// // 200 points along a quarter circle.
+/// let rows: Vec<f64> = (0..200)
+///     .flat_map(|i| { let a = i as f64 / 199.0 * 1.5708; [a.cos(), a.sin()] })
+///     .collect();
+/// let data = TrainingSet::new(layout, rows).unwrap();
+/// let params = MapParams::default().with_p(0.05).check(data.layout(), data.len()).unwrap();
+/// let map = train(&data, &params).unwrap();
+/// assert!(map.node_count() > 10);
+/// assert_eq!(map.stats().iterations, 600);
+/// ```
+pub fn train(data: &TrainingSet, params: &Params) -> Result<Map, MapError> {
+    train_with_progress(data, params, |_| {})
+}
+
+/// [`train`], calling `progress(t)` every 1024 iterations and at the end.
+pub fn train_with_progress(
+    data: &TrainingSet,
+    params: &Params,
+    mut progress: impl FnMut(u64),
+) -> Result<Map, MapError> {
+    // Re-checked against this data set's layout and size.
+    let params = params.given().check(data.layout(), data.len())?;
+    let given = params.given().clone();
+    let layout = data.layout();
+    let activity =
+        ActivityThresholds::new(layout, given.zeta, given.p).expect("ζ and P were checked");
+    let mut map = Map::empty(layout.clone(), data.normalization().clone(), params.clone());
+    let mut rng = map.rng.rng();
+    let eta = map.eta_range.clone();
+
+    // Two initial nodes at two random samples that differ, outside the epochs.
+    let first = rng.random_range(0..data.len());
+    let second = (0..64)
+        .map(|_| rng.random_range(0..data.len()))
+        .find(|&j| data.row(j) != data.row(first))
+        .or_else(|| (0..data.len()).find(|&j| data.row(j) != data.row(first)))
+        .ok_or(MapError::AllSamplesEqual(data.len()))?;
+    let a = map.add_node(data.row(first));
+    let b = map.add_node(data.row(second));
+    map.graph.add_edge(a, b);
+
+    let t_max = params.t_max();
+    let history_step = (t_max / HISTORY_POINTS).max(1);
+    let mut stats = crate::TrainStats {
+        iterations: t_max,
+        history_step,
+        history: vec![HistoryPoint {
+            iteration: 0,
+            nodes: 2,
+            edges: 1,
+        }],
+        ..Default::default()
+    };
+    let mut babbling = MotorBabbling::new(data.len(), given.q);
+    let mut epoch_insertions = 0;
+    let mut xi = vec![0.0; layout.dim()];
+    for t in 1..=t_max {
+        let epochs_before = babbling.epochs();
+        let i = babbling.next(&mut rng, data, eta.clone());
+        if babbling.epochs() != epochs_before && epochs_before > 0 {
+            stats.epochs.push(EpochStats {
+                epoch: epochs_before,
+                end_iteration: t - 1,
+                nodes: map.node_count() as u64,
+                edges: map.edge_count() as u64,
+                insertions: std::mem::take(&mut epoch_insertions),
+            });
+        }
+        xi.copy_from_slice(data.row(i));
+        if given.noise > 0.0 {
+            for v in &mut xi {
+                let z: f64 = rng.sample(StandardNormal);
+                *v += given.noise * z;
+            }
+        }
+        match step(&mut map, &xi, &activity, &params) {
+            Step::Inserted { .. } => {
+                stats.insertions += 1;
+                epoch_insertions += 1;
+            }
+            Step::Moved { .. } => stats.moves += 1,
+        }
+        if t % history_step == 0 || t == t_max {
+            stats.history.push(HistoryPoint {
+                iteration: t,
+                nodes: map.node_count() as u64,
+                edges: map.edge_count() as u64,
+            });
+        }
+        if t % 1024 == 0 {
+            progress(t);
+        }
+    }
+    stats.epochs.push(EpochStats {
+        epoch: babbling.epochs(),
+        end_iteration: t_max,
+        nodes: map.node_count() as u64,
+        edges: map.edge_count() as u64,
+        insertions: epoch_insertions,
+    });
+    progress(t_max);
+    map.stats = stats;
+    map.rng = RngState::of(&rng);
+    Ok(map)
+}
+
+/// What one training step did.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Step {
+    /// A node `r` was inserted at ξ; `edges` are the two added.
+    Inserted {
+        s1: u32,
+        s2: u32,
+        r: u32,
+        edges: [(u32, u32); 2],
+    },
+    /// The winner moved by `rate`.
+    Moved { s1: u32, s2: u32, rate: f64 },
+}
+
+/// Steps 2–7 of spec section 5 for one presented (noisy) ξ.
+pub(crate) fn step(
+    map: &mut Map,
+    xi: &[f64],
+    activity: &ActivityThresholds,
+    params: &Params,
+) -> Step {
+    let (s1, s2) = map.two_nearest_eta(&xi[map.eta_range.clone()]);
+    map.graph.firings[s1 as usize] += 1;
+    map.graph.add_edge(s1, s2);
+    if activity.needs_new_node(xi, map.graph.weight(s1)) {
+        let r = map.add_node(xi);
+        map.graph.remove_edge(s1, s2);
+        let mut pairs = [
+            (map.eta_distance(r, s1), (r, s1)),
+            (map.eta_distance(r, s2), (r, s2)),
+            (map.eta_distance(s1, s2), (s1, s2)),
+        ];
+        // Stable: equal distances keep the order listed.
+        pairs.sort_by(|x, y| x.0.total_cmp(&y.0));
+        for &(_, (p, q)) in &pairs[..2] {
+            map.graph.add_edge(p, q);
+        }
+        Step::Inserted {
+            s1,
+            s2,
+            r,
+            edges: [pairs[0].1, pairs[1].1],
+        }
+    } else {
+        let rate = params.rate(map.graph.firings[s1 as usize]);
+        map.move_node(s1, xi, rate);
+        Step::Moved { s1, s2, rate }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::MapParams;
+    use stragen_groups::{GroupId, Layout};
+
+    /// Two groups: "p" (2-D, one subgroup) and "q" (1-D).
+    fn layout() -> Layout {
+        Layout::from_json(
+            r#"{"groups": [
+              {"name": "p", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": ""}, {"name": "y", "unit": ""}]}]},
+              {"name": "q", "subgroups": [{"name": "b", "columns": [{"name": "z", "unit": ""}]}]}]}"#,
+        )
+        .unwrap()
+    }
+
+    fn setup(
+        p: f64,
+        nodes: &[[f64; 3]],
+        edges: &[(u32, u32)],
+    ) -> (Map, ActivityThresholds, Params) {
+        let layout = layout();
+        let params = MapParams::default().with_p(p).check(&layout, 100).unwrap();
+        let norm = stragen_groups::Normalization::fit(&[0.0, 0.0, 0.0, 1.0, 1.0, 1.0], 3).unwrap();
+        let activity = ActivityThresholds::new(&layout, GroupId(0), p).unwrap();
+        let mut map = Map::empty(layout, norm, params.clone());
+        for n in nodes {
+            map.add_node(n);
+        }
+        for &(a, b) in edges {
+            map.graph.add_edge(a, b);
+        }
+        (map, activity, params)
+    }
+
+    #[test]
+    fn winner_fires_edge_is_added_and_only_the_winner_moves() {
+        let (mut map, activity, params) = setup(
+            0.5,
+            &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.5]],
+            &[],
+        );
+        let xi = [0.1, 0.0, 1.0];
+        let s = step(&mut map, &xi, &activity, &params);
+        assert_eq!(
+            s,
+            Step::Moved {
+                s1: 0,
+                s2: 1,
+                rate: params.rate(1)
+            }
+        );
+        assert_eq!(map.graph.firings, vec![1, 0, 0]);
+        assert!(map.graph.has_edge(0, 1));
+        assert_eq!(map.edge_count(), 1);
+        // Every group of the winner moves (q too), nobody else.
+        let rate = params.rate(1);
+        assert_eq!(map.graph.weight(0), &[rate * 0.1, 0.0, rate * 1.0]);
+        assert_eq!(map.graph.weight(1), &[1.0, 0.0, 0.0]);
+        assert_eq!(map.graph.weight(2), &[0.0, 1.0, 0.5]);
+        // The η buffer follows the move.
+        assert_eq!(&map.eta[..2], &map.graph.weight(0)[..2]);
+        // Second time: the edge is not duplicated.
+        step(&mut map, &xi, &activity, &params);
+        assert_eq!(map.edge_count(), 1);
+        assert_eq!(map.graph.firings, vec![2, 0, 0]);
+    }
+
+    #[test]
+    fn ties_go_to_the_lower_id() {
+        let (mut map, activity, params) = setup(
+            0.9,
+            &[[0.5, 0.0, 0.0], [0.5, 0.0, 0.0], [0.5, 0.0, 0.0]],
+            &[],
+        );
+        let s = step(&mut map, &[0.5, 0.0, 0.0], &activity, &params);
+        assert_eq!(
+            s,
+            Step::Moved {
+                s1: 0,
+                s2: 1,
+                rate: params.rate(1)
+            }
+        );
+    }
+
+    #[test]
+    fn a_far_stimulus_in_another_group_never_inserts() {
+        let (mut map, activity, params) =
+            setup(0.01, &[[0.0, 0.0, 0.0], [1.0, 1.0, 0.0]], &[(0, 1)]);
+        let s = step(&mut map, &[0.0, 0.0, 1.0], &activity, &params);
+        assert!(matches!(s, Step::Moved { s1: 0, .. }));
+        assert_eq!(map.node_count(), 2);
+    }
+
+    /// Rewiring case 1: r falls between s1 and s2, so s1–s2 is the longest and goes.
+    #[test]
+    fn insertion_between_the_winners_drops_their_edge() {
+        let (mut map, activity, params) =
+            setup(0.01, &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], &[(0, 1)]);
+        let s = step(&mut map, &[0.4, 0.0, 0.7], &activity, &params);
+        assert_eq!(
+            s,
+            Step::Inserted {
+                s1: 0,
+                s2: 1,
+                r: 2,
+                edges: [(2, 0), (2, 1)]
+            }
+        );
+        assert!(!map.graph.has_edge(0, 1));
+        assert!(map.graph.has_edge(2, 0) && map.graph.has_edge(2, 1));
+        assert_eq!(
+            map.graph.weight(2),
+            &[0.4, 0.0, 0.7],
+            "w_r = ξ, every group"
+        );
+        assert_eq!(
+            map.graph.firings,
+            vec![1, 0, 0],
+            "σ counts insertion steps too"
+        );
+    }
+
+    /// Rewiring case 2: r is beyond s1, so r–s2 is the longest: r–s1 and s1–s2 stay.
+    #[test]
+    fn insertion_beyond_the_winner_keeps_the_winners_edge() {
+        let (mut map, activity, params) = setup(0.01, &[[0.5, 0.0, 0.0], [1.0, 0.0, 0.0]], &[]);
+        let s = step(&mut map, &[0.3, 0.0, 0.0], &activity, &params);
+        assert_eq!(
+            s,
+            Step::Inserted {
+                s1: 0,
+                s2: 1,
+                r: 2,
+                edges: [(2, 0), (0, 1)]
+            }
+        );
+        assert!(map.graph.has_edge(0, 1) && map.graph.has_edge(0, 2) && !map.graph.has_edge(1, 2));
+    }
+
+    /// Rewiring case 3: r off to the side, equally far from s1 and s2 and the winners
+    /// close together: s1–s2 is the shortest and stays, then r–s1 (listed first of the tie).
+    #[test]
+    fn insertion_to_the_side_keeps_the_shortest_pair() {
+        let (mut map, activity, params) = setup(0.01, &[[0.45, 0.0, 0.0], [0.55, 0.0, 0.0]], &[]);
+        let s = step(&mut map, &[0.5, 0.5, 0.0], &activity, &params);
+        assert_eq!(
+            s,
+            Step::Inserted {
+                s1: 0,
+                s2: 1,
+                r: 2,
+                edges: [(0, 1), (2, 0)]
+            }
+        );
+        assert!(!map.graph.has_edge(2, 1));
+    }
+
+    #[test]
+    fn rate_schedule() {
+        let layout = layout();
+        let params = MapParams::default()
+            .with_sigma_f(Some(6.0))
+            .check(&layout, 100)
+            .unwrap();
+        let (eb, af) = (0.2_f64, 0.1_f64);
+        let close = |a: f64, b: f64| (a - b).abs() < 1e-15;
+        assert!(close(params.rate(0), eb));
+        assert!(close(params.rate(3), eb * af.powf(0.5)));
+        assert!(close(params.rate(6), eb * af));
+        assert!(close(params.rate(12), eb * af));
+        assert!(params.rate(5) > params.rate(6));
+    }
+}

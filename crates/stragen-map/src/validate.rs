@@ -1,0 +1,124 @@
+//! The validation error (spec section 9).
+
+use crate::{Map, MapError, MotorBabbling, TrainingSet};
+use serde::{Deserialize, Serialize};
+use stragen_groups::distance;
+
+/// Validation errors of a map on a data set.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Validation {
+    /// I: draws averaged over.
+    pub iterations: u64,
+    /// e: mean Euclidean distance, whole vector, normalized units, between a sample and
+    /// its best-matching node (found on η).
+    pub error: f64,
+    /// Per group (in layout order): its name, the mean distance on the group, and its
+    /// largest per-column error in % of the column's range.
+    pub groups: Vec<GroupValidation>,
+    /// Largest per-column error over all columns, % of that column's range.
+    pub max_column_percent: f64,
+    /// The column where it occurs.
+    pub max_column: String,
+}
+
+/// Validation figures of one group.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GroupValidation {
+    /// The group's name.
+    pub name: String,
+    /// Mean distance on the group (normalized units).
+    pub mean_error: f64,
+    /// Largest per-column error of the group, % of the column's range.
+    pub max_column_percent: f64,
+}
+
+/// Validates `map` on `data` (spec section 9): I Motor Babbling draws of clean samples
+/// (a fresh run on a copy of the map's generator, so validating does not change the
+/// map), each matched to its best node on η.
+///
+/// # Arguments
+/// * `map` — a map (trained, pruned or not), with at least one node.
+/// * `data` — samples of the map's layout, normalized by the map's normalization.
+/// * `iterations` — I.
+///
+/// # Returns
+/// e, per-group errors and the largest per-column error.
+///
+/// # Complexity
+/// O(I·(N·D_η + D)).
+///
+/// # Example
+/// ```
+/// # use stragen_groups::Layout;
+/// # use stragen_map::{MapParams, TrainingSet, train, validate};
+/// # let layout = Layout::from_json(r#"{"groups": [{"name": "p", "subgroups": [
+/// #   {"name": "a", "columns": [{"name": "x", "unit": "m"}]}]}]}"#).unwrap();
+/// let data = TrainingSet::new(layout, (0..100).map(f64::from).collect()).unwrap();
+/// let params = MapParams::default().with_p(0.01).check(data.layout(), data.len()).unwrap();
+/// let map = train(&data, &params).unwrap();
+/// let v = validate(&map, &data, 500).unwrap();
+/// assert!(v.error < 0.02); // nodes every ≈ 0.01
+/// ```
+pub fn validate(map: &Map, data: &TrainingSet, iterations: u64) -> Result<Validation, MapError> {
+    if data.layout() != map.layout() {
+        return Err(MapError::LayoutMismatch);
+    }
+    if iterations == 0 {
+        return Err(crate::ParamError::PruneIterations(0).into());
+    }
+    if map.node_count() == 0 {
+        return Err(MapError::DimensionMismatch {
+            what: "the map (no nodes)",
+            expected: 1,
+            got: 0,
+        });
+    }
+    let layout = map.layout();
+    let eta = map.eta_range.clone();
+    let mut rng = map.rng.rng();
+    let mut babbling = MotorBabbling::new(data.len(), map.params().given().q);
+    let groups = layout.groups();
+    let mut total = 0.0;
+    let mut group_sums = vec![0.0; groups.len()];
+    let mut column_max = vec![0.0_f64; layout.dim()];
+    let single = map.node_count() == 1;
+    for _ in 0..iterations {
+        let i = babbling.next(&mut rng, data, eta.clone());
+        let x = data.row(i);
+        let best = if single {
+            0
+        } else {
+            map.two_nearest_eta(&x[eta.clone()]).0
+        };
+        let w = map.graph.weight(best);
+        total += distance(x, w);
+        for (sum, g) in group_sums.iter_mut().zip(groups) {
+            *sum += distance(&x[g.range()], &w[g.range()]);
+        }
+        for (m, (a, b)) in column_max.iter_mut().zip(x.iter().zip(w)) {
+            *m = m.max((a - b).abs());
+        }
+    }
+    let n = iterations as f64;
+    let (max_at, &max) = column_max
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(b.1))
+        .expect("at least one column");
+    Ok(Validation {
+        iterations,
+        error: total / n,
+        groups: groups
+            .iter()
+            .zip(&group_sums)
+            .map(|(g, s)| GroupValidation {
+                name: g.name().to_owned(),
+                mean_error: s / n,
+                max_column_percent: 100.0
+                    * column_max[g.range()].iter().fold(0.0_f64, |a, &b| a.max(b)),
+            })
+            .collect(),
+        max_column_percent: 100.0 * max,
+        max_column: layout.columns()[max_at].name.clone(),
+    })
+}

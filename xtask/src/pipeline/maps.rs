@@ -1,0 +1,124 @@
+//! Stage 3: the two maps, trained with the paper's parameters, pruned (the paper's
+//! rule and `preserve_connectivity`), validated and saved.
+
+use super::Options;
+use super::data::{Simulation, simulations};
+use anyhow::Result;
+use kanguera_data::layout;
+use kanguera_model::Hand;
+use std::fmt::Write;
+use std::time::Instant;
+use stragen_map::{Map, MapParams, PruneOptions, TrainingSet, Validation, prune, train, validate};
+
+/// The paper's figures for one simulation.
+pub(crate) struct Paper {
+    pub(crate) p: f64,
+    pub(crate) nodes: usize,
+    pub(crate) points: usize,
+    pub(crate) error: f64,
+}
+
+/// Paper figures of simulations 1 and 2 (spec section 10).
+pub(crate) const PAPER: [Paper; 2] = [
+    Paper {
+        p: 0.01,
+        nodes: 425,
+        points: 360,
+        error: 0.046118,
+    },
+    Paper {
+        p: 0.003,
+        nodes: 600,
+        points: 597,
+        error: 0.008248,
+    },
+];
+
+/// A trained, pruned and validated map.
+pub(crate) struct Trained {
+    pub(crate) map: Map,
+    pub(crate) trained_nodes: usize,
+    pub(crate) trained_edges: usize,
+    pub(crate) validation: Validation,
+    pub(crate) train_ms: f64,
+}
+
+/// The training set of a simulation, in memory.
+pub(crate) fn training_set(sim: &Simulation) -> Result<TrainingSet> {
+    let data = sim.data.clone().check(&Hand::kanguera())?;
+    let rows: Vec<f64> = data.rows().flatten().collect();
+    Ok(TrainingSet::new(layout(), rows)?)
+}
+
+/// Trains, prunes and validates one map.
+pub(crate) fn build(data: &TrainingSet, p: f64, preserve: bool) -> Result<Trained> {
+    let params = MapParams::default()
+        .with_p(p)
+        .with_preserve_connectivity(preserve)
+        .check(data.layout(), data.len())?;
+    let started = Instant::now();
+    let mut map = train(data, &params)?;
+    let train_ms = started.elapsed().as_secs_f64() * 1e3;
+    let (trained_nodes, trained_edges) = (map.node_count(), map.edge_count());
+    let options = PruneOptions::of(&map);
+    prune(&mut map, data, options)?;
+    let validation = validate(&map, data, params.given().iterations)?;
+    Ok(Trained {
+        map,
+        trained_nodes,
+        trained_edges,
+        validation,
+        train_ms,
+    })
+}
+
+pub(crate) fn run(options: &Options) -> Result<String> {
+    let mut body = String::from(
+        "| | P | L | nodes after training | edges | pruning | nodes after pruning | edges | components | e | paper nodes | paper e |\n\
+         |---|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|\n",
+    );
+    for (sim, paper) in simulations().iter().zip(&PAPER) {
+        let data = training_set(sim)?;
+        for preserve in [false, true] {
+            let t = build(&data, paper.p, preserve)?;
+            let report = t.map.prune_report().expect("pruned");
+            let suffix = if preserve { "-preserve" } else { "" };
+            let path = options
+                .out
+                .join("maps")
+                .join(format!("{}{suffix}.stragen", sim.name));
+            std::fs::create_dir_all(path.parent().expect("has a parent"))?;
+            t.map.save(&path)?;
+            writeln!(
+                body,
+                "| {} | {} % | {} | {} | {} | {} | {} | {} | {} | {:.6} | {} | {} |",
+                sim.name,
+                paper.p * 100.0,
+                data.len(),
+                t.trained_nodes,
+                t.trained_edges,
+                if preserve {
+                    "preserve_connectivity"
+                } else {
+                    "paper"
+                },
+                report.after_isolated.nodes,
+                report.after_isolated.edges,
+                report.after_isolated.components,
+                t.validation.error,
+                paper.nodes,
+                paper.error
+            )?;
+            println!(
+                "    {}{suffix}: trained {} nodes in {:.1} ms, pruned to {} nodes, {} components, e = {:.6}",
+                sim.name,
+                t.trained_nodes,
+                t.train_ms,
+                report.after_isolated.nodes,
+                report.after_isolated.components,
+                t.validation.error
+            );
+        }
+    }
+    Ok(body)
+}
