@@ -180,38 +180,94 @@ impl Payload {
                 self.dim
             ));
         }
-        if self.normalization.dim() != dim {
-            return Err(format!(
-                "normalization of {} columns for {dim}",
-                self.normalization.dim()
-            ));
-        }
         Normalization::from_bounds(
             self.normalization.min().to_vec(),
             self.normalization.max().to_vec(),
         )
         .ok_or("normalization bounds are not finite and ordered")?;
-        let params = self
-            .params
+        let mut map = Map::assemble(
+            layout,
+            self.normalization,
+            self.params,
+            self.weights,
+            &self.edges,
+        )?;
+        let nodes = map.node_count();
+        if self.firings.len() != nodes {
+            return Err(format!(
+                "{} firing counts for {nodes} nodes (weights)",
+                self.firings.len()
+            ));
+        }
+        if let Some(report) = self.prune.as_ref().filter(|r| r.old_ids.len() != nodes) {
+            return Err(format!(
+                "pruning report lists {} nodes for {nodes}",
+                report.old_ids.len()
+            ));
+        }
+        map.graph.firings = self.firings;
+        map.rng = self.rng;
+        map.stats = self.stats;
+        map.prune = self.prune;
+        Ok(map)
+    }
+}
+
+impl Map {
+    /// Builds a map from explicit nodes (row-major normalized weights, `layout.dim()`
+    /// per node) and edges — for maps made elsewhere, tests and benchmarks. Firing
+    /// counts start at 0.
+    pub fn from_parts(
+        layout: Layout,
+        normalization: Normalization,
+        params: Params,
+        weights: Vec<f64>,
+        edges: &[(u32, u32)],
+    ) -> Result<Map, MapError> {
+        let normalized = |(a, b): &(u32, u32)| (*a.min(b), *a.max(b));
+        let edges: Vec<(u32, u32)> = edges.iter().map(normalized).collect();
+        Map::assemble(layout, normalization, params, weights, &edges).map_err(|reason| {
+            MapError::from(MapFileError::Corrupted {
+                path: "<from_parts>".into(),
+                reason,
+            })
+        })
+    }
+
+    /// Checks and assembles; `Err` says what is inconsistent.
+    fn assemble(
+        layout: Layout,
+        normalization: Normalization,
+        params: Params,
+        weights: Vec<f64>,
+        edges: &[(u32, u32)],
+    ) -> Result<Map, String> {
+        let dim = layout.dim();
+        if normalization.dim() != dim {
+            return Err(format!(
+                "normalization of {} columns for {dim}",
+                normalization.dim()
+            ));
+        }
+        params
             .given()
             .check(&layout, 2)
             .map_err(|e| format!("invalid parameters: {e}"))?;
-        let _ = params;
-        let nodes = self.firings.len();
-        if self.weights.len() != nodes * dim {
+        if weights.len() % dim != 0 {
             return Err(format!(
-                "{} weights for {nodes} nodes of {dim}",
-                self.weights.len()
+                "{} weights are not a whole number of nodes of {dim}",
+                weights.len()
             ));
         }
-        if self.weights.iter().any(|w| !w.is_finite()) {
+        if weights.iter().any(|w| !w.is_finite()) {
             return Err("a node weight is not finite".to_owned());
         }
+        let nodes = weights.len() / dim;
         let mut graph = Graph::new(dim);
-        graph.weights = self.weights;
-        graph.firings = self.firings;
+        graph.weights = weights;
+        graph.firings = vec![0; nodes];
         graph.adjacency = vec![Vec::new(); nodes];
-        for (a, b) in self.edges {
+        for &(a, b) in edges {
             if a as usize >= nodes || b as usize >= nodes || a >= b {
                 return Err(format!(
                     "edge ({a}, {b}) is not between two of the {nodes} nodes in order"
@@ -221,18 +277,9 @@ impl Payload {
                 return Err(format!("edge ({a}, {b}) appears twice"));
             }
         }
-        if let Some(report) = self.prune.as_ref().filter(|r| r.old_ids.len() != nodes) {
-            return Err(format!(
-                "pruning report lists {} nodes for {nodes}",
-                report.old_ids.len()
-            ));
-        }
-        let mut map = Map::empty(layout, self.normalization, self.params);
+        let mut map = Map::empty(layout, normalization, params);
         map.graph = graph;
         map.rebuild_eta();
-        map.rng = self.rng;
-        map.stats = self.stats;
-        map.prune = self.prune;
         Ok(map)
     }
 }
@@ -279,8 +326,8 @@ mod tests {
         p.edges.push(e);
         rejects(&p, "twice");
         let mut p = Payload::of(&map);
-        p.weights.pop();
-        rejects(&p, "weights");
+        p.firings.pop();
+        rejects(&p, "firing counts");
         let mut p = Payload::of(&map);
         p.weights[0] = f64::NAN;
         rejects(&p, "not finite");

@@ -1,0 +1,88 @@
+//! The crate's error type.
+
+use stragen_map::NodeId;
+
+/// Everything that can go wrong with a query or a plan.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum PlanError {
+    /// The map has no node.
+    #[error("the map is empty")]
+    EmptyMap,
+    /// Start and target lie in different components of the map.
+    #[error(
+        "no route: start {start} is in component {start_component}, target {target} in component {target_component}"
+    )]
+    NoRoute {
+        /// The start node.
+        start: NodeId,
+        /// The target node.
+        target: NodeId,
+        /// Component of the start.
+        start_component: u32,
+        /// Component of the target.
+        target_component: u32,
+    },
+    /// A node id that is not in the map.
+    #[error("node {node} is not in the map ({nodes} nodes)")]
+    UnknownNode {
+        /// The id given.
+        node: NodeId,
+        /// Nodes in the map.
+        nodes: usize,
+    },
+    /// A query names a column the layout does not have.
+    #[error("unknown column `{name}`")]
+    UnknownColumn {
+        /// The name given.
+        name: String,
+    },
+    /// A query names a group the layout does not have.
+    #[error("unknown group `{name}`")]
+    UnknownGroup {
+        /// The name given.
+        name: String,
+    },
+    /// A query gives one column twice.
+    #[error("column `{name}` is given twice")]
+    DuplicateColumn {
+        /// The column.
+        name: String,
+    },
+    /// A vector of the wrong length.
+    #[error("{what} has {got} values, expected {expected}")]
+    WrongWidth {
+        /// What was given.
+        what: String,
+        /// Values expected.
+        expected: usize,
+        /// Values given.
+        got: usize,
+    },
+    /// A query value is NaN or infinite.
+    #[error("column `{column}`: value {value} is not finite")]
+    NotFinite {
+        /// The column.
+        column: String,
+        /// The value.
+        value: f64,
+    },
+    /// A query gives no value at all.
+    #[error("the query gives no column")]
+    EmptyQuery,
+    /// A criterion with no positive weight, or a negative or non-finite one.
+    #[error("invalid criterion: {0}")]
+    InvalidCriterion(String),
+    /// A maximum speed that is not positive.
+    #[error("the maximum speed must be positive and finite, got {0}")]
+    InvalidSpeed(f64),
+    /// Diffusion did not reach the start within the iteration bound.
+    #[error("diffusion did not reach the walk's end within {iterations} iterations")]
+    DiffusionLimit {
+        /// The bound.
+        iterations: u64,
+    },
+    /// A file could not be written (nothing partial is left).
+    #[error(transparent)]
+    Write(#[from] stragen_groups::fsio::WriteError),
+}

@@ -1,0 +1,87 @@
+//! Trajectory planning on a STRAGEN map (spec sections 7 and 8).
+//!
+//! * [`diffusion_path`] — the paper's planner: energy diffuses from the target until
+//!   the start has some, then the walk climbs to the neighbour of greatest energy.
+//!   Energies are kept in the log domain, so 10 000-hop paths work.
+//! * [`optimal_path`] — beyond the paper: the exact minimum-cost path where an edge
+//!   costs a [`Criterion`] (a group's distance, or a weighted sum).
+//! * [`Query`], [`match_query`], [`complete`] — full or partial start and target
+//!   vectors in physical units, matched on the columns they give; pattern completion.
+//! * [`Planner`] — queries to [`Trajectory`]s (rows in physical units, hops, costs under
+//!   every group, match distances, optional timing), one at a time or in parallel.
+//!
+//! Planning only reads the map.
+//!
+//! # Example
+//! ```
+//! use stragen_groups::Layout;
+//! use stragen_map::{MapParams, TrainingSet, train};
+//! use stragen_plan::{Criterion, Method, Planner, Query};
+//! let layout = Layout::from_json(r#"{"groups": [
+//!   {"name": "pos", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": "m"}]}]},
+//!   {"name": "ang", "subgroups": [{"name": "a", "columns": [{"name": "q", "unit": "rad"}]}]}]}"#)?;
+//! let rows: Vec<f64> = (0..300).flat_map(|i| [f64::from(i).sin(), f64::from(i) / 100.0]).collect();
+//! let data = TrainingSet::new(layout.clone(), rows)?;
+//! let map = train(&data, &MapParams::default().with_p(0.02).check(&layout, 300)?)?;
+//! let planner = Planner::new(&map)?;
+//! let from = Query::parse_pairs(&layout, "q=0.1")?;
+//! let to = Query::parse_pairs(&layout, "q=2.9")?;
+//! let by_angle = Method::Optimal(Criterion::named(&layout, "ang")?);
+//! let t = planner.plan(&from, &to, &by_angle)?;
+//! assert!(t.hops >= 1);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+mod criterion;
+mod diffusion;
+mod error;
+mod optimal;
+mod planner;
+mod query;
+mod trajectory;
+
+pub use criterion::Criterion;
+pub use diffusion::{DiffusionOptions, DiffusionPath, diffusion_path};
+pub use error::PlanError;
+pub use optimal::optimal_path;
+pub use planner::{Method, Planner};
+pub use query::{Completion, Match, Query, complete, match_query};
+pub use trajectory::{GroupCost, Trajectory};
+
+use stragen_map::{Map, NodeId};
+
+/// Checks that both nodes exist and share a component (computed, or from `components`).
+pub(crate) fn check_route(
+    map: &Map,
+    start: NodeId,
+    target: NodeId,
+    components: Option<&[u32]>,
+) -> Result<(), PlanError> {
+    let nodes = map.node_count();
+    if nodes == 0 {
+        return Err(PlanError::EmptyMap);
+    }
+    for node in [start, target] {
+        if node.index() >= nodes {
+            return Err(PlanError::UnknownNode { node, nodes });
+        }
+    }
+    let owned;
+    let labels = match components {
+        Some(c) => c,
+        None => {
+            owned = map.components().0;
+            &owned
+        }
+    };
+    let (a, b) = (labels[start.index()], labels[target.index()]);
+    if a != b {
+        return Err(PlanError::NoRoute {
+            start,
+            target,
+            start_component: a,
+            target_component: b,
+        });
+    }
+    Ok(())
+}

@@ -1,0 +1,117 @@
+//! Criterion-optimal planning: Dijkstra over the map's own adjacency.
+
+use crate::{Criterion, PlanError, check_route};
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+use stragen_map::{Map, NodeId};
+
+#[derive(Clone, Copy, PartialEq)]
+struct Entry {
+    cost: f64,
+    node: u32,
+}
+
+impl Eq for Entry {}
+
+impl Ord for Entry {
+    fn cmp(&self, other: &Self) -> Ordering {
+        // Min-heap on cost, then on id.
+        other
+            .cost
+            .total_cmp(&self.cost)
+            .then(other.node.cmp(&self.node))
+    }
+}
+
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+/// The exact minimum-cost path from `start` to `target`, an edge costing
+/// [`Criterion::edge_cost`] (beyond the paper, whose diffusion minimizes hops).
+///
+/// # Arguments
+/// * `map` — the map, read only.
+/// * `start`, `target` — nodes of the map.
+/// * `criterion` — the edge cost.
+///
+/// # Returns
+/// The node chain, both ends included, and its cost; [`PlanError::NoRoute`] if the
+/// two are not connected.
+///
+/// # Complexity
+/// O((N + E) log N) time, O(N) memory; edge costs are computed on the fly from the
+/// nodes' vectors, no graph is copied.
+///
+/// # Example
+/// ```
+/// # use stragen_groups::{Layout, Normalization};
+/// # use stragen_map::{Map, MapParams, NodeId};
+/// # use stragen_plan::{Criterion, optimal_path};
+/// # let layout = Layout::from_json(r#"{"groups": [{"name": "p", "subgroups": [
+/// #   {"name": "a", "columns": [{"name": "x", "unit": ""}]}]}]}"#).unwrap();
+/// # let norm = Normalization::from_bounds(vec![0.0], vec![1.0]).unwrap();
+/// # let params = MapParams::default().check(&layout, 2).unwrap();
+/// // A square 0-1-2 with a long diagonal 0-2.
+/// let map = Map::from_parts(layout.clone(), norm, params, vec![0.0, 0.1, 0.2], &[(0, 1), (1, 2), (0, 2)]).unwrap();
+/// let criterion = Criterion::named(&layout, "p").unwrap();
+/// let (path, cost) = optimal_path(&map, NodeId(0), NodeId(2), &criterion).unwrap();
+/// assert_eq!(path, vec![NodeId(0), NodeId(2)]);
+/// assert!((cost - 0.2).abs() < 1e-15);
+/// ```
+pub fn optimal_path(
+    map: &Map,
+    start: NodeId,
+    target: NodeId,
+    criterion: &Criterion,
+) -> Result<(Vec<NodeId>, f64), PlanError> {
+    check_route(map, start, target, None)?;
+    Ok(dijkstra(map, start, target, criterion).expect("start and target are connected"))
+}
+
+/// Dijkstra proper; `None` if the target is unreachable.
+pub(crate) fn dijkstra(
+    map: &Map,
+    start: NodeId,
+    target: NodeId,
+    criterion: &Criterion,
+) -> Option<(Vec<NodeId>, f64)> {
+    let n = map.node_count();
+    let mut dist = vec![f64::INFINITY; n];
+    let mut prev = vec![u32::MAX; n];
+    let mut heap = BinaryHeap::new();
+    dist[start.index()] = 0.0;
+    heap.push(Entry {
+        cost: 0.0,
+        node: start.0,
+    });
+    while let Some(Entry { cost, node }) = heap.pop() {
+        if node == target.0 {
+            break;
+        }
+        if cost > dist[node as usize] {
+            continue;
+        }
+        for &m in map.neighbor_indices(NodeId(node)) {
+            let c = cost + criterion.edge_cost(map, NodeId(node), NodeId(m));
+            if c < dist[m as usize] {
+                dist[m as usize] = c;
+                prev[m as usize] = node;
+                heap.push(Entry { cost: c, node: m });
+            }
+        }
+    }
+    if !dist[target.index()].is_finite() {
+        return None;
+    }
+    let mut path = vec![target];
+    let mut at = target.0;
+    while at != start.0 {
+        at = prev[at as usize];
+        path.push(NodeId(at));
+    }
+    path.reverse();
+    Some((path, dist[target.index()]))
+}

@@ -1,0 +1,168 @@
+//! Trajectories: node chains as rows in physical units, with costs and times.
+
+use crate::PlanError;
+use serde::Serialize;
+use std::io::Write;
+use std::path::Path;
+use stragen_groups::fsio::write_atomic;
+use stragen_groups::{GroupId, distance};
+use stragen_map::{Map, NodeId};
+
+/// The cost of a trajectory under one group's distance.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct GroupCost {
+    /// The group.
+    pub group: String,
+    /// Σ of edge distances on the group, normalized units.
+    pub normalized: f64,
+    /// Σ of edge distances on the group's columns in physical units (meaningful when
+    /// the group's columns share a unit).
+    pub physical: f64,
+}
+
+/// A planned trajectory.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Trajectory {
+    /// `diffusion` or `optimal (<criterion>)`.
+    pub planner: String,
+    /// The node chain, start and target included.
+    pub nodes: Vec<NodeId>,
+    /// Hops = nodes − 1.
+    pub hops: usize,
+    /// Column names.
+    pub columns: Vec<String>,
+    /// Column units.
+    pub units: Vec<String>,
+    /// One row per node, physical units.
+    pub rows: Vec<Vec<f64>>,
+    /// The cost under every group's distance.
+    pub costs: Vec<GroupCost>,
+    /// Distance of the start query to its node, normalized units, on its columns.
+    pub start_distance: f64,
+    /// Distance of the target query to its node.
+    pub target_distance: f64,
+    /// Time of each row (s), after [`Trajectory::time_by_max_speed`].
+    pub times: Option<Vec<f64>>,
+    /// Diffusion iterations, for the diffusion planner.
+    pub diffusion_iterations: Option<u64>,
+}
+
+impl Trajectory {
+    pub(crate) fn new(map: &Map, planner: String, nodes: Vec<NodeId>) -> Trajectory {
+        let layout = map.layout();
+        let dim = layout.dim();
+        let rows: Vec<Vec<f64>> = nodes
+            .iter()
+            .map(|&n| {
+                let mut row = vec![0.0; dim];
+                map.weight_physical(n, &mut row);
+                row
+            })
+            .collect();
+        let costs = layout
+            .groups()
+            .iter()
+            .map(|g| {
+                let r = g.range();
+                let normalized = nodes
+                    .windows(2)
+                    .map(|w| distance(&map.weight(w[0])[r.clone()], &map.weight(w[1])[r.clone()]))
+                    .sum();
+                let physical = rows
+                    .windows(2)
+                    .map(|w| distance(&w[0][r.clone()], &w[1][r.clone()]))
+                    .sum();
+                GroupCost {
+                    group: g.name().to_owned(),
+                    normalized,
+                    physical,
+                }
+            })
+            .collect();
+        Trajectory {
+            planner,
+            hops: nodes.len().saturating_sub(1),
+            nodes,
+            columns: layout.columns().iter().map(|c| c.name.clone()).collect(),
+            units: layout.columns().iter().map(|c| c.unit.clone()).collect(),
+            rows,
+            costs,
+            start_distance: 0.0,
+            target_distance: 0.0,
+            times: None,
+            diffusion_iterations: None,
+        }
+    }
+
+    /// The cost under the group called `name`, normalized units.
+    pub fn cost(&self, name: &str) -> Option<f64> {
+        self.costs
+            .iter()
+            .find(|c| c.group == name)
+            .map(|c| c.normalized)
+    }
+
+    /// Gives each row a time: each step lasts as long as the fastest-moving column of
+    /// `group` needs at `max_speed` (units of the group per second), so no column of
+    /// the group exceeds it.
+    pub fn time_by_max_speed(
+        &mut self,
+        map: &Map,
+        group: GroupId,
+        max_speed: f64,
+    ) -> Result<(), PlanError> {
+        if !(max_speed.is_finite() && max_speed > 0.0) {
+            return Err(PlanError::InvalidSpeed(max_speed));
+        }
+        if map.layout().check_group(group).is_none() {
+            return Err(PlanError::UnknownGroup {
+                name: group.to_string(),
+            });
+        }
+        let r = map.layout().group(group).range();
+        let mut t = 0.0;
+        let mut times = vec![0.0];
+        for w in self.rows.windows(2) {
+            let step = w[0][r.clone()]
+                .iter()
+                .zip(&w[1][r.clone()])
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0_f64, f64::max);
+            t += step / max_speed;
+            times.push(t);
+        }
+        self.times = Some(times);
+        Ok(())
+    }
+
+    /// Writes the rows as CSV: `step,node[,time_s],<columns>`.
+    pub fn write_csv(&self, path: &Path) -> Result<(), PlanError> {
+        write_atomic(path, |w| {
+            let mut out = csv::Writer::from_writer(w);
+            let io = std::io::Error::other;
+            let mut header = vec!["step".to_owned(), "node".to_owned()];
+            if self.times.is_some() {
+                header.push("time_s".to_owned());
+            }
+            header.extend(self.columns.iter().cloned());
+            out.write_record(&header).map_err(io)?;
+            for (k, (node, row)) in self.nodes.iter().zip(&self.rows).enumerate() {
+                let mut record = vec![k.to_string(), node.0.to_string()];
+                if let Some(times) = &self.times {
+                    record.push(times[k].to_string());
+                }
+                record.extend(row.iter().map(|v| v.to_string()));
+                out.write_record(&record).map_err(io)?;
+            }
+            out.flush()
+        })?;
+        Ok(())
+    }
+
+    /// Writes the trajectory as JSON (every field).
+    pub fn write_json(&self, path: &Path) -> Result<(), PlanError> {
+        let text = serde_json::to_string_pretty(self).expect("a trajectory serializes");
+        write_atomic(path, |w| w.write_all(text.as_bytes()))?;
+        Ok(())
+    }
+}
