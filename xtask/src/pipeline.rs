@@ -2,11 +2,12 @@
 //! output folder and writes `report.md`.
 //!
 //! Stages: the hand (URDF, cam profiles, cam-versus-pulley linearity) → the two
-//! training sets → report.
+//! training sets → maps (train, prune, validate) → trajectories → report.
 
 mod data;
 mod hand;
 mod maps;
+mod plans;
 
 use crate::ci::workspace_root;
 use crate::output::write_atomic;
@@ -59,10 +60,12 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     let started = Instant::now();
     std::fs::create_dir_all(&options.out)
         .with_context(|| format!("cannot create {}", options.out.display()))?;
+    let mut built = Vec::new();
     let sections = vec![
         timed("The hand", || hand::run(&options))?,
         timed("Training sets", || data::run(&options))?,
-        timed("Maps", || maps::run(&options))?,
+        timed("Maps", || maps::run(&options, &mut built))?,
+        timed("Trajectories", || plans::run(&options, &built))?,
     ];
     let report = render(&sections, started.elapsed().as_secs_f64());
     let path = options.out.join("report.md");

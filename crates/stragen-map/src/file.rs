@@ -253,7 +253,7 @@ impl Map {
             .given()
             .check(&layout, 2)
             .map_err(|e| format!("invalid parameters: {e}"))?;
-        if weights.len() % dim != 0 {
+        if !weights.len().is_multiple_of(dim) {
             return Err(format!(
                 "{} weights are not a whole number of nodes of {dim}",
                 weights.len()

@@ -345,8 +345,10 @@ mod tests {
         g
     }
 
-    fn arb_case() -> impl Strategy<Value = (usize, Vec<(u32, u32)>, Vec<bool>, Vec<bool>, Vec<f64>)>
-    {
+    /// Nodes, edges, used-node flags, used-edge flags, lengths.
+    type Case = (usize, Vec<(u32, u32)>, Vec<bool>, Vec<bool>, Vec<f64>);
+
+    fn arb_case() -> impl Strategy<Value = Case> {
         (2usize..40).prop_flat_map(|n| {
             let edges = proptest::collection::vec((0..n as u32, 0..n as u32), 0..n * 3);
             (

@@ -4,18 +4,10 @@ use crate::{PlanError, check_route};
 use stragen_map::{Map, NodeId};
 
 /// Limits of the diffusion planner.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct DiffusionOptions {
     /// Most diffusion iterations before giving up; `None` = 2·N + 1000.
     pub max_iterations: Option<u64>,
-}
-
-impl Default for DiffusionOptions {
-    fn default() -> Self {
-        DiffusionOptions {
-            max_iterations: None,
-        }
-    }
 }
 
 /// A path found by diffusion.

@@ -34,6 +34,20 @@ pub(crate) const PAPER: [Paper; 2] = [
     },
 ];
 
+/// A map the pipeline built, for the later stages.
+pub(crate) struct Built {
+    /// Index of the simulation (0, 1).
+    pub(crate) sim: usize,
+    /// `sim1`, `sim2`.
+    pub(crate) name: &'static str,
+    /// Pruned with `preserve_connectivity`.
+    pub(crate) preserve: bool,
+    /// The map file.
+    pub(crate) path: std::path::PathBuf,
+    /// Its validation.
+    pub(crate) validation: Validation,
+}
+
 /// A trained, pruned and validated map.
 pub(crate) struct Trained {
     pub(crate) map: Map,
@@ -72,12 +86,12 @@ pub(crate) fn build(data: &TrainingSet, p: f64, preserve: bool) -> Result<Traine
     })
 }
 
-pub(crate) fn run(options: &Options) -> Result<String> {
+pub(crate) fn run(options: &Options, built: &mut Vec<Built>) -> Result<String> {
     let mut body = String::from(
         "| | P | L | nodes after training | edges | pruning | nodes after pruning | edges | components | e | paper nodes | paper e |\n\
          |---|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|\n",
     );
-    for (sim, paper) in simulations().iter().zip(&PAPER) {
+    for (index, (sim, paper)) in simulations().iter().zip(&PAPER).enumerate() {
         let data = training_set(sim)?;
         for preserve in [false, true] {
             let t = build(&data, paper.p, preserve)?;
@@ -89,6 +103,13 @@ pub(crate) fn run(options: &Options) -> Result<String> {
                 .join(format!("{}{suffix}.stragen", sim.name));
             std::fs::create_dir_all(path.parent().expect("has a parent"))?;
             t.map.save(&path)?;
+            built.push(Built {
+                sim: index,
+                name: sim.name,
+                preserve,
+                path: path.clone(),
+                validation: t.validation.clone(),
+            });
             writeln!(
                 body,
                 "| {} | {} % | {} | {} | {} | {} | {} | {} | {} | {:.6} | {} | {} |",

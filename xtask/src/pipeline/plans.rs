@@ -1,0 +1,188 @@
+//! Stage 4: closed fist ↔ open hand on every map, with both planners, as trajectories
+//! in physical units plus the motor angles through the cams; the paper's table.
+
+use super::Options;
+use super::data::simulations;
+use super::maps::{Built, PAPER};
+use anyhow::Result;
+use kanguera_data::{ANGLES, POSITIONS};
+use kanguera_model::{Cable, Cam, CamParams, Hand, JointId, Transmission};
+use std::fmt::Write as _;
+use std::path::Path;
+use stragen_map::Map;
+use stragen_plan::{Criterion, DiffusionOptions, Method, PlanError, Planner, Query, Trajectory};
+
+/// The flexor cam drive of every actuated joint.
+fn drives(hand: &Hand) -> Result<Vec<(JointId, Transmission<Cam>)>> {
+    JointId::actuated()
+        .map(|joint| {
+            let tendon = hand.tendon(joint, Cable::Flexor)?;
+            let limits = hand.limits(joint);
+            let cam = Cam::design(&tendon, limits, &CamParams::default())?;
+            Ok((joint, Transmission::new(tendon, limits, cam)?))
+        })
+        .collect()
+}
+
+/// Motor angles (rad) for every row of a trajectory; angles outside a joint's range
+/// (a node is an average of noisy samples) are clamped to it first.
+fn write_motor_angles(
+    path: &Path,
+    t: &Trajectory,
+    map: &Map,
+    drives: &[(JointId, Transmission<Cam>)],
+) -> Result<()> {
+    let angles = map
+        .layout()
+        .group(map.layout().group_id(ANGLES).expect("angles group"))
+        .range();
+    let mut out = String::from("step");
+    for (joint, _) in drives {
+        write!(out, ",{joint}.motor_rad")?;
+    }
+    out.push('\n');
+    for (k, row) in t.rows.iter().enumerate() {
+        write!(out, "{k}")?;
+        for (joint, drive) in drives {
+            let limits = drive.limits();
+            let theta = row[angles.start + joint.index()].clamp(limits.lower, limits.upper);
+            write!(out, ",{}", drive.motor_angle(theta)?)?;
+        }
+        out.push('\n');
+    }
+    crate::output::write_atomic(path, out.as_bytes())
+}
+
+/// One row of the summary table.
+struct Row {
+    hops: Option<usize>,
+    note: String,
+}
+
+pub(crate) fn run(options: &Options, built: &[Built]) -> Result<String> {
+    let hand = Hand::kanguera();
+    let drives = drives(&hand)?;
+    let sims = simulations();
+    let dir = options.out.join("trajectories");
+    std::fs::create_dir_all(&dir)?;
+    let mut detail = String::from(
+        "| map | direction | planner | nodes (points) | hops | cost: positions | angles | torques | start match | target match |\n\
+         |---|---|---|---:|---:|---:|---:|---:|---:|---:|\n",
+    );
+    let mut closing: Vec<Row> = Vec::new();
+    for b in built {
+        let map = Map::load(&b.path)?;
+        let layout = map.layout().clone();
+        let data = sims[b.sim].data.clone().check(&hand)?;
+        let rows: Vec<_> = data.rows().collect();
+        let closed = Query::full(&layout, &rows[0])?;
+        let open = Query::full(&layout, rows.last().expect("rows"))?;
+        let planner = Planner::new(&map)?;
+        let methods = [
+            ("diffusion", Method::Diffusion(DiffusionOptions::default())),
+            (
+                "optimal",
+                Method::Optimal(Criterion::named(&layout, POSITIONS)?),
+            ),
+        ];
+        let label = format!("{}{}", b.name, if b.preserve { "-preserve" } else { "" });
+        for (direction, from, to) in [
+            ("fist-to-open", &closed, &open),
+            ("open-to-fist", &open, &closed),
+        ] {
+            for (planner_name, method) in &methods {
+                let stem = format!("{label}-{direction}-{planner_name}");
+                match planner.plan(from, to, method) {
+                    Ok(mut t) => {
+                        let angles = layout.group_id(ANGLES).expect("angles group");
+                        t.time_by_max_speed(&map, angles, 2.0)?;
+                        t.write_csv(&dir.join(format!("{stem}.csv")))?;
+                        t.write_json(&dir.join(format!("{stem}.json")))?;
+                        write_motor_angles(
+                            &dir.join(format!("{stem}-motors.csv")),
+                            &t,
+                            &map,
+                            &drives,
+                        )?;
+                        writeln!(
+                            detail,
+                            "| {label} | {direction} | {planner_name} | {} | {} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} |",
+                            t.hops + 1,
+                            t.hops,
+                            t.cost("positions").unwrap_or(f64::NAN),
+                            t.cost("angles").unwrap_or(f64::NAN),
+                            t.cost("torques").unwrap_or(f64::NAN),
+                            t.start_distance,
+                            t.target_distance
+                        )?;
+                        if direction == "fist-to-open" && *planner_name == "diffusion" {
+                            closing.push(Row {
+                                hops: Some(t.hops),
+                                note: String::new(),
+                            });
+                        }
+                    }
+                    Err(e @ PlanError::NoRoute { .. }) => {
+                        writeln!(
+                            detail,
+                            "| {label} | {direction} | {planner_name} | – | – | – | – | – | – | – |"
+                        )?;
+                        if direction == "fist-to-open" && *planner_name == "diffusion" {
+                            closing.push(Row {
+                                hops: None,
+                                note: e.to_string(),
+                            });
+                        }
+                    }
+                    Err(e) => return Err(e.into()),
+                }
+            }
+        }
+    }
+    let mut table = String::from(
+        "| | nodes (paper) | nodes (ours) | trajectory points, fist → open (paper) | ours (hops) | e (paper) | e (ours) | largest joint-angle error (paper) | ours | largest fingertip variation (paper) | ours |\n\
+         |---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+    );
+    for (b, row) in built.iter().zip(&closing) {
+        let paper = &PAPER[b.sim];
+        let map = Map::load(&b.path)?;
+        let group = |name: &str| {
+            b.validation
+                .groups
+                .iter()
+                .find(|g| g.name == name)
+                .map_or(f64::NAN, |g| g.max_column_percent)
+        };
+        let points = match row.hops {
+            Some(h) => format!("{} ({h})", h + 1),
+            None => format!("– ({})", row.note),
+        };
+        writeln!(
+            table,
+            "| {}{} | {} | {} | {} | {points} | {} | {:.6} | < 0.0002 % | {:.4} % | < 5.93178 % | {:.3} % |",
+            b.name,
+            if b.preserve {
+                " (preserve_connectivity)"
+            } else {
+                ""
+            },
+            paper.nodes,
+            map.node_count(),
+            paper.points,
+            paper.error,
+            b.validation.error,
+            group(ANGLES),
+            group(POSITIONS),
+        )?;
+    }
+    Ok(format!(
+        "### The paper's table beside ours\n\n{table}\n\
+         Trajectory points are the nodes on the path, both ends included. Errors are those of \
+         validation (I = 3000 Motor Babbling draws of clean samples): e is the mean whole-vector \
+         distance in normalized units; the largest per-column errors are in % of the column's range.\n\n\
+         ### Every trajectory\n\nCosts are sums of edge distances per group, normalized units; \
+         match distances are those of the start and target queries (full vectors) to their nodes. \
+         Files: `trajectories/<map>-<direction>-<planner>.csv|json`, motor angles through the cams in \
+         `…-motors.csv`, times from a 2 rad/s joint-speed limit.\n\n{detail}"
+    ))
+}
