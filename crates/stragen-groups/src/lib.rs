@@ -30,6 +30,7 @@ mod distance;
 pub mod fsio;
 mod layout;
 mod normalize;
+pub mod table;
 
 pub use activity::ActivityThresholds;
 pub use distance::{GroupSet, distance, squared_distance};
@@ -37,3 +38,4 @@ pub use layout::{
     Column, Group, GroupId, GroupSpec, Layout, LayoutError, LayoutSpec, Subgroup, SubgroupSpec,
 };
 pub use normalize::{Normalization, NormalizationError};
+pub use table::{Table, TableError, read_csv};

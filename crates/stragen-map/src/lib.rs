@@ -50,7 +50,7 @@ pub use file::{FORMAT_VERSION, MAGIC, MAX_PAYLOAD};
 pub use graph::NodeId;
 pub use map::Map;
 pub use params::{MapParams, ParamError, Params};
-pub use prune::{GraphCounts, PruneOptions, PruneReport, prune};
+pub use prune::{GraphCounts, PruneOptions, PruneReport, prune, prune_with_progress};
 pub use samples::TrainingSet;
 pub use stats::{EpochStats, HistoryPoint, TrainStats};
 pub use train::{train, train_with_progress};

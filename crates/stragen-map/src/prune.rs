@@ -113,6 +113,16 @@ pub fn prune(
     data: &TrainingSet,
     options: PruneOptions,
 ) -> Result<PruneReport, MapError> {
+    prune_with_progress(map, data, options, |_| {})
+}
+
+/// [`prune`], calling `progress(draws)` every 1024 Motor Babbling draws and at the end.
+pub fn prune_with_progress(
+    map: &mut Map,
+    data: &TrainingSet,
+    options: PruneOptions,
+    mut progress: impl FnMut(u64),
+) -> Result<PruneReport, MapError> {
     if data.layout() != map.layout() {
         return Err(MapError::LayoutMismatch);
     }
@@ -124,7 +134,10 @@ pub fn prune(
     let mut babbling = MotorBabbling::new(data.len(), map.params().given().q);
     let mut used_nodes = vec![false; map.node_count()];
     let mut used_edges = HashSet::new();
-    for _ in 0..options.iterations {
+    for draw in 1..=options.iterations {
+        if draw % 1024 == 0 {
+            progress(draw);
+        }
         let i = babbling.next(&mut rng, data, eta.clone());
         let (s1, s2) = map.two_nearest_eta(&data.row(i)[eta.clone()]);
         used_nodes[s1 as usize] = true;
@@ -132,6 +145,7 @@ pub fn prune(
             used_edges.insert((s1.min(s2), s1.max(s2)));
         }
     }
+    progress(options.iterations);
     map.rng = RngState::of(&rng);
     let lengths = |a: u32, b: u32| map.eta_distance(a, b);
     let mut graph = map.graph.clone();

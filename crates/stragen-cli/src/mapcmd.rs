@@ -1,0 +1,303 @@
+//! `stragen train | prune | validate | inspect`.
+
+use crate::common::{load_data_for, load_layout, load_training_set, parse_group};
+use crate::progress::bar;
+use anyhow::Result;
+use std::path::PathBuf;
+use std::time::Instant;
+use stragen_map::{
+    Map, MapParams, PruneOptions, prune_with_progress, train_with_progress, validate,
+};
+
+/// Options of `stragen train`.
+#[derive(clap::Args, Debug)]
+pub(crate) struct TrainArgs {
+    /// Training data: CSV with a header row naming the layout's columns.
+    #[arg(long)]
+    data: PathBuf,
+    /// Layout JSON (groups → subgroups → columns).
+    #[arg(long)]
+    layout: PathBuf,
+    /// Map file to write.
+    #[arg(long, short = 'o')]
+    out: PathBuf,
+    /// ζ, the activity group: a name or 1-based number.
+    #[arg(long, default_value = "1")]
+    zeta: String,
+    /// η, the neighbourhood group: a name or 1-based number.
+    #[arg(long, default_value = "1")]
+    eta: String,
+    /// P, activity percentage (0 < P < 1).
+    #[arg(long, default_value_t = 0.01)]
+    p: f64,
+    /// ε_b, learning rate.
+    #[arg(long, default_value_t = 0.2)]
+    epsilon_b: f64,
+    /// α_f, final learning-rate factor.
+    #[arg(long, default_value_t = 0.1)]
+    alpha_f: f64,
+    /// σ_f, firings after which the rate stops decaying [default: 2·t_max/L].
+    #[arg(long)]
+    sigma_f: Option<f64>,
+    /// Q, Motor Babbling candidates.
+    #[arg(long, default_value_t = 10)]
+    q: usize,
+    /// t_max, training iterations [default: 3·L].
+    #[arg(long)]
+    t_max: Option<u64>,
+    /// Noise added to each presented sample, normalized units.
+    #[arg(long, default_value_t = 0.001)]
+    noise: f64,
+    /// I, pruning and validation iterations (stored for `prune` and `validate`).
+    #[arg(long, default_value_t = 3000)]
+    iterations: u64,
+    /// Seed of every random draw.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Let `prune` keep unused nodes that bridge used ones.
+    #[arg(long)]
+    preserve_connectivity: bool,
+}
+
+pub(crate) fn train(args: TrainArgs, quiet: bool) -> Result<()> {
+    let layout = load_layout(&args.layout)?;
+    let data = load_training_set(&args.data, &layout)?;
+    let constant = data.normalization().constant_columns();
+    if !constant.is_empty() {
+        let names: Vec<&str> = constant
+            .iter()
+            .map(|&j| layout.columns()[j].name.as_str())
+            .collect();
+        eprintln!(
+            "note: constant columns normalize to 0.5: {}",
+            names.join(", ")
+        );
+    }
+    let params = MapParams {
+        zeta: parse_group(&layout, &args.zeta)?,
+        eta: parse_group(&layout, &args.eta)?,
+        p: args.p,
+        epsilon_b: args.epsilon_b,
+        alpha_f: args.alpha_f,
+        sigma_f: args.sigma_f,
+        q: args.q,
+        t_max: args.t_max,
+        noise: args.noise,
+        iterations: args.iterations,
+        seed: args.seed,
+        preserve_connectivity: args.preserve_connectivity,
+    }
+    .check(&layout, data.len())?;
+    let progress = bar(params.t_max(), "iterations", quiet);
+    let started = Instant::now();
+    let map = train_with_progress(&data, &params, |t| progress.set_position(t))?;
+    progress.finish_and_clear();
+    map.save(&args.out)?;
+    println!(
+        "trained on {} samples: {} nodes, {} edges, {} insertions in {:.3} s → {}",
+        data.len(),
+        map.node_count(),
+        map.edge_count(),
+        map.stats().insertions,
+        started.elapsed().as_secs_f64(),
+        args.out.display()
+    );
+    Ok(())
+}
+
+/// Options of `stragen prune`.
+#[derive(clap::Args, Debug)]
+pub(crate) struct PruneArgs {
+    /// Map file to prune.
+    #[arg(long)]
+    map: PathBuf,
+    /// The training data (CSV of the map's layout).
+    #[arg(long)]
+    data: PathBuf,
+    /// Where to write the pruned map [default: over --map].
+    #[arg(long, short = 'o')]
+    out: Option<PathBuf>,
+    /// I, Motor Babbling draws [default: the map's].
+    #[arg(long)]
+    iterations: Option<u64>,
+    /// Keep unused nodes that bridge used ones [default: the map's setting].
+    #[arg(long)]
+    preserve_connectivity: bool,
+}
+
+pub(crate) fn prune(args: PruneArgs, quiet: bool) -> Result<()> {
+    let mut map = Map::load(&args.map)?;
+    let data = load_data_for(&args.data, &map)?;
+    let mut options = PruneOptions::of(&map);
+    if let Some(i) = args.iterations {
+        options.iterations = i;
+    }
+    options.preserve_connectivity |= args.preserve_connectivity;
+    let progress = bar(options.iterations, "draws", quiet);
+    let report = prune_with_progress(&mut map, &data, options, |d| progress.set_position(d))?;
+    progress.finish_and_clear();
+    let out = args.out.unwrap_or(args.map);
+    map.save(&out)?;
+    let c = |g: &stragen_map::GraphCounts| {
+        format!(
+            "{} nodes, {} edges, {} components",
+            g.nodes, g.edges, g.components
+        )
+    };
+    println!(
+        "used: {} nodes, {} edges in {} draws",
+        report.used_nodes, report.used_edges, options.iterations
+    );
+    println!("before:               {}", c(&report.before));
+    println!("unused edges deleted: {}", c(&report.after_edges));
+    println!(
+        "unused nodes deleted: {}{}",
+        c(&report.after_unused_nodes),
+        if options.preserve_connectivity {
+            format!(" ({} kept as bridges)", report.preserved_nodes)
+        } else {
+            String::new()
+        }
+    );
+    println!(
+        "isolated deleted:     {} → {}",
+        c(&report.after_isolated),
+        out.display()
+    );
+    Ok(())
+}
+
+/// Options of `stragen validate`.
+#[derive(clap::Args, Debug)]
+pub(crate) struct ValidateArgs {
+    /// Map file.
+    #[arg(long)]
+    map: PathBuf,
+    /// Data to validate on (CSV of the map's layout).
+    #[arg(long)]
+    data: PathBuf,
+    /// I, Motor Babbling draws [default: the map's].
+    #[arg(long)]
+    iterations: Option<u64>,
+}
+
+pub(crate) fn validate_cmd(args: ValidateArgs) -> Result<()> {
+    let map = Map::load(&args.map)?;
+    let data = load_data_for(&args.data, &map)?;
+    let iterations = args.iterations.unwrap_or(map.params().given().iterations);
+    let v = validate(&map, &data, iterations)?;
+    println!(
+        "validation error e = {:.6} (mean of {} draws, normalized units)",
+        v.error, v.iterations
+    );
+    for g in &v.groups {
+        println!(
+            "  {:<12} mean {:.6}, largest column error {:.4} % of range",
+            g.name, g.mean_error, g.max_column_percent
+        );
+    }
+    println!(
+        "largest column error: {:.4} % (`{}`)",
+        v.max_column_percent, v.max_column
+    );
+    Ok(())
+}
+
+/// Options of `stragen inspect`.
+#[derive(clap::Args, Debug)]
+pub(crate) struct InspectArgs {
+    /// Map file.
+    #[arg(long)]
+    map: PathBuf,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+pub(crate) fn inspect(args: InspectArgs) -> Result<()> {
+    let map = Map::load(&args.map)?;
+    let (labels, count) = map.components();
+    let mut sizes = vec![0usize; count];
+    for l in labels {
+        sizes[l as usize] += 1;
+    }
+    sizes.sort_unstable_by(|a, b| b.cmp(a));
+    let hist = map.degree_histogram();
+    let params = map.params();
+    if args.json {
+        let value = serde_json::json!({
+            "nodes": map.node_count(),
+            "edges": map.edge_count(),
+            "components": count,
+            "component_sizes": sizes,
+            "degree_histogram": hist,
+            "params": params.given(),
+            "t_max": params.t_max(),
+            "sigma_f": params.sigma_f(),
+            "layout": map.layout().spec(),
+            "stats": {
+                "iterations": map.stats().iterations,
+                "insertions": map.stats().insertions,
+                "epochs": map.stats().epochs,
+            },
+            "pruned": map.prune_report().is_some(),
+        });
+        println!("{}", serde_json::to_string_pretty(&value)?);
+        return Ok(());
+    }
+    let g = params.given();
+    let group = |id: stragen_groups::GroupId| map.layout().group(id).name().to_owned();
+    println!(
+        "{} nodes, {} edges, {} components (largest: {:?})",
+        map.node_count(),
+        map.edge_count(),
+        count,
+        &sizes[..sizes.len().min(5)]
+    );
+    println!(
+        "degree histogram (degree: nodes): {}",
+        hist.iter()
+            .enumerate()
+            .filter(|(_, n)| **n > 0)
+            .map(|(d, n)| format!("{d}: {n}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    println!(
+        "params: ζ = {}, η = {}, P = {}, ε_b = {}, α_f = {}, σ_f = {}, Q = {}, t_max = {}, noise = {}, I = {}, seed = {}, preserve_connectivity = {}",
+        group(g.zeta),
+        group(g.eta),
+        g.p,
+        g.epsilon_b,
+        g.alpha_f,
+        params.sigma_f(),
+        g.q,
+        params.t_max(),
+        g.noise,
+        g.iterations,
+        g.seed,
+        g.preserve_connectivity
+    );
+    println!(
+        "layout: {} columns in {} groups ({})",
+        map.layout().dim(),
+        map.layout().groups().len(),
+        map.layout()
+            .groups()
+            .iter()
+            .map(|g| format!("{} {}", g.name(), g.dim()))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    println!(
+        "training: {} iterations, {} insertions; pruned: {}",
+        map.stats().iterations,
+        map.stats().insertions,
+        if map.prune_report().is_some() {
+            "yes"
+        } else {
+            "no"
+        }
+    );
+    Ok(())
+}

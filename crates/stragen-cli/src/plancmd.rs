@@ -1,0 +1,277 @@
+//! `stragen plan | complete | export`.
+
+use crate::common::parse_group;
+use anyhow::{Context, Result, bail};
+use clap::ValueEnum;
+use std::fmt::Write as _;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+use stragen_groups::Layout;
+use stragen_map::Map;
+use stragen_plan::{Criterion, DiffusionOptions, Method, Planner, Query, complete};
+
+/// A query given as a CSV file (header + one row, any subset of the columns) or as
+/// `name=value,…`.
+fn parse_query(layout: &Layout, given: &str) -> Result<Query> {
+    let path = Path::new(given);
+    if path.is_file() {
+        let mut reader =
+            csv::Reader::from_path(path).with_context(|| format!("cannot read {given}"))?;
+        let header: Vec<String> = reader
+            .headers()
+            .with_context(|| format!("{given}: cannot read the header"))?
+            .iter()
+            .map(|h| h.trim().to_owned())
+            .collect();
+        let record = reader
+            .records()
+            .next()
+            .with_context(|| format!("{given}: no data row after the header"))?
+            .with_context(|| format!("{given}, line 2"))?;
+        if record.len() != header.len() {
+            bail!(
+                "{given}, line 2: {} fields, the header has {}",
+                record.len(),
+                header.len()
+            );
+        }
+        let mut pairs = Vec::new();
+        for (name, field) in header.iter().zip(record.iter()) {
+            let value: f64 = field.trim().parse().with_context(|| {
+                format!("{given}, line 2, column `{name}`: `{field}` is not a number")
+            })?;
+            pairs.push((name.as_str(), value));
+        }
+        return Query::pairs(layout, pairs).with_context(|| format!("query {given}"));
+    }
+    Query::parse_pairs(layout, given).with_context(|| format!("query `{given}`"))
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub(crate) enum PlannerName {
+    /// The paper's energy diffusion.
+    Diffusion,
+    /// The exact minimum-cost path under --criterion.
+    Optimal,
+}
+
+/// Options of `stragen plan`.
+#[derive(clap::Args, Debug)]
+pub(crate) struct PlanArgs {
+    /// Map file.
+    #[arg(long)]
+    map: PathBuf,
+    /// Start: a CSV file (header + one row, possibly partial) or `name=value,…`.
+    #[arg(long)]
+    from: String,
+    /// Target, as --from.
+    #[arg(long)]
+    to: String,
+    /// Which planner.
+    #[arg(long, value_enum, default_value = "diffusion")]
+    planner: PlannerName,
+    /// Group whose distance an edge costs (optimal planner): a name or 1-based number.
+    #[arg(long, default_value = "1")]
+    criterion: String,
+    /// Time the rows so no column of --speed-group moves faster than this (units/s).
+    #[arg(long)]
+    max_speed: Option<f64>,
+    /// Group the speed limit applies to.
+    #[arg(long, default_value = "2")]
+    speed_group: String,
+    /// Trajectory CSV to write.
+    #[arg(long, short = 'o')]
+    out: Option<PathBuf>,
+    /// Trajectory JSON to write.
+    #[arg(long)]
+    json: Option<PathBuf>,
+}
+
+pub(crate) fn plan(args: PlanArgs) -> Result<()> {
+    let map = Map::load(&args.map)?;
+    let layout = map.layout();
+    let from = parse_query(layout, &args.from)?;
+    let to = parse_query(layout, &args.to)?;
+    let method = match args.planner {
+        PlannerName::Diffusion => Method::Diffusion(DiffusionOptions::default()),
+        PlannerName::Optimal => Method::Optimal(Criterion::group(
+            layout,
+            parse_group(layout, &args.criterion)?,
+        )?),
+    };
+    let planner = Planner::new(&map)?;
+    let mut t = planner.plan(&from, &to, &method)?;
+    if let Some(speed) = args.max_speed {
+        t.time_by_max_speed(&map, parse_group(layout, &args.speed_group)?, speed)?;
+    }
+    if let Some(out) = &args.out {
+        t.write_csv(out)?;
+    }
+    if let Some(json) = &args.json {
+        t.write_json(json)?;
+    }
+    let costs: Vec<String> = t
+        .costs
+        .iter()
+        .map(|c| format!("{} {:.6}", c.group, c.normalized))
+        .collect();
+    println!(
+        "{}: {} points ({} hops), nodes {} → {}; costs (normalized): {}; start match {:.6}, target match {:.6}{}",
+        t.planner,
+        t.nodes.len(),
+        t.hops,
+        t.nodes[0],
+        t.nodes[t.hops],
+        costs.join(", "),
+        t.start_distance,
+        t.target_distance,
+        t.times.as_ref().map_or(String::new(), |ts| format!(
+            "; duration {:.3} s",
+            ts[ts.len() - 1]
+        ))
+    );
+    Ok(())
+}
+
+/// Options of `stragen complete`.
+#[derive(clap::Args, Debug)]
+pub(crate) struct CompleteArgs {
+    /// Map file.
+    #[arg(long)]
+    map: PathBuf,
+    /// The partial state: a CSV file (header + one row) or `name=value,…`.
+    #[arg(long)]
+    query: String,
+    /// Write the completed row (CSV with header) here instead of standard output.
+    #[arg(long, short = 'o')]
+    out: Option<PathBuf>,
+}
+
+pub(crate) fn complete_cmd(args: CompleteArgs) -> Result<()> {
+    let map = Map::load(&args.map)?;
+    let layout = map.layout();
+    let query = parse_query(layout, &args.query)?;
+    let c = complete(&map, &query)?;
+    let mut text = String::new();
+    let names: Vec<&str> = layout.columns().iter().map(|c| c.name.as_str()).collect();
+    writeln!(text, "{}", names.join(","))?;
+    writeln!(
+        text,
+        "{}",
+        c.values
+            .iter()
+            .map(f64::to_string)
+            .collect::<Vec<_>>()
+            .join(",")
+    )?;
+    match &args.out {
+        Some(path) => stragen_groups::fsio::write_atomic(path, |w| w.write_all(text.as_bytes()))?,
+        None => print!("{text}"),
+    }
+    eprintln!(
+        "matched node {} at distance {:.6} (normalized, on the columns given)",
+        c.matched.node, c.matched.distance
+    );
+    Ok(())
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub(crate) enum Format {
+    /// Nodes with their vectors in physical units, and edges.
+    Json,
+    /// GraphML for Gephi, networkx, yEd: one data key per column.
+    Graphml,
+}
+
+/// Options of `stragen export`.
+#[derive(clap::Args, Debug)]
+pub(crate) struct ExportArgs {
+    /// Map file.
+    #[arg(long)]
+    map: PathBuf,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "json")]
+    format: Format,
+    /// File to write.
+    #[arg(long, short = 'o')]
+    out: PathBuf,
+}
+
+fn xml_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+pub(crate) fn export(args: ExportArgs) -> Result<()> {
+    let map = Map::load(&args.map)?;
+    let layout = map.layout();
+    let mut row = vec![0.0; layout.dim()];
+    let text = match args.format {
+        Format::Json => {
+            let nodes: Vec<serde_json::Value> = map
+                .node_ids()
+                .map(|n| {
+                    map.weight_physical(n, &mut row);
+                    serde_json::json!({"id": n.0, "firings": map.firings(n), "values": row})
+                })
+                .collect();
+            let edges: Vec<[u32; 2]> = map.edges().map(|(a, b)| [a.0, b.0]).collect();
+            let columns: Vec<_> = layout
+                .columns()
+                .iter()
+                .map(|c| serde_json::json!({"name": c.name, "unit": c.unit}))
+                .collect();
+            serde_json::to_string_pretty(&serde_json::json!({
+                "columns": columns,
+                "layout": layout.spec(),
+                "nodes": nodes,
+                "edges": edges,
+            }))?
+        }
+        Format::Graphml => {
+            let mut s = String::from(
+                "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<graphml xmlns=\"http://graphml.graphdrawing.org/xmlns\">\n",
+            );
+            writeln!(
+                s,
+                "  <key id=\"firings\" for=\"node\" attr.name=\"firings\" attr.type=\"long\"/>"
+            )?;
+            for (j, c) in layout.columns().iter().enumerate() {
+                writeln!(
+                    s,
+                    "  <key id=\"d{j}\" for=\"node\" attr.name=\"{}\" attr.type=\"double\"/>",
+                    xml_escape(&c.name)
+                )?;
+            }
+            writeln!(s, "  <graph id=\"stragen\" edgedefault=\"undirected\">")?;
+            for n in map.node_ids() {
+                map.weight_physical(n, &mut row);
+                writeln!(s, "    <node id=\"n{}\">", n.0)?;
+                writeln!(s, "      <data key=\"firings\">{}</data>", map.firings(n))?;
+                for (j, v) in row.iter().enumerate() {
+                    writeln!(s, "      <data key=\"d{j}\">{v}</data>")?;
+                }
+                writeln!(s, "    </node>")?;
+            }
+            for (k, (a, b)) in map.edges().enumerate() {
+                writeln!(
+                    s,
+                    "    <edge id=\"e{k}\" source=\"n{}\" target=\"n{}\"/>",
+                    a.0, b.0
+                )?;
+            }
+            s.push_str("  </graph>\n</graphml>\n");
+            s
+        }
+    };
+    stragen_groups::fsio::write_atomic(&args.out, |w| w.write_all(text.as_bytes()))?;
+    println!(
+        "{} nodes, {} edges → {}",
+        map.node_count(),
+        map.edge_count(),
+        args.out.display()
+    );
+    Ok(())
+}

@@ -1,0 +1,199 @@
+//! The whole workflow through the binary: generate → train → prune → validate →
+//! inspect → plan → complete → export, and the exit codes.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn stragen(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_stragen"))
+        .current_dir(dir)
+        .arg("--quiet")
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn ok(dir: &Path, args: &[&str]) -> String {
+    let out = stragen(dir, args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+#[test]
+fn generate_train_prune_plan_complete_export() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
+    ok(
+        dir,
+        &[
+            "generate",
+            "--mode",
+            "sequential",
+            "-n",
+            "300",
+            "-o",
+            "d.csv",
+        ],
+    );
+    let trained = ok(
+        dir,
+        &[
+            "train",
+            "--data",
+            "d.csv",
+            "--layout",
+            "d.layout.json",
+            "-o",
+            "m.stragen",
+            "--p",
+            "0.02",
+            "--zeta",
+            "positions",
+            "--eta",
+            "1",
+        ],
+    );
+    assert!(trained.contains("nodes"), "{trained}");
+    let pruned = ok(
+        dir,
+        &[
+            "prune",
+            "--map",
+            "m.stragen",
+            "--data",
+            "d.csv",
+            "-o",
+            "p.stragen",
+        ],
+    );
+    assert!(pruned.contains("isolated deleted"), "{pruned}");
+    let validated = ok(dir, &["validate", "--map", "p.stragen", "--data", "d.csv"]);
+    assert!(
+        validated.starts_with("validation error e = "),
+        "{validated}"
+    );
+    let inspected = ok(dir, &["inspect", "--map", "p.stragen", "--json"]);
+    let json: serde_json::Value = serde_json::from_str(&inspected).unwrap();
+    assert!(json["nodes"].as_u64().unwrap() > 10);
+    assert_eq!(json["components"], 1);
+
+    // Start from a CSV row file of only two columns, target as name=value pairs.
+    std::fs::write(dir.join("from.csv"), "B.theta2,C.theta2\n1.48,1.48\n").unwrap();
+    let planned = ok(
+        dir,
+        &[
+            "plan",
+            "--map",
+            "p.stragen",
+            "--from",
+            "from.csv",
+            "--to",
+            "B.theta2=0,C.theta2=0",
+            "--planner",
+            "optimal",
+            "--criterion",
+            "angles",
+            "--max-speed",
+            "2",
+            "-o",
+            "t.csv",
+            "--json",
+            "t.json",
+        ],
+    );
+    assert!(planned.starts_with("optimal (angles)"), "{planned}");
+    let csv = std::fs::read_to_string(dir.join("t.csv")).unwrap();
+    assert!(csv.starts_with("step,node,time_s,A.x"));
+    let t: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("t.json")).unwrap()).unwrap();
+    assert_eq!(t["rows"].as_array().unwrap().len(), csv.lines().count() - 1);
+
+    let completed = ok(
+        dir,
+        &[
+            "complete",
+            "--map",
+            "p.stragen",
+            "--query",
+            "B.x=0.05,B.z=-0.05",
+        ],
+    );
+    let lines: Vec<&str> = completed.lines().collect();
+    assert_eq!(lines.len(), 2);
+    assert_eq!(lines[1].split(',').count(), 55);
+
+    ok(
+        dir,
+        &[
+            "export",
+            "--map",
+            "p.stragen",
+            "--format",
+            "graphml",
+            "-o",
+            "m.graphml",
+        ],
+    );
+    let graphml = std::fs::read_to_string(dir.join("m.graphml")).unwrap();
+    assert_eq!(
+        graphml.matches("<node ").count() as u64,
+        json["nodes"].as_u64().unwrap()
+    );
+    ok(dir, &["export", "--map", "p.stragen", "-o", "m.json"]);
+    let exported: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("m.json")).unwrap()).unwrap();
+    assert_eq!(
+        exported["edges"].as_array().unwrap().len() as u64,
+        json["edges"].as_u64().unwrap()
+    );
+}
+
+#[test]
+fn usage_and_input_errors() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
+    assert_eq!(
+        stragen(dir, &["train", "--data", "x.csv"]).status.code(),
+        Some(2),
+        "missing flags"
+    );
+    assert_eq!(
+        stragen(dir, &["fly"]).status.code(),
+        Some(2),
+        "unknown command"
+    );
+    let out = stragen(dir, &["inspect", "--map", "missing.stragen"]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("missing.stragen") && err.lines().count() == 1,
+        "{err}"
+    );
+    // A CSV that does not match the layout names the file, line and column.
+    ok(dir, &["generate", "-n", "20", "-o", "d.csv"]);
+    let text = std::fs::read_to_string(dir.join("d.csv")).unwrap();
+    let broken = text
+        .replacen("\n", "\nnot-a-number,", 2)
+        .replacen("not-a-number,", "", 1);
+    std::fs::write(dir.join("bad.csv"), broken).unwrap();
+    let out = stragen(
+        dir,
+        &[
+            "train",
+            "--data",
+            "bad.csv",
+            "--layout",
+            "d.layout.json",
+            "-o",
+            "m.stragen",
+        ],
+    );
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("bad.csv, line 3"), "{err}");
+    assert!(!dir.join("m.stragen").exists());
+}

@@ -1,0 +1,129 @@
+//! CSV tables: one test per bad input, each naming file, line and column.
+
+use std::path::Path;
+use stragen_groups::table::{MAX_LINE_BYTES, read_csv_from};
+use stragen_groups::{Layout, TableError, read_csv};
+
+fn layout() -> Layout {
+    Layout::from_json(
+        r#"{"groups": [
+          {"name": "p", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": "m"}, {"name": "y", "unit": "m"}]}]},
+          {"name": "q", "subgroups": [{"name": "b", "columns": [{"name": "t", "unit": "rad"}]}]}]}"#,
+    )
+    .unwrap()
+}
+
+fn read(text: &str, min_rows: usize) -> Result<stragen_groups::Table, TableError> {
+    read_csv_from(text.as_bytes(), Path::new("data.csv"), &layout(), min_rows)
+}
+
+fn err(text: &str) -> TableError {
+    read(text, 1).unwrap_err()
+}
+
+fn says(e: &TableError, parts: &[&str]) {
+    let text = e.to_string();
+    for p in parts {
+        assert!(text.contains(p), "`{text}` lacks `{p}`");
+    }
+}
+
+#[test]
+fn columns_are_matched_by_name_in_any_order() {
+    let t = read("t,y,x\n3,2,1\n6,5,4\n", 2).unwrap();
+    assert_eq!(t.len(), 2);
+    assert_eq!(t.row(0), &[1.0, 2.0, 3.0]);
+    assert_eq!(t.row(1), &[4.0, 5.0, 6.0]);
+}
+
+#[test]
+fn wrong_number_of_fields() {
+    let e = err("x,y,t\n1,2,3\n4,5\n");
+    assert!(
+        matches!(
+            e,
+            TableError::FieldCount {
+                line: 3,
+                expected: 3,
+                got: 2,
+                ..
+            }
+        ),
+        "{e}"
+    );
+    says(&e, &["data.csv", "line 3"]);
+}
+
+#[test]
+fn non_numeric_field() {
+    let e = err("x,y,t\n1,2,3\n4,five,6\n");
+    assert!(
+        matches!(&e, TableError::NotANumber { line: 3, column, value, .. } if column == "y" && value == "five")
+    );
+    says(&e, &["data.csv", "line 3", "`y`"]);
+}
+
+#[test]
+fn empty_field() {
+    let e = err("x,y,t\n1,,3\n");
+    assert!(matches!(&e, TableError::EmptyField { line: 2, column, .. } if column == "y"));
+}
+
+#[test]
+fn nan_and_infinity() {
+    let e = err("x,y,t\n1,2,NaN\n");
+    assert!(matches!(&e, TableError::NotFinite { line: 2, column, .. } if column == "t"));
+    let e = err("x,y,t\n1,2,3\n-inf,2,3\n");
+    assert!(matches!(&e, TableError::NotFinite { line: 3, column, .. } if column == "x"));
+}
+
+#[test]
+fn header_that_does_not_match() {
+    let e = err("x,y,z\n1,2,3\n");
+    assert!(matches!(e, TableError::Header { .. }));
+    says(&e, &["line 1", "missing (`t`)", "not in the layout (`z`)"]);
+    let e = err("x,y,t,x\n1,2,3,4\n");
+    says(&e, &["repeated (`x`)"]);
+}
+
+#[test]
+fn zero_rows_and_a_single_row() {
+    let e = err("x,y,t\n");
+    assert!(matches!(
+        e,
+        TableError::TooFewRows {
+            rows: 0,
+            min: 1,
+            ..
+        }
+    ));
+    let e = read("x,y,t\n1,2,3\n", 2).unwrap_err();
+    assert!(matches!(
+        e,
+        TableError::TooFewRows {
+            rows: 1,
+            min: 2,
+            ..
+        }
+    ));
+    says(&e, &["data.csv", "1 data rows, at least 2"]);
+}
+
+#[test]
+fn a_huge_line_is_refused_not_buffered() {
+    let mut text = String::from("x,y,t\n1,2,3\n");
+    text.push_str(&"9".repeat(MAX_LINE_BYTES + 10));
+    text.push_str(",1,1\n");
+    let e = err(&text);
+    assert!(matches!(e, TableError::LineTooLong { .. }), "{e}");
+}
+
+#[test]
+fn malformed_csv_and_missing_file() {
+    let bytes = b"x,y,t\n1,2,\xff\n";
+    let e = read_csv_from(&bytes[..], Path::new("data.csv"), &layout(), 1).unwrap_err();
+    assert!(matches!(e, TableError::Malformed { line: 2, .. }), "{e}");
+    let e = read_csv(Path::new("/no/such.csv"), &layout(), 1).unwrap_err();
+    assert!(matches!(e, TableError::Io { .. }));
+    says(&e, &["/no/such.csv"]);
+}
