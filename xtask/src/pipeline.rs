@@ -8,6 +8,7 @@ mod data;
 mod hand;
 mod maps;
 mod plans;
+mod plots;
 
 use crate::ci::workspace_root;
 use crate::output::write_atomic;
@@ -16,23 +17,33 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 const HELP: &str = "\
-cargo xtask pipeline [--out DIR]
+cargo xtask pipeline [--out DIR] [--small] [--no-release]
 
 Runs every stage in release mode and writes all outputs to DIR
 (default: target/pipeline). Prints the path of report.md at the end.
+
+  --small        small data sets (L = 200 and 300, I = 500): a quick check
+  --no-release   run in this build instead of re-running a release build
 ";
 
 /// Options of one run.
 pub(crate) struct Options {
     pub(crate) out: PathBuf,
+    /// Small data sets, for a quick end-to-end check.
+    pub(crate) small: bool,
+    /// Stay in this build (do not re-run from a release build).
+    pub(crate) no_release: bool,
 }
 
 fn parse(args: &[String]) -> Result<Option<Options>> {
     let mut out = workspace_root().join("target/pipeline");
+    let (mut small, mut no_release) = (false, false);
     let mut it = args.iter();
     while let Some(arg) = it.next() {
         match arg.as_str() {
             "--out" => out = PathBuf::from(it.next().context("--out needs a folder")?),
+            "--small" => small = true,
+            "--no-release" => no_release = true,
             "--help" | "-h" => {
                 print!("{HELP}");
                 return Ok(None);
@@ -40,7 +51,11 @@ fn parse(args: &[String]) -> Result<Option<Options>> {
             other => bail!("unknown option `{other}`\n\n{HELP}"),
         }
     }
-    Ok(Some(Options { out }))
+    Ok(Some(Options {
+        out,
+        small,
+        no_release,
+    }))
 }
 
 /// A section of the report, with the time its stage took.
@@ -54,18 +69,24 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     let Some(options) = parse(args)? else {
         return Ok(());
     };
-    if let Some(done) = crate::release::rerun_in_release("pipeline", args) {
+    if !options.no_release
+        && let Some(done) = crate::release::rerun_in_release("pipeline", args)
+    {
         return done;
     }
     let started = Instant::now();
     std::fs::create_dir_all(&options.out)
         .with_context(|| format!("cannot create {}", options.out.display()))?;
     let mut built = Vec::new();
+    let mut planned = Vec::new();
     let sections = vec![
         timed("The hand", || hand::run(&options))?,
         timed("Training sets", || data::run(&options))?,
         timed("Maps", || maps::run(&options, &mut built))?,
-        timed("Trajectories", || plans::run(&options, &built))?,
+        timed("Trajectories", || {
+            plans::run(&options, &built, &mut planned)
+        })?,
+        timed("Plots", || plots::run(&options, &planned))?,
     ];
     let report = render(&sections, started.elapsed().as_secs_f64());
     let path = options.out.join("report.md");

@@ -15,12 +15,18 @@ pub(crate) struct Simulation {
 }
 
 /// The paper's two training sets: simulation 1, digits closing one after another
-/// (L = 1000); simulation 2, closing in parallel (L = 2000).
-pub(crate) fn simulations() -> [Simulation; 2] {
+/// (L = 1000); simulation 2, closing in parallel (L = 2000). With `--small`, L = 200
+/// and 300.
+pub(crate) fn simulations(options: &Options) -> [Simulation; 2] {
+    let (l1, l2) = if options.small {
+        (200, 300)
+    } else {
+        (1000, 2000)
+    };
     [
         Simulation {
             name: "sim1",
-            data: DatasetParams::new(Mode::Sequential { order: Digit::ALL }, 1000),
+            data: DatasetParams::new(Mode::Sequential { order: Digit::ALL }, l1),
         },
         Simulation {
             name: "sim2",
@@ -28,7 +34,7 @@ pub(crate) fn simulations() -> [Simulation; 2] {
                 Mode::Parallel {
                     variation: Mode::DEFAULT_VARIATION,
                 },
-                2000,
+                l2,
             ),
         },
     ]
@@ -42,7 +48,7 @@ pub(crate) fn csv_path(options: &Options, sim: &Simulation) -> PathBuf {
 pub(crate) fn run(options: &Options) -> Result<String> {
     let hand = Hand::kanguera();
     let mut body = String::from("| set | mode | rows | seed | file |\n|---|---|---:|---:|---|\n");
-    for sim in simulations() {
+    for sim in simulations(options) {
         let path = csv_path(options, &sim);
         std::fs::create_dir_all(path.parent().expect("inside the output folder"))?;
         let data = sim.data.clone().check(&hand)?;

@@ -65,9 +65,15 @@ pub(crate) fn training_set(sim: &Simulation) -> Result<TrainingSet> {
 }
 
 /// Trains, prunes and validates one map.
-pub(crate) fn build(data: &TrainingSet, p: f64, preserve: bool) -> Result<Trained> {
+pub(crate) fn build(
+    data: &TrainingSet,
+    p: f64,
+    preserve: bool,
+    iterations: u64,
+) -> Result<Trained> {
     let params = MapParams::default()
         .with_p(p)
+        .with_iterations(iterations)
         .with_preserve_connectivity(preserve)
         .check(data.layout(), data.len())?;
     let started = Instant::now();
@@ -86,15 +92,35 @@ pub(crate) fn build(data: &TrainingSet, p: f64, preserve: bool) -> Result<Traine
     })
 }
 
+/// I: the paper's 3000, or 500 with `--small`.
+fn iterations(options: &Options) -> u64 {
+    if options.small {
+        500
+    } else {
+        MapParams::default().iterations
+    }
+}
+
 pub(crate) fn run(options: &Options, built: &mut Vec<Built>) -> Result<String> {
-    let mut body = String::from(
+    let defaults = MapParams::default();
+    let mut body = format!(
+        "Parameters (spec section 2): ζ = η = positions, ε_b = {}, α_f = {}, σ_f = 2·t_max/L, \
+         Q = {}, t_max = 3·L, noise = {} (normalized), I = {}, seed = {}; P as below.\n\n",
+        defaults.epsilon_b,
+        defaults.alpha_f,
+        defaults.q,
+        defaults.noise,
+        iterations(options),
+        defaults.seed
+    );
+    body.push_str(
         "| | P | L | nodes after training | edges | pruning | nodes after pruning | edges | components | e | paper nodes | paper e |\n\
          |---|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|\n",
     );
-    for (index, (sim, paper)) in simulations().iter().zip(&PAPER).enumerate() {
+    for (index, (sim, paper)) in simulations(options).iter().zip(&PAPER).enumerate() {
         let data = training_set(sim)?;
         for preserve in [false, true] {
-            let t = build(&data, paper.p, preserve)?;
+            let t = build(&data, paper.p, preserve, iterations(options))?;
             let report = t.map.prune_report().expect("pruned");
             let suffix = if preserve { "-preserve" } else { "" };
             let path = options

@@ -59,10 +59,14 @@ struct Row {
     note: String,
 }
 
-pub(crate) fn run(options: &Options, built: &[Built]) -> Result<String> {
+pub(crate) fn run(
+    options: &Options,
+    built: &[Built],
+    planned: &mut Vec<super::plots::Planned>,
+) -> Result<String> {
     let hand = Hand::kanguera();
     let drives = drives(&hand)?;
-    let sims = simulations();
+    let sims = simulations(options);
     let dir = options.out.join("trajectories");
     std::fs::create_dir_all(&dir)?;
     let mut detail = String::from(
@@ -119,6 +123,11 @@ pub(crate) fn run(options: &Options, built: &[Built]) -> Result<String> {
                             closing.push(Row {
                                 hops: Some(t.hops),
                                 note: String::new(),
+                            });
+                            planned.push(super::plots::Planned {
+                                label: label.clone(),
+                                map: b.path.clone(),
+                                trajectory: t.clone(),
                             });
                         }
                     }

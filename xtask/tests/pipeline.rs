@@ -1,0 +1,107 @@
+//! `cargo xtask pipeline --small` into a temporary folder: every output exists and
+//! parses, and the report has both simulations.
+
+use std::path::Path;
+use std::process::Command;
+
+fn csv_rows(path: &Path) -> usize {
+    let mut reader =
+        csv::Reader::from_path(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut rows = 0;
+    for record in reader.records() {
+        record.unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        rows += 1;
+    }
+    rows
+}
+
+#[test]
+fn small_pipeline_writes_every_file() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("run");
+    let status = Command::new(env!("CARGO_BIN_EXE_xtask"))
+        .args(["pipeline", "--small", "--no-release", "--out"])
+        .arg(&out)
+        .status()
+        .unwrap();
+    assert!(status.success());
+
+    // 1. The hand.
+    let urdf = std::fs::read_to_string(out.join("hand/kanguera.urdf")).unwrap();
+    let robot = urdf_rs::read_from_string(&urdf).unwrap();
+    assert_eq!(robot.links.len(), 41);
+    assert!(csv_rows(&out.join("hand/cam_profiles.csv")) > 16 * 2 * 90);
+    assert_eq!(csv_rows(&out.join("hand/cam_vs_pulley.csv")), 16 * 2 * 101);
+
+    // 2. The data sets.
+    assert_eq!(csv_rows(&out.join("data/sim1.csv")), 200);
+    assert_eq!(csv_rows(&out.join("data/sim2.csv")), 300);
+    for sim in ["sim1", "sim2"] {
+        let layout: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(out.join(format!("data/{sim}.layout.json"))).unwrap(),
+        )
+        .unwrap();
+        assert_eq!(layout["groups"].as_array().unwrap().len(), 3);
+    }
+
+    // 3. The maps.
+    for name in ["sim1", "sim1-preserve", "sim2", "sim2-preserve"] {
+        let bytes = std::fs::read(out.join(format!("maps/{name}.stragen"))).unwrap();
+        assert_eq!(&bytes[..8], b"STRAGEN\x1a");
+    }
+
+    // 4. Trajectories: every JSON has its CSV with one row per node and its motor angles.
+    let mut trajectories = 0;
+    for entry in std::fs::read_dir(out.join("trajectories")).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "json") {
+            let t: serde_json::Value =
+                serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+            let points = t["nodes"].as_array().unwrap().len();
+            assert_eq!(t["hops"].as_u64().unwrap() as usize + 1, points);
+            assert!(t["costs"].as_array().unwrap().len() == 3);
+            let stem = path.file_stem().unwrap().to_string_lossy().into_owned();
+            assert_eq!(csv_rows(&path.with_extension("csv")), points);
+            assert_eq!(
+                csv_rows(&path.with_file_name(format!("{stem}-motors.csv"))),
+                points
+            );
+            trajectories += 1;
+        }
+    }
+    assert!(trajectories >= 8, "{trajectories} trajectories");
+
+    // 5. Plots: PNG and SVG of each.
+    let plots: Vec<_> = std::fs::read_dir(out.join("plots"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    for name in [
+        "training",
+        "cam-profile",
+        "cam-vs-pulley",
+        "angles-sim1",
+        "fingertips-sim1",
+        "map-sim1",
+    ] {
+        let png = std::fs::read(out.join(format!("plots/{name}.png"))).unwrap();
+        assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "{name}.png");
+        let svg = std::fs::read_to_string(out.join(format!("plots/{name}.svg"))).unwrap();
+        assert!(svg.trim_start().starts_with("<svg"), "{name}.svg");
+    }
+    assert!(
+        plots
+            .iter()
+            .all(|p| !p.file_name().unwrap().to_string_lossy().contains(".tmp")),
+        "temporary files left"
+    );
+
+    // 6. The report.
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("The paper's table beside ours"));
+    for row in ["| sim1 | 425 |", "| sim2 (preserve_connectivity) | 600 |"] {
+        assert!(report.contains(row), "report lacks `{row}`");
+    }
+    assert!(report.contains("## Run times"));
+    assert!(report.contains("(plots/map-sim1.png)"));
+}
