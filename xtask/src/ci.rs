@@ -57,6 +57,22 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     test.args(["test", "--workspace"]);
     step("cargo test", test)?;
 
+    // The property tests again, optimized and with many more cases.
+    let mut props = cargo();
+    props
+        .args([
+            "test",
+            "--release",
+            "-p",
+            "stragen-groups",
+            "-p",
+            "stragen-map",
+            "-p",
+            "stragen-plan",
+        ])
+        .env("PROPTEST_CASES", "2048");
+    step("cargo test --release (PROPTEST_CASES=2048)", props)?;
+
     let mut doc = cargo();
     doc.args(["doc", "--workspace", "--no-deps"])
         .env("RUSTDOCFLAGS", "-D warnings");

@@ -1,6 +1,7 @@
 //! Project automation. Run `cargo xtask help`.
 
 mod ci;
+mod fuzz;
 mod generate;
 mod output;
 mod pipeline;
@@ -14,6 +15,7 @@ cargo xtask <command>
 Commands:
   pipeline   the paper's experiments end to end, into target/pipeline (--out DIR)
   generate   `stragen generate` in release, printing rows/s and peak memory (--help)
+  fuzz       each fuzz target for --seconds N (cargo-fuzz, nightly)
   ci         fmt check, clippy (warnings denied), all tests, docs (warnings denied)
   help       this text
 ";
@@ -24,6 +26,7 @@ fn main() -> Result<()> {
         Some("ci") => ci::run(&args[1..]),
         Some("pipeline") => pipeline::run(&args[1..]),
         Some("generate") => generate::run(&args[1..]),
+        Some("fuzz") => fuzz::run(&args[1..]),
         Some("help") | None => {
             print!("{HELP}");
             Ok(())
