@@ -73,6 +73,11 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         .env("PROPTEST_CASES", "2048");
     step("cargo test --release (PROPTEST_CASES=2048)", props)?;
 
+    // Benchmarks are not run in CI, but they must keep compiling.
+    let mut bench = cargo();
+    bench.args(["bench", "--workspace", "--no-run"]);
+    step("cargo bench --no-run", bench)?;
+
     let mut doc = cargo();
     doc.args(["doc", "--workspace", "--no-deps"])
         .env("RUSTDOCFLAGS", "-D warnings");

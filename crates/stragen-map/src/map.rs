@@ -119,6 +119,19 @@ impl Map {
         (s1, s2)
     }
 
+    /// The best- and second-best-matching nodes of a point given by its η columns
+    /// (`D_η` normalized values), by brute force over the contiguous η buffer; ties go
+    /// to the lower id. This is the search training, pruning and validation use.
+    ///
+    /// # Panics
+    /// If the map has fewer than two nodes or `eta_values` is not `D_η` long.
+    pub fn best_two(&self, eta_values: &[f64]) -> (NodeId, NodeId) {
+        assert!(self.node_count() >= 2, "best_two needs two nodes");
+        assert_eq!(eta_values.len(), self.eta_range.len(), "a point of group η");
+        let (a, b) = self.two_nearest_eta(eta_values);
+        (NodeId(a), NodeId(b))
+    }
+
     /// The layout of the nodes' vectors.
     pub fn layout(&self) -> &Layout {
         &self.layout

@@ -1,0 +1,80 @@
+//! Planning on square grids (`cargo bench -p stragen-plan`): diffusion and
+//! criterion-optimal paths, petgraph's Dijkstra on the same graph, batches.
+
+#![allow(missing_docs)]
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use petgraph::graph::UnGraph;
+use std::hint::black_box;
+use stragen_groups::{Layout, Normalization};
+use stragen_map::{Map, MapParams, NodeId};
+use stragen_plan::{Criterion as Cost, DiffusionOptions, diffusion_path, optimal_path};
+
+fn grid(side: u32) -> Map {
+    let layout = Layout::from_json(
+        r#"{"groups": [{"name": "pos", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": ""}, {"name": "y", "unit": ""}]}]}]}"#,
+    )
+    .unwrap();
+    let id = |r: u32, c: u32| r * side + c;
+    let mut weights = Vec::new();
+    let mut edges = Vec::new();
+    for r in 0..side {
+        for c in 0..side {
+            weights.extend([r as f64 / side as f64, c as f64 / side as f64]);
+            if c + 1 < side {
+                edges.push((id(r, c), id(r, c + 1)));
+            }
+            if r + 1 < side {
+                edges.push((id(r, c), id(r + 1, c)));
+            }
+        }
+    }
+    let norm = Normalization::from_bounds(vec![0.0; 2], vec![1.0; 2]).unwrap();
+    let params = MapParams::default().check(&layout, 2).unwrap();
+    Map::from_parts(layout, norm, params, weights, &edges).unwrap()
+}
+
+fn planners(c: &mut Criterion) {
+    let mut group = c.benchmark_group("plan");
+    group.sample_size(10);
+    for side in [32u32, 100, 317] {
+        let map = grid(side);
+        let nodes = map.node_count();
+        // A target about min(2·side − 2, 1000) hops away along the diagonal.
+        let hops = (2 * side - 2).min(1000);
+        let (r, c2) = (
+            (hops / 2).min(side - 1),
+            (hops - (hops / 2).min(side - 1)).min(side - 1),
+        );
+        let (start, target) = (NodeId(0), NodeId(r * side + c2));
+        let cost = Cost::named(map.layout(), "pos").unwrap();
+        let label = format!("{nodes}-nodes-{}-hops", r + c2);
+        group.bench_function(BenchmarkId::new("diffusion", &label), |b| {
+            b.iter(|| {
+                black_box(diffusion_path(&map, start, target, DiffusionOptions::default()).unwrap())
+            })
+        });
+        group.bench_function(BenchmarkId::new("optimal", &label), |b| {
+            b.iter(|| black_box(optimal_path(&map, start, target, &cost).unwrap()))
+        });
+        let mut g = UnGraph::<(), f64>::new_undirected();
+        let ids: Vec<_> = (0..nodes).map(|_| g.add_node(())).collect();
+        for (a, b) in map.edges() {
+            g.add_edge(ids[a.index()], ids[b.index()], cost.edge_cost(&map, a, b));
+        }
+        group.bench_function(BenchmarkId::new("petgraph-dijkstra", &label), |b| {
+            b.iter(|| {
+                black_box(petgraph::algo::dijkstra(
+                    &g,
+                    ids[0],
+                    Some(ids[target.index()]),
+                    |e| *e.weight(),
+                ))
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, planners);
+criterion_main!(benches);
