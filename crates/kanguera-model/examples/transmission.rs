@@ -3,7 +3,7 @@
 //!
 //! `cargo run -p kanguera-model --example transmission`
 
-use kanguera_model::{Cable, Cam, CamParams, Hand, JointId, ModelError, Pulley, Transmission};
+use kanguera_model::{Cable, CamParams, Drives, Hand, JointId, ModelError};
 
 fn main() -> Result<(), ModelError> {
     let hand = Hand::kanguera();
@@ -20,15 +20,8 @@ fn main() -> Result<(), ModelError> {
     let (mut worst_cam, mut worst_pulley): (f64, f64) = (0.0, 0.0);
     for joint in JointId::actuated() {
         for cable in [Cable::Flexor, Cable::Extensor] {
-            let tendon = hand.tendon(joint, cable)?;
             let limits = hand.limits(joint);
-            let cam = Transmission::new(
-                tendon.clone(),
-                limits,
-                Cam::design(&tendon, limits, &params)?,
-            )?;
-            let pulley = Pulley::matching(&tendon, limits, params.motor_range);
-            let pulley = Transmission::new(tendon, limits, pulley)?;
+            let Drives { cam, pulley } = hand.drives(joint, cable, &params)?;
             let (c, p) = (cam.linearity(2000), pulley.linearity(2000));
             worst_cam = worst_cam.max(c.percent_of_range);
             if joint.joint.is_flexion() {

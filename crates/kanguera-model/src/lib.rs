@@ -63,5 +63,5 @@ pub use params::{
 };
 pub use statics::{FingertipForces, PalmOrientation};
 pub use transmission::{
-    Cable, Cam, CamParams, Linearity, Pulley, Spool, Tendon, TendonSegment, Transmission,
+    Cable, Cam, CamParams, Drives, Linearity, Pulley, Spool, Tendon, TendonSegment, Transmission,
 };

@@ -512,3 +512,32 @@ impl<S: Spool> Transmission<S> {
         Ok(self.cable_tension(torque, theta) * self.spool.effective_radius(phi))
     }
 }
+
+/// The two ways to drive one cable of an actuated joint over its range: the designed
+/// cam, and a constant-radius pulley winding the same cable in the same motor range.
+#[derive(Clone, Debug)]
+pub struct Drives {
+    /// Through the cam: θ linear in φ.
+    pub cam: Transmission<Cam>,
+    /// Through the matching pulley (R = ΔL / motor range).
+    pub pulley: Transmission<Pulley>,
+}
+
+impl Hand {
+    /// The cam and the matching pulley of `cable` of the actuated `joint`.
+    pub fn drives(
+        &self,
+        joint: JointId,
+        cable: Cable,
+        params: &CamParams,
+    ) -> Result<Drives, ModelError> {
+        let tendon = self.tendon(joint, cable)?;
+        let limits = self.limits(joint);
+        let cam = Cam::design(&tendon, limits, params)?;
+        let pulley = Pulley::matching(&tendon, limits, params.motor_range);
+        Ok(Drives {
+            cam: Transmission::new(tendon.clone(), limits, cam)?,
+            pulley: Transmission::new(tendon, limits, pulley)?,
+        })
+    }
+}

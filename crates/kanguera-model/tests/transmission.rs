@@ -41,16 +41,8 @@ fn transmissions(
     cable: Cable,
 ) -> impl Iterator<Item = (JointId, Transmission<Cam>, Transmission<Pulley>)> + '_ {
     JointId::actuated().map(move |joint| {
-        let tendon = hand.tendon(joint, cable).unwrap();
-        let limits = hand.limits(joint);
-        let params = CamParams::default();
-        let cam = Cam::design(&tendon, limits, &params).unwrap();
-        let pulley = Pulley::matching(&tendon, limits, params.motor_range);
-        (
-            joint,
-            Transmission::new(tendon.clone(), limits, cam).unwrap(),
-            Transmission::new(tendon, limits, pulley).unwrap(),
-        )
+        let d = hand.drives(joint, cable, &CamParams::default()).unwrap();
+        (joint, d.cam, d.pulley)
     })
 }
 

@@ -42,6 +42,17 @@ struct Payload {
     prune: Option<PruneReport>,
 }
 
+/// The header (magic, version, length, CRC-32) followed by the payload.
+fn framed(body: &[u8]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(HEADER + body.len());
+    out.extend_from_slice(&MAGIC);
+    out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+    out.extend_from_slice(&(body.len() as u64).to_le_bytes());
+    out.extend_from_slice(&crc32fast::hash(body).to_le_bytes());
+    out.extend_from_slice(body);
+    out
+}
+
 fn config() -> impl bincode::config::Config {
     bincode::config::standard().with_limit::<{ MAX_PAYLOAD as usize }>()
 }
@@ -61,14 +72,7 @@ impl Map {
             stats: self.stats.clone(),
             prune: self.prune.clone(),
         };
-        let body = bincode::serde::encode_to_vec(&payload, config()).expect("a map always encodes");
-        let mut out = Vec::with_capacity(HEADER + body.len());
-        out.extend_from_slice(&MAGIC);
-        out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-        out.extend_from_slice(&(body.len() as u64).to_le_bytes());
-        out.extend_from_slice(&crc32fast::hash(&body).to_le_bytes());
-        out.extend_from_slice(&body);
-        out
+        framed(&bincode::serde::encode_to_vec(&payload, config()).expect("a map always encodes"))
     }
 
     /// Writes the map file atomically: a failure leaves any previous file intact.
@@ -160,14 +164,7 @@ impl Payload {
 
     #[cfg(test)]
     fn signed(&self) -> Vec<u8> {
-        let body = bincode::serde::encode_to_vec(self, config()).expect("encodes");
-        let mut out = Vec::new();
-        out.extend_from_slice(&MAGIC);
-        out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-        out.extend_from_slice(&(body.len() as u64).to_le_bytes());
-        out.extend_from_slice(&crc32fast::hash(&body).to_le_bytes());
-        out.extend_from_slice(&body);
-        out
+        framed(&bincode::serde::encode_to_vec(self, config()).expect("encodes"))
     }
 
     /// Rebuilds the map, checking every invariant a decoded file could break.

@@ -4,7 +4,7 @@
 use super::Options;
 use crate::output::write_atomic;
 use anyhow::Result;
-use kanguera_model::{Cable, Cam, CamParams, Hand, JointId, Pulley, Spool, Transmission};
+use kanguera_model::{Cable, CamParams, Drives, Hand, JointId, Spool};
 use std::fmt::Write;
 
 pub(crate) fn run(options: &Options) -> Result<String> {
@@ -23,25 +23,24 @@ pub(crate) fn run(options: &Options) -> Result<String> {
     let (mut worst_cam, mut worst_pulley) = (0.0_f64, 0.0_f64);
     for joint in JointId::actuated() {
         for cable in [Cable::Flexor, Cable::Extensor] {
-            let tendon = hand.tendon(joint, cable)?;
             let limits = hand.limits(joint);
-            let cam = Cam::design(&tendon, limits, &params)?;
-            for (i, (p, r)) in cam.pitch_curve().iter().zip(cam.radii()).enumerate() {
-                let phi = cam.sample_angle(i);
+            let Drives { cam, pulley } = hand.drives(joint, cable, &params)?;
+            let profile = cam.spool();
+            for (i, (p, r)) in profile
+                .pitch_curve()
+                .iter()
+                .zip(profile.radii())
+                .enumerate()
+            {
+                let phi = profile.sample_angle(i);
                 writeln!(
                     profiles,
                     "{joint},{cable:?},{i},{phi},{r},{},{},{}",
-                    cam.displacement(phi),
+                    profile.displacement(phi),
                     p[0],
                     p[1]
                 )?;
             }
-            let cam = Transmission::new(tendon.clone(), limits, cam)?;
-            let pulley = Transmission::new(
-                tendon.clone(),
-                limits,
-                Pulley::matching(&tendon, limits, params.motor_range),
-            )?;
             let k = cam.ideal_ratio();
             for i in 0..=100 {
                 let phi = params.motor_range * f64::from(i) / 100.0;

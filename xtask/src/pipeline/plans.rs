@@ -16,10 +16,11 @@ use stragen_plan::{Criterion, DiffusionOptions, Method, PlanError, Planner, Quer
 fn drives(hand: &Hand) -> Result<Vec<(JointId, Transmission<Cam>)>> {
     JointId::actuated()
         .map(|joint| {
-            let tendon = hand.tendon(joint, Cable::Flexor)?;
-            let limits = hand.limits(joint);
-            let cam = Cam::design(&tendon, limits, &CamParams::default())?;
-            Ok((joint, Transmission::new(tendon, limits, cam)?))
+            Ok((
+                joint,
+                hand.drives(joint, Cable::Flexor, &CamParams::default())?
+                    .cam,
+            ))
         })
         .collect()
 }

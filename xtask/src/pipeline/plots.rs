@@ -5,9 +5,7 @@ use super::Options;
 use anyhow::{Context, Result};
 use faer::Mat;
 use kanguera_data::POSITIONS;
-use kanguera_model::{
-    Cable, Cam, CamParams, Digit, Hand, Joint, JointId, Pulley, Spool, Transmission,
-};
+use kanguera_model::{Cable, Cam, CamParams, Digit, Drives, Hand, Joint, JointId, Spool};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use stragen_map::Map;
@@ -439,18 +437,8 @@ pub(crate) fn run(options: &Options, planned: &[Planned]) -> Result<String> {
         JointId::new(Digit::B, Joint::Theta3),
         JointId::new(Digit::A, Joint::Theta4),
     ] {
-        let tendon = hand.tendon(joint, Cable::Flexor)?;
         let limits = hand.limits(joint);
-        let cam = Transmission::new(
-            tendon.clone(),
-            limits,
-            Cam::design(&tendon, limits, &params)?,
-        )?;
-        let pulley = Transmission::new(
-            tendon.clone(),
-            limits,
-            Pulley::matching(&tendon, limits, params.motor_range),
-        )?;
+        let Drives { cam, pulley } = hand.drives(joint, Cable::Flexor, &params)?;
         let k = cam.ideal_ratio();
         let curve = |drive: &dyn Fn(f64) -> f64| -> Vec<(f64, f64)> {
             (0..=200)
