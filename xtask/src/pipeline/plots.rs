@@ -7,6 +7,8 @@ use faer::Mat;
 use kanguera_data::POSITIONS;
 use kanguera_model::{Cable, Cam, CamParams, Digit, Drives, Hand, Joint, JointId, Spool};
 use plotters::coord::Shift;
+use plotters::coord::cartesian::Cartesian2d;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use stragen_map::Map;
 use stragen_plan::Trajectory;
@@ -45,6 +47,48 @@ macro_rules! render {
     }};
 }
 
+type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// A titled 2-D chart over `x` × `y` with its mesh and axis descriptions drawn.
+fn chart<'a, DB: DrawingBackend>(
+    root: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    (x, y): (std::ops::Range<f64>, std::ops::Range<f64>),
+    (x_desc, y_desc): (&str, &str),
+) -> Result<Chart<'a, DB>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let mut builder = ChartBuilder::on(root);
+    if !title.is_empty() {
+        builder.caption(title, ("sans-serif", 22));
+    }
+    let mut chart = builder
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(x, y)?;
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .draw()?;
+    Ok(chart)
+}
+
+/// Draws the legend box of a chart.
+fn legend<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>) -> DrawResult<DB> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()
+}
+
+/// A legend entry: a short line in `style`.
+fn line_key<S: Into<ShapeStyle> + Clone>(
+    style: S,
+) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
+    move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style.clone())
+}
+
 fn digit_color(d: usize) -> RGBAColor {
     Palette99::pick(d).to_rgba()
 }
@@ -70,17 +114,12 @@ fn angles_chart<DB: DrawingBackend>(
             .iter()
             .flat_map(|r| r[start..start + 20].iter().map(|&v| degrees(v))),
     );
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 22))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(55)
-        .build_cartesian_2d(0f64..t.hops.max(1) as f64, lo..hi)?;
-    chart
-        .configure_mesh()
-        .x_desc("trajectory step")
-        .y_desc("joint angle (°)")
-        .draw()?;
+    let mut chart = chart(
+        &root,
+        title,
+        (0f64..t.hops.max(1) as f64, lo..hi),
+        ("trajectory step", "joint angle (°)"),
+    )?;
     for d in 0..5 {
         let color = digit_color(d);
         for k in 0..4 {
@@ -95,15 +134,11 @@ fn angles_chart<DB: DrawingBackend>(
             if k == 1 {
                 series
                     .label(format!("{} θ1..θ4", Digit::ALL[d]))
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+                    .legend(line_key(color));
             }
         }
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()?;
+    legend(&mut chart)?;
     root.present()
 }
 
@@ -129,16 +164,12 @@ fn fingertip_chart<DB: DrawingBackend>(
                 .iter()
                 .flat_map(|r| (0..5).map(move |d| mm(r[3 * d + b]))),
         );
-        let mut chart = ChartBuilder::on(panel)
-            .margin(10)
-            .x_label_area_size(35)
-            .y_label_area_size(45)
-            .build_cartesian_2d(xa..xb, ya..yb)?;
-        chart
-            .configure_mesh()
-            .x_desc(format!("{na} (mm)"))
-            .y_desc(format!("{nb} (mm)"))
-            .draw()?;
+        let mut chart = chart(
+            panel,
+            "",
+            (xa..xb, ya..yb),
+            (&format!("{na} (mm)"), &format!("{nb} (mm)")),
+        )?;
         for d in 0..5 {
             let color = digit_color(d);
             chart
@@ -147,14 +178,10 @@ fn fingertip_chart<DB: DrawingBackend>(
                     color.stroke_width(2),
                 ))?
                 .label(Digit::ALL[d].to_string())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+                .legend(line_key(color));
         }
         if a == 0 && b == 1 {
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .draw()?;
+            legend(&mut chart)?;
         }
     }
     root.present()
@@ -198,17 +225,12 @@ fn map_chart<DB: DrawingBackend>(
     root.fill(&WHITE)?;
     let (xa, xb) = bounds(coords.iter().map(|c| c.0));
     let (ya, yb) = bounds(coords.iter().map(|c| c.1));
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 22))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(55)
-        .build_cartesian_2d(xa..xb, ya..yb)?;
-    chart
-        .configure_mesh()
-        .x_desc("principal component 1")
-        .y_desc("principal component 2")
-        .draw()?;
+    let mut chart = chart(
+        &root,
+        title,
+        (xa..xb, ya..yb),
+        ("principal component 1", "principal component 2"),
+    )?;
     chart.draw_series(map.edges().map(|(a, b)| {
         PathElement::new(
             vec![coords[a.index()], coords[b.index()]],
@@ -225,12 +247,8 @@ fn map_chart<DB: DrawingBackend>(
             RED.stroke_width(3),
         ))?
         .label(format!("{} ({} points)", t.planner, t.nodes.len()))
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED.stroke_width(3)));
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()?;
+        .legend(line_key(RED.stroke_width(3)));
+    legend(&mut chart)?;
     root.present()
 }
 
@@ -249,17 +267,12 @@ fn training_chart<DB: DrawingBackend>(
         .flat_map(|(_, m)| m.stats().history.iter().map(|h| h.nodes))
         .max()
         .unwrap_or(1) as f64;
-    let mut chart = ChartBuilder::on(&root)
-        .caption("Nodes during training", ("sans-serif", 22))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(55)
-        .build_cartesian_2d(0f64..t_max, 0f64..n_max * 1.05)?;
-    chart
-        .configure_mesh()
-        .x_desc("iteration t")
-        .y_desc("nodes")
-        .draw()?;
+    let mut chart = chart(
+        &root,
+        "Nodes during training",
+        (0f64..t_max, 0f64..n_max * 1.05),
+        ("iteration t", "nodes"),
+    )?;
     for (k, (name, map)) in maps.iter().enumerate() {
         let color = digit_color(k);
         chart
@@ -271,13 +284,9 @@ fn training_chart<DB: DrawingBackend>(
                 color.stroke_width(2),
             ))?
             .label(name.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+            .legend(line_key(color));
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()?;
+    legend(&mut chart)?;
     root.present()
 }
 
@@ -297,27 +306,13 @@ fn cam_chart<DB: DrawingBackend>(
         .map(|p| p.0.abs().max(p.1.abs()))
         .fold(0.0, f64::max)
         * 1.15;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 22))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(50)
-        .build_cartesian_2d(-r..r, -r..r)?;
-    chart
-        .configure_mesh()
-        .x_desc("x (mm)")
-        .y_desc("y (mm)")
-        .draw()?;
+    let mut chart = chart(&root, title, (-r..r, -r..r), ("x (mm)", "y (mm)"))?;
     chart
         .draw_series(LineSeries::new(pts.clone(), BLUE.stroke_width(2)))?
         .label("pitch curve")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE.stroke_width(2)));
+        .legend(line_key(BLUE.stroke_width(2)));
     chart.draw_series(std::iter::once(Circle::new((0.0, 0.0), 4, BLACK.filled())))?;
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()?;
+    legend(&mut chart)?;
     root.present()
 }
 
@@ -335,20 +330,12 @@ fn linearity_chart<DB: DrawingBackend>(
         .iter()
         .flat_map(|(_, c, _)| c.iter().map(|v| v.0))
         .fold(0.0, f64::max);
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            "Joint angle minus linear, cam versus pulley",
-            ("sans-serif", 22),
-        )
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(60)
-        .build_cartesian_2d(0f64..phi_max, lo..hi)?;
-    chart
-        .configure_mesh()
-        .x_desc("motor angle φ (°)")
-        .y_desc("θ(φ) − (θ_min + kφ), % of range")
-        .draw()?;
+    let mut chart = chart(
+        &root,
+        "Joint angle minus linear, cam versus pulley",
+        (0f64..phi_max, lo..hi),
+        ("motor angle φ (°)", "θ(φ) − (θ_min + kφ), % of range"),
+    )?;
     for (k, (name, cam, pulley)) in curves.iter().enumerate() {
         let color = digit_color(k);
         chart
@@ -363,13 +350,9 @@ fn linearity_chart<DB: DrawingBackend>(
         chart
             .draw_series(LineSeries::new(cam.iter().copied(), color.stroke_width(1)))?
             .label(format!("{name} cam"))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+            .legend(line_key(color));
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()?;
+    legend(&mut chart)?;
     root.present()
 }
 
