@@ -224,6 +224,7 @@ mod tests {
                 }
             }
         }
+        println!("largest |τ − ∂V/∂θ| over 1000 configurations × 3 palms: {worst:.3e} N·m");
         assert!(worst < 1e-6, "largest |τ − ∂V/∂θ| = {worst:e} N·m");
     }
 

@@ -314,7 +314,13 @@ impl Spool for Cam {
     }
 
     fn motor_angle(&self, s: f64) -> f64 {
-        bisect(|phi| self.displacement(phi), s, 0.0, self.motor_range)
+        solve_increasing(
+            |phi| self.displacement(phi),
+            |phi| self.effective_radius(phi),
+            s,
+            0.0,
+            self.motor_range,
+        )
     }
 }
 
@@ -357,20 +363,48 @@ impl Spool for Pulley {
     }
 }
 
-/// Solves `f(x) = target` for increasing `f` on [lo, hi] by bisection.
-fn bisect(f: impl Fn(f64) -> f64, target: f64, mut lo: f64, mut hi: f64) -> f64 {
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if mid <= lo || mid >= hi {
-            break;
-        }
-        if f(mid) < target {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
+/// Solves `f(x) = target` for increasing `f` (derivative `df`) on [lo, hi]:
+/// Newton steps kept inside a shrinking bracket, falling back to bisection whenever a
+/// step would leave it; converges to the last representable digits.
+fn solve_increasing(
+    f: impl Fn(f64) -> f64,
+    df: impl Fn(f64) -> f64,
+    target: f64,
+    mut lo: f64,
+    mut hi: f64,
+) -> f64 {
+    if target <= f(lo) {
+        return lo;
     }
-    0.5 * (lo + hi)
+    if target >= f(hi) {
+        return hi;
+    }
+    let mut x = 0.5 * (lo + hi);
+    for _ in 0..100 {
+        let r = f(x) - target;
+        if r == 0.0 {
+            return x;
+        }
+        if r < 0.0 {
+            lo = x;
+        } else {
+            hi = x;
+        }
+        let slope = df(x);
+        let newton = x - r / slope;
+        let next = if slope > 0.0 && newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if (next - x).abs() <= 4.0 * f64::EPSILON * x.abs().max(1e-300)
+            || hi - lo <= f64::EPSILON * hi.abs()
+        {
+            return next;
+        }
+        x = next;
+    }
+    x
 }
 
 /// Linearity of a transmission over its range.
@@ -438,8 +472,11 @@ impl<S: Spool> Transmission<S> {
 
     /// The joint angle reached for a cable displacement `s`.
     pub fn joint_angle_for_displacement(&self, s: f64) -> f64 {
-        bisect(
-            |t| self.cable_displacement(t),
+        // Displacement grows with θ at rate −direction·L′(θ) = |L′(θ)|.
+        let start = self.tendon.length(self.limits.lower);
+        solve_increasing(
+            |t| self.direction * (start - self.tendon.length(t)),
+            |t| -self.direction * self.tendon.length_derivative(t),
             s,
             self.limits.lower,
             self.limits.upper,

@@ -232,7 +232,7 @@ impl Map {
     }
 
     /// Checks and assembles; `Err` says what is inconsistent.
-    fn assemble(
+    pub(crate) fn assemble(
         layout: Layout,
         normalization: Normalization,
         params: Params,

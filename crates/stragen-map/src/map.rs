@@ -101,14 +101,26 @@ impl Map {
         squared_distance(&self.eta[a..a + d], &self.eta[b..b + d]).sqrt()
     }
 
-    /// The best and second-best matching nodes of `x` (its η part, `D_η` values) by
-    /// brute force; ties go to the lower id. Needs at least two nodes.
+    /// The best and second-best matching nodes of `x` (its η part, `D_η` values): an
+    /// exact scan of the contiguous η buffer that abandons a node as soon as its partial
+    /// squared distance reaches the second best so far. Ties go to the lower id (nodes
+    /// are visited in id order and only a strictly smaller distance displaces).
+    /// Needs at least two nodes.
     pub(crate) fn two_nearest_eta(&self, x: &[f64]) -> (u32, u32) {
         let d = self.eta_range.len();
         let (mut b1, mut b2) = (f64::INFINITY, f64::INFINITY);
         let (mut s1, mut s2) = (0, 0);
         for (n, w) in self.eta.chunks_exact(d).enumerate() {
-            let dist = squared_distance(w, x);
+            let mut dist = 0.0;
+            for (block_w, block_x) in w.chunks(4).zip(x.chunks(4)) {
+                for (a, b) in block_w.iter().zip(block_x) {
+                    let t = a - b;
+                    dist += t * t;
+                }
+                if dist >= b2 {
+                    break;
+                }
+            }
             if dist < b1 {
                 (b2, s2) = (b1, s1);
                 (b1, s1) = (dist, n as u32);
@@ -241,5 +253,75 @@ impl Map {
             }
         }
         best.1
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::MapParams;
+    use rand::{RngExt, SeedableRng};
+    use stragen_groups::{Column, GroupSpec, LayoutSpec, SubgroupSpec};
+
+    /// The plain reference: every full distance, lowest id on ties.
+    fn reference(map: &Map, x: &[f64]) -> (u32, u32) {
+        let d = map.eta_range.len();
+        let mut all: Vec<(f64, u32)> = map
+            .eta
+            .chunks_exact(d)
+            .enumerate()
+            .map(|(n, w)| {
+                (
+                    w.iter().zip(x).map(|(a, b)| (a - b) * (a - b)).sum(),
+                    n as u32,
+                )
+            })
+            .collect();
+        all.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        (all[0].1, all[1].1)
+    }
+
+    #[test]
+    fn early_exit_search_matches_the_plain_scan() {
+        let cols = |g: &str, n: usize| SubgroupSpec {
+            name: g.into(),
+            columns: (0..n)
+                .map(|k| Column {
+                    name: format!("{g}{k}"),
+                    unit: String::new(),
+                })
+                .collect(),
+        };
+        let layout = Layout::new(LayoutSpec {
+            groups: vec![
+                GroupSpec {
+                    name: "a".into(),
+                    subgroups: vec![cols("x", 2)],
+                },
+                GroupSpec {
+                    name: "eta".into(),
+                    subgroups: vec![cols("p", 7), cols("q", 8)],
+                },
+            ],
+        })
+        .unwrap();
+        let params = MapParams::default()
+            .with_eta(stragen_groups::GroupId(1))
+            .check(&layout, 2)
+            .unwrap();
+        let norm = Normalization::from_bounds(vec![0.0; 17], vec![1.0; 17]).unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        for nodes in [2usize, 3, 50, 2000] {
+            let weights = (0..nodes * 17).map(|_| rng.random::<f64>()).collect();
+            let map =
+                Map::assemble(layout.clone(), norm.clone(), params.clone(), weights, &[]).unwrap();
+            for _ in 0..200 {
+                let x: Vec<f64> = (0..15).map(|_| rng.random::<f64>()).collect();
+                assert_eq!(map.two_nearest_eta(&x), reference(&map, &x));
+            }
+            // A node's own position: itself first.
+            let own = map.eta[..15].to_vec();
+            assert_eq!(map.two_nearest_eta(&own).0, 0);
+        }
     }
 }
