@@ -40,24 +40,33 @@ fn random_map(nodes: usize, rng: &mut ChaCha8Rng) -> Map {
     Map::from_parts(layout, norm, params, weights, &edges).unwrap()
 }
 
+/// Best-matching search: the plain scan (the reference) and the index, on random
+/// points of the 15-D unit cube (a worst case: no low-dimensional structure) and on
+/// nodes along a curve (like the paper's maps).
 fn bmu(c: &mut Criterion) {
-    let mut group = c.benchmark_group("bmu/brute");
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     let queries: Vec<[f64; 15]> = (0..64)
         .map(|_| std::array::from_fn(|_| rng.random()))
         .collect();
     for nodes in [1_000usize, 10_000, 100_000] {
         let map = random_map(nodes, &mut rng);
-        group.throughput(Throughput::Elements(queries.len() as u64));
-        group.bench_with_input(BenchmarkId::from_parameter(nodes), &map, |b, map| {
-            b.iter(|| {
-                for q in &queries {
-                    black_box(map.best_two(q));
-                }
-            })
-        });
+        for (name, indexed) in [("bmu/brute", false), ("bmu/indexed", true)] {
+            let mut group = c.benchmark_group(name);
+            group.throughput(Throughput::Elements(queries.len() as u64));
+            group.bench_with_input(BenchmarkId::new("cube", nodes), &map, |b, map| {
+                b.iter(|| {
+                    for q in &queries {
+                        black_box(if indexed {
+                            map.best_two(q)
+                        } else {
+                            map.best_two_scan(q)
+                        });
+                    }
+                })
+            });
+            group.finish();
+        }
     }
-    group.finish();
 }
 
 /// Training on a closed 1-D curve through the 15-D cube, sized like the paper's

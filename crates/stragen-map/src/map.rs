@@ -1,6 +1,7 @@
 //! The trained map: nodes in normalized units with their layout and normalization.
 
 use crate::graph::Graph;
+use crate::index::EtaIndex;
 use crate::{NodeId, Params, PruneReport, TrainStats};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -50,7 +51,13 @@ pub struct Map {
     pub(crate) rng: RngState,
     pub(crate) stats: TrainStats,
     pub(crate) prune: Option<PruneReport>,
+    /// Best-matching index over `eta`, once the map has [`INDEX_MIN_NODES`] nodes;
+    /// derived state, rebuilt on load.
+    pub(crate) index: Option<EtaIndex>,
 }
+
+/// Below this many nodes the plain scan is faster than the index.
+pub const INDEX_MIN_NODES: usize = 256;
 
 impl Map {
     pub(crate) fn empty(layout: Layout, normalization: Normalization, params: Params) -> Map {
@@ -66,12 +73,23 @@ impl Map {
             rng,
             stats: TrainStats::default(),
             prune: None,
+            index: None,
         }
     }
 
     pub(crate) fn add_node(&mut self, w: &[f64]) -> u32 {
         self.eta.extend_from_slice(&w[self.eta_range.clone()]);
-        self.graph.add_node(w)
+        let id = self.graph.add_node(w);
+        let n = self.graph.len();
+        match &mut self.index {
+            // Rebuilt whenever the map has doubled, so the tree stays balanced.
+            Some(index) if n <= 2 * index.built_with() => index.insert(&self.eta, id),
+            _ if n >= INDEX_MIN_NODES => {
+                self.index = Some(EtaIndex::build(&self.eta, self.eta_range.len()))
+            }
+            _ => {}
+        }
+        id
     }
 
     /// Moves node `n` towards `xi` by `rate`, every group.
@@ -83,6 +101,9 @@ impl Map {
         let i = n as usize * d;
         let w = &self.graph.weights[n as usize * self.graph.dim..][self.eta_range.clone()];
         self.eta[i..i + d].copy_from_slice(w);
+        if let Some(index) = &mut self.index {
+            index.moved(&self.eta, n);
+        }
     }
 
     /// Rebuilds the η buffer from the weights (after nodes were removed).
@@ -92,6 +113,8 @@ impl Map {
             let w = &self.graph.weight(n)[self.eta_range.clone()];
             self.eta.extend_from_slice(w);
         }
+        self.index = (self.graph.len() >= INDEX_MIN_NODES)
+            .then(|| EtaIndex::build(&self.eta, self.eta_range.len()));
     }
 
     /// Distance on η between two nodes.
@@ -101,12 +124,19 @@ impl Map {
         squared_distance(&self.eta[a..a + d], &self.eta[b..b + d]).sqrt()
     }
 
-    /// The best and second-best matching nodes of `x` (its η part, `D_η` values): an
-    /// exact scan of the contiguous η buffer that abandons a node as soon as its partial
-    /// squared distance reaches the second best so far. Ties go to the lower id (nodes
-    /// are visited in id order and only a strictly smaller distance displaces).
-    /// Needs at least two nodes.
+    /// The best and second-best matching nodes of `x` (its η part, `D_η` values), by the
+    /// index once the map is large enough, else by an exact scan of the contiguous η
+    /// buffer that abandons a node as soon as its partial squared distance reaches the
+    /// second best so far. Either way ties go to the lower id. Needs at least two nodes.
     pub(crate) fn two_nearest_eta(&self, x: &[f64]) -> (u32, u32) {
+        match &self.index {
+            Some(index) => index.two_nearest(&self.eta, x),
+            None => self.scan_two_nearest(x),
+        }
+    }
+
+    /// The plain exact scan behind [`Map::two_nearest_eta`] (and its reference in tests).
+    pub(crate) fn scan_two_nearest(&self, x: &[f64]) -> (u32, u32) {
         let d = self.eta_range.len();
         let (mut b1, mut b2) = (f64::INFINITY, f64::INFINITY);
         let (mut s1, mut s2) = (0, 0);
@@ -131,9 +161,19 @@ impl Map {
         (s1, s2)
     }
 
+    /// [`Map::best_two`] by the plain exact scan, whatever the map's size: the reference
+    /// the index is checked against, and the brute-force side of the benchmarks.
+    pub fn best_two_scan(&self, eta_values: &[f64]) -> (NodeId, NodeId) {
+        assert!(self.node_count() >= 2, "best_two_scan needs two nodes");
+        assert_eq!(eta_values.len(), self.eta_range.len(), "a point of group η");
+        let (a, b) = self.scan_two_nearest(eta_values);
+        (NodeId(a), NodeId(b))
+    }
+
     /// The best- and second-best-matching nodes of a point given by its η columns
-    /// (`D_η` normalized values), by brute force over the contiguous η buffer; ties go
-    /// to the lower id. This is the search training, pruning and validation use.
+    /// (`D_η` normalized values); ties go to the lower id. This is the search training,
+    /// pruning and validation use: the index from [`INDEX_MIN_NODES`] nodes on, the scan
+    /// below.
     ///
     /// # Panics
     /// If the map has fewer than two nodes or `eta_values` is not `D_η` long.
@@ -319,9 +359,51 @@ mod tests {
                 let x: Vec<f64> = (0..15).map(|_| rng.random::<f64>()).collect();
                 assert_eq!(map.two_nearest_eta(&x), reference(&map, &x));
             }
+            assert_eq!(map.index.is_some(), nodes >= INDEX_MIN_NODES);
             // A node's own position: itself first.
             let own = map.eta[..15].to_vec();
             assert_eq!(map.two_nearest_eta(&own).0, 0);
         }
+    }
+
+    /// The index follows insertions and moves exactly: after every change it gives the
+    /// plain scan's answers.
+    #[test]
+    fn index_follows_insertions_and_moves() {
+        let layout = Layout::from_json(
+            r#"{"groups": [{"name": "p", "subgroups": [
+              {"name": "a", "columns": [{"name": "x", "unit": ""}, {"name": "y", "unit": ""}, {"name": "z", "unit": ""}]},
+              {"name": "b", "columns": [{"name": "u", "unit": ""}, {"name": "v", "unit": ""}]}]}]}"#,
+        )
+        .unwrap();
+        let params = MapParams::default().check(&layout, 2).unwrap();
+        let norm = Normalization::from_bounds(vec![0.0; 5], vec![1.0; 5]).unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(8);
+        let mut map = Map::empty(layout, norm, params);
+        let mut checked = 0;
+        for step in 0..6000 {
+            if map.node_count() < 2 || rng.random::<f64>() < 0.3 {
+                let w: Vec<f64> = (0..5).map(|_| rng.random::<f64>()).collect();
+                map.add_node(&w);
+            } else {
+                let n = rng.random_range(0..map.node_count() as u32);
+                let target: Vec<f64> = (0..5).map(|_| rng.random::<f64>()).collect();
+                map.move_node(n, &target, 0.05);
+            }
+            if map.node_count() >= 2 && step % 3 == 0 {
+                let x: Vec<f64> = (0..5).map(|_| rng.random::<f64>()).collect();
+                assert_eq!(map.two_nearest_eta(&x), reference(&map, &x), "step {step}");
+                checked += 1;
+            }
+        }
+        assert!(map.index.is_some() && map.node_count() > 4 * INDEX_MIN_NODES);
+        assert!(checked > 1000);
+        // Exact ties: a duplicate of node 5's position; the lower id wins.
+        let dup = map.eta[5 * 5..6 * 5].to_vec();
+        let mut w = map.graph.weight(5).to_vec();
+        w[..5].copy_from_slice(&dup);
+        let copy = map.add_node(&w);
+        assert_eq!(map.two_nearest_eta(&dup), (5, copy));
+        assert_eq!(reference(&map, &dup), (5, copy));
     }
 }
