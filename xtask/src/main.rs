@@ -6,6 +6,7 @@ mod generate;
 mod output;
 mod pipeline;
 mod release;
+mod scale;
 
 use anyhow::{Result, bail};
 
@@ -16,6 +17,7 @@ Commands:
   pipeline   the paper's experiments end to end, into target/pipeline (--out DIR)
   generate   `stragen generate` in release, printing rows/s and peak memory (--help)
   fuzz       each fuzz target for --seconds N (cargo-fuzz, nightly)
+  scale      the thousand-fold run: 10^6 samples, train, prune, plan (--help)
   ci         fmt check, clippy (warnings denied), all tests, docs (warnings denied)
   help       this text
 ";
@@ -27,6 +29,7 @@ fn main() -> Result<()> {
         Some("pipeline") => pipeline::run(&args[1..]),
         Some("generate") => generate::run(&args[1..]),
         Some("fuzz") => fuzz::run(&args[1..]),
+        Some("scale") => scale::run(&args[1..]),
         Some("help") | None => {
             print!("{HELP}");
             Ok(())

@@ -6,21 +6,25 @@
 use crate::{GroupId, Layout};
 use std::ops::Range;
 
-/// Squared Euclidean distance of two slices of equal length.
+/// Squared Euclidean distance of two slices of equal length: four independent
+/// accumulators over fixed-size blocks (no bounds checks, vectorizable), then the tail.
 #[inline]
 pub fn squared_distance(a: &[f64], b: &[f64]) -> f64 {
     debug_assert_eq!(a.len(), b.len());
+    let (blocks_a, blocks_b) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (tail_a, tail_b) = (blocks_a.remainder(), blocks_b.remainder());
     let mut acc = [0.0; 4];
-    let chunks = a.len() / 4;
-    for i in 0..chunks {
+    for (x, y) in blocks_a.zip(blocks_b) {
+        let x: &[f64; 4] = x.try_into().expect("blocks of 4");
+        let y: &[f64; 4] = y.try_into().expect("blocks of 4");
         for k in 0..4 {
-            let d = a[4 * i + k] - b[4 * i + k];
+            let d = x[k] - y[k];
             acc[k] += d * d;
         }
     }
     let mut tail = 0.0;
-    for i in 4 * chunks..a.len() {
-        let d = a[i] - b[i];
+    for (x, y) in tail_a.iter().zip(tail_b) {
+        let d = x - y;
         tail += d * d;
     }
     (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail

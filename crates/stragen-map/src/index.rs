@@ -36,15 +36,7 @@ pub(crate) struct EtaIndex {
     built_with: usize,
 }
 
-#[inline]
-pub(crate) fn dist_sq(a: &[f64], b: &[f64]) -> f64 {
-    let mut s = 0.0;
-    for (x, y) in a.iter().zip(b) {
-        let t = x - y;
-        s += t * t;
-    }
-    s
-}
+use stragen_groups::squared_distance as dist_sq;
 
 fn box_dist_sq(lo: &[f64], hi: &[f64], x: &[f64]) -> f64 {
     let mut s = 0.0;
@@ -226,6 +218,13 @@ impl EtaIndex {
 
     /// The two nearest points to `x`, (lower id on equal distances). Needs ≥ 2 points.
     pub(crate) fn two_nearest(&self, eta: &[f64], x: &[f64]) -> (u32, u32) {
+        let (a, b, _) = self.two_nearest_counted(eta, x);
+        (a, b)
+    }
+
+    /// [`EtaIndex::two_nearest`] and the number of points whose distance it computed.
+    pub(crate) fn two_nearest_counted(&self, eta: &[f64], x: &[f64]) -> (u32, u32, usize) {
+        let mut examined = 0;
         let mut best = [(f64::INFINITY, u32::MAX); 2];
         let mut stack: Vec<(f64, u32)> = vec![(0.0, 0)];
         let better = |d: f64, p: u32, than: (f64, u32)| d < than.0 || (d == than.0 && p < than.1);
@@ -235,6 +234,7 @@ impl EtaIndex {
             }
             match &self.nodes[node as usize].kind {
                 Kind::Leaf(points) => {
+                    examined += points.len();
                     for &p in points {
                         let d = dist_sq(self.point(eta, p), x);
                         if better(d, p, best[0]) {
@@ -260,6 +260,19 @@ impl EtaIndex {
                 }
             }
         }
-        (best[0].1, best[1].1)
+        (best[0].1, best[1].1, examined)
+    }
+
+    /// `true` if the tree prunes well on these points: probing the positions of up to 32
+    /// evenly spaced points examines, on average, under a quarter of all points. In
+    /// many effective dimensions a k-d tree prunes little and the plain scan is faster.
+    pub(crate) fn prunes_well(&self, eta: &[f64]) -> bool {
+        let n = eta.len() / self.dim;
+        let probes: Vec<u32> = (0..32).map(|k| (k * n / 32) as u32).collect();
+        let examined: usize = probes
+            .iter()
+            .map(|&p| self.two_nearest_counted(eta, self.point(eta, p)).2)
+            .sum();
+        examined * 4 < probes.len() * n
     }
 }

@@ -51,9 +51,11 @@ pub struct Map {
     pub(crate) rng: RngState,
     pub(crate) stats: TrainStats,
     pub(crate) prune: Option<PruneReport>,
-    /// Best-matching index over `eta`, once the map has [`INDEX_MIN_NODES`] nodes;
-    /// derived state, rebuilt on load.
+    /// Best-matching index over `eta`, from [`INDEX_MIN_NODES`] nodes on and only where
+    /// it prunes well; derived state, rebuilt on load.
     pub(crate) index: Option<EtaIndex>,
+    /// Node count at which the index is next (re)built.
+    pub(crate) index_next_build: usize,
 }
 
 /// Below this many nodes the plain scan is faster than the index.
@@ -74,6 +76,7 @@ impl Map {
             stats: TrainStats::default(),
             prune: None,
             index: None,
+            index_next_build: INDEX_MIN_NODES,
         }
     }
 
@@ -82,14 +85,26 @@ impl Map {
         let id = self.graph.add_node(w);
         let n = self.graph.len();
         match &mut self.index {
-            // Rebuilt whenever the map has doubled, so the tree stays balanced.
             Some(index) if n <= 2 * index.built_with() => index.insert(&self.eta, id),
-            _ if n >= INDEX_MIN_NODES => {
-                self.index = Some(EtaIndex::build(&self.eta, self.eta_range.len()))
-            }
+            // Built at INDEX_MIN_NODES and again whenever the map has doubled.
+            _ if n >= self.index_next_build => self.build_index(),
             _ => {}
         }
         id
+    }
+
+    /// (Re)builds the index, keeping it only if it prunes well on these nodes; the next
+    /// attempt comes when the map has doubled.
+    fn build_index(&mut self) {
+        let n = self.graph.len();
+        self.index_next_build = (2 * n).max(INDEX_MIN_NODES);
+        self.index = None;
+        if n >= INDEX_MIN_NODES {
+            let index = EtaIndex::build(&self.eta, self.eta_range.len());
+            if index.prunes_well(&self.eta) {
+                self.index = Some(index);
+            }
+        }
     }
 
     /// Moves node `n` towards `xi` by `rate`, every group.
@@ -113,8 +128,7 @@ impl Map {
             let w = &self.graph.weight(n)[self.eta_range.clone()];
             self.eta.extend_from_slice(w);
         }
-        self.index = (self.graph.len() >= INDEX_MIN_NODES)
-            .then(|| EtaIndex::build(&self.eta, self.eta_range.len()));
+        self.build_index();
     }
 
     /// Distance on η between two nodes.
@@ -125,9 +139,8 @@ impl Map {
     }
 
     /// The best and second-best matching nodes of `x` (its η part, `D_η` values), by the
-    /// index once the map is large enough, else by an exact scan of the contiguous η
-    /// buffer that abandons a node as soon as its partial squared distance reaches the
-    /// second best so far. Either way ties go to the lower id. Needs at least two nodes.
+    /// index where it prunes well, else by an exact scan of the contiguous η buffer.
+    /// Both use one distance kernel, and ties go to the lower id. Needs two nodes.
     pub(crate) fn two_nearest_eta(&self, x: &[f64]) -> (u32, u32) {
         match &self.index {
             Some(index) => index.two_nearest(&self.eta, x),
@@ -141,21 +154,14 @@ impl Map {
         let (mut b1, mut b2) = (f64::INFINITY, f64::INFINITY);
         let (mut s1, mut s2) = (0, 0);
         for (n, w) in self.eta.chunks_exact(d).enumerate() {
-            let mut dist = 0.0;
-            for (block_w, block_x) in w.chunks(4).zip(x.chunks(4)) {
-                for (a, b) in block_w.iter().zip(block_x) {
-                    let t = a - b;
-                    dist += t * t;
+            let dist = squared_distance(w, x);
+            if dist < b2 {
+                if dist < b1 {
+                    (b2, s2) = (b1, s1);
+                    (b1, s1) = (dist, n as u32);
+                } else {
+                    (b2, s2) = (dist, n as u32);
                 }
-                if dist >= b2 {
-                    break;
-                }
-            }
-            if dist < b1 {
-                (b2, s2) = (b1, s1);
-                (b1, s1) = (dist, n as u32);
-            } else if dist < b2 {
-                (b2, s2) = (dist, n as u32);
             }
         }
         (s1, s2)
@@ -303,7 +309,7 @@ mod tests {
     use rand::{RngExt, SeedableRng};
     use stragen_groups::{Column, GroupSpec, LayoutSpec, SubgroupSpec};
 
-    /// The plain reference: every full distance, lowest id on ties.
+    /// The reference: every distance sorted, lowest id on ties.
     fn reference(map: &Map, x: &[f64]) -> (u32, u32) {
         let d = map.eta_range.len();
         let mut all: Vec<(f64, u32)> = map
@@ -322,7 +328,7 @@ mod tests {
     }
 
     #[test]
-    fn early_exit_search_matches_the_plain_scan() {
+    fn search_matches_the_sorted_reference() {
         let cols = |g: &str, n: usize| SubgroupSpec {
             name: g.into(),
             columns: (0..n)
@@ -359,7 +365,9 @@ mod tests {
                 let x: Vec<f64> = (0..15).map(|_| rng.random::<f64>()).collect();
                 assert_eq!(map.two_nearest_eta(&x), reference(&map, &x));
             }
-            assert_eq!(map.index.is_some(), nodes >= INDEX_MIN_NODES);
+            if nodes < INDEX_MIN_NODES {
+                assert!(map.index.is_none());
+            }
             // A node's own position: itself first.
             let own = map.eta[..15].to_vec();
             assert_eq!(map.two_nearest_eta(&own).0, 0);

@@ -1,0 +1,167 @@
+//! `cargo xtask scale`: the thousand-fold scale run — 10⁶ `workspace` samples, training
+//! with t_max = 3·10⁶, pruning, 100 random queries with both planners — printing a
+//! table of sizes, times and peak memory.
+
+use anyhow::{Context, Result, bail};
+use kanguera_data::{DatasetParams, Mode, POSITIONS, layout};
+use kanguera_model::Hand;
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::time::Instant;
+use stragen_map::{MapParams, PruneOptions, TrainingSet, prune_with_progress, train_with_progress};
+use stragen_plan::{Criterion, DiffusionOptions, Method, PlanError, Planner, Query};
+
+const HELP: &str = "\
+cargo xtask scale [--samples L] [--p P] [--prune-draws I] [--queries Q] [--seed S]
+
+  --samples L       workspace samples                      [1000000]
+  --p P             activity percentage                    [0.15]
+  --prune-draws I   Motor Babbling draws of pruning        [L]
+  --queries Q       random start/target pairs planned      [100]
+  --seed S          seed of the data and the map           [0]
+";
+
+fn percentile(sorted: &[f64], q: f64) -> f64 {
+    if sorted.is_empty() {
+        return f64::NAN;
+    }
+    let k = ((sorted.len() - 1) as f64 * q).round() as usize;
+    sorted[k]
+}
+
+fn peak_rss_mib() -> String {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("VmHWM:"))
+                .and_then(|l| l.split_whitespace().nth(1)?.parse::<f64>().ok())
+        })
+        .map_or_else(
+            || "unknown".to_owned(),
+            |kib| format!("{:.0} MiB", kib / 1024.0),
+        )
+}
+
+pub(crate) fn run(args: &[String]) -> Result<()> {
+    if args.iter().any(|a| a == "--help" || a == "-h") {
+        print!("{HELP}");
+        return Ok(());
+    }
+    if let Some(done) = crate::release::rerun_in_release("scale", args) {
+        return done;
+    }
+    let (mut samples, mut p, mut draws, mut queries, mut seed) =
+        (1_000_000u64, 0.15, None, 100usize, 0u64);
+    let mut it = args.iter();
+    while let Some(arg) = it.next() {
+        let mut value = || it.next().with_context(|| format!("{arg} needs a value"));
+        match arg.as_str() {
+            "--samples" => samples = value()?.parse()?,
+            "--p" => p = value()?.parse()?,
+            "--prune-draws" => draws = Some(value()?.parse()?),
+            "--queries" => queries = value()?.parse()?,
+            "--seed" => seed = value()?.parse()?,
+            other => bail!("unknown option `{other}`\n\n{HELP}"),
+        }
+    }
+    let started = Instant::now();
+    let hand = Hand::kanguera();
+    let data = DatasetParams::new(Mode::Workspace, samples)
+        .with_seed(seed)
+        .check(&hand)?;
+    let mut rows = Vec::with_capacity(samples as usize * kanguera_data::DIM);
+    for row in data.rows() {
+        rows.extend_from_slice(&row);
+    }
+    let generate_s = started.elapsed().as_secs_f64();
+    let set = TrainingSet::new(layout(), rows)?;
+    let params = MapParams::default()
+        .with_p(p)
+        .with_seed(seed)
+        .with_iterations(draws.unwrap_or(samples))
+        .check(set.layout(), set.len())?;
+    println!(
+        "training: L = {samples}, t_max = {}, P = {p}",
+        params.t_max()
+    );
+    let t0 = Instant::now();
+    let mut map = train_with_progress(&set, &params, |t| {
+        if t % 500_000 == 0 {
+            println!("    t = {t}");
+        }
+    })?;
+    let train_s = t0.elapsed().as_secs_f64();
+    let (trained_nodes, trained_edges) = (map.node_count(), map.edge_count());
+    let t0 = Instant::now();
+    let options = PruneOptions::of(&map);
+    let report = prune_with_progress(&mut map, &set, options, |_| {})?;
+    let prune_s = t0.elapsed().as_secs_f64();
+
+    let planner = Planner::new(&map)?;
+    let l = set.layout().clone();
+    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5ca1e);
+    let norm = map.normalization().clone();
+    let mut physical = vec![0.0; l.dim()];
+    let mut pick = |rng: &mut ChaCha8Rng| -> Result<Query> {
+        let row = set.row(rng.random_range(0..set.len()));
+        norm.denormalize_row(row, &mut physical);
+        Ok(Query::full(&l, &physical)?)
+    };
+    let pairs: Vec<(Query, Query)> = (0..queries)
+        .map(|_| Ok((pick(&mut rng)?, pick(&mut rng)?)))
+        .collect::<Result<_>>()?;
+    let methods = [
+        ("diffusion", Method::Diffusion(DiffusionOptions::default())),
+        (
+            "optimal (positions)",
+            Method::Optimal(Criterion::named(&l, POSITIONS)?),
+        ),
+    ];
+    let mut table = Vec::new();
+    for (name, method) in &methods {
+        let mut times = Vec::new();
+        let mut hops = Vec::new();
+        let mut no_route = 0;
+        for (a, b) in &pairs {
+            let t0 = Instant::now();
+            match planner.plan(a, b, method) {
+                Ok(t) => {
+                    times.push(t0.elapsed().as_secs_f64() * 1e3);
+                    hops.push(t.hops as f64);
+                }
+                Err(PlanError::NoRoute { .. }) => no_route += 1,
+                Err(e) => return Err(e.into()),
+            }
+        }
+        times.sort_by(f64::total_cmp);
+        hops.sort_by(f64::total_cmp);
+        table.push(format!(
+            "| {name} | {} | {no_route} | {:.0} | {:.2} | {:.2} |",
+            times.len(),
+            percentile(&hops, 0.5),
+            percentile(&times, 0.5),
+            percentile(&times, 0.99)
+        ));
+    }
+    println!();
+    println!(
+        "| L | nodes trained | edges | nodes pruned | edges | components | generate s | train s | prune s | total s | peak memory |"
+    );
+    println!("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    println!(
+        "| {samples} | {trained_nodes} | {trained_edges} | {} | {} | {} | {generate_s:.2} | {train_s:.2} | {prune_s:.2} | {:.2} | {} |",
+        report.after_isolated.nodes,
+        report.after_isolated.edges,
+        report.after_isolated.components,
+        started.elapsed().as_secs_f64(),
+        peak_rss_mib()
+    );
+    println!();
+    println!("| planner | planned | no route | median hops | median ms | p99 ms |");
+    println!("|---|---:|---:|---:|---:|---:|");
+    for row in table {
+        println!("{row}");
+    }
+    Ok(())
+}
