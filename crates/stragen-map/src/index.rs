@@ -263,15 +263,22 @@ impl EtaIndex {
         (best[0].1, best[1].1, examined)
     }
 
-    /// `true` if the tree prunes well on these points: probing the positions of up to 32
-    /// evenly spaced points examines, on average, under a quarter of all points. In
-    /// many effective dimensions a k-d tree prunes little and the plain scan is faster.
+    /// `true` if the tree prunes well on these points: 32 probes, each halfway between
+    /// two consecutive points (a stand-in for a stimulus near the map, not on a node),
+    /// examine on average under a quarter of all points. In many effective dimensions a
+    /// k-d tree prunes little and the plain scan is faster.
     pub(crate) fn prunes_well(&self, eta: &[f64]) -> bool {
         let n = eta.len() / self.dim;
-        let probes: Vec<u32> = (0..32).map(|k| (k * n / 32) as u32).collect();
+        let probes: Vec<Vec<f64>> = (0..32)
+            .map(|k| {
+                let p = (k * (n - 1) / 32) as u32;
+                let (a, b) = (self.point(eta, p), self.point(eta, p + 1));
+                a.iter().zip(b).map(|(x, y)| 0.5 * (x + y)).collect()
+            })
+            .collect();
         let examined: usize = probes
             .iter()
-            .map(|&p| self.two_nearest_counted(eta, self.point(eta, p)).2)
+            .map(|x| self.two_nearest_counted(eta, x).2)
             .sum();
         examined * 4 < probes.len() * n
     }
