@@ -31,9 +31,16 @@ fn positions_layout() -> Layout {
     .unwrap()
 }
 
-fn random_map(nodes: usize, rng: &mut ChaCha8Rng) -> Map {
+/// A point of a closed curve through the 15-D cube, at parameter s ∈ [0, 1).
+fn curve(s: f64) -> [f64; 15] {
+    std::array::from_fn(|k| {
+        0.5 + 0.4 * (std::f64::consts::TAU * s * (1.0 + k as f64 / 5.0) + k as f64).sin()
+    })
+}
+
+fn map_of(weights: Vec<f64>) -> Map {
     let layout = positions_layout();
-    let weights = (0..nodes * 15).map(|_| rng.random::<f64>()).collect();
+    let nodes = weights.len() / 15;
     let edges: Vec<(u32, u32)> = (0..nodes as u32 - 1).map(|i| (i, i + 1)).collect();
     let norm = Normalization::from_bounds(vec![0.0; 15], vec![1.0; 15]).unwrap();
     let params = MapParams::default().check(&layout, 2).unwrap();
@@ -45,26 +52,42 @@ fn random_map(nodes: usize, rng: &mut ChaCha8Rng) -> Map {
 /// nodes along a curve (like the paper's maps).
 fn bmu(c: &mut Criterion) {
     let mut rng = ChaCha8Rng::seed_from_u64(1);
-    let queries: Vec<[f64; 15]> = (0..64)
-        .map(|_| std::array::from_fn(|_| rng.random()))
-        .collect();
     for nodes in [1_000usize, 10_000, 100_000] {
-        let map = random_map(nodes, &mut rng);
-        for (name, indexed) in [("bmu/brute", false), ("bmu/indexed", true)] {
-            let mut group = c.benchmark_group(name);
-            group.throughput(Throughput::Elements(queries.len() as u64));
-            group.bench_with_input(BenchmarkId::new("cube", nodes), &map, |b, map| {
-                b.iter(|| {
-                    for q in &queries {
-                        black_box(if indexed {
-                            map.best_two(q)
-                        } else {
-                            map.best_two_scan(q)
-                        });
-                    }
-                })
-            });
-            group.finish();
+        let cube = map_of((0..nodes * 15).map(|_| rng.random::<f64>()).collect());
+        let cube_queries: Vec<[f64; 15]> = (0..64)
+            .map(|_| std::array::from_fn(|_| rng.random()))
+            .collect();
+        let on_curve = map_of(
+            (0..nodes)
+                .flat_map(|i| curve(i as f64 / nodes as f64))
+                .collect(),
+        );
+        let curve_queries: Vec<[f64; 15]> = (0..64)
+            .map(|_| {
+                let p = curve(rng.random::<f64>());
+                std::array::from_fn(|k| p[k] + 0.001 * (rng.random::<f64>() - 0.5))
+            })
+            .collect();
+        for (shape, map, queries) in [
+            ("cube", &cube, &cube_queries),
+            ("curve", &on_curve, &curve_queries),
+        ] {
+            for (name, indexed) in [("bmu/brute", false), ("bmu/indexed", true)] {
+                let mut group = c.benchmark_group(format!("{name}/{shape}"));
+                group.throughput(Throughput::Elements(queries.len() as u64));
+                group.bench_with_input(BenchmarkId::from_parameter(nodes), map, |b, map| {
+                    b.iter(|| {
+                        for q in queries.iter() {
+                            black_box(if indexed {
+                                map.best_two(q)
+                            } else {
+                                map.best_two_scan(q)
+                            });
+                        }
+                    })
+                });
+                group.finish();
+            }
         }
     }
 }
