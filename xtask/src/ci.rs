@@ -73,10 +73,12 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         .env("PROPTEST_CASES", "2048");
     step("cargo test --release (PROPTEST_CASES=2048)", props)?;
 
-    // Benchmarks are not run in CI, but they must keep compiling.
+    // Benchmarks are not run in CI, but they must keep compiling and linking. Built
+    // with the test profile, so they reuse what `cargo test` compiled (an optimized
+    // `cargo bench --no-run` would rebuild every dependency, minutes on 2 cores).
     let mut bench = cargo();
-    bench.args(["bench", "--workspace", "--no-run"]);
-    step("cargo bench --no-run", bench)?;
+    bench.args(["build", "--workspace", "--benches"]);
+    step("cargo build --benches", bench)?;
 
     let mut doc = cargo();
     doc.args(["doc", "--workspace", "--no-deps"])

@@ -76,5 +76,41 @@ fn planners(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, planners);
+/// 1000 diffusion queries between random nodes of a 100×100 grid, planned by
+/// `Planner::plan_batch` on a pool of one thread and of two.
+fn batch(c: &mut Criterion) {
+    use stragen_plan::{Method, Planner, Query};
+    let map = grid(100);
+    let planner = Planner::new(&map).unwrap();
+    let layout = map.layout().clone();
+    let mut state = 7u64;
+    let mut next = || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 33) as f64 / (1u64 << 31) as f64
+    };
+    let pairs: Vec<(Query, Query)> = (0..1000)
+        .map(|_| {
+            let a = Query::full(&layout, &[next(), next()]).unwrap();
+            let b = Query::full(&layout, &[next(), next()]).unwrap();
+            (a, b)
+        })
+        .collect();
+    let method = Method::Diffusion(DiffusionOptions::default());
+    let mut group = c.benchmark_group("batch-1000-diffusion");
+    group.sample_size(10);
+    for threads in [1usize, 2] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        group.bench_function(BenchmarkId::new("threads", threads), |b| {
+            b.iter(|| pool.install(|| black_box(planner.plan_batch(&pairs, &method))))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, planners, batch);
 criterion_main!(benches);
