@@ -160,7 +160,8 @@ impl EtaIndex {
 
     /// Point `p` (already appended to `eta`) joins the index.
     pub(crate) fn insert(&mut self, eta: &[f64], p: u32) {
-        let x = self.point(eta, p).to_vec();
+        let dim = self.dim;
+        let x = &eta[p as usize * dim..(p as usize + 1) * dim];
         let mut node = 0;
         while let Kind::Inner {
             axis,
@@ -178,7 +179,7 @@ impl EtaIndex {
         if let Kind::Leaf(points) = &mut self.nodes[node as usize].kind {
             points.push(p);
         }
-        self.widen(node, &x);
+        self.widen(node, x);
         self.split_if_full(eta, node);
     }
 
@@ -212,8 +213,9 @@ impl EtaIndex {
 
     /// Point `p` moved to its current position in `eta`.
     pub(crate) fn moved(&mut self, eta: &[f64], p: u32) {
-        let x = self.point(eta, p).to_vec();
-        self.widen(self.leaf_of[p as usize], &x);
+        let dim = self.dim;
+        let x = &eta[p as usize * dim..(p as usize + 1) * dim];
+        self.widen(self.leaf_of[p as usize], x);
     }
 
     /// The two nearest points to `x`, (lower id on equal distances). Needs ≥ 2 points.
@@ -226,7 +228,10 @@ impl EtaIndex {
     pub(crate) fn two_nearest_counted(&self, eta: &[f64], x: &[f64]) -> (u32, u32, usize) {
         let mut examined = 0;
         let mut best = [(f64::INFINITY, u32::MAX); 2];
-        let mut stack: Vec<(f64, u32)> = vec![(0.0, 0)];
+        // Depth-first: the stack holds at most about one entry per level, so a fixed
+        // array serves (no allocation per query); a degenerate tree spills to the heap.
+        let mut stack = Stack::default();
+        stack.push((0.0, 0));
         let better = |d: f64, p: u32, than: (f64, u32)| d < than.0 || (d == than.0 && p < than.1);
         while let Some((bound, node)) = stack.pop() {
             if bound > best[1].0 {
@@ -281,5 +286,45 @@ impl EtaIndex {
             .map(|x| self.two_nearest_counted(eta, x).2)
             .sum();
         examined * 4 < probes.len() * n
+    }
+}
+
+/// A stack of (box distance, tree node) in a fixed array, spilling to a `Vec` only if a
+/// degenerate tree is deeper than the array.
+struct Stack {
+    inline: [(f64, u32); 64],
+    len: usize,
+    spill: Vec<(f64, u32)>,
+}
+
+impl Default for Stack {
+    fn default() -> Self {
+        Stack {
+            inline: [(0.0, 0); 64],
+            len: 0,
+            spill: Vec::new(),
+        }
+    }
+}
+
+impl Stack {
+    fn push(&mut self, item: (f64, u32)) {
+        if self.len < self.inline.len() {
+            self.inline[self.len] = item;
+            self.len += 1;
+        } else {
+            self.spill.push(item);
+        }
+    }
+
+    fn pop(&mut self) -> Option<(f64, u32)> {
+        if let Some(item) = self.spill.pop() {
+            return Some(item);
+        }
+        if self.len == 0 {
+            return None;
+        }
+        self.len -= 1;
+        Some(self.inline[self.len])
     }
 }
