@@ -11,20 +11,25 @@ use stragen_map::{Map, MapParams, NodeId};
 use stragen_plan::{Criterion as Cost, DiffusionOptions, diffusion_path, optimal_path};
 
 fn grid(side: u32) -> Map {
+    strip(side, side)
+}
+
+/// A `rows` × `cols` grid graph (4-neighbour), node r·cols + c at (r/rows, c/cols).
+fn strip(rows: u32, cols: u32) -> Map {
     let layout = Layout::from_json(
         r#"{"groups": [{"name": "pos", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": ""}, {"name": "y", "unit": ""}]}]}]}"#,
     )
     .unwrap();
-    let id = |r: u32, c: u32| r * side + c;
+    let id = |r: u32, c: u32| r * cols + c;
     let mut weights = Vec::new();
     let mut edges = Vec::new();
-    for r in 0..side {
-        for c in 0..side {
-            weights.extend([r as f64 / side as f64, c as f64 / side as f64]);
-            if c + 1 < side {
+    for r in 0..rows {
+        for c in 0..cols {
+            weights.extend([r as f64 / rows as f64, c as f64 / cols as f64]);
+            if c + 1 < cols {
                 edges.push((id(r, c), id(r, c + 1)));
             }
-            if r + 1 < side {
+            if r + 1 < rows {
                 edges.push((id(r, c), id(r + 1, c)));
             }
         }
@@ -37,18 +42,19 @@ fn grid(side: u32) -> Map {
 fn planners(c: &mut Criterion) {
     let mut group = c.benchmark_group("plan");
     group.sample_size(10);
-    for side in [32u32, 100, 317] {
-        let map = grid(side);
+    // Square grids corner to corner, and a 100 × 1000 strip from the middle of one
+    // short side to the middle of the other (999 hops).
+    for (rows, cols) in [(32u32, 32u32), (100, 100), (317, 317), (100, 1000)] {
+        let map = strip(rows, cols);
         let nodes = map.node_count();
-        // A target about min(2·side − 2, 1000) hops away along the diagonal.
-        let hops = (2 * side - 2).min(1000);
-        let (r, c2) = (
-            (hops / 2).min(side - 1),
-            (hops - (hops / 2).min(side - 1)).min(side - 1),
-        );
-        let (start, target) = (NodeId(0), NodeId(r * side + c2));
+        let (start, target) = if rows == cols {
+            (NodeId(0), NodeId(rows * cols - 1))
+        } else {
+            (NodeId(rows / 2 * cols), NodeId(rows / 2 * cols + cols - 1))
+        };
         let cost = Cost::named(map.layout(), "pos").unwrap();
-        let label = format!("{nodes}-nodes-{}-hops", r + c2);
+        let hops = optimal_path(&map, start, target, &cost).unwrap().0.len() - 1;
+        let label = format!("{nodes}-nodes-{hops}-hops");
         group.bench_function(BenchmarkId::new("diffusion", &label), |b| {
             b.iter(|| {
                 black_box(diffusion_path(&map, start, target, DiffusionOptions::default()).unwrap())

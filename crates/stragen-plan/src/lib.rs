@@ -50,6 +50,43 @@ pub use trajectory::{GroupCost, Trajectory};
 
 use stragen_map::{Map, NodeId};
 
+/// [`PlanError::EmptyMap`] or [`PlanError::UnknownNode`] for the first node that is
+/// not in the map.
+pub(crate) fn unknown_node(map: &Map, nodes: &[NodeId]) -> Option<PlanError> {
+    let count = map.node_count();
+    if count == 0 {
+        return Some(PlanError::EmptyMap);
+    }
+    nodes
+        .iter()
+        .find(|n| n.index() >= count)
+        .map(|&node| PlanError::UnknownNode { node, nodes: count })
+}
+
+/// The [`PlanError::NoRoute`] for two nodes of different components (computed, or
+/// from `components`).
+pub(crate) fn no_route(
+    map: &Map,
+    start: NodeId,
+    target: NodeId,
+    components: Option<&[u32]>,
+) -> PlanError {
+    let owned;
+    let labels = match components {
+        Some(c) => c,
+        None => {
+            owned = map.components().0;
+            &owned
+        }
+    };
+    PlanError::NoRoute {
+        start,
+        target,
+        start_component: labels[start.index()],
+        target_component: labels[target.index()],
+    }
+}
+
 /// Checks that both nodes exist and share a component (computed, or from `components`).
 pub(crate) fn check_route(
     map: &Map,
@@ -57,14 +94,8 @@ pub(crate) fn check_route(
     target: NodeId,
     components: Option<&[u32]>,
 ) -> Result<(), PlanError> {
-    let nodes = map.node_count();
-    if nodes == 0 {
-        return Err(PlanError::EmptyMap);
-    }
-    for node in [start, target] {
-        if node.index() >= nodes {
-            return Err(PlanError::UnknownNode { node, nodes });
-        }
+    if let Some(e) = unknown_node(map, &[start, target]) {
+        return Err(e);
     }
     let owned;
     let labels = match components {
@@ -74,14 +105,8 @@ pub(crate) fn check_route(
             &owned
         }
     };
-    let (a, b) = (labels[start.index()], labels[target.index()]);
-    if a != b {
-        return Err(PlanError::NoRoute {
-            start,
-            target,
-            start_component: a,
-            target_component: b,
-        });
+    if labels[start.index()] != labels[target.index()] {
+        return Err(no_route(map, start, target, Some(labels)));
     }
     Ok(())
 }
