@@ -2,7 +2,7 @@
 
 use crate::graph::Graph;
 use crate::map::RngState;
-use crate::{Map, MapError, MotorBabbling, NodeId, TrainingSet};
+use crate::{Map, MapError, NodeId, TrainingSet};
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
 
@@ -130,29 +130,104 @@ pub fn prune_with_progress(
         return Err(crate::ParamError::PruneIterations(0).into());
     }
     let mut rng = map.rng.rng();
-    let eta = map.eta_range.clone();
-    let mut babbling = MotorBabbling::new(data.len(), map.params().given().q);
     let mut used_nodes = vec![false; map.node_count()];
     let mut used_edges = HashSet::new();
-    for draw in 1..=options.iterations {
-        if draw % 1024 == 0 {
-            progress(draw);
-        }
-        let i = babbling.next(&mut rng, data, eta.clone());
-        let (s1, s2) = map.two_nearest_eta(&data.row(i)[eta.clone()]);
-        used_nodes[s1 as usize] = true;
-        if map.graph.has_edge(s1, s2) {
-            used_edges.insert((s1.min(s2), s1.max(s2)));
-        }
-    }
+    crate::babbling::clean_winners(
+        map,
+        data,
+        &mut rng,
+        options.iterations,
+        |draw, _, s1, s2| {
+            if draw % 1024 == 0 {
+                progress(draw);
+            }
+            used_nodes[s1 as usize] = true;
+            if map.graph.has_edge(s1, s2) {
+                used_edges.insert((s1.min(s2), s1.max(s2)));
+            }
+        },
+    );
     progress(options.iterations);
     map.rng = RngState::of(&rng);
+    Ok(apply(map, &used_nodes, &used_edges, options))
+}
+
+/// Pruning steps 2 and 3 with the usage given instead of drawn: for usage measured
+/// elsewhere (recorded trajectories, another data set), and for timing the graph part
+/// on its own. `used_edges` may list an edge in either direction, and more than once.
+///
+/// # Arguments
+/// * `map` — the map; its nodes are renumbered (see [`NodeId`]).
+/// * `used_nodes` — one flag per node.
+/// * `used_edges` — edges of the map that count as used.
+/// * `preserve_connectivity` — as in [`PruneOptions`].
+///
+/// # Returns
+/// The report (with `options.iterations` = 0: no draws), also kept in the map;
+/// [`MapError::DimensionMismatch`] if `used_nodes` is not one flag per node,
+/// [`MapError::UnknownEdge`] for a pair that is not an edge.
+///
+/// # Complexity
+/// O(E log E + N) without preservation (a sort, then near-linear union-find and
+/// deletions).
+///
+/// # Example
+/// ```
+/// # use stragen_groups::{Layout, Normalization};
+/// # use stragen_map::{Map, MapParams, NodeId, prune_used};
+/// # let layout = Layout::from_json(r#"{"groups": [{"name": "p", "subgroups": [
+/// #   {"name": "a", "columns": [{"name": "x", "unit": ""}]}]}]}"#).unwrap();
+/// # let norm = Normalization::from_bounds(vec![0.0], vec![1.0]).unwrap();
+/// # let params = MapParams::default().check(&layout, 2).unwrap();
+/// // A triangle 0–1–2 with node 3 hanging off 2; 3 was never used.
+/// let weights = vec![0.0, 0.1, 0.2, 0.3];
+/// let mut map = Map::from_parts(layout, norm, params, weights, &[(0, 1), (1, 2), (0, 2), (2, 3)]).unwrap();
+/// let used = [true, true, true, false];
+/// let report = prune_used(&mut map, &used, &[(NodeId(0), NodeId(1))], false).unwrap();
+/// // The longest unused edge of the triangle, 0–2, goes; node 3 goes.
+/// assert_eq!((map.node_count(), map.edge_count()), (3, 2));
+/// assert_eq!(report.after_edges.edges, 3);
+/// ```
+pub fn prune_used(
+    map: &mut Map,
+    used_nodes: &[bool],
+    used_edges: &[(NodeId, NodeId)],
+    preserve_connectivity: bool,
+) -> Result<PruneReport, MapError> {
+    if used_nodes.len() != map.node_count() {
+        return Err(MapError::DimensionMismatch {
+            what: "the used-node flags",
+            expected: map.node_count(),
+            got: used_nodes.len(),
+        });
+    }
+    let mut set = HashSet::with_capacity(used_edges.len());
+    for &(a, b) in used_edges {
+        if a.index() >= map.node_count() || b.index() >= map.node_count() || !map.has_edge(a, b) {
+            return Err(MapError::UnknownEdge { a, b });
+        }
+        set.insert((a.0.min(b.0), a.0.max(b.0)));
+    }
+    let options = PruneOptions {
+        iterations: 0,
+        preserve_connectivity,
+    };
+    Ok(apply(map, used_nodes, &set, options))
+}
+
+/// Steps 2 and 3 on the map, keeping the report in it.
+fn apply(
+    map: &mut Map,
+    used_nodes: &[bool],
+    used_edges: &HashSet<(u32, u32)>,
+    options: PruneOptions,
+) -> PruneReport {
     let lengths = |a: u32, b: u32| map.eta_distance(a, b);
     let mut graph = map.graph.clone();
     let mut report = prune_graph(
         &mut graph,
-        &used_nodes,
-        &used_edges,
+        used_nodes,
+        used_edges,
         lengths,
         options.preserve_connectivity,
     );
@@ -160,7 +235,7 @@ pub fn prune_with_progress(
     map.graph = graph;
     map.rebuild_eta();
     map.prune = Some(report.clone());
-    Ok(report)
+    report
 }
 
 /// Steps 2 and 3 on a graph with given used sets; `length` measures an edge.
@@ -182,7 +257,9 @@ pub(crate) fn prune_graph(
         .filter(|e| !used_edges.contains(e))
         .map(|(a, b)| (length(a, b), a, b))
         .collect();
-    unused.sort_by(|x, y| x.0.total_cmp(&y.0).then((x.1, x.2).cmp(&(y.1, y.2))));
+    // Keeping in ascending (length, higher pair first) order is deleting in the
+    // spec's order, reversed: longest first, ties the lower pair first.
+    unused.sort_by(|x, y| x.0.total_cmp(&y.0).then((y.1, y.2).cmp(&(x.1, x.2))));
     for &(_, a, b) in &unused {
         if !sets.union(a, b) {
             graph.remove_edge(a, b);
@@ -416,7 +493,7 @@ mod tests {
             let mut sets = UnionFind::new(n);
             for &(a, b) in &used_edges { sets.union(a, b); }
             let mut unused: Vec<_> = g0.edges().filter(|e| !used_edges.contains(e)).map(|(a, b)| (length(a, b), a, b)).collect();
-            unused.sort_by(|x, y| x.0.total_cmp(&y.0).then((x.1, x.2).cmp(&(y.1, y.2))));
+            unused.sort_by(|x, y| x.0.total_cmp(&y.0).then((y.1, y.2).cmp(&(x.1, x.2))));
             for &(_, a, b) in &unused { if !sets.union(a, b) { g2.remove_edge(a, b); } }
             prop_assert!(same_partition(&g0.components().0, &g2.components().0));
             for e in g0.edges() {
@@ -521,9 +598,10 @@ mod tests {
         let len = |a: u32, b: u32| if (a, b) == (0, 2) { 5.0 } else { 1.0 };
         prune_graph(&mut g, &[true; 3], &HashSet::new(), len, false);
         assert!(g.has_edge(0, 1) && g.has_edge(1, 2) && !g.has_edge(0, 2));
-        // Ties: the lower pair of ids is kept first, so (1, 2) goes.
+        // Ties: the lower pair of ids is deleted first, so (0, 1) goes and the other
+        // two are then needed.
         let mut g = g0.clone();
         prune_graph(&mut g, &[true; 3], &HashSet::new(), |_, _| 1.0, false);
-        assert!(g.has_edge(0, 1) && g.has_edge(0, 2) && !g.has_edge(1, 2));
+        assert!(!g.has_edge(0, 1) && g.has_edge(0, 2) && g.has_edge(1, 2));
     }
 }
