@@ -26,6 +26,7 @@
 //! ```
 
 mod activity;
+mod blocked;
 mod distance;
 pub mod fsio;
 mod layout;
@@ -33,6 +34,7 @@ mod normalize;
 pub mod table;
 
 pub use activity::ActivityThresholds;
+pub use blocked::{BlockedPoints, TwoNearest};
 pub use distance::{GroupSet, distance, squared_distance};
 pub use layout::{
     Column, Group, GroupId, GroupSpec, Layout, LayoutError, LayoutSpec, Subgroup, SubgroupSpec,

@@ -1,0 +1,514 @@
+//! Points of one group stored for nearest-neighbour scans.
+//!
+//! A scan is a filter and a check. The filter runs over a single-precision copy kept
+//! in blocks of sixteen points, dimension-major, so one pass computes sixteen
+//! distances with vector instructions (AVX-512 or AVX2 when the CPU has them, chosen
+//! at run time) and reads half the memory of doubles. Its distances are off by at
+//! most a bound E derived from the largest coordinate (see [`BlockedPoints::slack`]),
+//! so every point that can be among the exact two nearest lies within 2E of the
+//! filter's second best; those few candidates are then measured exactly with
+//! [`squared_distance`] on the double-precision points. The answer is therefore
+//! that of a plain scan with [`squared_distance`], bit for bit and ties included, on
+//! every CPU.
+
+use crate::squared_distance;
+use multiversion::multiversion;
+
+/// Points per single-precision block.
+const LANES: usize = 16;
+
+/// Scans over at least this many points are split over the rayon pool.
+const PARALLEL_POINTS: usize = 4096;
+
+/// Candidates held before the list is compacted.
+const CANDIDATES: usize = 256;
+
+/// The two points nearest a query: ids and squared distances, nearest first; ties go
+/// to the lower id.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TwoNearest {
+    /// Nearest point.
+    pub first: u32,
+    /// Its squared distance.
+    pub first_sq: f64,
+    /// Second-nearest point.
+    pub second: u32,
+    /// Its squared distance.
+    pub second_sq: f64,
+}
+
+impl TwoNearest {
+    const NONE: TwoNearest = TwoNearest {
+        first: u32::MAX,
+        first_sq: f64::INFINITY,
+        second: u32::MAX,
+        second_sq: f64::INFINITY,
+    };
+
+    /// Offers a point; points must come in increasing id order for ties to go to the
+    /// lower id.
+    #[inline]
+    fn offer(&mut self, id: u32, sq: f64) {
+        if sq < self.second_sq {
+            if sq < self.first_sq {
+                (self.second, self.second_sq) = (self.first, self.first_sq);
+                (self.first, self.first_sq) = (id, sq);
+            } else {
+                (self.second, self.second_sq) = (id, sq);
+            }
+        }
+    }
+
+    /// The two nearest of `self` (lower ids) and `later` (higher ids).
+    fn merge(mut self, later: TwoNearest) -> TwoNearest {
+        for (id, sq) in [
+            (later.first, later.first_sq),
+            (later.second, later.second_sq),
+        ] {
+            if id != u32::MAX {
+                self.offer(id, sq);
+            }
+        }
+        self
+    }
+}
+
+/// A growable set of points of dimension `dim`, ids 0, 1, 2, … in insertion order.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct BlockedPoints {
+    dim: usize,
+    len: usize,
+    /// The points, contiguous, in double precision: the exact side.
+    exact: Vec<f64>,
+    /// Block b holds points b·LANES.. : value d of lane l at `b·dim4·LANES + d·LANES +
+    /// l`, rounded to f32, with the dimension padded with zeros to dim4, a multiple of
+    /// four. Unused lanes hold +∞, whose distance is +∞.
+    coarse: Vec<f32>,
+    /// The largest |coordinate| ever stored (an upper bound after moves).
+    max_abs: f64,
+}
+
+impl BlockedPoints {
+    /// An empty set of points of dimension `dim`.
+    pub fn new(dim: usize) -> BlockedPoints {
+        BlockedPoints {
+            dim,
+            ..BlockedPoints::default()
+        }
+    }
+
+    /// Number of points.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// `true` without points.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Dimension of the points.
+    pub fn dim(&self) -> usize {
+        self.dim
+    }
+
+    /// The dimension padded to a multiple of four.
+    fn dim4(&self) -> usize {
+        self.dim.div_ceil(4) * 4
+    }
+
+    /// Point `id`.
+    pub fn point(&self, id: usize) -> &[f64] {
+        &self.exact[id * self.dim..(id + 1) * self.dim]
+    }
+
+    /// Removes every point.
+    pub fn clear(&mut self) {
+        self.len = 0;
+        self.exact.clear();
+        self.coarse.clear();
+        self.max_abs = 0.0;
+    }
+
+    /// Appends a point; its id is the previous [`len`](Self::len).
+    ///
+    /// # Panics
+    /// If `p` is not `dim` long.
+    pub fn push(&mut self, p: &[f64]) {
+        assert_eq!(p.len(), self.dim, "a point of dimension {}", self.dim);
+        if self.len.is_multiple_of(LANES) {
+            let start = self.coarse.len();
+            self.coarse
+                .resize(start + self.dim4() * LANES, f32::INFINITY);
+            // Padding dimensions are zero in every lane, so they add nothing.
+            self.coarse[start + self.dim * LANES..].fill(0.0);
+        }
+        self.exact.extend_from_slice(p);
+        self.len += 1;
+        self.set(self.len - 1, p);
+    }
+
+    /// Overwrites point `id`.
+    ///
+    /// # Panics
+    /// If `id` is out of range or `p` is not `dim` long.
+    pub fn set(&mut self, id: usize, p: &[f64]) {
+        assert!(id < self.len, "point {id} of {}", self.len);
+        assert_eq!(p.len(), self.dim, "a point of dimension {}", self.dim);
+        self.exact[id * self.dim..(id + 1) * self.dim].copy_from_slice(p);
+        let base = id / LANES * self.dim4() * LANES + id % LANES;
+        for (d, &v) in p.iter().enumerate() {
+            self.coarse[base + d * LANES] = v as f32;
+            self.max_abs = self.max_abs.max(v.abs());
+        }
+    }
+
+    /// E, the bound on |single-precision filter distance − exact kernel distance|
+    /// for a query whose largest |coordinate| is `query_abs`; `None` when single
+    /// precision could overflow (then scans are exact scans of the doubles).
+    ///
+    /// With M the largest |coordinate| and u = 2⁻²⁴: rounding both coordinates and
+    /// their difference errs by at most 4.01·u·M, the square by 20.3·u·M², and the
+    /// D-term sum by D·u·4.04·D·M²; the double-precision kernel's own error is the same
+    /// with u = 2⁻⁵³. One percent is added on top.
+    pub fn slack(&self, query_abs: f64) -> Option<f64> {
+        let m = self.max_abs.max(query_abs);
+        let d = self.dim as f64;
+        let per_distance = |u: f64| (20.3 * d + 4.04 * d * d) * u * m * m;
+        let e = 1.01 * (per_distance(f32::EPSILON as f64 / 2.0) + per_distance(f64::EPSILON / 2.0));
+        // Squared distances up to 4·D·M² must stay far inside f32's range.
+        (e.is_finite() && 4.0 * d * m * m < 1e30).then_some(e)
+    }
+
+    /// The two points nearest `x` by squared Euclidean distance (ties: lower id), on
+    /// the calling thread; distances as [`squared_distance`] gives them.
+    ///
+    /// # Complexity
+    /// O(N·dim) single-precision work plus O(dim) per candidate; no allocation.
+    ///
+    /// # Panics
+    /// If `x` is not `dim` long.
+    ///
+    /// # Example
+    /// ```
+    /// use stragen_groups::BlockedPoints;
+    /// let mut points = BlockedPoints::new(2);
+    /// for p in [[0.0, 0.0], [1.0, 0.0], [0.0, 2.0]] {
+    ///     points.push(&p);
+    /// }
+    /// let near = points.two_nearest(&[0.9, 0.1]);
+    /// assert_eq!((near.first, near.second), (1, 0));
+    /// assert_eq!(near.first_sq, stragen_groups::squared_distance(&[1.0, 0.0], &[0.9, 0.1]));
+    /// ```
+    pub fn two_nearest(&self, x: &[f64]) -> TwoNearest {
+        assert_eq!(x.len(), self.dim, "a query of dimension {}", self.dim);
+        self.scan_range(x, 0, self.len.div_ceil(LANES))
+    }
+
+    /// [`two_nearest`](Self::two_nearest), split over the rayon pool when the set is
+    /// large; the same answer.
+    pub fn two_nearest_parallel(&self, x: &[f64]) -> TwoNearest {
+        assert_eq!(x.len(), self.dim, "a query of dimension {}", self.dim);
+        let blocks = self.len.div_ceil(LANES);
+        if self.len < PARALLEL_POINTS || rayon::current_num_threads() < 2 {
+            return self.scan_range(x, 0, blocks);
+        }
+        let mid = blocks / 2;
+        let (a, b) = rayon::join(
+            || self.scan_range(x, 0, mid),
+            || self.scan_range(x, mid, blocks),
+        );
+        a.merge(b)
+    }
+
+    /// The exact two nearest among blocks `lo..hi`.
+    fn scan_range(&self, x: &[f64], lo: usize, hi: usize) -> TwoNearest {
+        let (first, end) = (lo * LANES, (hi * LANES).min(self.len));
+        let query_abs = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let exact = |ids: &mut dyn Iterator<Item = usize>| {
+            let mut best = TwoNearest::NONE;
+            for i in ids {
+                best.offer(i as u32, squared_distance(self.point(i), x));
+            }
+            best
+        };
+        let Some(slack) = self.slack(query_abs).map(|e| 2.0 * e) else {
+            return exact(&mut (first..end));
+        };
+        let mut xf = [0.0f32; 64];
+        let dim4 = self.dim4();
+        if dim4 > xf.len() {
+            return exact(&mut (first..end));
+        }
+        for (f, &v) in xf.iter_mut().zip(x) {
+            *f = v as f32;
+        }
+        let block = dim4 * LANES;
+        let mut found = Candidates::default();
+        filter(
+            &self.coarse[lo * block..hi * block],
+            first,
+            &xf[..dim4],
+            slack,
+            &mut found,
+        );
+        if found.overflowed {
+            return exact(&mut (first..end));
+        }
+        let bound = found.second + slack;
+        exact(
+            &mut found.ids[..found.len]
+                .iter()
+                .zip(&found.approx)
+                .filter(|&(&i, &a)| f64::from(a) <= bound && (i as usize) < end)
+                .map(|(&i, _)| i as usize),
+        )
+    }
+}
+
+/// The filter's candidates: points whose single-precision distance was within the
+/// slack of the running second best when they were seen, in increasing id order.
+struct Candidates {
+    ids: [u32; CANDIDATES],
+    approx: [f32; CANDIDATES],
+    len: usize,
+    /// The running smallest and second-smallest filter distances.
+    first: f64,
+    second: f64,
+    overflowed: bool,
+}
+
+impl Default for Candidates {
+    fn default() -> Candidates {
+        Candidates {
+            ids: [0; CANDIDATES],
+            approx: [0.0; CANDIDATES],
+            len: 0,
+            first: f64::INFINITY,
+            second: f64::INFINITY,
+            overflowed: false,
+        }
+    }
+}
+
+impl Candidates {
+    #[inline]
+    fn push(&mut self, id: u32, a: f32, slack: f64) {
+        let a64 = f64::from(a);
+        if a64 < self.second {
+            if a64 < self.first {
+                (self.second, self.first) = (self.first, a64);
+            } else {
+                self.second = a64;
+            }
+        }
+        if self.len == CANDIDATES {
+            // Drop those the second best has since left behind.
+            let bound = self.second + slack;
+            let mut kept = 0;
+            for k in 0..self.len {
+                if f64::from(self.approx[k]) <= bound {
+                    (self.ids[kept], self.approx[kept]) = (self.ids[k], self.approx[k]);
+                    kept += 1;
+                }
+            }
+            self.len = kept;
+            if kept == CANDIDATES {
+                self.overflowed = true;
+                return;
+            }
+        }
+        self.ids[self.len] = id;
+        self.approx[self.len] = a;
+        self.len += 1;
+    }
+}
+
+/// The single-precision pass over whole blocks; `first` is the id of the first lane.
+///
+/// Written over fixed-width rows so that LLVM vectorizes across the sixteen lanes
+/// (AVX-512 measured no faster than AVX2 here).
+#[multiversion(targets("x86_64+avx2+fma", "aarch64+neon"))]
+fn filter(data: &[f32], first: usize, x: &[f32], slack: f64, found: &mut Candidates) {
+    // `x` and the blocks have the padded dimension, a multiple of four.
+    // Fused multiply-adds where the clone has them (a software fma elsewhere would be
+    // slow); the filter's error bound holds either way.
+    let fma = multiversion::target::target_cfg_f!(target_feature = "fma");
+    for (b, block) in data.chunks_exact(x.len() * LANES).enumerate() {
+        let (mut a0, mut a1, mut a2, mut a3) = (
+            [0.0f32; LANES],
+            [0.0f32; LANES],
+            [0.0f32; LANES],
+            [0.0f32; LANES],
+        );
+        for (rows, xq) in block.chunks_exact(4 * LANES).zip(x.chunks_exact(4)) {
+            let row = |k: usize| -> &[f32; LANES] {
+                rows[k * LANES..(k + 1) * LANES]
+                    .try_into()
+                    .expect("a row of LANES")
+            };
+            let (r0, r1, r2, r3) = (row(0), row(1), row(2), row(3));
+            let (x0, x1, x2, x3) = (xq[0], xq[1], xq[2], xq[3]);
+            for l in 0..LANES {
+                let (t0, t1, t2, t3) = (r0[l] - x0, r1[l] - x1, r2[l] - x2, r3[l] - x3);
+                if fma {
+                    a0[l] = t0.mul_add(t0, a0[l]);
+                    a1[l] = t1.mul_add(t1, a1[l]);
+                    a2[l] = t2.mul_add(t2, a2[l]);
+                    a3[l] = t3.mul_add(t3, a3[l]);
+                } else {
+                    a0[l] += t0 * t0;
+                    a1[l] += t1 * t1;
+                    a2[l] += t2 * t2;
+                    a3[l] += t3 * t3;
+                }
+            }
+        }
+        let mut sq = [0.0f32; LANES];
+        for l in 0..LANES {
+            sq[l] = (a0[l] + a1[l]) + (a2[l] + a3[l]);
+        }
+        // One vector compare against the bound, rounded up to f32 so that no lane
+        // within the f64 bound is missed.
+        let bound = found.second + slack;
+        let mut b32 = bound as f32;
+        if f64::from(b32) < bound {
+            b32 = b32.next_up();
+        }
+        let mut mask = 0u32;
+        for (l, &a) in sq.iter().enumerate() {
+            mask |= u32::from(a <= b32) << l;
+        }
+        while mask != 0 {
+            let l = mask.trailing_zeros() as usize;
+            mask &= mask - 1;
+            if f64::from(sq[l]) <= found.second + slack {
+                found.push((first + b * LANES + l) as u32, sq[l], slack);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::squared_distance;
+    use proptest::prelude::*;
+
+    fn reference(points: &[Vec<f64>], x: &[f64]) -> TwoNearest {
+        let mut best = TwoNearest::NONE;
+        for (i, p) in points.iter().enumerate() {
+            best.offer(i as u32, squared_distance(p, x));
+        }
+        best
+    }
+
+    proptest! {
+        /// Same ids and bit-identical distances as the plain kernel, every dimension
+        /// (whole quads and tails), every count (partial blocks), ties included.
+        #[test]
+        fn agrees_with_the_plain_kernel(
+            dim in 1usize..20,
+            n in 2usize..70,
+            seed in any::<u64>(),
+            coarse in any::<bool>(),
+        ) {
+            let mut s = seed;
+            let mut next = || {
+                s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                let v = (s >> 11) as f64 / (1u64 << 53) as f64;
+                // Coarse values make ties common.
+                if coarse { (v * 4.0).floor() / 4.0 } else { v }
+            };
+            let points: Vec<Vec<f64>> = (0..n).map(|_| (0..dim).map(|_| next()).collect()).collect();
+            let mut blocked = BlockedPoints::new(dim);
+            for p in &points {
+                blocked.push(p);
+            }
+            for _ in 0..8 {
+                let x: Vec<f64> = (0..dim).map(|_| next()).collect();
+                let expected = reference(&points, &x);
+                let got = blocked.two_nearest(&x);
+                prop_assert_eq!(got, expected);
+                prop_assert_eq!(got.first_sq.to_bits(), expected.first_sq.to_bits());
+            }
+        }
+    }
+
+    #[test]
+    fn many_equal_points_overflow_the_candidates_and_stay_exact() {
+        let mut blocked = BlockedPoints::new(3);
+        let mut points = Vec::new();
+        for i in 0..3 * CANDIDATES {
+            // All at one distance from the query but the last two, which are nearer.
+            let p = if i >= 3 * CANDIDATES - 2 {
+                vec![0.1, 0.0, 0.0]
+            } else {
+                vec![1.0, 0.0, 0.0]
+            };
+            blocked.push(&p);
+            points.push(p);
+        }
+        let x = [0.0, 0.0, 0.0];
+        assert_eq!(blocked.two_nearest(&x), reference(&points, &x));
+        // Only equal points: the two lowest ids.
+        let mut same = BlockedPoints::new(3);
+        for _ in 0..2 * CANDIDATES {
+            same.push(&[0.5, 0.5, 0.5]);
+        }
+        let t = same.two_nearest(&x);
+        assert_eq!((t.first, t.second), (0, 1));
+    }
+
+    #[test]
+    fn huge_coordinates_fall_back_to_the_exact_scan() {
+        let points: Vec<Vec<f64>> = (0..40).map(|i| vec![1e20 * f64::from(i), -3e19]).collect();
+        let mut blocked = BlockedPoints::new(2);
+        for p in &points {
+            blocked.push(p);
+        }
+        assert!(blocked.slack(0.0).is_none());
+        let x = [2.6e21, 0.0];
+        assert_eq!(blocked.two_nearest(&x), reference(&points, &x));
+        // Ordinary coordinates give a small bound.
+        let mut unit = BlockedPoints::new(15);
+        unit.push(&[1.0; 15]);
+        let e = unit.slack(1.0).unwrap();
+        assert!(e > 0.0 && e < 1e-4, "{e}");
+    }
+
+    #[test]
+    fn parallel_scan_and_moved_points_agree() {
+        let dim = 15;
+        let n = 3 * PARALLEL_POINTS + 5;
+        let mut s = 9u64;
+        let mut next = || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((s >> 11) as f64 / (1u64 << 53) as f64 * 8.0).floor() / 8.0
+        };
+        let mut points: Vec<Vec<f64>> =
+            (0..n).map(|_| (0..dim).map(|_| next()).collect()).collect();
+        let mut blocked = BlockedPoints::new(dim);
+        for p in &points {
+            blocked.push(p);
+        }
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(2)
+            .build()
+            .unwrap();
+        for round in 0..20 {
+            let x: Vec<f64> = (0..dim).map(|_| next()).collect();
+            let expected = reference(&points, &x);
+            assert_eq!(blocked.two_nearest(&x), expected);
+            assert_eq!(pool.install(|| blocked.two_nearest_parallel(&x)), expected);
+            // Move a point onto the query: it becomes the nearest.
+            let id = (round * 977) % n;
+            points[id] = x.clone();
+            blocked.set(id, &x);
+            assert_eq!(blocked.two_nearest(&x).first_sq, 0.0);
+        }
+        assert_eq!(blocked.len(), n);
+    }
+}
