@@ -1,13 +1,18 @@
-//! Best-matching search and training (`cargo bench -p stragen-map`).
+//! Best-matching search, training and pruning (`cargo bench -p stragen-map`).
 
 #![allow(missing_docs)]
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use std::collections::HashSet;
 use std::hint::black_box;
 use stragen_groups::{Column, GroupSpec, Layout, LayoutSpec, Normalization, SubgroupSpec};
-use stragen_map::{Map, MapParams, TrainingSet, train};
+use stragen_map::{Map, MapParams, NodeId, TrainingSet, prune_used, train};
+
+#[path = "../tests/common/naive_prune.rs"]
+mod naive_prune;
+use naive_prune::naive_kept_edges;
 
 /// One group of five 3-D subgroups: the Kanguera positions group (D_η = 15).
 fn positions_layout() -> Layout {
@@ -39,12 +44,16 @@ fn curve(s: f64) -> [f64; 15] {
 }
 
 fn map_of(weights: Vec<f64>) -> Map {
-    let layout = positions_layout();
     let nodes = weights.len() / 15;
     let edges: Vec<(u32, u32)> = (0..nodes as u32 - 1).map(|i| (i, i + 1)).collect();
+    map_of_edges(weights, &edges)
+}
+
+fn map_of_edges(weights: Vec<f64>, edges: &[(u32, u32)]) -> Map {
+    let layout = positions_layout();
     let norm = Normalization::from_bounds(vec![0.0; 15], vec![1.0; 15]).unwrap();
     let params = MapParams::default().check(&layout, 2).unwrap();
-    Map::from_parts(layout, norm, params, weights, &edges).unwrap()
+    Map::from_parts(layout, norm, params, weights, edges).unwrap()
 }
 
 /// Best-matching search: the plain scan (the reference) and the index, on random
@@ -116,5 +125,138 @@ fn training(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bmu, training);
+/// One training step (`Map::learn`) on maps of 10³–10⁵ random nodes of the 15-D cube:
+/// samples next to existing nodes, so each step moves a winner and the map keeps its
+/// size.
+fn training_step(c: &mut Criterion) {
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    let mut group = c.benchmark_group("train-step");
+    for nodes in [1_000usize, 10_000, 100_000] {
+        let weights: Vec<f64> = (0..nodes * 15).map(|_| rng.random::<f64>()).collect();
+        let samples: Vec<Vec<f64>> = (0..256)
+            .map(|_| {
+                let n = rng.random_range(0..nodes);
+                weights[n * 15..(n + 1) * 15]
+                    .iter()
+                    .map(|w| w + 1e-4 * (rng.random::<f64>() - 0.5))
+                    .collect()
+            })
+            .collect();
+        let mut map = map_of(weights);
+        let mut k = 0;
+        group.bench_function(BenchmarkId::from_parameter(nodes), |b| {
+            b.iter(|| {
+                k = (k + 1) % samples.len();
+                black_box(map.learn(&samples[k]).unwrap())
+            })
+        });
+    }
+    group.finish();
+}
+
+/// A planar mesh of about `nodes` nodes (jittered grid, 4 neighbours and one
+/// diagonal: about 3 edges a node), and seeded usage: 70 % of the nodes and 30 % of the
+/// edges.
+fn mesh(nodes: usize, seed: u64) -> (Map, Vec<bool>, Vec<(NodeId, NodeId)>) {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let side = (nodes as f64).sqrt().round() as u32;
+    let id = |r: u32, c: u32| r * side + c;
+    let mut weights = Vec::new();
+    let mut edges = Vec::new();
+    for r in 0..side {
+        for c in 0..side {
+            let mut p: [f64; 15] = std::array::from_fn(|_| rng.random::<f64>() * 0.01);
+            p[0] += r as f64 / side as f64;
+            p[1] += c as f64 / side as f64;
+            weights.extend_from_slice(&p);
+            if c + 1 < side {
+                edges.push((id(r, c), id(r, c + 1)));
+            }
+            if r + 1 < side {
+                edges.push((id(r, c), id(r + 1, c)));
+                if c + 1 < side {
+                    edges.push((id(r, c), id(r + 1, c + 1)));
+                }
+            }
+        }
+    }
+    let map = map_of_edges(weights, &edges);
+    let used_nodes = (0..map.node_count())
+        .map(|_| rng.random::<f64>() < 0.7)
+        .collect();
+    let used_edges = edges
+        .iter()
+        .filter(|_| rng.random::<f64>() < 0.3)
+        .map(|&(a, b)| (NodeId(a), NodeId(b)))
+        .collect();
+    (map, used_nodes, used_edges)
+}
+
+/// Pruning's graph part (steps 2 and 3, `prune_used`) at 10⁴ and 10⁵ nodes, and at 10⁴
+/// the edge step done with one breadth-first search per unused edge.
+fn pruning(c: &mut Criterion) {
+    let mut group = c.benchmark_group("prune");
+    group.sample_size(10);
+    for nodes in [10_000usize, 100_000] {
+        let (map, used_nodes, used_edges) = mesh(nodes, 5);
+        let label = format!("{}-nodes-{}-edges", map.node_count(), map.edge_count());
+        group.bench_function(BenchmarkId::new("union-find", &label), |b| {
+            b.iter_batched(
+                || map.clone(),
+                |mut m| black_box(prune_used(&mut m, &used_nodes, &used_edges, false).unwrap()),
+                criterion::BatchSize::LargeInput,
+            )
+        });
+        if nodes <= 10_000 {
+            let set: HashSet<(u32, u32)> = used_edges
+                .iter()
+                .map(|(a, b)| (a.0.min(b.0), a.0.max(b.0)))
+                .collect();
+            group.bench_function(BenchmarkId::new("search-per-edge", &label), |b| {
+                b.iter(|| black_box(naive_kept_edges(&map, &set)))
+            });
+        }
+    }
+    group.finish();
+}
+
+/// The plain scan split over two threads (`BlockedPoints::two_nearest_parallel`),
+/// queried from inside the pool as training does.
+fn bmu_parallel(c: &mut Criterion) {
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
+    let mut group = c.benchmark_group("bmu/parallel/cube");
+    for nodes in [10_000usize, 100_000] {
+        let mut points = stragen_groups::BlockedPoints::new(15);
+        for _ in 0..nodes {
+            let p: [f64; 15] = std::array::from_fn(|_| rng.random());
+            points.push(&p);
+        }
+        let queries: Vec<[f64; 15]> = (0..64)
+            .map(|_| std::array::from_fn(|_| rng.random()))
+            .collect();
+        group.throughput(Throughput::Elements(queries.len() as u64));
+        for (name, parallel) in [("one-thread", false), ("two-threads", true)] {
+            group.bench_function(BenchmarkId::new(name, nodes), |b| {
+                b.iter(|| {
+                    pool.install(|| {
+                        for q in &queries {
+                            black_box(if parallel {
+                                points.two_nearest_parallel(q)
+                            } else {
+                                points.two_nearest(q)
+                            });
+                        }
+                    })
+                })
+            });
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bmu, bmu_parallel, training, training_step, pruning);
 criterion_main!(benches);

@@ -85,3 +85,45 @@ impl MotorBabbling {
         sample as usize
     }
 }
+
+/// Draws per batch of [`clean_winners`].
+const BATCH: u64 = 1024;
+
+/// Runs `iterations` Motor Babbling draws of clean samples (a fresh run on `rng`) and
+/// finds each draw's best and second-best nodes on η. The draws are made in order on
+/// the calling thread; the searches, which only read the map, run [`BATCH`] at a time
+/// over the rayon pool. `visit(draw, row, s1, s2)` is called in draw order (draws
+/// numbered from 1), so results do not depend on the number of threads. A one-node
+/// map gives (0, 0).
+pub(crate) fn clean_winners(
+    map: &crate::Map,
+    data: &TrainingSet,
+    rng: &mut ChaCha8Rng,
+    iterations: u64,
+    mut visit: impl FnMut(u64, usize, u32, u32),
+) {
+    use rayon::prelude::*;
+    let eta = map.eta_range.clone();
+    let mut babbling = MotorBabbling::new(data.len(), map.params().given().q);
+    let mut rows = Vec::with_capacity(BATCH as usize);
+    let mut winners = Vec::with_capacity(BATCH as usize);
+    let mut done = 0;
+    while done < iterations {
+        rows.clear();
+        let batch = BATCH.min(iterations - done);
+        rows.extend((0..batch).map(|_| babbling.next(rng, data, eta.clone())));
+        rows.par_iter()
+            .map(|&i| {
+                if map.node_count() < 2 {
+                    (0, 0)
+                } else {
+                    map.two_nearest_eta(&data.row(i)[eta.clone()])
+                }
+            })
+            .collect_into_vec(&mut winners);
+        for (k, (&row, &(s1, s2))) in rows.iter().zip(&winners).enumerate() {
+            visit(done + k as u64 + 1, row, s1, s2);
+        }
+        done += batch;
+    }
+}

@@ -28,6 +28,28 @@ pub enum MapError {
     /// The data's layout is not the map's.
     #[error("the data's layout differs from the map's")]
     LayoutMismatch,
+    /// A sample holds a NaN or an infinity.
+    #[error("the sample's column {column} is not a finite number")]
+    SampleNotFinite {
+        /// The column (0-based).
+        column: usize,
+    },
+    /// A pair of nodes given as an edge is not one.
+    #[error("{a}–{b} is not an edge of the map")]
+    UnknownEdge {
+        /// One end.
+        a: crate::NodeId,
+        /// The other end.
+        b: crate::NodeId,
+    },
+    /// The operation needs more nodes than the map has.
+    #[error("the map has {nodes} nodes, {needed} needed")]
+    TooFewNodes {
+        /// Nodes in the map.
+        nodes: usize,
+        /// Nodes needed.
+        needed: usize,
+    },
     /// No two samples differ, so the map cannot start.
     #[error("all {0} samples are equal: the map needs two different samples to start")]
     AllSamplesEqual(usize),

@@ -7,7 +7,8 @@
 //!   defaults; [`MapParams::check`] gives the validated [`Params`] or a [`ParamError`].
 //! * [`TrainingSet`] — the samples, normalized.
 //! * [`MotorBabbling`] — the input order, shared by training, pruning and validation.
-//! * [`train`], [`prune`], [`validate`] — the three phases, as free functions.
+//! * [`train`], [`prune`], [`validate`] — the three phases, as free functions;
+//!   [`Map::learn`] — one training step on a sample, for online learning.
 //! * [`Map`] — nodes ([`NodeId`]), edges, statistics; [`Map::save`] / [`Map::load`]
 //!   write and read map files.
 //!
@@ -51,8 +52,8 @@ pub use file::{FORMAT_VERSION, MAGIC, MAX_PAYLOAD};
 pub use graph::NodeId;
 pub use map::{INDEX_MIN_NODES, Map};
 pub use params::{MapParams, ParamError, Params};
-pub use prune::{GraphCounts, PruneOptions, PruneReport, prune, prune_with_progress};
+pub use prune::{GraphCounts, PruneOptions, PruneReport, prune, prune_used, prune_with_progress};
 pub use samples::TrainingSet;
 pub use stats::{EpochStats, HistoryPoint, TrainStats};
-pub use train::{train, train_with_progress};
+pub use train::{Learned, train, train_with_progress};
 pub use validate::{GroupValidation, Validation, validate};

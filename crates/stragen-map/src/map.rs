@@ -7,7 +7,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::ops::Range;
-use stragen_groups::{GroupSet, Layout, Normalization, squared_distance};
+use stragen_groups::{BlockedPoints, GroupSet, Layout, Normalization, squared_distance};
 
 /// The state of the map's random generator, so that pruning and validation continue
 /// the training's stream, also across map files.
@@ -48,6 +48,8 @@ pub struct Map {
     pub(crate) graph: Graph,
     pub(crate) eta_range: Range<usize>,
     pub(crate) eta: Vec<f64>,
+    /// The same η values blocked for the vectorized scan; derived state.
+    pub(crate) eta_blocks: BlockedPoints,
     pub(crate) rng: RngState,
     pub(crate) stats: TrainStats,
     pub(crate) prune: Option<PruneReport>,
@@ -64,6 +66,7 @@ pub const INDEX_MIN_NODES: usize = 256;
 impl Map {
     pub(crate) fn empty(layout: Layout, normalization: Normalization, params: Params) -> Map {
         let eta_range = layout.group(params.given().eta).range();
+        let eta_dim = eta_range.len();
         let rng = RngState::of(&ChaCha8Rng::seed_from_u64(params.given().seed));
         Map {
             graph: Graph::new(layout.dim()),
@@ -72,6 +75,7 @@ impl Map {
             params,
             eta_range,
             eta: Vec::new(),
+            eta_blocks: BlockedPoints::new(eta_dim),
             rng,
             stats: TrainStats::default(),
             prune: None,
@@ -82,6 +86,7 @@ impl Map {
 
     pub(crate) fn add_node(&mut self, w: &[f64]) -> u32 {
         self.eta.extend_from_slice(&w[self.eta_range.clone()]);
+        self.eta_blocks.push(&w[self.eta_range.clone()]);
         let id = self.graph.add_node(w);
         let n = self.graph.len();
         match &mut self.index {
@@ -116,6 +121,7 @@ impl Map {
         let i = n as usize * d;
         let w = &self.graph.weights[n as usize * self.graph.dim..][self.eta_range.clone()];
         self.eta[i..i + d].copy_from_slice(w);
+        self.eta_blocks.set(n as usize, w);
         if let Some(index) = &mut self.index {
             index.moved(&self.eta, n);
         }
@@ -124,9 +130,11 @@ impl Map {
     /// Rebuilds the η buffer from the weights (after nodes were removed).
     pub(crate) fn rebuild_eta(&mut self) {
         self.eta.clear();
+        self.eta_blocks.clear();
         for n in 0..self.graph.len() as u32 {
             let w = &self.graph.weight(n)[self.eta_range.clone()];
             self.eta.extend_from_slice(w);
+            self.eta_blocks.push(w);
         }
         self.build_index();
     }
@@ -148,23 +156,23 @@ impl Map {
         }
     }
 
-    /// The plain exact scan behind [`Map::two_nearest_eta`] (and its reference in tests).
+    /// The plain exact scan behind [`Map::two_nearest_eta`] (and its reference in
+    /// tests): every node, eight at a time (see [`BlockedPoints`]).
     pub(crate) fn scan_two_nearest(&self, x: &[f64]) -> (u32, u32) {
-        let d = self.eta_range.len();
-        let (mut b1, mut b2) = (f64::INFINITY, f64::INFINITY);
-        let (mut s1, mut s2) = (0, 0);
-        for (n, w) in self.eta.chunks_exact(d).enumerate() {
-            let dist = squared_distance(w, x);
-            if dist < b2 {
-                if dist < b1 {
-                    (b2, s2) = (b1, s1);
-                    (b1, s1) = (dist, n as u32);
-                } else {
-                    (b2, s2) = (dist, n as u32);
-                }
+        let t = self.eta_blocks.two_nearest(x);
+        (t.first, t.second)
+    }
+
+    /// [`Map::two_nearest_eta`] for one query at a time on a large map: the scan is
+    /// split over the rayon pool (the index, where there is one, is already fast).
+    pub(crate) fn two_nearest_eta_parallel(&self, x: &[f64]) -> (u32, u32) {
+        match &self.index {
+            Some(index) => index.two_nearest(&self.eta, x),
+            None => {
+                let t = self.eta_blocks.two_nearest_parallel(x);
+                (t.first, t.second)
             }
         }
-        (s1, s2)
     }
 
     /// [`Map::best_two`] by the plain exact scan, whatever the map's size: the reference

@@ -2,7 +2,7 @@
 
 use crate::map::RngState;
 use crate::stats::{EpochStats, HistoryPoint};
-use crate::{Map, MapError, MotorBabbling, Params, TrainingSet};
+use crate::{Map, MapError, MotorBabbling, NodeId, Params, TrainingSet};
 use rand::RngExt;
 use rand_distr::StandardNormal;
 use stragen_groups::ActivityThresholds;
@@ -93,42 +93,52 @@ pub fn train_with_progress(
     let mut babbling = MotorBabbling::new(data.len(), given.q);
     let mut epoch_insertions = 0;
     let mut xi = vec![0.0; layout.dim()];
-    for t in 1..=t_max {
-        let epochs_before = babbling.epochs();
-        let i = babbling.next(&mut rng, data, eta.clone());
-        if babbling.epochs() != epochs_before && epochs_before > 0 {
-            stats.epochs.push(EpochStats {
-                epoch: epochs_before,
-                end_iteration: t - 1,
-                nodes: map.node_count() as u64,
-                edges: map.edge_count() as u64,
-                insertions: std::mem::take(&mut epoch_insertions),
-            });
-        }
-        xi.copy_from_slice(data.row(i));
-        if given.noise > 0.0 {
-            for v in &mut xi {
-                let z: f64 = rng.sample(StandardNormal);
-                *v += given.noise * z;
+    // Runs of 1024 iterations, each on a rayon worker: the scans of large maps split
+    // over the pool with `join`, which is cheap from inside the pool and costs a
+    // cross-thread wake-up from outside it.
+    let mut from = 1;
+    while from <= t_max {
+        let to = ((from - 1) / 1024 * 1024 + 1024).min(t_max);
+        rayon::scope(|_| {
+            for t in from..=to {
+                let epochs_before = babbling.epochs();
+                let i = babbling.next(&mut rng, data, eta.clone());
+                if babbling.epochs() != epochs_before && epochs_before > 0 {
+                    stats.epochs.push(EpochStats {
+                        epoch: epochs_before,
+                        end_iteration: t - 1,
+                        nodes: map.node_count() as u64,
+                        edges: map.edge_count() as u64,
+                        insertions: std::mem::take(&mut epoch_insertions),
+                    });
+                }
+                xi.copy_from_slice(data.row(i));
+                if given.noise > 0.0 {
+                    for v in &mut xi {
+                        let z: f64 = rng.sample(StandardNormal);
+                        *v += given.noise * z;
+                    }
+                }
+                match step(&mut map, &xi, &activity, &params) {
+                    Step::Inserted { .. } => {
+                        stats.insertions += 1;
+                        epoch_insertions += 1;
+                    }
+                    Step::Moved { .. } => stats.moves += 1,
+                }
+                if t % history_step == 0 || t == t_max {
+                    stats.history.push(HistoryPoint {
+                        iteration: t,
+                        nodes: map.node_count() as u64,
+                        edges: map.edge_count() as u64,
+                    });
+                }
             }
+        });
+        if to % 1024 == 0 {
+            progress(to);
         }
-        match step(&mut map, &xi, &activity, &params) {
-            Step::Inserted { .. } => {
-                stats.insertions += 1;
-                epoch_insertions += 1;
-            }
-            Step::Moved { .. } => stats.moves += 1,
-        }
-        if t % history_step == 0 || t == t_max {
-            stats.history.push(HistoryPoint {
-                iteration: t,
-                nodes: map.node_count() as u64,
-                edges: map.edge_count() as u64,
-            });
-        }
-        if t % 1024 == 0 {
-            progress(t);
-        }
+        from = to + 1;
     }
     stats.epochs.push(EpochStats {
         epoch: babbling.epochs(),
@@ -144,6 +154,95 @@ pub fn train_with_progress(
 }
 
 /// What one training step did.
+/// What one training step did (see [`Map::learn`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum Learned {
+    /// A node was inserted at the sample, between the winners.
+    Inserted {
+        /// The new node.
+        node: NodeId,
+        /// Best-matching node.
+        s1: NodeId,
+        /// Second-best-matching node.
+        s2: NodeId,
+    },
+    /// The winner moved towards the sample.
+    Moved {
+        /// The winner.
+        node: NodeId,
+        /// Second-best-matching node.
+        s2: NodeId,
+        /// The learning rate ρ it moved by.
+        rate: f64,
+    },
+}
+
+impl Map {
+    /// One training step (spec section 5, steps 2–7) on a sample given in normalized
+    /// units, every column: online learning beyond the paper's batch [`train`]. The
+    /// map's own parameters (ζ, P, ε_b, α_f, σ_f) apply; nothing random is drawn, so
+    /// the caller chooses the order (and any noise) of the samples.
+    ///
+    /// # Errors
+    /// [`MapError::DimensionMismatch`] for a sample of the wrong length,
+    /// [`MapError::SampleNotFinite`], [`MapError::TooFewNodes`] below two nodes.
+    ///
+    /// # Complexity
+    /// One best-matching search (O(N·D_η) scan, or the index) plus O(D + degree).
+    ///
+    /// # Example
+    /// ```
+    /// # use stragen_groups::Layout;
+    /// # use stragen_map::{Learned, MapParams, TrainingSet, train};
+    /// # let layout = Layout::from_json(r#"{"groups": [{"name": "p", "subgroups": [
+    /// #   {"name": "a", "columns": [{"name": "x", "unit": "m"}]}]}]}"#).unwrap();
+    /// let data = TrainingSet::new(layout, (0..100).map(f64::from).collect()).unwrap();
+    /// let params = MapParams::default().with_p(0.05).check(data.layout(), data.len()).unwrap();
+    /// let mut map = train(&data, &params).unwrap();
+    /// let before = map.node_count();
+    /// // A sample beyond the data: far from every node, so a node is inserted.
+    /// let learned = map.learn(&[1.5]).unwrap();
+    /// assert!(matches!(learned, Learned::Inserted { .. }));
+    /// assert_eq!(map.node_count(), before + 1);
+    /// ```
+    pub fn learn(&mut self, xi: &[f64]) -> Result<Learned, MapError> {
+        let dim = self.layout().dim();
+        if xi.len() != dim {
+            return Err(MapError::DimensionMismatch {
+                what: "the sample",
+                expected: dim,
+                got: xi.len(),
+            });
+        }
+        if let Some(column) = xi.iter().position(|v| !v.is_finite()) {
+            return Err(MapError::SampleNotFinite { column });
+        }
+        if self.node_count() < 2 {
+            return Err(MapError::TooFewNodes {
+                nodes: self.node_count(),
+                needed: 2,
+            });
+        }
+        let params = self.params.clone();
+        let given = params.given();
+        let activity = ActivityThresholds::new(self.layout(), given.zeta, given.p)
+            .expect("ζ and P were checked");
+        Ok(match step(self, xi, &activity, &params) {
+            Step::Inserted { s1, s2, r, .. } => Learned::Inserted {
+                node: NodeId(r),
+                s1: NodeId(s1),
+                s2: NodeId(s2),
+            },
+            Step::Moved { s1, s2, rate } => Learned::Moved {
+                node: NodeId(s1),
+                s2: NodeId(s2),
+                rate,
+            },
+        })
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum Step {
     /// A node `r` was inserted at ξ; `edges` are the two added.
@@ -164,7 +263,7 @@ pub(crate) fn step(
     activity: &ActivityThresholds,
     params: &Params,
 ) -> Step {
-    let (s1, s2) = map.two_nearest_eta(&xi[map.eta_range.clone()]);
+    let (s1, s2) = map.two_nearest_eta_parallel(&xi[map.eta_range.clone()]);
     map.graph.firings[s1 as usize] += 1;
     map.graph.add_edge(s1, s2);
     if activity.needs_new_node(xi, map.graph.weight(s1)) {
@@ -259,6 +358,43 @@ mod tests {
         step(&mut map, &xi, &activity, &params);
         assert_eq!(map.edge_count(), 1);
         assert_eq!(map.graph.firings, vec![2, 0, 0]);
+    }
+
+    #[test]
+    fn learn_rejects_bad_samples_and_tiny_maps() {
+        let (mut map, _, _) = setup(0.5, &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], &[]);
+        assert!(matches!(
+            map.learn(&[0.1, 0.2]),
+            Err(MapError::DimensionMismatch {
+                expected: 3,
+                got: 2,
+                ..
+            })
+        ));
+        assert!(matches!(
+            map.learn(&[0.1, f64::NAN, 0.0]),
+            Err(MapError::SampleNotFinite { column: 1 })
+        ));
+        assert!(matches!(
+            map.learn(&[0.1, 0.0, f64::INFINITY]),
+            Err(MapError::SampleNotFinite { column: 2 })
+        ));
+        assert_eq!(
+            map.learn(&[0.1, 0.0, 0.0]).unwrap(),
+            Learned::Moved {
+                node: NodeId(0),
+                s2: NodeId(1),
+                rate: map.params().rate(1)
+            }
+        );
+        let (mut one, _, _) = setup(0.5, &[[0.0, 0.0, 0.0]], &[]);
+        assert!(matches!(
+            one.learn(&[0.1, 0.0, 0.0]),
+            Err(MapError::TooFewNodes {
+                nodes: 1,
+                needed: 2
+            })
+        ));
     }
 
     #[test]

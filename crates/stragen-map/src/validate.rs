@@ -1,6 +1,6 @@
 //! The validation error (spec section 9).
 
-use crate::{Map, MapError, MotorBabbling, TrainingSet};
+use crate::{Map, MapError, TrainingSet};
 use serde::{Deserialize, Serialize};
 use stragen_groups::distance;
 
@@ -74,22 +74,13 @@ pub fn validate(map: &Map, data: &TrainingSet, iterations: u64) -> Result<Valida
         });
     }
     let layout = map.layout();
-    let eta = map.eta_range.clone();
     let mut rng = map.rng.rng();
-    let mut babbling = MotorBabbling::new(data.len(), map.params().given().q);
     let groups = layout.groups();
     let mut total = 0.0;
     let mut group_sums = vec![0.0; groups.len()];
     let mut column_max = vec![0.0_f64; layout.dim()];
-    let single = map.node_count() == 1;
-    for _ in 0..iterations {
-        let i = babbling.next(&mut rng, data, eta.clone());
+    crate::babbling::clean_winners(map, data, &mut rng, iterations, |_, i, best, _| {
         let x = data.row(i);
-        let best = if single {
-            0
-        } else {
-            map.two_nearest_eta(&x[eta.clone()]).0
-        };
         let w = map.graph.weight(best);
         total += distance(x, w);
         for (sum, g) in group_sums.iter_mut().zip(groups) {
@@ -98,7 +89,7 @@ pub fn validate(map: &Map, data: &TrainingSet, iterations: u64) -> Result<Valida
         for (m, (a, b)) in column_max.iter_mut().zip(x.iter().zip(w)) {
             *m = m.max((a - b).abs());
         }
-    }
+    });
     let n = iterations as f64;
     let (max_at, &max) = column_max
         .iter()

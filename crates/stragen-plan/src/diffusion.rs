@@ -620,10 +620,17 @@ pub fn diffusion_path(
     if let Some(e) = unknown_node(map, &[start, target]) {
         return Err(e);
     }
-    match run(Scaled::new(map, target), map, start, target, options) {
+    let plan = || match run(Scaled::new(map, target), map, start, target, options) {
         Ok(path) => path,
         Err(Overflow) => run(LogDomain::new(map, target), map, start, target, options)
             .expect("the log-domain engine holds every energy"),
+    };
+    if map.node_count() >= PARALLEL_NODES && rayon::current_thread_index().is_none() {
+        // Steps of large balls split over the pool, cheaply only from inside it: run
+        // the whole query on a worker.
+        rayon::scope(|_| plan())
+    } else {
+        plan()
     }
 }
 
