@@ -15,7 +15,7 @@ const HELP: &str = "\
 cargo xtask scale [--samples L] [--p P] [--prune-draws I] [--queries Q] [--seed S]
 
   --samples L       workspace samples                      [1000000]
-  --p P             activity percentage                    [0.15]
+  --p P             activity percentage                    [0.22]
   --prune-draws I   Motor Babbling draws of pruning        [L]
   --queries Q       random start/target pairs planned      [100]
   --seed S          seed of the data and the map           [0]
@@ -52,7 +52,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         return done;
     }
     let (mut samples, mut p, mut draws, mut queries, mut seed) =
-        (1_000_000u64, 0.15, None, 100usize, 0u64);
+        (1_000_000u64, 0.22, None, 100usize, 0u64);
     let mut it = args.iter();
     while let Some(arg) = it.next() {
         let mut value = || it.next().with_context(|| format!("{arg} needs a value"));
@@ -93,6 +93,12 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     })?;
     let train_s = t0.elapsed().as_secs_f64();
     let (trained_nodes, trained_edges) = (map.node_count(), map.edge_count());
+    // Mean map size over training (the history samples t_max/500 iterations apart),
+    // and so the cost of one iteration per node searched.
+    let history = &map.stats().history;
+    let mean_nodes =
+        history.iter().map(|h| h.nodes as f64).sum::<f64>() / history.len().max(1) as f64;
+    let ns_per_node = train_s * 1e9 / (params.t_max() as f64 * mean_nodes);
     let t0 = Instant::now();
     let options = PruneOptions::of(&map);
     let report = prune_with_progress(&mut map, &set, options, |_| {})?;
@@ -146,11 +152,11 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     }
     println!();
     println!(
-        "| L | nodes trained | edges | nodes pruned | edges | components | generate s | train s | prune s | total s | peak memory |"
+        "| L | P | nodes trained | edges | mean nodes in training | nodes pruned | edges | components | generate s | train s | train ns per iteration and node | prune s | total s | peak memory |"
     );
-    println!("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    println!("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     println!(
-        "| {samples} | {trained_nodes} | {trained_edges} | {} | {} | {} | {generate_s:.2} | {train_s:.2} | {prune_s:.2} | {:.2} | {} |",
+        "| {samples} | {p} | {trained_nodes} | {trained_edges} | {mean_nodes:.0} | {} | {} | {} | {generate_s:.2} | {train_s:.2} | {ns_per_node:.2} | {prune_s:.2} | {:.2} | {} |",
         report.after_isolated.nodes,
         report.after_isolated.edges,
         report.after_isolated.components,

@@ -125,7 +125,7 @@ fn training(c: &mut Criterion) {
     group.finish();
 }
 
-/// One training step (`Map::learn`) on maps of 10³–10⁵ random nodes of the 15-D cube:
+/// One training step (`Map::learn`) on maps of 10³–10⁵ random nodes of the 15-D cube,
 /// samples next to existing nodes, so each step moves a winner and the map keeps its
 /// size.
 fn training_step(c: &mut Criterion) {
@@ -144,10 +144,18 @@ fn training_step(c: &mut Criterion) {
             .collect();
         let mut map = map_of(weights);
         let mut k = 0;
+        // Timed on a worker of the global pool, as `train` runs its iterations, so
+        // that splitting a large scan costs a fork-join, not a wake-up.
         group.bench_function(BenchmarkId::from_parameter(nodes), |b| {
-            b.iter(|| {
-                k = (k + 1) % samples.len();
-                black_box(map.learn(&samples[k]).unwrap())
+            b.iter_custom(|iters| {
+                rayon::scope(|_| {
+                    let t0 = std::time::Instant::now();
+                    for _ in 0..iters {
+                        k = (k + 1) % samples.len();
+                        black_box(map.learn(&samples[k]).unwrap());
+                    }
+                    t0.elapsed()
+                })
             })
         });
     }

@@ -4,11 +4,62 @@ use crate::map::RngState;
 use crate::stats::{EpochStats, HistoryPoint};
 use crate::{Map, MapError, MotorBabbling, NodeId, Params, TrainingSet};
 use rand::RngExt;
+use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
 use stragen_groups::ActivityThresholds;
 
 /// Number of history points kept, about.
 const HISTORY_POINTS: u64 = 500;
+
+/// Iterations per run (and between progress calls).
+const BATCH: u64 = 1024;
+
+/// The stimuli of a run of iterations, drawn ahead.
+#[derive(Default)]
+struct Stimuli {
+    dim: usize,
+    /// Noisy samples, one after another.
+    values: Vec<f64>,
+    /// Per iteration: the epoch that ended just before it, if one did (not the first).
+    epoch_begun: Vec<Option<u64>>,
+}
+
+impl Stimuli {
+    /// Draws `n` stimuli: Motor Babbling, then the noise on every column, in the order
+    /// the generator has always been used in.
+    fn draw(
+        &mut self,
+        n: u64,
+        babbling: &mut MotorBabbling,
+        rng: &mut ChaCha8Rng,
+        data: &TrainingSet,
+        eta: std::ops::Range<usize>,
+        noise: f64,
+    ) {
+        self.dim = data.layout().dim();
+        self.values.clear();
+        self.epoch_begun.clear();
+        for _ in 0..n {
+            let epochs_before = babbling.epochs();
+            let i = babbling.next(rng, data, eta.clone());
+            self.epoch_begun.push(
+                (babbling.epochs() != epochs_before && epochs_before > 0).then_some(epochs_before),
+            );
+            let start = self.values.len();
+            self.values.extend_from_slice(data.row(i));
+            if noise > 0.0 {
+                for v in &mut self.values[start..] {
+                    let z: f64 = rng.sample(StandardNormal);
+                    *v += noise * z;
+                }
+            }
+        }
+    }
+
+    fn xi(&self, k: usize) -> &[f64] {
+        &self.values[k * self.dim..(k + 1) * self.dim]
+    }
+}
 
 /// Grows a map from `data` (spec section 5).
 ///
@@ -92,50 +143,67 @@ pub fn train_with_progress(
     };
     let mut babbling = MotorBabbling::new(data.len(), given.q);
     let mut epoch_insertions = 0;
-    let mut xi = vec![0.0; layout.dim()];
     // Runs of 1024 iterations, each on a rayon worker: the scans of large maps split
     // over the pool with `join`, which is cheap from inside the pool and costs a
-    // cross-thread wake-up from outside it.
+    // cross-thread wake-up from outside it. Motor Babbling and the noise never depend
+    // on the map, so the next run's stimuli are drawn (in order, from the one
+    // generator) while this run trains.
+    let batch = |from: u64| ((from - 1) / BATCH * BATCH + BATCH).min(t_max);
+    let mut current = Stimuli::default();
+    let mut upcoming = Stimuli::default();
+    let mut draw = |out: &mut Stimuli, from: u64, rng: &mut ChaCha8Rng| {
+        out.draw(
+            batch(from) + 1 - from,
+            &mut babbling,
+            rng,
+            data,
+            eta.clone(),
+            given.noise,
+        )
+    };
+    if t_max > 0 {
+        draw(&mut current, 1, &mut rng);
+    }
     let mut from = 1;
     while from <= t_max {
-        let to = ((from - 1) / 1024 * 1024 + 1024).min(t_max);
+        let to = batch(from);
         rayon::scope(|_| {
-            for t in from..=to {
-                let epochs_before = babbling.epochs();
-                let i = babbling.next(&mut rng, data, eta.clone());
-                if babbling.epochs() != epochs_before && epochs_before > 0 {
-                    stats.epochs.push(EpochStats {
-                        epoch: epochs_before,
-                        end_iteration: t - 1,
-                        nodes: map.node_count() as u64,
-                        edges: map.edge_count() as u64,
-                        insertions: std::mem::take(&mut epoch_insertions),
-                    });
-                }
-                xi.copy_from_slice(data.row(i));
-                if given.noise > 0.0 {
-                    for v in &mut xi {
-                        let z: f64 = rng.sample(StandardNormal);
-                        *v += given.noise * z;
+            let mut train_run = || {
+                for (k, t) in (from..=to).enumerate() {
+                    if let Some(epoch) = current.epoch_begun[k] {
+                        stats.epochs.push(EpochStats {
+                            epoch,
+                            end_iteration: t - 1,
+                            nodes: map.node_count() as u64,
+                            edges: map.edge_count() as u64,
+                            insertions: std::mem::take(&mut epoch_insertions),
+                        });
+                    }
+                    let xi = current.xi(k);
+                    match step(&mut map, xi, &activity, &params) {
+                        Step::Inserted { .. } => {
+                            stats.insertions += 1;
+                            epoch_insertions += 1;
+                        }
+                        Step::Moved { .. } => stats.moves += 1,
+                    }
+                    if t % history_step == 0 || t == t_max {
+                        stats.history.push(HistoryPoint {
+                            iteration: t,
+                            nodes: map.node_count() as u64,
+                            edges: map.edge_count() as u64,
+                        });
                     }
                 }
-                match step(&mut map, &xi, &activity, &params) {
-                    Step::Inserted { .. } => {
-                        stats.insertions += 1;
-                        epoch_insertions += 1;
-                    }
-                    Step::Moved { .. } => stats.moves += 1,
-                }
-                if t % history_step == 0 || t == t_max {
-                    stats.history.push(HistoryPoint {
-                        iteration: t,
-                        nodes: map.node_count() as u64,
-                        edges: map.edge_count() as u64,
-                    });
-                }
+            };
+            if to < t_max {
+                rayon::join(train_run, || draw(&mut upcoming, to + 1, &mut rng));
+            } else {
+                train_run();
             }
         });
-        if to % 1024 == 0 {
+        std::mem::swap(&mut current, &mut upcoming);
+        if to % BATCH == 0 {
             progress(to);
         }
         from = to + 1;
