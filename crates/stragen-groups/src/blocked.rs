@@ -224,46 +224,218 @@ impl BlockedPoints {
     /// The exact two nearest among blocks `lo..hi`.
     fn scan_range(&self, x: &[f64], lo: usize, hi: usize) -> TwoNearest {
         let (first, end) = (lo * LANES, (hi * LANES).min(self.len));
-        let query_abs = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let exact = |ids: &mut dyn Iterator<Item = usize>| {
-            let mut best = TwoNearest::NONE;
-            for i in ids {
-                best.offer(i as u32, squared_distance(self.point(i), x));
-            }
-            best
+        let Some((xf, slack)) = self.coarse_query(x) else {
+            return self.exact(x, &mut (first..end));
         };
-        let Some(slack) = self.slack(query_abs).map(|e| 2.0 * e) else {
-            return exact(&mut (first..end));
-        };
-        let mut xf = [0.0f32; 64];
         let dim4 = self.dim4();
-        if dim4 > xf.len() {
-            return exact(&mut (first..end));
-        }
-        for (f, &v) in xf.iter_mut().zip(x) {
-            *f = v as f32;
-        }
-        let block = dim4 * LANES;
-        let mut found = Candidates::default();
+        let mut found = Candidates::new(2);
         filter(
-            &self.coarse[lo * block..hi * block],
+            &self.coarse[lo * dim4 * LANES..hi * dim4 * LANES],
             first,
             &xf[..dim4],
             slack,
             &mut found,
         );
-        if found.overflowed {
-            return exact(&mut (first..end));
+        self.refine(x, &found, slack, first..end)
+    }
+
+    /// [`two_nearest`](Self::two_nearest) of every query, the same answers; the
+    /// filter reads each block once for four queries, which makes it compute-bound
+    /// rather than memory-bound on large sets. Runs on the calling thread.
+    ///
+    /// # Panics
+    /// If a query is not `dim` long.
+    pub fn two_nearest_batch(&self, xs: &[&[f64]]) -> Vec<TwoNearest> {
+        let mut out = Vec::with_capacity(xs.len());
+        let dim4 = self.dim4();
+        for group in xs.chunks(GROUP) {
+            for x in group {
+                assert_eq!(x.len(), self.dim, "a query of dimension {}", self.dim);
+            }
+            let prepared: Vec<_> = group.iter().map(|x| self.coarse_query(x)).collect();
+            if group.len() < GROUP || prepared.iter().any(Option::is_none) {
+                out.extend(group.iter().map(|x| self.two_nearest(x)));
+                continue;
+            }
+            let mut xs32 = [[0.0f32; 64]; GROUP];
+            let mut slack = 0.0f64;
+            for (row, p) in xs32.iter_mut().zip(&prepared) {
+                let (xf, e) = p.expect("checked above");
+                *row = xf;
+                // One slack for the group: the largest is valid for each query.
+                slack = slack.max(e);
+            }
+            let mut found: [Candidates; GROUP] = std::array::from_fn(|_| Candidates::new(2));
+            filter_group(&self.coarse, 0, dim4, &xs32, slack, &mut found);
+            for (x, f) in group.iter().zip(&found) {
+                out.push(self.refine(x, f, slack, 0..self.len));
+            }
         }
-        let bound = found.second + slack;
-        exact(
+        out
+    }
+
+    /// The `k` nearest points of each query (k ≤ 8), as (id, squared distance) sorted
+    /// by distance then id: exactly what sorting every [`squared_distance`] would give.
+    /// Four queries share each pass over the blocks; a large set is split over the
+    /// rayon pool.
+    ///
+    /// # Panics
+    /// If a query is not `dim` long, or k is 0 or above 8.
+    ///
+    /// # Example
+    /// ```
+    /// use stragen_groups::BlockedPoints;
+    /// let mut points = BlockedPoints::new(1);
+    /// for v in [0.0, 1.0, 2.0, 3.0] {
+    ///     points.push(&[v]);
+    /// }
+    /// let near = points.k_nearest_batch(&[&[2.2], &[-1.0]], 3);
+    /// assert_eq!(near[0].iter().map(|n| n.0).collect::<Vec<_>>(), [2, 3, 1]);
+    /// assert_eq!(near[1].iter().map(|n| n.0).collect::<Vec<_>>(), [0, 1, 2]);
+    /// ```
+    pub fn k_nearest_batch(&self, xs: &[&[f64]], k: usize) -> Vec<Vec<(u32, f64)>> {
+        assert!(
+            (1..=MAX_K).contains(&k),
+            "between 1 and {MAX_K} nearest points"
+        );
+        let blocks = self.len.div_ceil(LANES);
+        let mut out = Vec::with_capacity(xs.len());
+        for group in xs.chunks(GROUP) {
+            for x in group {
+                assert_eq!(x.len(), self.dim, "a query of dimension {}", self.dim);
+            }
+            let found = if self.len >= PARALLEL_POINTS && rayon::current_num_threads() >= 2 {
+                let mid = blocks / 2;
+                let (a, b) = rayon::join(
+                    || self.k_nearest_range(group, k, 0, mid),
+                    || self.k_nearest_range(group, k, mid, blocks),
+                );
+                a.into_iter()
+                    .zip(b)
+                    .map(|(mut a, b)| {
+                        a.extend(b);
+                        sort_nearest(&mut a, k);
+                        a
+                    })
+                    .collect()
+            } else {
+                self.k_nearest_range(group, k, 0, blocks)
+            };
+            out.extend(found);
+        }
+        out
+    }
+
+    /// The k nearest of up to [`GROUP`] queries among blocks `lo..hi`.
+    fn k_nearest_range(
+        &self,
+        group: &[&[f64]],
+        k: usize,
+        lo: usize,
+        hi: usize,
+    ) -> Vec<Vec<(u32, f64)>> {
+        let (first, end) = (lo * LANES, (hi * LANES).min(self.len));
+        let exact_all = |x: &[f64]| {
+            let mut all: Vec<(u32, f64)> = (first..end)
+                .map(|i| (i as u32, squared_distance(self.point(i), x)))
+                .collect();
+            sort_nearest(&mut all, k);
+            all
+        };
+        let prepared: Vec<_> = group.iter().map(|x| self.coarse_query(x)).collect();
+        if prepared.iter().any(Option::is_none) {
+            return group.iter().map(|x| exact_all(x)).collect();
+        }
+        let mut xs32 = [[0.0f32; 64]; GROUP];
+        let mut slack = 0.0f64;
+        for (g, row) in xs32.iter_mut().enumerate() {
+            // Short groups repeat their last query; its extra answers are dropped.
+            let (xf, e) = prepared[g.min(group.len() - 1)].expect("checked above");
+            *row = xf;
+            slack = slack.max(e);
+        }
+        let dim4 = self.dim4();
+        let mut found: [Candidates; GROUP] = std::array::from_fn(|_| Candidates::new(k));
+        filter_group(
+            &self.coarse[lo * dim4 * LANES..hi * dim4 * LANES],
+            first,
+            dim4,
+            &xs32,
+            slack,
+            &mut found,
+        );
+        group
+            .iter()
+            .zip(&found)
+            .map(|(x, f)| {
+                if f.overflowed {
+                    return exact_all(x);
+                }
+                let bound = f.kth() + slack;
+                let mut near: Vec<(u32, f64)> = f.ids[..f.len]
+                    .iter()
+                    .zip(&f.approx)
+                    .filter(|&(&i, &a)| f64::from(a) <= bound && (i as usize) < end)
+                    .map(|(&i, _)| (i, squared_distance(self.point(i as usize), x)))
+                    .collect();
+                sort_nearest(&mut near, k);
+                near
+            })
+            .collect()
+    }
+
+    /// The query in single precision, padded, and 2E; `None` where the filter cannot
+    /// be trusted (then the scan is exact).
+    fn coarse_query(&self, x: &[f64]) -> Option<([f32; 64], f64)> {
+        let query_abs = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let slack = 2.0 * self.slack(query_abs)?;
+        if self.dim4() > 64 {
+            return None;
+        }
+        let mut xf = [0.0f32; 64];
+        for (f, &v) in xf.iter_mut().zip(x) {
+            *f = v as f32;
+        }
+        Some((xf, slack))
+    }
+
+    /// Exact two nearest among `ids`.
+    fn exact(&self, x: &[f64], ids: &mut dyn Iterator<Item = usize>) -> TwoNearest {
+        let mut best = TwoNearest::NONE;
+        for i in ids {
+            best.offer(i as u32, squared_distance(self.point(i), x));
+        }
+        best
+    }
+
+    /// The filter's candidates among ids `range` measured exactly (or every point of
+    /// the range, had the candidates overflowed).
+    fn refine(
+        &self,
+        x: &[f64],
+        found: &Candidates,
+        slack: f64,
+        range: std::ops::Range<usize>,
+    ) -> TwoNearest {
+        if found.overflowed {
+            return self.exact(x, &mut range.clone());
+        }
+        let bound = found.kth() + slack;
+        self.exact(
+            x,
             &mut found.ids[..found.len]
                 .iter()
                 .zip(&found.approx)
-                .filter(|&(&i, &a)| f64::from(a) <= bound && (i as usize) < end)
+                .filter(|&(&i, &a)| f64::from(a) <= bound && (i as usize) < range.end)
                 .map(|(&i, _)| i as usize),
         )
     }
+}
+
+/// Sorts by squared distance then id and keeps the first k.
+fn sort_nearest(near: &mut Vec<(u32, f64)>, k: usize) {
+    near.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
+    near.truncate(k);
 }
 
 /// The filter's candidates: points whose single-precision distance was within the
@@ -272,39 +444,76 @@ struct Candidates {
     ids: [u32; CANDIDATES],
     approx: [f32; CANDIDATES],
     len: usize,
-    /// The running smallest and second-smallest filter distances.
-    first: f64,
-    second: f64,
+    /// How many nearest points are wanted (1..=MAX_K).
+    k: usize,
+    /// The running k smallest filter distances, ascending (∞ where fewer seen).
+    best: [f64; MAX_K],
     overflowed: bool,
 }
 
-impl Default for Candidates {
-    fn default() -> Candidates {
+/// The most nearest points one scan can return.
+pub(crate) const MAX_K: usize = 8;
+
+impl Candidates {
+    fn new(k: usize) -> Candidates {
+        assert!(
+            (1..=MAX_K).contains(&k),
+            "between 1 and {MAX_K} nearest points"
+        );
         Candidates {
             ids: [0; CANDIDATES],
             approx: [0.0; CANDIDATES],
             len: 0,
-            first: f64::INFINITY,
-            second: f64::INFINITY,
+            k,
+            best: [f64::INFINITY; MAX_K],
             overflowed: false,
         }
     }
-}
 
-impl Candidates {
+    /// The k-th smallest filter distance so far.
+    #[inline(always)]
+    fn kth(&self) -> f64 {
+        self.best[self.k - 1]
+    }
+
+    /// Offers one block's filter distances, lanes from id `id0` on.
+    #[inline(always)]
+    fn consider(&mut self, sq: &[f32; LANES], id0: usize, slack: f64) {
+        // One vector compare against the bound, rounded up to f32 so that no lane
+        // within the f64 bound is missed.
+        let bound = self.kth() + slack;
+        let mut b32 = bound as f32;
+        if f64::from(b32) < bound {
+            b32 = b32.next_up();
+        }
+        let mut mask = 0u32;
+        for (l, &a) in sq.iter().enumerate() {
+            mask |= u32::from(a <= b32) << l;
+        }
+        while mask != 0 {
+            let l = mask.trailing_zeros() as usize;
+            mask &= mask - 1;
+            if f64::from(sq[l]) <= self.kth() + slack {
+                self.push((id0 + l) as u32, sq[l], slack);
+            }
+        }
+    }
+
     #[inline]
     fn push(&mut self, id: u32, a: f32, slack: f64) {
         let a64 = f64::from(a);
-        if a64 < self.second {
-            if a64 < self.first {
-                (self.second, self.first) = (self.first, a64);
-            } else {
-                self.second = a64;
+        if a64 < self.kth() {
+            // Insert into the k smallest, keeping them sorted.
+            let mut i = self.k - 1;
+            while i > 0 && self.best[i - 1] > a64 {
+                self.best[i] = self.best[i - 1];
+                i -= 1;
             }
+            self.best[i] = a64;
         }
         if self.len == CANDIDATES {
-            // Drop those the second best has since left behind.
-            let bound = self.second + slack;
+            // Drop those the k-th best has since left behind.
+            let bound = self.kth() + slack;
             let mut kept = 0;
             for k in 0..self.len {
                 if f64::from(self.approx[k]) <= bound {
@@ -368,23 +577,44 @@ fn filter(data: &[f32], first: usize, x: &[f32], slack: f64, found: &mut Candida
         for l in 0..LANES {
             sq[l] = (a0[l] + a1[l]) + (a2[l] + a3[l]);
         }
-        // One vector compare against the bound, rounded up to f32 so that no lane
-        // within the f64 bound is missed.
-        let bound = found.second + slack;
-        let mut b32 = bound as f32;
-        if f64::from(b32) < bound {
-            b32 = b32.next_up();
-        }
-        let mut mask = 0u32;
-        for (l, &a) in sq.iter().enumerate() {
-            mask |= u32::from(a <= b32) << l;
-        }
-        while mask != 0 {
-            let l = mask.trailing_zeros() as usize;
-            mask &= mask - 1;
-            if f64::from(sq[l]) <= found.second + slack {
-                found.push((first + b * LANES + l) as u32, sq[l], slack);
+        found.consider(&sq, first + b * LANES, slack);
+    }
+}
+
+/// Queries filtered together by [`BlockedPoints::two_nearest_batch`]: each block is read
+/// once for all of them.
+const GROUP: usize = 4;
+
+/// [`filter`] for [`GROUP`] queries at once (rows `xs[g]`, each of the padded
+/// dimension).
+#[multiversion(targets("x86_64+avx2+fma", "aarch64+neon"))]
+fn filter_group(
+    data: &[f32],
+    first: usize,
+    dim4: usize,
+    xs: &[[f32; 64]; GROUP],
+    slack: f64,
+    found: &mut [Candidates; GROUP],
+) {
+    let fma = multiversion::target::target_cfg_f!(target_feature = "fma");
+    for (b, block) in data.chunks_exact(dim4 * LANES).enumerate() {
+        let mut acc = [[0.0f32; LANES]; GROUP];
+        for (d, row) in block.chunks_exact(LANES).enumerate() {
+            let row: &[f32; LANES] = row.try_into().expect("a row of LANES");
+            for (a, x) in acc.iter_mut().zip(xs) {
+                let xd = x[d % 64];
+                for l in 0..LANES {
+                    let t = row[l] - xd;
+                    a[l] = if fma {
+                        t.mul_add(t, a[l])
+                    } else {
+                        a[l] + t * t
+                    };
+                }
             }
+        }
+        for (f, sq) in found.iter_mut().zip(&acc) {
+            f.consider(sq, first + b * LANES, slack);
         }
     }
 }
@@ -432,6 +662,91 @@ mod tests {
                 prop_assert_eq!(got, expected);
                 prop_assert_eq!(got.first_sq.to_bits(), expected.first_sq.to_bits());
             }
+        }
+    }
+
+    proptest! {
+        /// The batched scan answers every query as the single one does.
+        #[test]
+        fn batches_agree_with_single_queries(n in 2usize..300, queries in 1usize..11, seed in any::<u64>()) {
+            let mut s = seed;
+            let mut next = || {
+                s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                ((s >> 11) as f64 / (1u64 << 53) as f64 * 16.0).floor() / 16.0
+            };
+            let mut blocked = BlockedPoints::new(15);
+            for _ in 0..n {
+                let p: Vec<f64> = (0..15).map(|_| next()).collect();
+                blocked.push(&p);
+            }
+            let xs: Vec<Vec<f64>> = (0..queries).map(|_| (0..15).map(|_| next()).collect()).collect();
+            let refs: Vec<&[f64]> = xs.iter().map(Vec::as_slice).collect();
+            let batch = blocked.two_nearest_batch(&refs);
+            prop_assert_eq!(batch.len(), queries);
+            for (x, got) in xs.iter().zip(&batch) {
+                prop_assert_eq!(*got, blocked.two_nearest(x));
+            }
+        }
+    }
+
+    proptest! {
+        /// k nearest, batched and split, against sorting every exact distance.
+        #[test]
+        fn k_nearest_agrees_with_sorting(n in 1usize..200, queries in 1usize..7, k in 1usize..=MAX_K, seed in any::<u64>()) {
+            let mut s = seed;
+            let mut next = || {
+                s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                ((s >> 11) as f64 / (1u64 << 53) as f64 * 8.0).floor() / 8.0
+            };
+            let mut blocked = BlockedPoints::new(5);
+            let mut points = Vec::new();
+            for _ in 0..n {
+                let p: Vec<f64> = (0..5).map(|_| next()).collect();
+                blocked.push(&p);
+                points.push(p);
+            }
+            let xs: Vec<Vec<f64>> = (0..queries).map(|_| (0..5).map(|_| next()).collect()).collect();
+            let refs: Vec<&[f64]> = xs.iter().map(Vec::as_slice).collect();
+            let got = blocked.k_nearest_batch(&refs, k);
+            for (x, near) in xs.iter().zip(&got) {
+                let mut all: Vec<(u32, f64)> = points.iter().enumerate().map(|(i, p)| (i as u32, squared_distance(p, x))).collect();
+                sort_nearest(&mut all, k);
+                prop_assert_eq!(near, &all);
+            }
+        }
+    }
+
+    #[test]
+    fn large_k_nearest_batches_split_over_threads() {
+        let mut s = 5u64;
+        let mut next = || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((s >> 11) as f64 / (1u64 << 53) as f64 * 8.0).floor() / 8.0
+        };
+        let mut blocked = BlockedPoints::new(15);
+        let mut points = Vec::new();
+        for _ in 0..2 * PARALLEL_POINTS + 3 {
+            let p: Vec<f64> = (0..15).map(|_| next()).collect();
+            blocked.push(&p);
+            points.push(p);
+        }
+        let xs: Vec<Vec<f64>> = (0..6).map(|_| (0..15).map(|_| next()).collect()).collect();
+        let refs: Vec<&[f64]> = xs.iter().map(Vec::as_slice).collect();
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(2)
+            .build()
+            .unwrap();
+        let got = pool.install(|| blocked.k_nearest_batch(&refs, 5));
+        for (x, near) in xs.iter().zip(&got) {
+            let mut all: Vec<(u32, f64)> = points
+                .iter()
+                .enumerate()
+                .map(|(i, p)| (i as u32, squared_distance(p, x)))
+                .collect();
+            sort_nearest(&mut all, 5);
+            assert_eq!(near, &all);
         }
     }
 

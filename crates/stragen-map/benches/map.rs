@@ -228,8 +228,9 @@ fn pruning(c: &mut Criterion) {
     group.finish();
 }
 
-/// The plain scan split over two threads (`BlockedPoints::two_nearest_parallel`),
-/// queried from inside the pool as training does.
+/// The plain scan one query at a time, four at a time (`two_nearest_batch`, as pruning
+/// and validation search), and split over two threads (`two_nearest_parallel`, queried
+/// from inside the pool as training does).
 fn bmu_parallel(c: &mut Criterion) {
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     let pool = rayon::ThreadPoolBuilder::new()
@@ -247,6 +248,10 @@ fn bmu_parallel(c: &mut Criterion) {
             .map(|_| std::array::from_fn(|_| rng.random()))
             .collect();
         group.throughput(Throughput::Elements(queries.len() as u64));
+        let refs: Vec<&[f64]> = queries.iter().map(|q| q.as_slice()).collect();
+        group.bench_function(BenchmarkId::new("one-thread-batched", nodes), |b| {
+            b.iter(|| black_box(points.two_nearest_batch(&refs)))
+        });
         for (name, parallel) in [("one-thread", false), ("two-threads", true)] {
             group.bench_function(BenchmarkId::new(name, nodes), |b| {
                 b.iter(|| {

@@ -92,7 +92,8 @@ const BATCH: u64 = 1024;
 /// Runs `iterations` Motor Babbling draws of clean samples (a fresh run on `rng`) and
 /// finds each draw's best and second-best nodes on η. The draws are made in order on
 /// the calling thread; the searches, which only read the map, run [`BATCH`] at a time
-/// over the rayon pool. `visit(draw, row, s1, s2)` is called in draw order (draws
+/// over the rayon pool, sixteen to a task and four to a pass over the map's blocks.
+/// `visit(draw, row, s1, s2)` is called in draw order (draws
 /// numbered from 1), so results do not depend on the number of threads. A one-node
 /// map gives (0, 0).
 pub(crate) fn clean_winners(
@@ -112,15 +113,21 @@ pub(crate) fn clean_winners(
         rows.clear();
         let batch = BATCH.min(iterations - done);
         rows.extend((0..batch).map(|_| babbling.next(rng, data, eta.clone())));
-        rows.par_iter()
-            .map(|&i| {
-                if map.node_count() < 2 {
-                    (0, 0)
-                } else {
-                    map.two_nearest_eta(&data.row(i)[eta.clone()])
-                }
-            })
-            .collect_into_vec(&mut winners);
+        if map.node_count() < 2 {
+            winners.clear();
+            winners.resize(rows.len(), (0, 0));
+        } else {
+            let found: Vec<Vec<(u32, u32)>> = rows
+                .par_chunks(16)
+                .map(|chunk| {
+                    let xs: Vec<&[f64]> =
+                        chunk.iter().map(|&i| &data.row(i)[eta.clone()]).collect();
+                    map.two_nearest_eta_batch(&xs)
+                })
+                .collect();
+            winners.clear();
+            winners.extend(found.into_iter().flatten());
+        }
         for (k, (&row, &(s1, s2))) in rows.iter().zip(&winners).enumerate() {
             visit(done + k as u64 + 1, row, s1, s2);
         }

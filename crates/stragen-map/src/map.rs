@@ -175,6 +175,20 @@ impl Map {
         }
     }
 
+    /// [`Map::two_nearest_eta`] of many points (η parts) on the calling thread: the
+    /// index per point where there is one, else the scan four points at a time.
+    pub(crate) fn two_nearest_eta_batch(&self, xs: &[&[f64]]) -> Vec<(u32, u32)> {
+        match &self.index {
+            Some(index) => xs.iter().map(|x| index.two_nearest(&self.eta, x)).collect(),
+            None => self
+                .eta_blocks
+                .two_nearest_batch(xs)
+                .into_iter()
+                .map(|t| (t.first, t.second))
+                .collect(),
+        }
+    }
+
     /// [`Map::best_two`] by the plain exact scan, whatever the map's size: the reference
     /// the index is checked against, and the brute-force side of the benchmarks.
     pub fn best_two_scan(&self, eta_values: &[f64]) -> (NodeId, NodeId) {

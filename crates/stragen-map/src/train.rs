@@ -6,10 +6,55 @@ use crate::{Map, MapError, MotorBabbling, NodeId, Params, TrainingSet};
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
-use stragen_groups::ActivityThresholds;
+use stragen_groups::{ActivityThresholds, squared_distance};
 
 /// Number of history points kept, about.
 const HISTORY_POINTS: u64 = 500;
+
+/// Iterations whose best-matching searches share one pass over the map. The stimuli
+/// are known ahead, so the g + 1 nearest nodes of the next g stimuli are found on the
+/// map as it is; each of those iterations then changes one node (the winner moves, or a
+/// node is inserted), and the exact best two after j changes are among the j + 2
+/// nearest found ahead that did not change, and the changed nodes measured anew (see
+/// [`winners_after`]). The map is the one plain iteration would build, bit for bit.
+const LOOKAHEAD: usize = 4;
+
+/// Maps from this size on search ahead (below, one pass costs little anyway).
+const LOOKAHEAD_NODES: usize = 1024;
+
+/// The exact best two for `x` (η part) after the nodes `changed` were moved or
+/// inserted, from the nearest `near` found before those changes (at least
+/// `changed.len() + 2` of them, or every node).
+///
+/// Unchanged nodes keep their distances, and all but at most `changed.len()` of the
+/// nodes in `near` are unchanged, so the two best unchanged nodes are in `near`; the
+/// changed ones are measured again. Order: distance, then id (the scan's tie rule).
+fn winners_after(map: &Map, x: &[f64], near: &[(u32, f64)], changed: &[u32]) -> (u32, u32) {
+    let mut best = [(u32::MAX, f64::INFINITY); 2];
+    let mut offer = |id: u32, sq: f64| {
+        let before = |a: (u32, f64), b: (u32, f64)| a.1 < b.1 || (a.1 == b.1 && a.0 < b.0);
+        if best.contains(&(id, sq)) {
+            return;
+        }
+        if before((id, sq), best[1]) {
+            if before((id, sq), best[0]) {
+                best[1] = best[0];
+                best[0] = (id, sq);
+            } else {
+                best[1] = (id, sq);
+            }
+        }
+    };
+    for &(id, sq) in near {
+        if !changed.contains(&id) {
+            offer(id, sq);
+        }
+    }
+    for &c in changed {
+        offer(c, squared_distance(map.eta_blocks.point(c as usize), x));
+    }
+    (best[0].0, best[1].0)
+}
 
 /// Iterations per run (and between progress calls).
 const BATCH: u64 = 1024;
@@ -106,7 +151,17 @@ pub fn train(data: &TrainingSet, params: &Params) -> Result<Map, MapError> {
 pub fn train_with_progress(
     data: &TrainingSet,
     params: &Params,
+    progress: impl FnMut(u64),
+) -> Result<Map, MapError> {
+    train_inner(data, params, progress, LOOKAHEAD_NODES)
+}
+
+/// Training, searching ahead on maps of `lookahead_nodes` nodes and more.
+fn train_inner(
+    data: &TrainingSet,
+    params: &Params,
     mut progress: impl FnMut(u64),
+    lookahead_nodes: usize,
 ) -> Result<Map, MapError> {
     // Re-checked against this data set's layout and size.
     let params = params.given().check(data.layout(), data.len())?;
@@ -169,31 +224,59 @@ pub fn train_with_progress(
         let to = batch(from);
         rayon::scope(|_| {
             let mut train_run = || {
-                for (k, t) in (from..=to).enumerate() {
-                    if let Some(epoch) = current.epoch_begun[k] {
-                        stats.epochs.push(EpochStats {
-                            epoch,
-                            end_iteration: t - 1,
-                            nodes: map.node_count() as u64,
-                            edges: map.edge_count() as u64,
-                            insertions: std::mem::take(&mut epoch_insertions),
-                        });
-                    }
-                    let xi = current.xi(k);
-                    match step(&mut map, xi, &activity, &params) {
-                        Step::Inserted { .. } => {
-                            stats.insertions += 1;
-                            epoch_insertions += 1;
+                let n = (to + 1 - from) as usize;
+                let mut k = 0;
+                while k < n {
+                    // Up to four iterations searched together (see `LOOKAHEAD`).
+                    let g = LOOKAHEAD.min(n - k);
+                    let ahead = g > 1 && map.index.is_none() && map.node_count() >= lookahead_nodes;
+                    let near = if ahead {
+                        let xs: Vec<&[f64]> =
+                            (k..k + g).map(|j| &current.xi(j)[eta.clone()]).collect();
+                        map.eta_blocks.k_nearest_batch(&xs, g + 1)
+                    } else {
+                        Vec::new()
+                    };
+                    let mut changed = [0u32; LOOKAHEAD];
+                    for j in 0..g {
+                        let t = from + (k + j) as u64;
+                        if let Some(epoch) = current.epoch_begun[k + j] {
+                            stats.epochs.push(EpochStats {
+                                epoch,
+                                end_iteration: t - 1,
+                                nodes: map.node_count() as u64,
+                                edges: map.edge_count() as u64,
+                                insertions: std::mem::take(&mut epoch_insertions),
+                            });
                         }
-                        Step::Moved { .. } => stats.moves += 1,
+                        let xi = current.xi(k + j);
+                        let done = if ahead {
+                            let (s1, s2) =
+                                winners_after(&map, &xi[eta.clone()], &near[j], &changed[..j]);
+                            apply(&mut map, xi, s1, s2, &activity, &params)
+                        } else {
+                            step(&mut map, xi, &activity, &params)
+                        };
+                        match done {
+                            Step::Inserted { r, .. } => {
+                                changed[j] = r;
+                                stats.insertions += 1;
+                                epoch_insertions += 1;
+                            }
+                            Step::Moved { s1, .. } => {
+                                changed[j] = s1;
+                                stats.moves += 1;
+                            }
+                        }
+                        if t % history_step == 0 || t == t_max {
+                            stats.history.push(HistoryPoint {
+                                iteration: t,
+                                nodes: map.node_count() as u64,
+                                edges: map.edge_count() as u64,
+                            });
+                        }
                     }
-                    if t % history_step == 0 || t == t_max {
-                        stats.history.push(HistoryPoint {
-                            iteration: t,
-                            nodes: map.node_count() as u64,
-                            edges: map.edge_count() as u64,
-                        });
-                    }
+                    k += g;
                 }
             };
             if to < t_max {
@@ -332,6 +415,18 @@ pub(crate) fn step(
     params: &Params,
 ) -> Step {
     let (s1, s2) = map.two_nearest_eta_parallel(&xi[map.eta_range.clone()]);
+    apply(map, xi, s1, s2, activity, params)
+}
+
+/// Steps 3–7 with the winners found.
+fn apply(
+    map: &mut Map,
+    xi: &[f64],
+    s1: u32,
+    s2: u32,
+    activity: &ActivityThresholds,
+    params: &Params,
+) -> Step {
     map.graph.firings[s1 as usize] += 1;
     map.graph.add_edge(s1, s2);
     if activity.needs_new_node(xi, map.graph.weight(s1)) {
@@ -426,6 +521,38 @@ mod tests {
         step(&mut map, &xi, &activity, &params);
         assert_eq!(map.edge_count(), 1);
         assert_eq!(map.graph.firings, vec![2, 0, 0]);
+    }
+
+    /// Searching ahead builds the same map as one search per iteration, bit for bit:
+    /// 15-D random data (no index), a small P so that the map passes 1024 nodes.
+    #[test]
+    fn searching_ahead_changes_nothing() {
+        use rand::SeedableRng;
+        let layout = Layout::from_json(&format!(
+            r#"{{"groups": [{{"name": "p", "subgroups": [{}]}}, {{"name": "q", "subgroups": [{{"name": "z", "columns": [{{"name": "z", "unit": ""}}]}}]}}]}}"#,
+            (0..5)
+                .map(|d| format!(
+                    r#"{{"name": "s{d}", "columns": [{{"name": "x{d}", "unit": ""}}, {{"name": "y{d}", "unit": ""}}, {{"name": "w{d}", "unit": ""}}]}}"#
+                ))
+                .collect::<Vec<_>>()
+                .join(",")
+        ))
+        .unwrap();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let rows: Vec<f64> = (0..3000 * 16).map(|_| rng.random::<f64>()).collect();
+        let data = TrainingSet::new(layout, rows).unwrap();
+        let params = MapParams::default()
+            .with_p(0.05)
+            .with_seed(3)
+            .check(data.layout(), data.len())
+            .unwrap();
+        let ahead = train_inner(&data, &params, |_| {}, 64).unwrap();
+        let plain = train_inner(&data, &params, |_| {}, usize::MAX).unwrap();
+        assert!(ahead.node_count() > 1024, "{} nodes", ahead.node_count());
+        assert!(ahead.index.is_none());
+        assert_eq!(ahead.graph, plain.graph);
+        assert_eq!(ahead.stats, plain.stats);
+        assert_eq!(ahead.rng, plain.rng);
     }
 
     #[test]
