@@ -268,7 +268,7 @@ fn train_inner(
                                 stats.moves += 1;
                             }
                         }
-                        if t % history_step == 0 || t == t_max {
+                        if t.is_multiple_of(history_step) || t == t_max {
                             stats.history.push(HistoryPoint {
                                 iteration: t,
                                 nodes: map.node_count() as u64,
@@ -286,7 +286,7 @@ fn train_inner(
             }
         });
         std::mem::swap(&mut current, &mut upcoming);
-        if to % BATCH == 0 {
+        if to.is_multiple_of(BATCH) {
             progress(to);
         }
         from = to + 1;
