@@ -61,7 +61,7 @@ pub struct Map {
 }
 
 /// Below this many nodes the plain scan is faster than the index.
-pub const INDEX_MIN_NODES: usize = 256;
+pub const INDEX_MIN_NODES: usize = 512;
 
 impl Map {
     pub(crate) fn empty(layout: Layout, normalization: Normalization, params: Params) -> Map {
