@@ -106,6 +106,25 @@ impl Graph {
         }
     }
 
+    /// Removes many edges at once (each present, listed once): O(R log R + E), where
+    /// one `remove_edge` each would shift the lists R times.
+    pub(crate) fn remove_edges(&mut self, edges: &[(u32, u32)]) {
+        let mut ends: Vec<(u32, u32)> = edges.iter().flat_map(|&(a, b)| [(a, b), (b, a)]).collect();
+        ends.sort_unstable();
+        for run in ends.chunk_by(|x, y| x.0 == y.0) {
+            let list = &mut self.adjacency[run[0].0 as usize];
+            // Both sorted: a merge drops the listed neighbours.
+            let mut gone = run.iter().map(|&(_, m)| m).peekable();
+            list.retain(|&m| {
+                while gone.peek().is_some_and(|&g| g < m) {
+                    gone.next();
+                }
+                gone.peek() != Some(&m)
+            });
+        }
+        self.edge_count -= edges.len();
+    }
+
     /// Every edge once, as (lower, higher) id, in increasing order.
     pub(crate) fn edges(&self) -> impl Iterator<Item = (u32, u32)> + '_ {
         self.adjacency.iter().enumerate().flat_map(|(a, list)| {
@@ -140,6 +159,30 @@ impl Graph {
         (label, count as usize)
     }
 
+    /// The number of components of the subgraph of the nodes with `keep[n]`.
+    pub(crate) fn components_among(&self, keep: &[bool]) -> usize {
+        let mut seen: Vec<bool> = keep.iter().map(|k| !k).collect();
+        let mut stack = Vec::new();
+        let mut count = 0;
+        for start in 0..self.len() {
+            if seen[start] {
+                continue;
+            }
+            seen[start] = true;
+            stack.push(start as u32);
+            while let Some(n) = stack.pop() {
+                for &m in &self.adjacency[n as usize] {
+                    if !seen[m as usize] {
+                        seen[m as usize] = true;
+                        stack.push(m);
+                    }
+                }
+            }
+            count += 1;
+        }
+        count
+    }
+
     /// Keeps the nodes with `keep[n]`, renumbered densely in order, and their edges.
     /// Returns the old id of every new node.
     pub(crate) fn retain(&mut self, keep: &[bool]) -> Vec<u32> {
@@ -151,23 +194,30 @@ impl Graph {
                 old_ids.push(n as u32);
             }
         }
-        let mut g = Graph::new(self.dim);
-        for &old in &old_ids {
-            g.add_node(self.weight(old));
-            g.firings[new_id[old as usize] as usize] = self.firings[old as usize];
-        }
-        for (a, b) in self.edges() {
-            let (na, nb) = (new_id[a as usize], new_id[b as usize]);
-            if na != u32::MAX && nb != u32::MAX {
-                g.adjacency[na as usize].push(nb);
-                g.adjacency[nb as usize].push(na);
-                g.edge_count += 1;
+        // In place: survivors move down (new id ≤ old id), and each adjacency list is
+        // filtered and renamed where it lies; renaming is increasing, so it stays sorted.
+        let dim = self.dim;
+        let mut old_lists = std::mem::take(&mut self.adjacency);
+        let mut ends = 0;
+        for (new, &old) in old_ids.iter().enumerate() {
+            let old = old as usize;
+            if new != old {
+                self.weights
+                    .copy_within(old * dim..(old + 1) * dim, new * dim);
+                self.firings[new] = self.firings[old];
             }
+            let mut list = std::mem::take(&mut old_lists[old]);
+            list.retain_mut(|m| {
+                let id = new_id[*m as usize];
+                *m = id;
+                id != u32::MAX
+            });
+            ends += list.len();
+            self.adjacency.push(list);
         }
-        for list in &mut g.adjacency {
-            list.sort_unstable();
-        }
-        *self = g;
+        self.weights.truncate(old_ids.len() * dim);
+        self.firings.truncate(old_ids.len());
+        self.edge_count = ends / 2;
         old_ids
     }
 }

@@ -7,6 +7,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::ops::Range;
+use std::sync::OnceLock;
 use stragen_groups::{BlockedPoints, GroupSet, Layout, Normalization, squared_distance};
 
 /// The state of the map's random generator, so that pruning and validation continue
@@ -55,7 +56,9 @@ pub struct Map {
     pub(crate) prune: Option<PruneReport>,
     /// Best-matching index over `eta`, from [`INDEX_MIN_NODES`] nodes on and only where
     /// it prunes well; derived state, rebuilt on load.
-    pub(crate) index: Option<EtaIndex>,
+    /// Built on the first search after a (re)build was due — after pruning or loading,
+    /// say, not inside them. `None` inside: the scan is used.
+    pub(crate) index: OnceLock<Option<EtaIndex>>,
     /// Node count at which the index is next (re)built.
     pub(crate) index_next_build: usize,
 }
@@ -79,7 +82,7 @@ impl Map {
             rng,
             stats: TrainStats::default(),
             prune: None,
-            index: None,
+            index: OnceLock::from(None),
             index_next_build: INDEX_MIN_NODES,
         }
     }
@@ -89,8 +92,8 @@ impl Map {
         self.eta_blocks.push(&w[self.eta_range.clone()]);
         let id = self.graph.add_node(w);
         let n = self.graph.len();
-        match &mut self.index {
-            Some(index) if n <= 2 * index.built_with() => index.insert(&self.eta, id),
+        match self.index.get_mut() {
+            Some(Some(index)) if n <= 2 * index.built_with() => index.insert(&self.eta, id),
             // Built at INDEX_MIN_NODES and again whenever the map has doubled.
             _ if n >= self.index_next_build => self.build_index(),
             _ => {}
@@ -98,18 +101,23 @@ impl Map {
         id
     }
 
-    /// (Re)builds the index, keeping it only if it prunes well on these nodes; the next
-    /// attempt comes when the map has doubled.
+    /// Schedules a (re)build of the index, made at the next search and kept only if it
+    /// prunes well on the nodes of then; the next one comes when the map has doubled.
     fn build_index(&mut self) {
         let n = self.graph.len();
         self.index_next_build = (2 * n).max(INDEX_MIN_NODES);
-        self.index = None;
-        if n >= INDEX_MIN_NODES {
-            let index = EtaIndex::build(&self.eta, self.eta_range.len());
-            if index.prunes_well(&self.eta) {
-                self.index = Some(index);
-            }
-        }
+        self.index = OnceLock::new();
+    }
+
+    /// The index, built now if a build is pending; `None` where the scan is used.
+    pub(crate) fn index(&self) -> Option<&EtaIndex> {
+        self.index
+            .get_or_init(|| {
+                (self.graph.len() >= INDEX_MIN_NODES)
+                    .then(|| EtaIndex::build(&self.eta, self.eta_range.len()))
+                    .filter(|index| index.prunes_well(&self.eta))
+            })
+            .as_ref()
     }
 
     /// Moves node `n` towards `xi` by `rate`, every group.
@@ -122,7 +130,7 @@ impl Map {
         let w = &self.graph.weights[n as usize * self.graph.dim..][self.eta_range.clone()];
         self.eta[i..i + d].copy_from_slice(w);
         self.eta_blocks.set(n as usize, w);
-        if let Some(index) = &mut self.index {
+        if let Some(Some(index)) = self.index.get_mut() {
             index.moved(&self.eta, n);
         }
     }
@@ -150,7 +158,7 @@ impl Map {
     /// index where it prunes well, else by an exact scan of the contiguous η buffer.
     /// Both use one distance kernel, and ties go to the lower id. Needs two nodes.
     pub(crate) fn two_nearest_eta(&self, x: &[f64]) -> (u32, u32) {
-        match &self.index {
+        match self.index() {
             Some(index) => index.two_nearest(&self.eta, x),
             None => self.scan_two_nearest(x),
         }
@@ -166,7 +174,7 @@ impl Map {
     /// [`Map::two_nearest_eta`] for one query at a time on a large map: the scan is
     /// split over the rayon pool (the index, where there is one, is already fast).
     pub(crate) fn two_nearest_eta_parallel(&self, x: &[f64]) -> (u32, u32) {
-        match &self.index {
+        match self.index() {
             Some(index) => index.two_nearest(&self.eta, x),
             None => {
                 let t = self.eta_blocks.two_nearest_parallel(x);
@@ -178,7 +186,7 @@ impl Map {
     /// [`Map::two_nearest_eta`] of many points (η parts) on the calling thread: the
     /// index per point where there is one, else the scan four points at a time.
     pub(crate) fn two_nearest_eta_batch(&self, xs: &[&[f64]]) -> Vec<(u32, u32)> {
-        match &self.index {
+        match self.index() {
             Some(index) => xs.iter().map(|x| index.two_nearest(&self.eta, x)).collect(),
             None => self
                 .eta_blocks
@@ -388,7 +396,7 @@ mod tests {
                 assert_eq!(map.two_nearest_eta(&x), reference(&map, &x));
             }
             if nodes < INDEX_MIN_NODES {
-                assert!(map.index.is_none());
+                assert!(map.index().is_none());
             }
             // A node's own position: itself first.
             let own = map.eta[..15].to_vec();
@@ -411,7 +419,7 @@ mod tests {
         let mut rng = ChaCha8Rng::seed_from_u64(8);
         let mut map = Map::empty(layout, norm, params);
         let mut checked = 0;
-        for step in 0..6000 {
+        for step in 0..12000 {
             if map.node_count() < 2 || rng.random::<f64>() < 0.3 {
                 let w: Vec<f64> = (0..5).map(|_| rng.random::<f64>()).collect();
                 map.add_node(&w);
@@ -426,7 +434,7 @@ mod tests {
                 checked += 1;
             }
         }
-        assert!(map.index.is_some() && map.node_count() > 4 * INDEX_MIN_NODES);
+        assert!(map.index().is_some() && map.node_count() > 4 * INDEX_MIN_NODES);
         assert!(checked > 1000);
         // Exact ties: a duplicate of node 5's position; the lower id wins.
         let dup = map.eta[5 * 5..6 * 5].to_vec();

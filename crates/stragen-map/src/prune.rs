@@ -222,8 +222,10 @@ fn apply(
     used_edges: &HashSet<(u32, u32)>,
     options: PruneOptions,
 ) -> PruneReport {
+    // The graph is taken out (not copied) while the η buffer measures the edges.
+    let dim = map.graph.dim;
+    let mut graph = std::mem::replace(&mut map.graph, Graph::new(dim));
     let lengths = |a: u32, b: u32| map.eta_distance(a, b);
-    let mut graph = map.graph.clone();
     let mut report = prune_graph(
         &mut graph,
         used_nodes,
@@ -248,24 +250,41 @@ pub(crate) fn prune_graph(
 ) -> PruneReport {
     let before = GraphCounts::of(graph);
     // Step 2: union-find seeded with the used edges, unused edges shortest first.
+    let mut used: Vec<(u32, u32)> = used_edges.iter().copied().collect();
+    used.sort_unstable();
     let mut sets = UnionFind::new(graph.len());
-    for &(a, b) in used_edges {
+    for &(a, b) in &used {
         sets.union(a, b);
     }
-    let mut unused: Vec<(f64, u32, u32)> = graph
-        .edges()
-        .filter(|e| !used_edges.contains(e))
-        .map(|(a, b)| (length(a, b), a, b))
-        .collect();
-    // Keeping in ascending (length, higher pair first) order is deleting in the
-    // spec's order, reversed: longest first, ties the lower pair first.
-    unused.sort_by(|x, y| x.0.total_cmp(&y.0).then((y.1, y.2).cmp(&(x.1, x.2))));
-    for &(_, a, b) in &unused {
-        if !sets.union(a, b) {
-            graph.remove_edge(a, b);
+    // Both lists are in increasing (a, b) order: a merge finds the unused edges.
+    let mut unused: Vec<(f64, u32, u32)> =
+        Vec::with_capacity(graph.edge_count.saturating_sub(used.len()));
+    let mut next_used = used.iter().peekable();
+    for e in graph.edges() {
+        while next_used.peek().is_some_and(|&&u| u < e) {
+            next_used.next();
+        }
+        if next_used.peek() != Some(&&e) {
+            unused.push((length(e.0, e.1), e.0, e.1));
         }
     }
-    let after_edges = GraphCounts::of(graph);
+    // Keeping in ascending (length, higher pair first) order is deleting in the
+    // spec's order, reversed: longest first, ties the lower pair first. Pairs are
+    // distinct, so the order is total and an unstable sort is exact.
+    unused.sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then((y.1, y.2).cmp(&(x.1, x.2))));
+    let dropped: Vec<(u32, u32)> = unused
+        .iter()
+        .filter(|&&(_, a, b)| !sets.union(a, b))
+        .map(|&(_, a, b)| (a, b))
+        .collect();
+    graph.remove_edges(&dropped);
+    // The union-find now joins exactly along the remaining edges: its sets are the
+    // components (the same as before, as the spec requires; the tests check it).
+    let after_edges = GraphCounts {
+        nodes: graph.len(),
+        edges: graph.edge_count,
+        components: sets.sets,
+    };
 
     // Step 3a: unused nodes.
     let mut removed = vec![false; graph.len()];
@@ -281,14 +300,34 @@ pub(crate) fn prune_graph(
             removed[v as usize] = true;
         }
     }
-    let keep: Vec<bool> = removed.iter().map(|r| !r).collect();
-    let old_after_unused = graph.retain(&keep);
-    let after_unused_nodes = GraphCounts::of(graph);
-
-    // Step 3b: isolated nodes.
-    let keep: Vec<bool> = graph.adjacency.iter().map(|l| !l.is_empty()).collect();
-    let old_after_isolated = graph.retain(&keep);
-    let after_isolated = GraphCounts::of(graph);
+    // Counts after 3a on the graph as it is, nodes masked; then one rebuild drops the
+    // unused nodes and the nodes they leave isolated (3b) together.
+    let kept: Vec<bool> = removed.iter().map(|r| !r).collect();
+    let mut kept_edges = 0;
+    let mut isolated = 0;
+    for (n, list) in graph.adjacency.iter().enumerate() {
+        if !kept[n] {
+            continue;
+        }
+        let live = list.iter().filter(|&&m| kept[m as usize]).count();
+        kept_edges += live;
+        isolated += usize::from(live == 0);
+    }
+    let after_unused_nodes = GraphCounts {
+        nodes: kept.iter().filter(|k| **k).count(),
+        edges: kept_edges / 2,
+        components: graph.components_among(&kept),
+    };
+    // Step 3b: isolated nodes, each a component of its own.
+    let keep: Vec<bool> = (0..graph.len())
+        .map(|n| kept[n] && graph.adjacency[n].iter().any(|&m| kept[m as usize]))
+        .collect();
+    let old_ids = graph.retain(&keep);
+    let after_isolated = GraphCounts {
+        nodes: graph.len(),
+        edges: graph.edge_count,
+        components: after_unused_nodes.components - isolated,
+    };
 
     PruneReport {
         options: PruneOptions {
@@ -302,10 +341,7 @@ pub(crate) fn prune_graph(
         after_unused_nodes,
         after_isolated,
         preserved_nodes: preserved,
-        old_ids: old_after_isolated
-            .iter()
-            .map(|&i| NodeId(old_after_unused[i as usize]))
-            .collect(),
+        old_ids: old_ids.into_iter().map(NodeId).collect(),
     }
 }
 
@@ -313,6 +349,8 @@ pub(crate) fn prune_graph(
 struct UnionFind {
     parent: Vec<u32>,
     size: Vec<u32>,
+    /// Number of sets.
+    sets: usize,
 }
 
 impl UnionFind {
@@ -320,6 +358,7 @@ impl UnionFind {
         UnionFind {
             parent: (0..n as u32).collect(),
             size: vec![1; n],
+            sets: n,
         }
     }
 
@@ -343,6 +382,7 @@ impl UnionFind {
         }
         self.parent[b as usize] = a;
         self.size[a as usize] += self.size[b as usize];
+        self.sets -= 1;
         true
     }
 }

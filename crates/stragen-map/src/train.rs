@@ -229,7 +229,8 @@ fn train_inner(
                 while k < n {
                     // Up to four iterations searched together (see `LOOKAHEAD`).
                     let g = LOOKAHEAD.min(n - k);
-                    let ahead = g > 1 && map.index.is_none() && map.node_count() >= lookahead_nodes;
+                    let ahead =
+                        g > 1 && map.node_count() >= lookahead_nodes && map.index().is_none();
                     let near = if ahead {
                         let xs: Vec<&[f64]> =
                             (k..k + g).map(|j| &current.xi(j)[eta.clone()]).collect();
@@ -549,7 +550,7 @@ mod tests {
         let ahead = train_inner(&data, &params, |_| {}, 64).unwrap();
         let plain = train_inner(&data, &params, |_| {}, usize::MAX).unwrap();
         assert!(ahead.node_count() > 1024, "{} nodes", ahead.node_count());
-        assert!(ahead.index.is_none());
+        assert!(ahead.index().is_none());
         assert_eq!(ahead.graph, plain.graph);
         assert_eq!(ahead.stats, plain.stats);
         assert_eq!(ahead.rng, plain.rng);
