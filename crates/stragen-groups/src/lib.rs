@@ -1,7 +1,9 @@
 //! Grouped state vectors for STRAGEN: the column [`Layout`] (groups and subgroups of
 //! named columns), per-column [`Normalization`], grouped distances ([`GroupSet`],
 //! [`Layout::group_distance`]) and the activity test that decides when the map grows
-//! ([`ActivityThresholds`]). Nothing here knows of any robot.
+//! ([`ActivityThresholds`]), and [`BlockedPoints`], the exact nearest-neighbour scan the
+//! map's searches run on (vectorized, single-precision filter, double-precision answer).
+//! Nothing here knows of any robot.
 //!
 //! # Example
 //! ```

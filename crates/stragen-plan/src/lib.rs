@@ -2,7 +2,8 @@
 //!
 //! * [`diffusion_path`] — the paper's planner: energy diffuses from the target until
 //!   the start has some, then the walk climbs to the neighbour of greatest energy.
-//!   Energies are kept in the log domain, so 10 000-hop paths work.
+//!   Energies are plain f64 with a power-of-two scale per BFS layer (log-domain energies
+//!   as the fallback), so paths of any length work, exactly as the recurrence computes.
 //! * [`optimal_path`] — beyond the paper: the exact minimum-cost path where an edge
 //!   costs a [`Criterion`] (a group's distance, or a weighted sum).
 //! * [`Query`], [`match_query`], [`complete`] — full or partial start and target
