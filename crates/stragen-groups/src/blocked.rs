@@ -21,7 +21,7 @@ const LANES: usize = 16;
 const PARALLEL_POINTS: usize = 4096;
 
 /// Candidates held before the list is compacted.
-const CANDIDATES: usize = 256;
+const CANDIDATES: usize = 64;
 
 /// The two points nearest a query: ids and squared distances, nearest first; ties go
 /// to the lower id.
@@ -228,7 +228,7 @@ impl BlockedPoints {
             return self.exact(x, &mut (first..end));
         };
         let dim4 = self.dim4();
-        let mut found = Candidates::new(2);
+        let mut found = Candidates::new(2, end - first);
         filter(
             &self.coarse[lo * dim4 * LANES..hi * dim4 * LANES],
             first,
@@ -265,7 +265,8 @@ impl BlockedPoints {
                 // One slack for the group: the largest is valid for each query.
                 slack = slack.max(e);
             }
-            let mut found: [Candidates; GROUP] = std::array::from_fn(|_| Candidates::new(2));
+            let mut found: [Candidates; GROUP] =
+                std::array::from_fn(|_| Candidates::new(2, self.len));
             filter_group(&self.coarse, 0, dim4, &xs32, slack, &mut found);
             for (x, f) in group.iter().zip(&found) {
                 out.push(self.refine(x, f, slack, 0..self.len));
@@ -355,7 +356,8 @@ impl BlockedPoints {
             slack = slack.max(e);
         }
         let dim4 = self.dim4();
-        let mut found: [Candidates; GROUP] = std::array::from_fn(|_| Candidates::new(k));
+        let mut found: [Candidates; GROUP] =
+            std::array::from_fn(|_| Candidates::new(k, end - first));
         filter_group(
             &self.coarse[lo * dim4 * LANES..hi * dim4 * LANES],
             first,
@@ -372,11 +374,10 @@ impl BlockedPoints {
                     return exact_all(x);
                 }
                 let bound = f.kth() + slack;
-                let mut near: Vec<(u32, f64)> = f.ids[..f.len]
+                let mut near: Vec<(u32, f64)> = f
                     .iter()
-                    .zip(&f.approx)
-                    .filter(|&(&i, &a)| f64::from(a) <= bound && (i as usize) < end)
-                    .map(|(&i, _)| (i, squared_distance(self.point(i as usize), x)))
+                    .filter(|&(i, a)| f64::from(a) <= bound && (i as usize) < end)
+                    .map(|(i, _)| (i, squared_distance(self.point(i as usize), x)))
                     .collect();
                 sort_nearest(&mut near, k);
                 near
@@ -408,8 +409,8 @@ impl BlockedPoints {
         best
     }
 
-    /// The filter's candidates among ids `range` measured exactly (or every point of
-    /// the range, had the candidates overflowed).
+    /// The filter's candidates among ids `range` measured exactly (every point of a
+    /// small range whose candidates overflowed).
     fn refine(
         &self,
         x: &[f64],
@@ -423,11 +424,10 @@ impl BlockedPoints {
         let bound = found.kth() + slack;
         self.exact(
             x,
-            &mut found.ids[..found.len]
+            &mut found
                 .iter()
-                .zip(&found.approx)
-                .filter(|&(&i, &a)| f64::from(a) <= bound && (i as usize) < range.end)
-                .map(|(&i, _)| i as usize),
+                .filter(|&(i, a)| f64::from(a) <= bound && (i as usize) < range.end)
+                .map(|(i, _)| i as usize),
         )
     }
 }
@@ -448,14 +448,23 @@ struct Candidates {
     k: usize,
     /// The running k smallest filter distances, ascending (∞ where fewer seen).
     best: [f64; MAX_K],
+    /// Where candidates go once the inline list is full of live ones (rare: many
+    /// points within the slack of the k-th best); allocated only then.
+    spill: Vec<(u32, f32)>,
+    /// On a range of at most `SPILL_MIN` points a full list gives up instead: measuring
+    /// them all exactly costs less than a spill.
+    small: bool,
     overflowed: bool,
 }
+
+/// Ranges from this many points spill candidates rather than rescan.
+const SPILL_MIN: usize = 2048;
 
 /// The most nearest points one scan can return.
 pub(crate) const MAX_K: usize = 8;
 
 impl Candidates {
-    fn new(k: usize) -> Candidates {
+    fn new(k: usize, points: usize) -> Candidates {
         assert!(
             (1..=MAX_K).contains(&k),
             "between 1 and {MAX_K} nearest points"
@@ -466,6 +475,8 @@ impl Candidates {
             len: 0,
             k,
             best: [f64::INFINITY; MAX_K],
+            spill: Vec::new(),
+            small: points < SPILL_MIN,
             overflowed: false,
         }
     }
@@ -511,6 +522,18 @@ impl Candidates {
             }
             self.best[i] = a64;
         }
+        if self.overflowed {
+            return;
+        }
+        if !self.spill.is_empty() {
+            // Once spilling, keep to the spill so that ids stay in increasing order.
+            if self.spill.len().is_power_of_two() {
+                let bound = self.kth() + slack;
+                self.spill.retain(|&(_, a)| f64::from(a) <= bound);
+            }
+            self.spill.push((id, a));
+            return;
+        }
         if self.len == CANDIDATES {
             // Drop those the k-th best has since left behind.
             let bound = self.kth() + slack;
@@ -523,13 +546,26 @@ impl Candidates {
             }
             self.len = kept;
             if kept == CANDIDATES {
-                self.overflowed = true;
+                if self.small {
+                    self.overflowed = true;
+                } else {
+                    self.spill.push((id, a));
+                }
                 return;
             }
         }
         self.ids[self.len] = id;
         self.approx[self.len] = a;
         self.len += 1;
+    }
+
+    /// Every candidate, in increasing id order.
+    fn iter(&self) -> impl Iterator<Item = (u32, f32)> + '_ {
+        self.ids[..self.len]
+            .iter()
+            .copied()
+            .zip(self.approx[..self.len].iter().copied())
+            .chain(self.spill.iter().copied())
     }
 }
 
@@ -751,7 +787,7 @@ mod tests {
     }
 
     #[test]
-    fn many_equal_points_overflow_the_candidates_and_stay_exact() {
+    fn many_equal_points_spill_the_candidates_and_stay_exact() {
         let mut blocked = BlockedPoints::new(3);
         let mut points = Vec::new();
         for i in 0..3 * CANDIDATES {
@@ -766,6 +802,25 @@ mod tests {
         }
         let x = [0.0, 0.0, 0.0];
         assert_eq!(blocked.two_nearest(&x), reference(&points, &x));
+        // A large set spills instead of rescanning: same answers.
+        let mut large = BlockedPoints::new(3);
+        let mut large_points = Vec::new();
+        for i in 0..2 * SPILL_MIN {
+            let p = if i % 997 == 5 {
+                vec![0.1, 0.0, 0.0]
+            } else {
+                vec![1.0, 0.0, 0.0]
+            };
+            large.push(&p);
+            large_points.push(p);
+        }
+        assert_eq!(large.two_nearest(&x), reference(&large_points, &x));
+        let got = large.k_nearest_batch(&[&x, &[0.9, 0.0, 0.0]], 3);
+        assert_eq!(
+            got[0].iter().map(|n| n.0).collect::<Vec<_>>(),
+            [5, 1002, 1999]
+        );
+        assert_eq!(got[1].iter().map(|n| n.0).collect::<Vec<_>>(), [0, 1, 2]);
         // Only equal points: the two lowest ids.
         let mut same = BlockedPoints::new(3);
         for _ in 0..2 * CANDIDATES {
