@@ -117,6 +117,11 @@ impl BlockedPoints {
         self.dim.div_ceil(4) * 4
     }
 
+    /// Every point, one after another, in double precision (`len() × dim()` values).
+    pub fn values(&self) -> &[f64] {
+        &self.exact
+    }
+
     /// Point `id`.
     pub fn point(&self, id: usize) -> &[f64] {
         &self.exact[id * self.dim..(id + 1) * self.dim]
@@ -246,31 +251,24 @@ impl BlockedPoints {
     /// # Panics
     /// If a query is not `dim` long.
     pub fn two_nearest_batch(&self, xs: &[&[f64]]) -> Vec<TwoNearest> {
+        let blocks = self.len.div_ceil(LANES);
         let mut out = Vec::with_capacity(xs.len());
-        let dim4 = self.dim4();
         for group in xs.chunks(GROUP) {
             for x in group {
                 assert_eq!(x.len(), self.dim, "a query of dimension {}", self.dim);
             }
-            let prepared: Vec<_> = group.iter().map(|x| self.coarse_query(x)).collect();
-            if group.len() < GROUP || prepared.iter().any(Option::is_none) {
-                out.extend(group.iter().map(|x| self.two_nearest(x)));
-                continue;
-            }
-            let mut xs32 = [[0.0f32; 64]; GROUP];
-            let mut slack = 0.0f64;
-            for (row, p) in xs32.iter_mut().zip(&prepared) {
-                let (xf, e) = p.expect("checked above");
-                *row = xf;
-                // One slack for the group: the largest is valid for each query.
-                slack = slack.max(e);
-            }
-            let mut found: [Candidates; GROUP] =
-                std::array::from_fn(|_| Candidates::new(2, self.len));
-            filter_group(&self.coarse, 0, dim4, &xs32, slack, &mut found);
-            for (x, f) in group.iter().zip(&found) {
-                out.push(self.refine(x, f, slack, 0..self.len));
-            }
+            out.extend(
+                self.k_nearest_range(group, 2, 0, blocks)
+                    .into_iter()
+                    .map(|near| {
+                        let mut best = TwoNearest::NONE;
+                        // Sorted by distance then id: offering in that order keeps it.
+                        for (id, sq) in near {
+                            best.offer(id, sq);
+                        }
+                        best
+                    }),
+            );
         }
         out
     }
@@ -343,15 +341,16 @@ impl BlockedPoints {
             sort_nearest(&mut all, k);
             all
         };
-        let prepared: Vec<_> = group.iter().map(|x| self.coarse_query(x)).collect();
+        // Short groups repeat their last query; its extra answers are dropped.
+        let prepared: [_; GROUP] =
+            std::array::from_fn(|g| self.coarse_query(group[g.min(group.len() - 1)]));
         if prepared.iter().any(Option::is_none) {
             return group.iter().map(|x| exact_all(x)).collect();
         }
         let mut xs32 = [[0.0f32; 64]; GROUP];
         let mut slack = 0.0f64;
-        for (g, row) in xs32.iter_mut().enumerate() {
-            // Short groups repeat their last query; its extra answers are dropped.
-            let (xf, e) = prepared[g.min(group.len() - 1)].expect("checked above");
+        for (row, p) in xs32.iter_mut().zip(&prepared) {
+            let (xf, e) = p.expect("checked above");
             *row = xf;
             slack = slack.max(e);
         }
@@ -661,6 +660,22 @@ mod tests {
     use crate::squared_distance;
     use proptest::prelude::*;
 
+    /// Seeded values in [0, 1): multiples of 1/steps (ties galore), or any with 0.
+    fn sampler(seed: u64, steps: u32) -> impl FnMut() -> f64 {
+        let mut s = seed;
+        move || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let v = (s >> 11) as f64 / (1u64 << 53) as f64;
+            if steps == 0 {
+                v
+            } else {
+                (v * f64::from(steps)).floor() / f64::from(steps)
+            }
+        }
+    }
+
     fn reference(points: &[Vec<f64>], x: &[f64]) -> TwoNearest {
         let mut best = TwoNearest::NONE;
         for (i, p) in points.iter().enumerate() {
@@ -679,13 +694,8 @@ mod tests {
             seed in any::<u64>(),
             coarse in any::<bool>(),
         ) {
-            let mut s = seed;
-            let mut next = || {
-                s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-                let v = (s >> 11) as f64 / (1u64 << 53) as f64;
-                // Coarse values make ties common.
-                if coarse { (v * 4.0).floor() / 4.0 } else { v }
-            };
+            // Coarse values make ties common.
+            let mut next = sampler(seed, if coarse { 4 } else { 0 });
             let points: Vec<Vec<f64>> = (0..n).map(|_| (0..dim).map(|_| next()).collect()).collect();
             let mut blocked = BlockedPoints::new(dim);
             for p in &points {
@@ -705,11 +715,7 @@ mod tests {
         /// The batched scan answers every query as the single one does.
         #[test]
         fn batches_agree_with_single_queries(n in 2usize..300, queries in 1usize..11, seed in any::<u64>()) {
-            let mut s = seed;
-            let mut next = || {
-                s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-                ((s >> 11) as f64 / (1u64 << 53) as f64 * 16.0).floor() / 16.0
-            };
+            let mut next = sampler(seed, 16);
             let mut blocked = BlockedPoints::new(15);
             for _ in 0..n {
                 let p: Vec<f64> = (0..15).map(|_| next()).collect();
@@ -729,11 +735,7 @@ mod tests {
         /// k nearest, batched and split, against sorting every exact distance.
         #[test]
         fn k_nearest_agrees_with_sorting(n in 1usize..200, queries in 1usize..7, k in 1usize..=MAX_K, seed in any::<u64>()) {
-            let mut s = seed;
-            let mut next = || {
-                s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-                ((s >> 11) as f64 / (1u64 << 53) as f64 * 8.0).floor() / 8.0
-            };
+            let mut next = sampler(seed, 8);
             let mut blocked = BlockedPoints::new(5);
             let mut points = Vec::new();
             for _ in 0..n {
@@ -754,13 +756,7 @@ mod tests {
 
     #[test]
     fn large_k_nearest_batches_split_over_threads() {
-        let mut s = 5u64;
-        let mut next = || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((s >> 11) as f64 / (1u64 << 53) as f64 * 8.0).floor() / 8.0
-        };
+        let mut next = sampler(5, 8);
         let mut blocked = BlockedPoints::new(15);
         let mut points = Vec::new();
         for _ in 0..2 * PARALLEL_POINTS + 3 {
@@ -851,13 +847,7 @@ mod tests {
     fn parallel_scan_and_moved_points_agree() {
         let dim = 15;
         let n = 3 * PARALLEL_POINTS + 5;
-        let mut s = 9u64;
-        let mut next = || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((s >> 11) as f64 / (1u64 << 53) as f64 * 8.0).floor() / 8.0
-        };
+        let mut next = sampler(9, 8);
         let mut points: Vec<Vec<f64>> =
             (0..n).map(|_| (0..dim).map(|_| next()).collect()).collect();
         let mut blocked = BlockedPoints::new(dim);

@@ -48,9 +48,8 @@ pub struct Map {
     pub(crate) params: Params,
     pub(crate) graph: Graph,
     pub(crate) eta_range: Range<usize>,
-    pub(crate) eta: Vec<f64>,
-    /// The same η values blocked for the vectorized scan; derived state.
-    pub(crate) eta_blocks: BlockedPoints,
+    /// The η columns of every node, contiguous and blocked for the scan; derived state.
+    pub(crate) eta: BlockedPoints,
     pub(crate) rng: RngState,
     pub(crate) stats: TrainStats,
     pub(crate) prune: Option<PruneReport>,
@@ -77,8 +76,7 @@ impl Map {
             normalization,
             params,
             eta_range,
-            eta: Vec::new(),
-            eta_blocks: BlockedPoints::new(eta_dim),
+            eta: BlockedPoints::new(eta_dim),
             rng,
             stats: TrainStats::default(),
             prune: None,
@@ -88,12 +86,11 @@ impl Map {
     }
 
     pub(crate) fn add_node(&mut self, w: &[f64]) -> u32 {
-        self.eta.extend_from_slice(&w[self.eta_range.clone()]);
-        self.eta_blocks.push(&w[self.eta_range.clone()]);
+        self.eta.push(&w[self.eta_range.clone()]);
         let id = self.graph.add_node(w);
         let n = self.graph.len();
         match self.index.get_mut() {
-            Some(Some(index)) if n <= 2 * index.built_with() => index.insert(&self.eta, id),
+            Some(Some(index)) if n <= 2 * index.built_with() => index.insert(self.eta.values(), id),
             // Built at INDEX_MIN_NODES and again whenever the map has doubled.
             _ if n >= self.index_next_build => self.build_index(),
             _ => {}
@@ -114,8 +111,8 @@ impl Map {
         self.index
             .get_or_init(|| {
                 (self.graph.len() >= INDEX_MIN_NODES)
-                    .then(|| EtaIndex::build(&self.eta, self.eta_range.len()))
-                    .filter(|index| index.prunes_well(&self.eta))
+                    .then(|| EtaIndex::build(self.eta.values(), self.eta_range.len()))
+                    .filter(|index| index.prunes_well(self.eta.values()))
             })
             .as_ref()
     }
@@ -125,33 +122,26 @@ impl Map {
         for (w, &x) in self.graph.weight_mut(n).iter_mut().zip(xi) {
             *w += rate * (x - *w);
         }
-        let d = self.eta_range.len();
-        let i = n as usize * d;
         let w = &self.graph.weights[n as usize * self.graph.dim..][self.eta_range.clone()];
-        self.eta[i..i + d].copy_from_slice(w);
-        self.eta_blocks.set(n as usize, w);
+        self.eta.set(n as usize, w);
         if let Some(Some(index)) = self.index.get_mut() {
-            index.moved(&self.eta, n);
+            index.moved(self.eta.values(), n);
         }
     }
 
     /// Rebuilds the η buffer from the weights (after nodes were removed).
     pub(crate) fn rebuild_eta(&mut self) {
         self.eta.clear();
-        self.eta_blocks.clear();
         for n in 0..self.graph.len() as u32 {
             let w = &self.graph.weight(n)[self.eta_range.clone()];
-            self.eta.extend_from_slice(w);
-            self.eta_blocks.push(w);
+            self.eta.push(w);
         }
         self.build_index();
     }
 
     /// Distance on η between two nodes.
     pub(crate) fn eta_distance(&self, a: u32, b: u32) -> f64 {
-        let d = self.eta_range.len();
-        let (a, b) = (a as usize * d, b as usize * d);
-        squared_distance(&self.eta[a..a + d], &self.eta[b..b + d]).sqrt()
+        squared_distance(self.eta.point(a as usize), self.eta.point(b as usize)).sqrt()
     }
 
     /// The best and second-best matching nodes of `x` (its η part, `D_η` values), by the
@@ -159,7 +149,7 @@ impl Map {
     /// Both use one distance kernel, and ties go to the lower id. Needs two nodes.
     pub(crate) fn two_nearest_eta(&self, x: &[f64]) -> (u32, u32) {
         match self.index() {
-            Some(index) => index.two_nearest(&self.eta, x),
+            Some(index) => index.two_nearest(self.eta.values(), x),
             None => self.scan_two_nearest(x),
         }
     }
@@ -167,7 +157,7 @@ impl Map {
     /// The plain exact scan behind [`Map::two_nearest_eta`] (and its reference in
     /// tests): every node, eight at a time (see [`BlockedPoints`]).
     pub(crate) fn scan_two_nearest(&self, x: &[f64]) -> (u32, u32) {
-        let t = self.eta_blocks.two_nearest(x);
+        let t = self.eta.two_nearest(x);
         (t.first, t.second)
     }
 
@@ -175,9 +165,9 @@ impl Map {
     /// split over the rayon pool (the index, where there is one, is already fast).
     pub(crate) fn two_nearest_eta_parallel(&self, x: &[f64]) -> (u32, u32) {
         match self.index() {
-            Some(index) => index.two_nearest(&self.eta, x),
+            Some(index) => index.two_nearest(self.eta.values(), x),
             None => {
-                let t = self.eta_blocks.two_nearest_parallel(x);
+                let t = self.eta.two_nearest_parallel(x);
                 (t.first, t.second)
             }
         }
@@ -187,9 +177,12 @@ impl Map {
     /// index per point where there is one, else the scan four points at a time.
     pub(crate) fn two_nearest_eta_batch(&self, xs: &[&[f64]]) -> Vec<(u32, u32)> {
         match self.index() {
-            Some(index) => xs.iter().map(|x| index.two_nearest(&self.eta, x)).collect(),
+            Some(index) => xs
+                .iter()
+                .map(|x| index.two_nearest(self.eta.values(), x))
+                .collect(),
             None => self
-                .eta_blocks
+                .eta
                 .two_nearest_batch(xs)
                 .into_iter()
                 .map(|t| (t.first, t.second))
@@ -344,6 +337,7 @@ mod tests {
         let d = map.eta_range.len();
         let mut all: Vec<(f64, u32)> = map
             .eta
+            .values()
             .chunks_exact(d)
             .enumerate()
             .map(|(n, w)| {
@@ -399,7 +393,7 @@ mod tests {
                 assert!(map.index().is_none());
             }
             // A node's own position: itself first.
-            let own = map.eta[..15].to_vec();
+            let own = map.eta.point(0).to_vec();
             assert_eq!(map.two_nearest_eta(&own).0, 0);
         }
     }
@@ -437,7 +431,7 @@ mod tests {
         assert!(map.index().is_some() && map.node_count() > 4 * INDEX_MIN_NODES);
         assert!(checked > 1000);
         // Exact ties: a duplicate of node 5's position; the lower id wins.
-        let dup = map.eta[5 * 5..6 * 5].to_vec();
+        let dup = map.eta.point(5).to_vec();
         let mut w = map.graph.weight(5).to_vec();
         w[..5].copy_from_slice(&dup);
         let copy = map.add_node(&w);

@@ -51,7 +51,7 @@ fn winners_after(map: &Map, x: &[f64], near: &[(u32, f64)], changed: &[u32]) -> 
         }
     }
     for &c in changed {
-        offer(c, squared_distance(map.eta_blocks.point(c as usize), x));
+        offer(c, squared_distance(map.eta.point(c as usize), x));
     }
     (best[0].0, best[1].0)
 }
@@ -234,7 +234,7 @@ fn train_inner(
                     let near = if ahead {
                         let xs: Vec<&[f64]> =
                             (k..k + g).map(|j| &current.xi(j)[eta.clone()]).collect();
-                        map.eta_blocks.k_nearest_batch(&xs, g + 1)
+                        map.eta.k_nearest_batch(&xs, g + 1)
                     } else {
                         Vec::new()
                     };
@@ -517,7 +517,7 @@ mod tests {
         assert_eq!(map.graph.weight(1), &[1.0, 0.0, 0.0]);
         assert_eq!(map.graph.weight(2), &[0.0, 1.0, 0.5]);
         // The η buffer follows the move.
-        assert_eq!(&map.eta[..2], &map.graph.weight(0)[..2]);
+        assert_eq!(map.eta.point(0), &map.graph.weight(0)[..2]);
         // Second time: the edge is not duplicated.
         step(&mut map, &xi, &activity, &params);
         assert_eq!(map.edge_count(), 1);

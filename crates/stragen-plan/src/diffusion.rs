@@ -206,6 +206,8 @@ struct Scaled<'m> {
     outcome: Vec<Outcome>,
     /// Steps run: nodes of layers `0..=t` have energy.
     t: usize,
+    /// Steps updating fewer nodes run on the calling thread ([`PARALLEL_NODES`]).
+    parallel_nodes: usize,
 }
 
 /// What one step did to one layer.
@@ -234,6 +236,7 @@ impl<'m> Scaled<'m> {
             need: Vec::new(),
             outcome: vec![Outcome::default()],
             t: 0,
+            parallel_nodes: PARALLEL_NODES,
         };
         s.discover();
         s
@@ -408,7 +411,7 @@ impl Field for Scaled<'_> {
         let next = &mut self.next[1..end];
         let out = &mut self.outcome[1..=last];
         let threads = rayon::current_num_threads();
-        if work < PARALLEL_NODES || threads < 2 {
+        if work < self.parallel_nodes || threads < 2 {
             update_layers(l, prev, 1, next, out)?;
         } else {
             // Consecutive runs of layers of about equal work, a few per thread.
@@ -646,7 +649,7 @@ fn run<F: Field>(
         .max_iterations
         .unwrap_or(2 * map.node_count() as u64 + 1000);
     if !field.reaches(start) {
-        return Ok(Err(crate::no_route(map, start, target, None)));
+        return Ok(Err(crate::no_route(start, target, &map.components().0)));
     }
     let mut iterations = 0;
     let from = loop {
@@ -761,28 +764,22 @@ mod tests {
         (path, t)
     }
 
+    /// One engine's path; `Err` if the engine gave up.
+    fn with<F: Field>(
+        field: F,
+        map: &Map,
+        start: NodeId,
+        target: NodeId,
+    ) -> Result<DiffusionPath, Overflow> {
+        run(field, map, start, target, DiffusionOptions::default()).map(Result::unwrap)
+    }
+
     fn scaled(map: &Map, start: NodeId, target: NodeId) -> DiffusionPath {
-        run(
-            Scaled::new(map, target),
-            map,
-            start,
-            target,
-            DiffusionOptions::default(),
-        )
-        .expect("no fallback")
-        .unwrap()
+        with(Scaled::new(map, target), map, start, target).expect("no fallback")
     }
 
     fn log_domain(map: &Map, start: NodeId, target: NodeId) -> DiffusionPath {
-        run(
-            LogDomain::new(map, target),
-            map,
-            start,
-            target,
-            DiffusionOptions::default(),
-        )
-        .unwrap()
-        .unwrap()
+        with(LogDomain::new(map, target), map, start, target).expect("the log domain holds all")
     }
 
     /// Random connected graphs: a random spanning tree plus extra edges.
@@ -821,8 +818,8 @@ mod tests {
         }
     }
 
-    /// Steps over more than `PARALLEL_NODES` nodes run in parallel tasks: still the
-    /// plain recurrence, bit for bit.
+    /// Steps split into parallel tasks (threshold lowered so that nearly every step
+    /// splits): still the plain recurrence, bit for bit.
     #[test]
     fn parallel_steps_are_the_plain_recurrence() {
         let side = 150u32;
@@ -846,9 +843,12 @@ mod tests {
             .num_threads(2)
             .build()
             .unwrap();
-        let fast = pool.install(|| scaled(&map, start, target));
+        let mut field = Scaled::new(&map, target);
+        field.parallel_nodes = 64;
+        let fast = pool
+            .install(|| with(field, &map, start, target))
+            .expect("no fallback");
         let (nodes, iterations) = plain(&map, start, target);
-        assert!(map.node_count() > PARALLEL_NODES);
         assert_eq!(fast.nodes, nodes);
         assert_eq!(fast.iterations, iterations);
     }
@@ -892,13 +892,7 @@ mod tests {
         let n = chain0 + rungs;
         let map = map(n, &edges);
         let start = NodeId(n - 1); // the chain's far end
-        let scaled_run = run(
-            Scaled::new(&map, NodeId(0)),
-            &map,
-            start,
-            NodeId(0),
-            DiffusionOptions::default(),
-        );
+        let scaled_run = with(Scaled::new(&map, NodeId(0)), &map, start, NodeId(0));
         assert!(
             scaled_run.is_err(),
             "the scaled engine should overflow here"

@@ -64,22 +64,9 @@ pub(crate) fn unknown_node(map: &Map, nodes: &[NodeId]) -> Option<PlanError> {
         .map(|&node| PlanError::UnknownNode { node, nodes: count })
 }
 
-/// The [`PlanError::NoRoute`] for two nodes of different components (computed, or
-/// from `components`).
-pub(crate) fn no_route(
-    map: &Map,
-    start: NodeId,
-    target: NodeId,
-    components: Option<&[u32]>,
-) -> PlanError {
-    let owned;
-    let labels = match components {
-        Some(c) => c,
-        None => {
-            owned = map.components().0;
-            &owned
-        }
-    };
+/// The [`PlanError::NoRoute`] for two nodes of different components, given every
+/// node's component label.
+pub(crate) fn no_route(start: NodeId, target: NodeId, labels: &[u32]) -> PlanError {
     PlanError::NoRoute {
         start,
         target,
@@ -107,7 +94,7 @@ pub(crate) fn check_route(
         }
     };
     if labels[start.index()] != labels[target.index()] {
-        return Err(no_route(map, start, target, Some(labels)));
+        return Err(no_route(start, target, labels));
     }
     Ok(())
 }
