@@ -34,6 +34,7 @@ pub mod fsio;
 mod layout;
 mod normalize;
 pub mod table;
+mod table_writer;
 
 pub use activity::ActivityThresholds;
 pub use blocked::{BlockedPoints, TwoNearest};
