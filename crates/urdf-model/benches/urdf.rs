@@ -1,0 +1,82 @@
+//! Forward kinematics + gravity torques per configuration, and data-set rows per second
+//! (`cargo bench -p urdf-model`). Pinocchio's class on a 7-joint arm is about 1 µs.
+
+#![allow(missing_docs)]
+
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use nalgebra::Vector3;
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::hint::black_box;
+use std::path::PathBuf;
+use urdf_model::{DatasetParams, Mode, Model, STANDARD_GRAVITY};
+
+fn fixture(path: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../fixtures")
+        .join(path)
+}
+
+fn robots() -> Vec<(&'static str, Model)> {
+    [
+        ("panda-7-arm-joints", "robots/panda/panda.urdf"),
+        ("ur5", "robots/ur5/ur5_robot.urdf"),
+        ("kanguera-16", "kanguera.urdf"),
+    ]
+    .into_iter()
+    .map(|(name, path)| (name, Model::from_urdf_file(fixture(path)).unwrap()))
+    .collect()
+}
+
+fn forward_and_gravity(c: &mut Criterion) {
+    let mut group = c.benchmark_group("fk_gravity");
+    let g = Vector3::from(STANDARD_GRAVITY);
+    for (name, model) in robots() {
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        let configs: Vec<Vec<f64>> = (0..64)
+            .map(|_| {
+                (0..model.dof())
+                    .map(|k| model.sampling_range(k).lerp(rng.random::<f64>()))
+                    .collect()
+            })
+            .collect();
+        let mut data = model.data();
+        let mut tau = vec![0.0; model.dof()];
+        group.throughput(Throughput::Elements(configs.len() as u64));
+        group.bench_function(BenchmarkId::new(name, model.dof()), |b| {
+            b.iter(|| {
+                for q in &configs {
+                    model.forward(&mut data, q).unwrap();
+                    model.gravity_torques(&mut data, &g, &mut tau).unwrap();
+                    black_box(&tau);
+                }
+            })
+        });
+    }
+    group.finish();
+}
+
+fn rows(c: &mut Criterion) {
+    let mut group = c.benchmark_group("rows");
+    for (name, model) in robots() {
+        let rows = 10_000u64;
+        let data = DatasetParams::new(Mode::Workspace, rows)
+            .check(&model)
+            .unwrap();
+        let mut ws = data.workspace();
+        let mut row = vec![0.0; data.layout().dim()];
+        group.throughput(Throughput::Elements(rows));
+        group.bench_function(BenchmarkId::new(name, rows), |b| {
+            b.iter(|| {
+                for i in 0..rows {
+                    data.row_into(&mut ws, i, &mut row);
+                    black_box(&row);
+                }
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, forward_and_gravity, rows);
+criterion_main!(benches);

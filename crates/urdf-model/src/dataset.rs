@@ -1,0 +1,496 @@
+//! STRAGEN data sets from any robot (spec section 12): rows of tip positions, actuated
+//! joint positions and static torques, with their layout.
+
+use crate::UrdfError;
+use crate::kinematics::Data;
+use crate::model::{LinkId, Model};
+use crate::statics::STANDARD_GRAVITY;
+use nalgebra::Vector3;
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::f64::consts::TAU;
+use std::io::Write;
+use std::path::Path;
+use stragen_groups::{Column, GroupSpec, Layout, LayoutSpec, SubgroupSpec};
+
+/// Name of the tip-position group.
+pub const POSITIONS: &str = "positions";
+/// Name of the joint-position group.
+pub const ANGLES: &str = "angles";
+/// Name of the static-torque group.
+pub const TORQUES: &str = "torques";
+
+/// How the robot moves from row to row.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub enum Mode {
+    /// Every actuated joint drawn uniformly inside its limits, independently per row
+    /// (continuous joints in [−π, π]).
+    Workspace,
+    /// Smooth seeded motion inside the limits, as a robot's motor babbling: joint k is
+    /// at `lower + (upper − lower)·(1 − cos φ_k(i))/2`, its phase φ_k advancing by a
+    /// seeded base rate (one full swing in `period`·[0.6, 1.4] rows) modulated by three
+    /// seeded sines (the rate stays between 0.25 and 1.75 times the base), so the
+    /// joints drift in and out of step and reach every combination of their ranges.
+    Babble {
+        /// Mean number of rows of one full swing lower → upper → lower.
+        period: f64,
+    },
+    /// One joint after another from its lower to its upper limit (every joint starts at
+    /// its lower limit), in the order of the angle columns — like the paper's
+    /// simulation 1.
+    Sweep,
+}
+
+impl Mode {
+    /// The default babbling period, rows.
+    pub const DEFAULT_PERIOD: f64 = 400.0;
+
+    /// The mode's name.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Mode::Workspace => "workspace",
+            Mode::Babble { .. } => "babble",
+            Mode::Sweep => "sweep",
+        }
+    }
+}
+
+impl std::str::FromStr for Mode {
+    type Err = UrdfError;
+
+    fn from_str(s: &str) -> Result<Mode, UrdfError> {
+        match s {
+            "workspace" => Ok(Mode::Workspace),
+            "babble" => Ok(Mode::Babble {
+                period: Mode::DEFAULT_PERIOD,
+            }),
+            "sweep" => Ok(Mode::Sweep),
+            _ => Err(UrdfError::InvalidParameter {
+                what: "mode",
+                value: s.to_owned(),
+                reason: "expected one of: workspace, babble, sweep",
+            }),
+        }
+    }
+}
+
+/// What data set to make; checked against a model by [`DatasetParams::check`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct DatasetParams {
+    /// How the robot moves.
+    pub mode: Mode,
+    /// Number of rows L.
+    pub samples: u64,
+    /// Seed of every random draw.
+    pub seed: u64,
+    /// Gravity in the root frame, m/s².
+    pub gravity: [f64; 3],
+    /// The links whose origins make the positions group; empty: the tree's leaves.
+    pub tips: Vec<String>,
+}
+
+impl DatasetParams {
+    /// `samples` rows of `mode`, seed 0, standard gravity along −z, the leaves as tips.
+    pub fn new(mode: Mode, samples: u64) -> DatasetParams {
+        DatasetParams {
+            mode,
+            samples,
+            seed: 0,
+            gravity: STANDARD_GRAVITY,
+            tips: Vec::new(),
+        }
+    }
+
+    /// Sets the seed.
+    pub fn with_seed(mut self, seed: u64) -> DatasetParams {
+        self.seed = seed;
+        self
+    }
+
+    /// Sets gravity (m/s², root frame).
+    pub fn with_gravity(mut self, gravity: [f64; 3]) -> DatasetParams {
+        self.gravity = gravity;
+        self
+    }
+
+    /// Sets the tip links.
+    pub fn with_tips(mut self, tips: impl IntoIterator<Item = impl Into<String>>) -> DatasetParams {
+        self.tips = tips.into_iter().map(Into::into).collect();
+        self
+    }
+
+    /// Checks the parameters against `model` and fixes the columns.
+    ///
+    /// # Errors
+    /// [`UrdfError::InvalidParameter`] for L = 0, too few rows for a sweep (L ≤ the
+    /// number of actuated joints), a babbling period below 2 rows or not finite, a
+    /// non-finite gravity, a tip named twice; [`UrdfError::UnknownLink`] for a tip
+    /// that is not a link; [`UrdfError::Layout`] when joint and link names make two
+    /// columns of one name.
+    pub fn check(self, model: &Model) -> Result<Dataset, UrdfError> {
+        let invalid = |what, value: String, reason| UrdfError::InvalidParameter {
+            what,
+            value,
+            reason,
+        };
+        if self.samples == 0 {
+            return Err(invalid("samples", "0".into(), "at least one row is needed"));
+        }
+        if self.mode == Mode::Sweep && self.samples <= model.dof() as u64 {
+            return Err(invalid(
+                "samples",
+                self.samples.to_string(),
+                "a sweep needs more rows than the robot has actuated joints",
+            ));
+        }
+        if let Mode::Babble { period } = self.mode
+            && !(period.is_finite() && period >= 2.0)
+        {
+            return Err(invalid(
+                "period",
+                period.to_string(),
+                "must be a finite number of rows ≥ 2",
+            ));
+        }
+        if self.gravity.iter().any(|g| !g.is_finite()) {
+            return Err(invalid(
+                "gravity",
+                format!("{:?}", self.gravity),
+                "must be finite",
+            ));
+        }
+        let tips: Vec<LinkId> = if self.tips.is_empty() {
+            model.leaves()
+        } else {
+            self.tips
+                .iter()
+                .map(|t| model.link_id(t))
+                .collect::<Result<_, _>>()?
+        };
+        for (k, tip) in tips.iter().enumerate() {
+            if tips[..k].contains(tip) {
+                return Err(invalid("tip", model.link(*tip).name.clone(), "named twice"));
+            }
+        }
+        let (order, layout) = layout_for(model, &tips)?;
+        let mut waves = Vec::new();
+        if let Mode::Babble { period } = self.mode {
+            let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+            rng.set_stream(2);
+            waves = (0..model.dof())
+                .map(|_| Wave::draw(&mut rng, period))
+                .collect();
+        }
+        Ok(Dataset {
+            model: model.clone(),
+            params: self,
+            tips,
+            order,
+            layout,
+            waves,
+        })
+    }
+}
+
+/// The column order of the joints and the layout: positions per tip; angles and
+/// torques per branch (the actuated joints on the way to each tip not already on an
+/// earlier tip's way, then any others as `other`).
+fn layout_for(model: &Model, tips: &[LinkId]) -> Result<(Vec<usize>, Layout), UrdfError> {
+    let mut claimed = vec![false; model.dof()];
+    let mut branches: Vec<(String, Vec<usize>)> = Vec::new();
+    for &tip in tips {
+        let joints: Vec<usize> = model
+            .path(tip)
+            .into_iter()
+            .filter(|&j| model.joint(j).is_actuated())
+            .filter_map(|j| model.joint(j).coordinate)
+            .map(|c| c.actuated)
+            .filter(|&a| !std::mem::replace(&mut claimed[a], true))
+            .collect();
+        if !joints.is_empty() {
+            branches.push((model.link(tip).name.clone(), joints));
+        }
+    }
+    let rest: Vec<usize> = (0..model.dof()).filter(|&a| !claimed[a]).collect();
+    if !rest.is_empty() {
+        let name = if branches.iter().any(|(n, _)| n == "other") {
+            "other joints"
+        } else {
+            "other"
+        };
+        branches.push((name.to_owned(), rest));
+    }
+    let order: Vec<usize> = branches
+        .iter()
+        .flat_map(|(_, j)| j.iter().copied())
+        .collect();
+    let column = |name: String, unit: &str| Column {
+        name,
+        unit: unit.to_owned(),
+    };
+    let joint = |a: usize| model.joint(model.actuated()[a]);
+    let spec = LayoutSpec {
+        groups: vec![
+            GroupSpec {
+                name: POSITIONS.to_owned(),
+                subgroups: tips
+                    .iter()
+                    .map(|&t| {
+                        let name = &model.link(t).name;
+                        SubgroupSpec {
+                            name: name.clone(),
+                            columns: ["x", "y", "z"]
+                                .iter()
+                                .map(|a| column(format!("{name}.{a}"), "m"))
+                                .collect(),
+                        }
+                    })
+                    .collect(),
+            },
+            GroupSpec {
+                name: ANGLES.to_owned(),
+                subgroups: branches
+                    .iter()
+                    .map(|(name, joints)| SubgroupSpec {
+                        name: name.clone(),
+                        columns: joints
+                            .iter()
+                            .map(|&a| column(joint(a).name.clone(), joint(a).kind.position_unit()))
+                            .collect(),
+                    })
+                    .collect(),
+            },
+            GroupSpec {
+                name: TORQUES.to_owned(),
+                subgroups: branches
+                    .iter()
+                    .map(|(name, joints)| SubgroupSpec {
+                        name: name.clone(),
+                        columns: joints
+                            .iter()
+                            .map(|&a| {
+                                column(
+                                    format!("{}.tau", joint(a).name),
+                                    joint(a).kind.torque_unit(),
+                                )
+                            })
+                            .collect(),
+                    })
+                    .collect(),
+            },
+        ],
+    };
+    Ok((order, Layout::new(spec)?))
+}
+
+/// One joint's babbling phase: φ(t) = φ₀ + ω·t + Σ (b/ν)·sin(ν·t + ψ).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Wave {
+    phase: f64,
+    rate: f64,
+    modulation: [(f64, f64, f64); 3],
+}
+
+impl Wave {
+    fn draw(rng: &mut ChaCha8Rng, period: f64) -> Wave {
+        let rate = TAU / (period * (0.6 + 0.8 * rng.random::<f64>()));
+        let phase = TAU * rng.random::<f64>();
+        let modulation = std::array::from_fn(|_| {
+            let nu = rate * (0.05 + 0.45 * rng.random::<f64>());
+            let b = rate * 0.25 * rng.random::<f64>();
+            (b, nu, TAU * rng.random::<f64>())
+        });
+        Wave {
+            phase,
+            rate,
+            modulation,
+        }
+    }
+
+    /// The position in [0, 1] at row `t`.
+    fn at(&self, t: f64) -> f64 {
+        let phi = self.phase
+            + self.rate * t
+            + self
+                .modulation
+                .iter()
+                .map(|&(b, nu, psi)| b / nu * (nu * t + psi).sin())
+                .sum::<f64>();
+        0.5 * (1.0 - phi.cos())
+    }
+}
+
+/// A data set: parameters checked against a model, the columns fixed. Rows are made
+/// on demand by [`Dataset::row_into`]; [`Dataset::write_csv`] writes them all.
+#[derive(Debug, Clone)]
+pub struct Dataset {
+    model: Model,
+    params: DatasetParams,
+    tips: Vec<LinkId>,
+    /// The actuated coordinate of each angle column.
+    order: Vec<usize>,
+    layout: Layout,
+    waves: Vec<Wave>,
+}
+
+/// The buffers one thread needs to make rows ([`Dataset::workspace`]).
+#[derive(Debug, Clone)]
+pub struct RowWorkspace {
+    data: Data,
+    q: Vec<f64>,
+    tau: Vec<f64>,
+}
+
+impl Dataset {
+    /// The columns: `<tip>.x/.y/.z` (m), `<joint>` (rad or m), `<joint>.tau` (N·m or N).
+    pub fn layout(&self) -> &Layout {
+        &self.layout
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &DatasetParams {
+        &self.params
+    }
+
+    /// The robot.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// The tip links, in column order.
+    pub fn tips(&self) -> &[LinkId] {
+        &self.tips
+    }
+
+    /// The actuated coordinate (index into [`Model::actuated`]) of each angle column.
+    pub fn joint_order(&self) -> &[usize] {
+        &self.order
+    }
+
+    /// Number of rows L.
+    pub fn len(&self) -> u64 {
+        self.params.samples
+    }
+
+    /// Never true: a checked data set has at least one row.
+    pub fn is_empty(&self) -> bool {
+        self.params.samples == 0
+    }
+
+    /// Buffers for [`Dataset::row_into`].
+    pub fn workspace(&self) -> RowWorkspace {
+        RowWorkspace {
+            data: self.model.data(),
+            q: vec![0.0; self.model.dof()],
+            tau: vec![0.0; self.model.dof()],
+        }
+    }
+
+    /// The actuated coordinates of row `i`.
+    pub fn configuration_into(&self, i: u64, q: &mut [f64]) {
+        let n = self.model.dof();
+        match self.params.mode {
+            Mode::Workspace => {
+                let mut rng = ChaCha8Rng::seed_from_u64(self.params.seed);
+                rng.set_stream(1);
+                // Each f64 draw reads two 32-bit words.
+                rng.set_word_pos(u128::from(i) * 2 * n as u128);
+                for (k, slot) in q.iter_mut().enumerate() {
+                    *slot = self.model.sampling_range(k).lerp(rng.random::<f64>());
+                }
+            }
+            Mode::Babble { .. } => {
+                for (k, slot) in q.iter_mut().enumerate() {
+                    *slot = self
+                        .model
+                        .sampling_range(k)
+                        .lerp(self.waves[k].at(i as f64));
+                }
+            }
+            Mode::Sweep => {
+                // L − 1 steps shared out among the joints, the first ones one more.
+                let steps = self.params.samples - 1;
+                let (base, extra) = (steps / n as u64, steps % n as u64);
+                let mut start = 0;
+                for (c, &a) in self.order.iter().enumerate() {
+                    let len = base + u64::from((c as u64) < extra);
+                    let done = i.saturating_sub(start).min(len);
+                    q[a] = self.model.sampling_range(a).lerp(done as f64 / len as f64);
+                    start += len;
+                }
+            }
+        }
+    }
+
+    /// Writes row `i` into `out` (length: the layout's D): tip positions, joint
+    /// positions, static torques. Every row is a pure function of the parameters and
+    /// `i`, so rows can be made in any order or in parallel.
+    ///
+    /// # Panics
+    /// If `out` is not D long (a caller's bug; [`Dataset::layout`] gives D).
+    pub fn row_into(&self, ws: &mut RowWorkspace, i: u64, out: &mut [f64]) {
+        assert_eq!(
+            out.len(),
+            self.layout.dim(),
+            "a row of this data set has D values"
+        );
+        self.configuration_into(i, &mut ws.q);
+        self.model
+            .forward(&mut ws.data, &ws.q)
+            .expect("configurations are finite and of the robot's length");
+        for (k, &tip) in self.tips.iter().enumerate() {
+            let p = self.model.link_pose(&ws.data, tip).translation.vector;
+            out[3 * k..3 * k + 3].copy_from_slice(p.as_slice());
+        }
+        let g = Vector3::from(self.params.gravity);
+        self.model
+            .gravity_torques(&mut ws.data, &g, &mut ws.tau)
+            .expect("the buffer has dof values");
+        let (angles, torques) = out[3 * self.tips.len()..].split_at_mut(self.order.len());
+        for ((angle, torque), &a) in angles.iter_mut().zip(torques.iter_mut()).zip(&self.order) {
+            *angle = ws.q[a];
+            *torque = ws.tau[a];
+        }
+    }
+
+    /// All rows, in order (for small sets; large ones go to [`Dataset::write_csv`]).
+    pub fn rows(&self) -> Vec<Vec<f64>> {
+        let mut ws = self.workspace();
+        (0..self.len())
+            .map(|i| {
+                let mut row = vec![0.0; self.layout.dim()];
+                self.row_into(&mut ws, i, &mut row);
+                row
+            })
+            .collect()
+    }
+
+    /// Streams the rows to `csv` (header of column names) on every core, in bounded
+    /// memory, and writes the layout to `layout_json`; both atomically (a failure
+    /// leaves no partial file). The same parameters give the same bytes.
+    pub fn write_csv(
+        &self,
+        csv: &Path,
+        layout_json: &Path,
+        progress: impl FnMut(u64),
+    ) -> Result<(), UrdfError> {
+        let header: Vec<String> = self
+            .layout
+            .columns()
+            .iter()
+            .map(|c| c.name.clone())
+            .collect();
+        stragen_groups::table::write_rows_with(
+            csv,
+            &header,
+            self.len(),
+            || self.workspace(),
+            |ws, i, row| self.row_into(ws, i, row),
+            progress,
+        )?;
+        let json = self.layout.to_json();
+        stragen_groups::fsio::write_atomic(layout_json, |w| w.write_all(json.as_bytes()))?;
+        Ok(())
+    }
+}

@@ -1,0 +1,500 @@
+//! The URDF parser: urdf-rs reads the XML, this module checks it and builds the
+//! [`Model`] (tree order, mimics resolved, numbers checked). All URDF-specific code is
+//! here.
+
+use crate::error::{Problem, UrdfError};
+use crate::model::{
+    Coordinate, Inertial, Joint, JointId, JointKind, Limits, Link, LinkId, Mimic, Model,
+};
+use nalgebra::{Isometry3, Matrix3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
+use std::collections::HashMap;
+use std::io::Read;
+use std::path::Path;
+
+/// Largest URDF file read, bytes (64 MiB): a larger one is refused before it is read.
+pub const MAX_URDF_BYTES: u64 = 64 << 20;
+
+impl Model {
+    /// Reads and checks the URDF at `path`.
+    ///
+    /// # Errors
+    /// [`UrdfError::Read`] or [`UrdfError::TooLarge`] for the file, [`UrdfError::Invalid`]
+    /// naming the element (and its line) for a description the model cannot take.
+    pub fn from_urdf_file(path: impl AsRef<Path>) -> Result<Model, UrdfError> {
+        let path = path.as_ref();
+        let read = |source| UrdfError::Read {
+            path: path.to_path_buf(),
+            source,
+        };
+        let file = std::fs::File::open(path).map_err(read)?;
+        let mut bytes = Vec::new();
+        file.take(MAX_URDF_BYTES + 1)
+            .read_to_end(&mut bytes)
+            .map_err(read)?;
+        if bytes.len() as u64 > MAX_URDF_BYTES {
+            return Err(UrdfError::TooLarge {
+                path: path.to_path_buf(),
+                limit: MAX_URDF_BYTES,
+            });
+        }
+        let text = String::from_utf8(bytes).map_err(|e| UrdfError::Invalid {
+            origin: path.display().to_string(),
+            problem: Problem::Xml {
+                message: format!("not UTF-8: {e}"),
+            },
+        })?;
+        parse(&text).map_err(|problem| UrdfError::Invalid {
+            origin: path.display().to_string(),
+            problem,
+        })
+    }
+
+    /// Reads and checks a URDF given as text (errors name it `<string>`).
+    ///
+    /// # Example
+    /// ```
+    /// let model = urdf_model::Model::from_urdf_str(r#"<robot name="r">
+    ///   <link name="base"/><link name="arm"/>
+    ///   <joint name="j" type="revolute"><parent link="base"/><child link="arm"/>
+    ///     <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+    /// </robot>"#)?;
+    /// assert_eq!(model.dof(), 1);
+    /// # Ok::<(), urdf_model::UrdfError>(())
+    /// ```
+    pub fn from_urdf_str(text: &str) -> Result<Model, UrdfError> {
+        parse(text).map_err(|problem| UrdfError::Invalid {
+            origin: "<string>".to_owned(),
+            problem,
+        })
+    }
+}
+
+/// The 1-based lines where `<tag … name="name"` elements start (in order).
+fn lines_of(text: &str, tag: &str, name: &str) -> Vec<usize> {
+    let open = format!("<{tag}");
+    let mut found = Vec::new();
+    let mut at = 0;
+    while let Some(k) = text[at..].find(&open) {
+        let start = at + k;
+        at = start + open.len();
+        // The tag name must end here (`<link` is not `<links`).
+        if !text[at..].starts_with(|c: char| c.is_whitespace()) {
+            continue;
+        }
+        let end = text[at..].find('>').map_or(text.len(), |e| at + e);
+        let head = &text[at..end];
+        if [format!("name=\"{name}\""), format!("name='{name}'")]
+            .iter()
+            .any(|p| {
+                head.split_whitespace()
+                    .any(|w| w.trim_end_matches('/') == p)
+            })
+        {
+            found.push(1 + text[..start].bytes().filter(|&b| b == b'\n').count());
+        }
+    }
+    found
+}
+
+fn line_of(text: &str, tag: &str, name: &str) -> usize {
+    lines_of(text, tag, name).first().copied().unwrap_or(0)
+}
+
+/// Checks that every value is finite.
+fn finite(
+    values: &[f64],
+    element: impl Fn() -> String,
+    field: &'static str,
+    line: impl Fn() -> usize,
+) -> Result<(), Problem> {
+    match values.iter().find(|v| !v.is_finite()) {
+        Some(&value) => Err(Problem::NotFinite {
+            element: element(),
+            field,
+            value,
+            line: line(),
+        }),
+        None => Ok(()),
+    }
+}
+
+fn isometry(pose: &urdf_rs::Pose) -> Isometry3<f64> {
+    let [x, y, z] = pose.xyz.0;
+    let [roll, pitch, yaw] = pose.rpy.0;
+    Isometry3::from_parts(
+        Translation3::new(x, y, z),
+        UnitQuaternion::from_euler_angles(roll, pitch, yaw),
+    )
+}
+
+fn parse(text: &str) -> Result<Model, Problem> {
+    let robot = urdf_rs::read_from_string(text).map_err(|e| Problem::Xml {
+        message: e.to_string(),
+    })?;
+    if robot.links.is_empty() {
+        return Err(Problem::NoLinks);
+    }
+
+    // Names.
+    let mut link_index: HashMap<&str, usize> = HashMap::with_capacity(robot.links.len());
+    for (i, link) in robot.links.iter().enumerate() {
+        if link_index.insert(&link.name, i).is_some() {
+            return Err(Problem::DuplicateLink {
+                link: link.name.clone(),
+                line: lines_of(text, "link", &link.name)
+                    .get(1)
+                    .copied()
+                    .unwrap_or(0),
+            });
+        }
+    }
+    let mut joint_index: HashMap<&str, usize> = HashMap::with_capacity(robot.joints.len());
+    for (i, joint) in robot.joints.iter().enumerate() {
+        if joint_index.insert(&joint.name, i).is_some() {
+            return Err(Problem::DuplicateJoint {
+                joint: joint.name.clone(),
+                line: lines_of(text, "joint", &joint.name)
+                    .get(1)
+                    .copied()
+                    .unwrap_or(0),
+            });
+        }
+    }
+
+    // Types, ends, numbers.
+    let mut parent_of: Vec<Option<usize>> = vec![None; robot.links.len()];
+    let mut children: Vec<Vec<usize>> = vec![Vec::new(); robot.links.len()];
+    let mut kinds = Vec::with_capacity(robot.joints.len());
+    for (i, joint) in robot.joints.iter().enumerate() {
+        let line = || line_of(text, "joint", &joint.name);
+        let element = || format!("joint `{}`", joint.name);
+        let kind = match joint.joint_type {
+            urdf_rs::JointType::Fixed => JointKind::Fixed,
+            urdf_rs::JointType::Revolute => JointKind::Revolute,
+            urdf_rs::JointType::Continuous => JointKind::Continuous,
+            urdf_rs::JointType::Prismatic => JointKind::Prismatic,
+            ref other => {
+                return Err(Problem::UnsupportedJoint {
+                    joint: joint.name.clone(),
+                    kind: match other {
+                        urdf_rs::JointType::Floating => "floating",
+                        urdf_rs::JointType::Planar => "planar",
+                        _ => "spherical",
+                    },
+                    line: line(),
+                });
+            }
+        };
+        kinds.push(kind);
+        let end = |role: &'static str, name: &str| {
+            link_index
+                .get(name)
+                .copied()
+                .ok_or_else(|| Problem::MissingLink {
+                    joint: joint.name.clone(),
+                    role,
+                    link: name.to_owned(),
+                    line: line(),
+                })
+        };
+        let parent = end("parent", &joint.parent.link)?;
+        let child = end("child", &joint.child.link)?;
+        if let Some(first) = parent_of[child] {
+            return Err(Problem::TwoParents {
+                link: joint.child.link.clone(),
+                first: robot.joints[first].name.clone(),
+                second: joint.name.clone(),
+                line: line(),
+            });
+        }
+        parent_of[child] = Some(i);
+        children[parent].push(i);
+        finite(&joint.origin.xyz.0, element, "<origin xyz>", line)?;
+        finite(&joint.origin.rpy.0, element, "<origin rpy>", line)?;
+        if kind.is_movable() {
+            finite(&joint.axis.xyz.0, element, "<axis xyz>", line)?;
+            if Vector3::from(joint.axis.xyz.0).norm() == 0.0 {
+                return Err(Problem::ZeroAxis {
+                    joint: joint.name.clone(),
+                    line: line(),
+                });
+            }
+        }
+        if matches!(kind, JointKind::Revolute | JointKind::Prismatic) {
+            let l = &joint.limit;
+            finite(&[l.lower], element, "<limit lower>", line)?;
+            finite(&[l.upper], element, "<limit upper>", line)?;
+            if l.lower > l.upper {
+                return Err(Problem::LimitsReversed {
+                    joint: joint.name.clone(),
+                    lower: l.lower,
+                    upper: l.upper,
+                    line: line(),
+                });
+            }
+            if l.velocity.is_nan() || l.effort.is_nan() {
+                let (field, value) = if l.velocity.is_nan() {
+                    ("<limit velocity>", l.velocity)
+                } else {
+                    ("<limit effort>", l.effort)
+                };
+                return Err(Problem::NotFinite {
+                    element: element(),
+                    field,
+                    value,
+                    line: line(),
+                });
+            }
+        }
+        if let (true, Some(m)) = (kind.is_movable(), &joint.mimic) {
+            finite(
+                &[m.multiplier.unwrap_or(1.0)],
+                element,
+                "<mimic multiplier>",
+                line,
+            )?;
+            finite(&[m.offset.unwrap_or(0.0)], element, "<mimic offset>", line)?;
+        }
+    }
+    for link in &robot.links {
+        let line = || line_of(text, "link", &link.name);
+        let element = || format!("link `{}`", link.name);
+        let inertial = &link.inertial;
+        finite(&[inertial.mass.value], element, "<mass value>", line)?;
+        if inertial.mass.value < 0.0 {
+            return Err(Problem::NegativeMass {
+                link: link.name.clone(),
+                mass: inertial.mass.value,
+                line: line(),
+            });
+        }
+        finite(
+            &inertial.origin.xyz.0,
+            element,
+            "<inertial><origin xyz>",
+            line,
+        )?;
+        finite(
+            &inertial.origin.rpy.0,
+            element,
+            "<inertial><origin rpy>",
+            line,
+        )?;
+        let i = &inertial.inertia;
+        finite(
+            &[i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz],
+            element,
+            "<inertia>",
+            line,
+        )?;
+    }
+
+    // The root and the tree order (depth first, children in document order).
+    let roots: Vec<usize> = (0..robot.links.len())
+        .filter(|&l| parent_of[l].is_none())
+        .collect();
+    let root = match roots.as_slice() {
+        [] => {
+            return Err(Problem::Cycle {
+                link: robot.links[0].name.clone(),
+            });
+        }
+        [root] => *root,
+        _ => {
+            return Err(Problem::SeveralRoots {
+                roots: roots.iter().map(|&l| robot.links[l].name.clone()).collect(),
+            });
+        }
+    };
+    let mut order = Vec::with_capacity(robot.links.len());
+    let mut stack = vec![root];
+    while let Some(l) = stack.pop() {
+        order.push(l);
+        stack.extend(
+            children[l]
+                .iter()
+                .rev()
+                .map(|&j| link_index[robot.joints[j].child.link.as_str()]),
+        );
+    }
+    if order.len() < robot.links.len() {
+        let mut seen = vec![false; robot.links.len()];
+        for &l in &order {
+            seen[l] = true;
+        }
+        let cut = (0..robot.links.len())
+            .find(|&l| !seen[l])
+            .expect("a link was not reached");
+        return Err(Problem::Cycle {
+            link: robot.links[cut].name.clone(),
+        });
+    }
+    let mut new_link = vec![0u32; robot.links.len()];
+    for (k, &l) in order.iter().enumerate() {
+        new_link[l] = k as u32;
+    }
+    // Joint k moves link k + 1.
+    let joint_order: Vec<usize> = order[1..]
+        .iter()
+        .map(|&l| parent_of[l].expect("only the root has no parent"))
+        .collect();
+    let mut new_joint = vec![0u32; robot.joints.len()];
+    for (k, &j) in joint_order.iter().enumerate() {
+        new_joint[j] = k as u32;
+    }
+
+    // Mimics as written (ignored on fixed joints).
+    let mut mimic: Vec<Option<Mimic>> = vec![None; robot.joints.len()];
+    for (i, joint) in robot.joints.iter().enumerate() {
+        let (true, Some(m)) = (kinds[i].is_movable(), &joint.mimic) else {
+            continue;
+        };
+        let line = || line_of(text, "joint", &joint.name);
+        let Some(&source) = joint_index.get(m.joint.as_str()) else {
+            return Err(Problem::MimicMissing {
+                joint: joint.name.clone(),
+                source_joint: m.joint.clone(),
+                line: line(),
+            });
+        };
+        if !kinds[source].is_movable() {
+            return Err(Problem::MimicOfFixed {
+                joint: joint.name.clone(),
+                source_joint: m.joint.clone(),
+                line: line(),
+            });
+        }
+        mimic[i] = Some(Mimic {
+            joint: JointId(new_joint[source]),
+            multiplier: m.multiplier.unwrap_or(1.0),
+            offset: m.offset.unwrap_or(0.0),
+        });
+    }
+
+    let links: Vec<Link> = order
+        .iter()
+        .map(|&l| {
+            let link = &robot.links[l];
+            let inertial = &link.inertial;
+            let frame = isometry(&inertial.origin);
+            let i = &inertial.inertia;
+            let local = Matrix3::new(
+                i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz,
+            );
+            let r = frame.rotation.to_rotation_matrix();
+            Link {
+                name: link.name.clone(),
+                inertial: Inertial {
+                    mass: inertial.mass.value,
+                    com: Point3::from(frame.translation.vector),
+                    inertia: r.matrix() * local * r.matrix().transpose(),
+                },
+                children: children[l].iter().map(|&j| JointId(new_joint[j])).collect(),
+            }
+        })
+        .collect();
+    let mut joints: Vec<Joint> = joint_order
+        .iter()
+        .map(|&j| {
+            let joint = &robot.joints[j];
+            let kind = kinds[j];
+            let l = &joint.limit;
+            Joint {
+                name: joint.name.clone(),
+                kind,
+                parent: LinkId(new_link[link_index[joint.parent.link.as_str()]]),
+                child: LinkId(new_link[link_index[joint.child.link.as_str()]]),
+                origin: isometry(&joint.origin),
+                axis: Unit::try_new(Vector3::from(joint.axis.xyz.0), 0.0)
+                    .unwrap_or(Vector3::x_axis()),
+                limits: matches!(kind, JointKind::Revolute | JointKind::Prismatic).then_some(
+                    Limits {
+                        lower: l.lower,
+                        upper: l.upper,
+                        velocity: if l.velocity.is_finite() {
+                            l.velocity
+                        } else {
+                            0.0
+                        },
+                        effort: if l.effort.is_finite() { l.effort } else { 0.0 },
+                    },
+                ),
+                mimic: mimic[j],
+                coordinate: None,
+            }
+        })
+        .collect();
+
+    // Actuated coordinates in tree order, then every mimic resolved down its chain.
+    let mut actuated = Vec::new();
+    for (k, joint) in joints.iter_mut().enumerate() {
+        if joint.is_actuated() {
+            joint.coordinate = Some(Coordinate {
+                actuated: actuated.len(),
+                multiplier: 1.0,
+                offset: 0.0,
+            });
+            actuated.push(JointId(k as u32));
+        }
+    }
+    if actuated.is_empty() {
+        return Err(Problem::NoActuatedJoint);
+    }
+    for k in 0..joints.len() {
+        if joints[k].coordinate.is_some() || joints[k].mimic.is_none() {
+            continue;
+        }
+        // Follow the chain k → source → … to an actuated (or already resolved) joint.
+        let mut chain = vec![k];
+        let mut at = k;
+        let resolved = loop {
+            let m = joints[at].mimic.expect("only mimics are followed");
+            let next = m.joint.index();
+            if let Some(c) = joints[next].coordinate {
+                break c;
+            }
+            if chain.contains(&next) {
+                let start = chain.iter().position(|&c| c == next).expect("on the chain");
+                let mut names: Vec<String> = chain[start..]
+                    .iter()
+                    .map(|&c| joints[c].name.clone())
+                    .collect();
+                names.push(joints[next].name.clone());
+                return Err(Problem::MimicCycle { joints: names });
+            }
+            chain.push(next);
+            at = next;
+        };
+        // Compose from the resolved end back to k: q_c = m·q_next + o.
+        let mut c = resolved;
+        for &j in chain.iter().rev() {
+            let m = joints[j].mimic.expect("a mimic");
+            c = Coordinate {
+                actuated: c.actuated,
+                multiplier: m.multiplier * c.multiplier,
+                offset: m.multiplier * c.offset + m.offset,
+            };
+            joints[j].coordinate = Some(c);
+        }
+    }
+
+    Ok(Model {
+        name: robot.name,
+        links,
+        joints,
+        actuated,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::lines_of;
+
+    #[test]
+    fn lines_of_finds_elements_by_name() {
+        let text = "<robot>\n<link name=\"a\"/>\n<links name=\"a\"/>\n<link  name='a'>\n</link>\n<joint name=\"a\"/>";
+        assert_eq!(lines_of(text, "link", "a"), vec![2, 4]);
+        assert_eq!(lines_of(text, "joint", "a"), vec![6]);
+        assert!(lines_of(text, "link", "b").is_empty());
+    }
+}

@@ -1,0 +1,82 @@
+//! The generic model loading `fixtures/kanguera.urdf` reproduces the hand model:
+//! fingertips and the gravity torques of the 16 actuated angles, to 1e-12.
+
+use kanguera_model::urdf::{independent_joint_name, link_name};
+use kanguera_model::{Digit, Hand, Joint, JointId, Link, PalmOrientation, RollingContact};
+use nalgebra::Vector3;
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use urdf_model::Model;
+
+fn fixture() -> std::path::PathBuf {
+    std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/kanguera.urdf")
+}
+
+/// The URDF's coordinate of an actuated angle is θ times this share: the proximal
+/// centre of a rolling contact turns θ·r2/(r1 + r2); abduction turns θ.
+fn share(hand: &Hand, joint: JointId) -> f64 {
+    if joint.joint == Joint::Theta1 {
+        1.0
+    } else {
+        let r = hand.params().digit(joint.digit).rolling[joint.joint.index() - 1];
+        RollingContact::new(r.r1, r.r2).unwrap().proximal_share()
+    }
+}
+
+#[test]
+fn fingertips_and_gravity_torques_match_the_hand_model() {
+    let hand = Hand::kanguera();
+    let model = Model::from_urdf_file(fixture()).unwrap();
+    assert_eq!(model.dof(), 16);
+    let mut data = model.data();
+    let mut rng = ChaCha8Rng::seed_from_u64(12);
+    let palms = [
+        PalmOrientation::palm_down(),
+        PalmOrientation::palm_up(),
+        PalmOrientation::from_rpy(0.3, -0.7, 1.1).unwrap(),
+    ];
+    let (mut worst_tip, mut worst_tau) = (0.0f64, 0.0f64);
+    let slots: Vec<usize> = JointId::actuated()
+        .map(|j| {
+            let id = model.joint_id(&independent_joint_name(j).unwrap()).unwrap();
+            model.joint(id).coordinate.unwrap().actuated
+        })
+        .collect();
+    let tips: Vec<_> = Digit::ALL
+        .iter()
+        .map(|&d| model.link_id(&link_name(d, Link::Tip)).unwrap())
+        .collect();
+    for trial in 0..1000 {
+        let theta: Vec<f64> = JointId::actuated()
+            .map(|j| hand.limits(j).lerp(rng.random::<f64>()))
+            .collect();
+        let angles = hand.expand(&theta).unwrap();
+        let mut q = vec![0.0; 16];
+        for (k, joint) in JointId::actuated().enumerate() {
+            q[slots[k]] = share(&hand, joint) * theta[k];
+        }
+        model.forward(&mut data, &q).unwrap();
+        let ours = hand.fingertips(&angles);
+        for (d, &tip) in tips.iter().enumerate() {
+            let p = model.link_pose(&data, tip).translation.vector;
+            worst_tip = worst_tip.max((p - ours[d].coords).norm());
+        }
+        let palm = &palms[trial % palms.len()];
+        let g = palm.gravity_in_palm(hand.params().gravity);
+        let hand_tau = hand.actuated_torques(&hand.gravity_torques(&angles, palm));
+        let mut tau = vec![0.0; 16];
+        model
+            .gravity_torques(&mut data, &Vector3::from(g), &mut tau)
+            .unwrap();
+        for (k, joint) in JointId::actuated().enumerate() {
+            // τ_θ = ∂V/∂θ = share · ∂V/∂q.
+            let d = (share(&hand, joint) * tau[slots[k]] - hand_tau[k]).abs();
+            worst_tau = worst_tau.max(d);
+        }
+    }
+    println!(
+        "1000 configurations: fingertips within {worst_tip:.2e} m, torques within {worst_tau:.2e} N·m"
+    );
+    assert!(worst_tip < 1e-12, "fingertips differ by {worst_tip:e} m");
+    assert!(worst_tau < 1e-12, "torques differ by {worst_tau:e} N·m");
+}
