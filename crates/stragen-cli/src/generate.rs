@@ -1,12 +1,13 @@
-//! `stragen generate`: a Kanguera hand data set.
+//! `stragen generate`: a Kanguera hand data set, or one of any robot from its URDF.
 
 use crate::progress::{bar, mib, peak_rss_bytes};
 use anyhow::Result;
 use clap::ValueEnum;
 use kanguera_data::{DatasetParams, Mode, layout_path_for, parse_order};
 use kanguera_model::Hand;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
+use urdf_model::{DatasetParams as UrdfParams, Mode as UrdfMode, Model};
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub(crate) enum ModeName {
@@ -18,14 +19,32 @@ pub(crate) enum ModeName {
     Independent,
     /// Every actuated angle drawn uniformly inside its limits.
     Workspace,
+    /// Smooth seeded motion inside the limits, like motor babbling (with --urdf).
+    Babble,
+    /// One joint after another from its lower to its upper limit (with --urdf).
+    Sweep,
 }
 
 /// Options of `stragen generate`.
 #[derive(clap::Args, Debug)]
 pub(crate) struct Args {
-    /// How the hand moves from row to row.
+    /// How the robot moves from row to row.
     #[arg(long, value_enum, default_value = "workspace")]
     mode: ModeName,
+    /// A robot's URDF instead of the Kanguera hand (modes workspace, babble, sweep;
+    /// columns `<tip>.x/.y/.z`, `<joint>`, `<joint>.tau`).
+    #[arg(long, value_name = "FILE")]
+    urdf: Option<PathBuf>,
+    /// A link whose origin makes three position columns (with --urdf; repeat for
+    /// several) [default: the leaves of the tree].
+    #[arg(long = "tip", value_name = "LINK")]
+    tips: Vec<String>,
+    /// Gravity gx,gy,gz in the URDF's root frame, m/s² (with --urdf).
+    #[arg(long, value_parser = parse_triple, default_value = "0,0,-9.80665", allow_hyphen_values = true)]
+    gravity: [f64; 3],
+    /// Mean rows of one full swing of a joint (babble mode).
+    #[arg(long, default_value_t = UrdfMode::DEFAULT_PERIOD)]
+    period: f64,
     /// Number of rows L.
     #[arg(long, short = 'n', default_value_t = 1000)]
     samples: u64,
@@ -39,7 +58,7 @@ pub(crate) struct Args {
     #[arg(long, default_value_t = Mode::DEFAULT_VARIATION)]
     variation: f64,
     /// Palm orientation as roll,pitch,yaw in rad (0,0,0 = palm down).
-    #[arg(long, value_parser = parse_rpy, default_value = "0,0,0", allow_hyphen_values = true)]
+    #[arg(long, value_parser = parse_triple, default_value = "0,0,0", allow_hyphen_values = true)]
     palm: [f64; 3],
     /// Grip force each fingertip exerts, N.
     #[arg(long, default_value_t = 0.0)]
@@ -55,18 +74,97 @@ pub(crate) struct Args {
     stats: bool,
 }
 
-/// Parses `roll,pitch,yaw`.
-fn parse_rpy(s: &str) -> Result<[f64; 3], String> {
+/// Parses three comma-separated numbers (`roll,pitch,yaw`, `gx,gy,gz`).
+fn parse_triple(s: &str) -> Result<[f64; 3], String> {
     let values: Vec<f64> = s
         .split(',')
         .map(|v| v.trim().parse::<f64>().map_err(|e| format!("`{v}`: {e}")))
         .collect::<Result<_, _>>()?;
     values
         .try_into()
-        .map_err(|v: Vec<f64>| format!("expected roll,pitch,yaw (3 numbers), got {}", v.len()))
+        .map_err(|v: Vec<f64>| format!("expected 3 comma-separated numbers, got {}", v.len()))
+}
+
+/// The options that only one of the two generators takes, given to the other.
+fn misplaced(args: &Args) -> Option<&'static str> {
+    let kanguera_only = [
+        (args.order != "ABCDE", "--order"),
+        (args.variation != Mode::DEFAULT_VARIATION, "--variation"),
+        (args.palm != [0.0; 3], "--palm"),
+        (args.grip != 0.0, "--grip"),
+    ];
+    let urdf_only = [
+        (!args.tips.is_empty(), "--tip"),
+        (args.gravity != urdf_model::STANDARD_GRAVITY, "--gravity"),
+        (args.period != UrdfMode::DEFAULT_PERIOD, "--period"),
+    ];
+    let list: &[(bool, &'static str)] = if args.urdf.is_some() {
+        &kanguera_only
+    } else {
+        &urdf_only
+    };
+    list.iter().find(|(given, _)| *given).map(|(_, name)| *name)
+}
+
+/// A data set of the robot described by `urdf`.
+fn run_urdf(args: &Args, urdf: &Path, quiet: bool) -> Result<(&'static str, u64)> {
+    let mode = match args.mode {
+        ModeName::Workspace => UrdfMode::Workspace,
+        ModeName::Babble => UrdfMode::Babble {
+            period: args.period,
+        },
+        ModeName::Sweep => UrdfMode::Sweep,
+        other => anyhow::bail!(
+            "--mode {} is a Kanguera hand mode; with --urdf use workspace, babble or sweep",
+            format!("{other:?}").to_lowercase()
+        ),
+    };
+    let model = Model::from_urdf_file(urdf)?;
+    let data = UrdfParams::new(mode, args.samples)
+        .with_seed(args.seed)
+        .with_gravity(args.gravity)
+        .with_tips(args.tips.iter().cloned())
+        .check(&model)?;
+    let layout = args
+        .layout
+        .clone()
+        .unwrap_or_else(|| layout_path_for(&args.out));
+    let progress = bar(args.samples, "rows", quiet);
+    data.write_csv(&args.out, &layout, |n| progress.set_position(n))?;
+    progress.finish_and_clear();
+    Ok((mode.name(), args.samples))
 }
 
 pub(crate) fn run(args: Args, quiet: bool) -> Result<()> {
+    if let Some(option) = misplaced(&args) {
+        anyhow::bail!(
+            "{option} applies to {} only",
+            if args.urdf.is_some() {
+                "the Kanguera hand (no --urdf)"
+            } else {
+                "a robot given by --urdf"
+            }
+        );
+    }
+    let started = Instant::now();
+    let (mode_name, samples) = match &args.urdf {
+        Some(urdf) => run_urdf(&args, urdf, quiet)?,
+        None => run_kanguera(&args, quiet)?,
+    };
+    if args.stats {
+        let seconds = started.elapsed().as_secs_f64();
+        println!(
+            "{samples} rows of {mode_name} to {} in {seconds:.2} s: {:.0} rows/s, peak memory {}",
+            args.out.display(),
+            samples as f64 / seconds,
+            mib(peak_rss_bytes())
+        );
+    }
+    Ok(())
+}
+
+/// A Kanguera hand data set.
+fn run_kanguera(args: &Args, quiet: bool) -> Result<(&'static str, u64)> {
     let mode = match args.mode {
         ModeName::Sequential => Mode::Sequential {
             order: parse_order(&args.order)?,
@@ -76,28 +174,21 @@ pub(crate) fn run(args: Args, quiet: bool) -> Result<()> {
         },
         ModeName::Independent => Mode::Independent,
         ModeName::Workspace => Mode::Workspace,
+        ModeName::Babble | ModeName::Sweep => {
+            anyhow::bail!("--mode babble and sweep need a robot: give --urdf FILE")
+        }
     };
-    let palm = args.palm;
     let data = DatasetParams::new(mode, args.samples)
         .with_seed(args.seed)
-        .with_palm_rpy(palm)
+        .with_palm_rpy(args.palm)
         .with_grip_force(args.grip)
         .check(&Hand::kanguera())?;
-    let layout = args.layout.unwrap_or_else(|| layout_path_for(&args.out));
+    let layout = args
+        .layout
+        .clone()
+        .unwrap_or_else(|| layout_path_for(&args.out));
     let progress = bar(args.samples, "rows", quiet);
-    let started = Instant::now();
     data.write_csv(&args.out, &layout, |n| progress.set_position(n))?;
     progress.finish_and_clear();
-    if args.stats {
-        let seconds = started.elapsed().as_secs_f64();
-        println!(
-            "{} rows of {} to {} in {seconds:.2} s: {:.0} rows/s, peak memory {}",
-            args.samples,
-            mode.name(),
-            args.out.display(),
-            args.samples as f64 / seconds,
-            mib(peak_rss_bytes())
-        );
-    }
-    Ok(())
+    Ok((mode.name(), args.samples))
 }

@@ -25,7 +25,7 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
-    /// Generate a Kanguera hand data set (CSV + layout JSON).
+    /// Generate a data set (CSV + layout JSON): the Kanguera hand, or any robot with --urdf.
     Generate(generate::Args),
     /// Train a map on a CSV of any layout.
     Train(mapcmd::TrainArgs),
