@@ -57,6 +57,15 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     test.args(["test", "--workspace"]);
     step("cargo test", test)?;
 
+    // The outside oracles: urdf-model against Pinocchio (a venv with pinned wheels).
+    println!("==> cargo xtask oracles");
+    let oracles = Instant::now();
+    crate::oracles::run(&[])?;
+    println!(
+        "    cargo xtask oracles: {:.1} s",
+        oracles.elapsed().as_secs_f64()
+    );
+
     // The property tests again, optimized and with many more cases.
     let mut props = cargo();
     props

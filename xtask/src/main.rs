@@ -3,10 +3,12 @@
 mod ci;
 mod fuzz;
 mod generate;
+mod oracles;
 mod output;
 mod pipeline;
 mod release;
 mod scale;
+mod venv;
 
 use anyhow::{Result, bail};
 
@@ -18,7 +20,8 @@ Commands:
   generate   `stragen generate` in release, printing rows/s and peak memory (--help)
   fuzz       each fuzz target for --seconds N (cargo-fuzz, nightly)
   scale      the thousand-fold run: 10^6 samples, train, prune, plan (--help)
-  ci         fmt check, clippy (warnings denied), all tests, docs (warnings denied)
+  oracles    urdf-model against Pinocchio (Python venv with pinned wheels in target/)
+  ci         fmt check, clippy (warnings denied), all tests, the oracles, docs
   help       this text
 ";
 
@@ -30,7 +33,8 @@ fn main() -> Result<()> {
         Some("generate") => generate::run(&args[1..]),
         Some("fuzz") => fuzz::run(&args[1..]),
         Some("scale") => scale::run(&args[1..]),
-        Some("help") | None => {
+        Some("oracles") => oracles::run(&args[1..]),
+        Some("help" | "--help" | "-h") | None => {
             print!("{HELP}");
             Ok(())
         }

@@ -2,13 +2,15 @@
 //! output folder and writes `report.md`.
 //!
 //! Stages: the hand (URDF, cam profiles, cam-versus-pulley linearity) → the two
-//! training sets → maps (train, prune, validate) → trajectories → report.
+//! training sets → maps (train, prune, validate) → trajectories → plots → a second
+//! robot from its URDF (the Panda: babble, train, prune, plan, plots) → report.
 
 mod data;
 mod hand;
 mod maps;
 mod plans;
 mod plots;
+mod robot;
 
 use crate::ci::workspace_root;
 use crate::output::write_atomic;
@@ -87,6 +89,10 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             plans::run(&options, &built, &mut planned)
         })?,
         timed("Plots", || plots::run(&options, &planned))?,
+        timed(
+            "A second robot: the Franka Emika Panda, from its URDF",
+            || robot::run(&options),
+        )?,
     ];
     let report = render(&sections, started.elapsed().as_secs_f64());
     let path = options.out.join("report.md");

@@ -444,3 +444,87 @@ pub(crate) fn run(options: &Options, planned: &[Planned]) -> Result<String> {
     link("cam-vs-pulley", "cam versus pulley linearity".to_owned());
     Ok(links.join("\n"))
 }
+
+/// The tip's path of each trajectory in two views (x–y from above, x–z from the side).
+fn tip_path_chart<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    trajectories: &[Trajectory],
+    title: &str,
+) -> DrawResult<DB> {
+    root.fill(&WHITE)?;
+    let (top, body) = root.split_vertically(40);
+    top.titled(title, ("sans-serif", 22))?;
+    let panels = body.split_evenly((1, 2));
+    for (panel, (axis, name)) in panels.iter().zip([(1usize, "y (m)"), (2, "z (m)")]) {
+        let xs = trajectories
+            .iter()
+            .flat_map(|t| t.rows.iter().map(|r| r[0]));
+        let ys = trajectories
+            .iter()
+            .flat_map(|t| t.rows.iter().map(move |r| r[axis]));
+        let (xa, xb) = bounds(xs);
+        let (ya, yb) = bounds(ys);
+        let mut chart = chart(panel, "", (xa..xb, ya..yb), ("x (m)", name))?;
+        for (k, t) in trajectories.iter().enumerate() {
+            // The first plan wide and pale beneath, the next ones thin on top: paths
+            // that coincide stay visible as such.
+            let (color, width) = match k {
+                0 => (RGBColor(240, 120, 120).to_rgba(), 6),
+                _ => (RGBColor(30, 60, 160).to_rgba(), 2),
+            };
+            chart
+                .draw_series(LineSeries::new(
+                    t.rows.iter().map(|r| (r[0], r[axis])),
+                    color.stroke_width(width),
+                ))?
+                .label(format!("{} ({} rows)", t.planner, t.rows.len()))
+                .legend(line_key(color.stroke_width(width)));
+            let first = &t.rows[0];
+            let last = t.rows.last().expect("rows");
+            chart.draw_series([Circle::new((first[0], first[axis]), 6, BLACK.filled())])?;
+            chart.draw_series([Cross::new((last[0], last[axis]), 8, BLACK.stroke_width(3))])?;
+        }
+        legend(&mut chart)?;
+    }
+    root.present()
+}
+
+/// The second robot's plots: its map (PCA of η) under the diffusion plan, and the
+/// tip's path of every plan. Returns the report's links (relative to the output folder).
+pub(crate) fn robot(
+    options: &Options,
+    map: &Map,
+    trajectories: &[Trajectory],
+    dir: &std::path::Path,
+) -> Result<String> {
+    register_font()?;
+    let coords = pca(map)?;
+    let eta = map
+        .layout()
+        .group(map.params().given().eta)
+        .name()
+        .to_owned();
+    let title = format!("Panda: map nodes and edges, PCA of {eta}");
+    render!(dir, "panda-map", (900, 750), |root| map_chart(
+        root,
+        map,
+        &coords,
+        &trajectories[0],
+        &title
+    ));
+    render!(dir, "panda-tip-paths", (1400, 620), |root| tip_path_chart(
+        root,
+        trajectories,
+        "Panda: the tool centre point along each plan (start ●, target ✕)"
+    ));
+    let rel = dir
+        .strip_prefix(&options.out)
+        .unwrap_or(dir)
+        .display()
+        .to_string();
+    Ok(format!(
+        "![The Panda map](./{rel}/panda-map.png)\n\n![The Panda's tip paths](./{rel}/panda-tip-paths.png)\n\n\
+         - map and diffusion plan (PCA): [PNG]({rel}/panda-map.png), [SVG]({rel}/panda-map.svg)\n\
+         - tip paths: [PNG]({rel}/panda-tip-paths.png), [SVG]({rel}/panda-tip-paths.svg)"
+    ))
+}

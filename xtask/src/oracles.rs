@@ -1,0 +1,155 @@
+//! `cargo xtask oracles`: the URDF model checked against Pinocchio.
+//!
+//! Our side writes cases into `target/oracles/`: for each URDF (the Kanguera fixture,
+//! the real robots under `fixtures/robots/`, and seeded random trees written here),
+//! configurations with every link's position, the Jacobian of every link's origin,
+//! the actuated joints' gravity torques and the centre of mass, as `urdf-model`
+//! computes them. `xtask/oracles/test_pinocchio.py` (pytest, in the oracle venv)
+//! loads each URDF with Pinocchio, resolves the mimics itself, and compares.
+
+mod trees;
+
+use crate::ci::workspace_root;
+use anyhow::{Context, Result, bail};
+use nalgebra::Vector3;
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde_json::json;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use urdf_model::Model;
+
+/// Random trees compared with Pinocchio.
+pub(crate) const RANDOM_TREES: usize = 400;
+/// Configurations per random tree.
+const CONFIGS_PER_TREE: usize = 8;
+/// Configurations per committed robot.
+const CONFIGS_PER_ROBOT: usize = 60;
+
+pub(crate) fn run(args: &[String]) -> Result<()> {
+    if let Some(extra) = args.first() {
+        bail!("`cargo xtask oracles` takes no arguments, got `{extra}`");
+    }
+    let python = crate::venv::python()?;
+    let root = workspace_root();
+    let dir = root.join("target/oracles");
+    if dir.exists() {
+        std::fs::remove_dir_all(&dir)?;
+    }
+    std::fs::create_dir_all(dir.join("trees"))?;
+    let mut robots: Vec<PathBuf> = vec![root.join("fixtures/kanguera.urdf")];
+    for entry in std::fs::read_dir(root.join("fixtures/robots"))? {
+        for file in std::fs::read_dir(entry?.path()).into_iter().flatten() {
+            let path = file?.path();
+            if path.extension().is_some_and(|e| e == "urdf") {
+                robots.push(path);
+            }
+        }
+    }
+    robots.sort();
+    let mut rng = ChaCha8Rng::seed_from_u64(0x0_5eed);
+    let mut cases = Vec::new();
+    for (k, urdf) in robots.iter().enumerate() {
+        let name = urdf.file_stem().unwrap().to_string_lossy().into_owned();
+        let out = dir.join(format!("robot-{k}-{name}.json"));
+        dump(urdf, CONFIGS_PER_ROBOT, &mut rng, &out)?;
+        cases.push(out);
+    }
+    for t in 0..RANDOM_TREES {
+        let urdf = dir.join(format!("trees/tree-{t:03}.urdf"));
+        std::fs::write(&urdf, trees::random_tree(&mut rng, t))?;
+        let out = dir.join(format!("tree-{t:03}.json"));
+        dump(&urdf, CONFIGS_PER_TREE, &mut rng, &out)?;
+        cases.push(out);
+    }
+    std::fs::write(
+        dir.join("manifest.json"),
+        serde_json::to_string_pretty(&json!({
+            "robots": robots.len(),
+            "random_trees": RANDOM_TREES,
+        }))?,
+    )?;
+    println!(
+        "    {} robots and {RANDOM_TREES} random trees written to {}",
+        robots.len(),
+        dir.display()
+    );
+    let status = Command::new(&python)
+        .args(["-m", "pytest", "-q", "-p", "no:cacheprovider"])
+        .arg(root.join("xtask/oracles"))
+        .env("STRAGEN_ORACLE_CASES", &dir)
+        .status()
+        .context("could not start pytest in the oracle venv")?;
+    if !status.success() {
+        bail!("the oracle tests failed ({status})");
+    }
+    Ok(())
+}
+
+/// Our results for `configs` seeded configurations of the URDF at `urdf`, as JSON.
+fn dump(urdf: &Path, configs: usize, rng: &mut ChaCha8Rng, out: &Path) -> Result<()> {
+    let model =
+        Model::from_urdf_file(urdf).with_context(|| format!("loading {}", urdf.display()))?;
+    let mut data = model.data();
+    let n = model.dof();
+    let mut cases = Vec::with_capacity(configs);
+    for c in 0..configs {
+        let q: Vec<f64> = (0..n)
+            .map(|k| model.sampling_range(k).lerp(rng.random::<f64>()))
+            .collect();
+        // Standard gravity, and every other configuration a random direction.
+        let gravity = if c % 2 == 0 {
+            Vector3::from(urdf_model::STANDARD_GRAVITY)
+        } else {
+            let v = Vector3::new(
+                rng.random::<f64>() - 0.5,
+                rng.random::<f64>() - 0.5,
+                rng.random::<f64>() - 0.5,
+            );
+            v.normalize() * 9.80665
+        };
+        model.forward(&mut data, &q)?;
+        let mut positions = Vec::new();
+        let mut jacobians = Vec::new();
+        for l in 0..model.links().len() {
+            let link = model.link_id(&model.links()[l].name)?;
+            positions.push(
+                model
+                    .link_pose(&data, link)
+                    .translation
+                    .vector
+                    .as_slice()
+                    .to_vec(),
+            );
+            let j = model.point_jacobian(&data, link, &nalgebra::Point3::origin());
+            // Row-major 3 × n.
+            jacobians.push(
+                (0..3)
+                    .flat_map(|r| (0..n).map(move |c| (r, c)))
+                    .map(|(r, c)| j[(r, c)])
+                    .collect::<Vec<f64>>(),
+            );
+        }
+        let mut torques = vec![0.0; n];
+        model.gravity_torques(&mut data, &gravity, &mut torques)?;
+        let com = model
+            .center_of_mass(&data)
+            .map(|p| p.coords.as_slice().to_vec());
+        cases.push(json!({
+            "q": q,
+            "gravity": gravity.as_slice(),
+            "positions": positions,
+            "jacobians": jacobians,
+            "torques": torques,
+            "com": com,
+        }));
+    }
+    let doc = json!({
+        "urdf": urdf,
+        "actuated": model.actuated().iter().map(|&j| model.joint(j).name.clone()).collect::<Vec<_>>(),
+        "links": model.links().iter().map(|l| l.name.clone()).collect::<Vec<_>>(),
+        "configs": cases,
+    });
+    std::fs::write(out, serde_json::to_string(&doc)?)?;
+    Ok(())
+}
