@@ -10,17 +10,13 @@ pub(crate) fn rerun_in_release(command: &str, args: &[String]) -> Option<Result<
         return None;
     }
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    println!(
+        "==> `cargo xtask {command}` runs from a release build of xtask \
+         (the first build compiles every dependency optimized: 5–10 minutes on 2 cores)"
+    );
     let status = std::process::Command::new(cargo)
         .current_dir(workspace_root())
-        .args([
-            "run",
-            "--quiet",
-            "--release",
-            "--package",
-            "xtask",
-            "--",
-            command,
-        ])
+        .args(["run", "--release", "--package", "xtask", "--", command])
         .args(args)
         .status()
         .context("cannot start the release build of xtask");

@@ -1,0 +1,155 @@
+//! Tidy tests (rust-analyzer's idea): the documents stay true to the tree.
+//! * every source file is named in its crate's section of `ARCHITECTURE.md`;
+//! * every crate root starts with a `//!` doc;
+//! * every `cargo xtask` and `stragen` command the README shows exists, with its flags.
+
+use std::path::{Path, PathBuf};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
+}
+
+fn read(path: &Path) -> String {
+    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()))
+}
+
+/// The crates: every folder of `crates/`, and `xtask`.
+fn crate_dirs() -> Vec<String> {
+    let mut dirs: Vec<String> = std::fs::read_dir(root().join("crates"))
+        .unwrap()
+        .map(|e| format!("crates/{}", e.unwrap().file_name().to_string_lossy()))
+        .collect();
+    dirs.push("xtask".to_owned());
+    dirs.sort();
+    dirs
+}
+
+fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.is_dir() {
+            rust_files(&path, out);
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            out.push(path);
+        }
+    }
+}
+
+/// The text of `### \`<dir>\`` up to the next `### ` heading.
+fn section<'a>(doc: &'a str, dir: &str) -> Option<&'a str> {
+    let start = doc.find(&format!("### `{dir}`"))?;
+    let body = &doc[start + 4..];
+    Some(&body[..body.find("\n### ").unwrap_or(body.len())])
+}
+
+#[test]
+fn every_source_file_is_in_architecture_md() {
+    let doc = read(&root().join("ARCHITECTURE.md"));
+    let mut missing = Vec::new();
+    for dir in crate_dirs() {
+        let Some(text) = section(&doc, &dir) else {
+            missing.push(format!("{dir} (no section `### `{dir}``)"));
+            continue;
+        };
+        let src = root().join(&dir).join("src");
+        let mut files = Vec::new();
+        rust_files(&src, &mut files);
+        for file in files {
+            let rel = file
+                .strip_prefix(&src)
+                .unwrap()
+                .to_string_lossy()
+                .replace('\\', "/");
+            if rel == "lib.rs" || rel == "main.rs" {
+                continue;
+            }
+            if !text.contains(&format!("`{rel}`")) {
+                missing.push(format!("{dir}/src/{rel}"));
+            }
+        }
+    }
+    assert!(
+        missing.is_empty(),
+        "not named in their crate's section of ARCHITECTURE.md:\n{}",
+        missing.join("\n")
+    );
+}
+
+#[test]
+fn every_crate_root_has_a_doc() {
+    for dir in crate_dirs() {
+        let src = root().join(&dir).join("src");
+        let lib = if src.join("lib.rs").exists() {
+            src.join("lib.rs")
+        } else {
+            src.join("main.rs")
+        };
+        assert!(
+            read(&lib).starts_with("//!"),
+            "{} does not start with a `//!` crate doc",
+            lib.display()
+        );
+    }
+}
+
+#[test]
+fn the_readme_commands_exist() {
+    let readme = read(&root().join("README.md"));
+    let xtask_main = read(&root().join("xtask/src/main.rs"));
+    let cli = {
+        let mut files = Vec::new();
+        rust_files(&root().join("crates/stragen-cli/src"), &mut files);
+        files.iter().map(|f| read(f)).collect::<String>()
+    };
+    let cli_main = read(&root().join("crates/stragen-cli/src/main.rs"));
+    let mut checked = 0;
+    for line in readme.lines() {
+        let words: Vec<&str> = line.split_whitespace().collect();
+        for (k, pair) in words.windows(2).enumerate() {
+            let [first, command] = pair else { continue };
+            let command = command.trim_matches(|c: char| !c.is_ascii_alphanumeric() && c != '-');
+            if *first == "xtask"
+                && words
+                    .get(k.wrapping_sub(1))
+                    .is_some_and(|w| w.ends_with("cargo"))
+            {
+                assert!(
+                    xtask_main.contains(&format!("Some(\"{command}\")")),
+                    "README: `cargo xtask {command}` is not an xtask command"
+                );
+                checked += 1;
+            }
+            if first.trim_start_matches('`') == "stragen"
+                && command.chars().all(|c| c.is_ascii_lowercase())
+                && !command.is_empty()
+            {
+                // A subcommand is a variant of the CLI's Command enum.
+                let variant = format!("    {}{}(", command[..1].to_uppercase(), &command[1..]);
+                assert!(
+                    cli_main.contains(&variant),
+                    "README: `stragen {command}` is not a subcommand"
+                );
+                // Its flags are fields (or `long = "…"` names) of the CLI's arguments.
+                for flag in words[k + 2..].iter().take_while(|w| !w.starts_with('#')) {
+                    if let Some(name) = flag.strip_prefix("--") {
+                        let name = name.split('=').next().unwrap().trim_matches('`');
+                        let field = name.replace('-', "_");
+                        assert!(
+                            cli.contains(&format!("long = \"{name}\""))
+                                || cli.contains(&format!(" {field}: ")),
+                            "README: `stragen {command}` has no flag --{name}"
+                        );
+                    }
+                }
+                checked += 1;
+            }
+        }
+    }
+    assert!(
+        checked >= 10,
+        "only {checked} README commands found: the test reads the README wrongly"
+    );
+}
