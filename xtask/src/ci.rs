@@ -42,6 +42,23 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     fmt.args(["fmt", "--all", "--check"]);
     step("cargo fmt --check", fmt)?;
 
+    // Unused dependencies (cargo-machete, installed once at a pinned version; 0.10
+    // needs a newer toolchain than this workspace's).
+    let have_machete = cargo()
+        .args(["machete", "--version"])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success());
+    if !have_machete {
+        let mut install = cargo();
+        install.args(["install", "--locked", "cargo-machete@0.9.1"]);
+        step("cargo install cargo-machete (once, about 2 minutes)", install)?;
+    }
+    let mut machete = cargo();
+    machete.arg("machete");
+    step("cargo machete (unused dependencies)", machete)?;
+
     let mut clippy = cargo();
     clippy.args([
         "clippy",

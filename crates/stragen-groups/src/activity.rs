@@ -1,6 +1,7 @@
 //! The activity of a stimulus at a node and the threshold that decides insertion
 //! (spec section 3).
 
+use crate::GroupError;
 use crate::{GroupId, Layout};
 use std::ops::Range;
 
@@ -29,14 +30,20 @@ pub struct ActivityThresholds {
 
 impl ActivityThresholds {
     /// Thresholds for group `zeta` of `layout` with activity percentage `p` (0 < p < 1).
-    /// `None` if `zeta` is not a group of the layout or `p` is outside (0, 1).
-    pub fn new(layout: &Layout, zeta: GroupId, p: f64) -> Option<ActivityThresholds> {
-        layout.check_group(zeta)?;
+    ///
+    /// # Errors
+    /// [`GroupError::UnknownGroup`] if `zeta` is not a group of the layout,
+    /// [`GroupError::ActivityPercentage`] if `p` is outside (0, 1).
+    pub fn new(layout: &Layout, zeta: GroupId, p: f64) -> Result<ActivityThresholds, GroupError> {
+        layout.check_group(zeta).ok_or(GroupError::UnknownGroup {
+            id: zeta,
+            groups: layout.groups().len(),
+        })?;
         if !(p > 0.0 && p < 1.0) {
-            return None;
+            return Err(GroupError::ActivityPercentage { p });
         }
         let subgroups = layout.group(zeta).subgroups();
-        Some(ActivityThresholds {
+        Ok(ActivityThresholds {
             group: zeta,
             ranges: subgroups.iter().map(|s| s.range()).collect(),
             thresholds: subgroups

@@ -2,7 +2,7 @@
 //!
 //! A scan is a filter and a check. The filter runs over a single-precision copy kept
 //! in blocks of sixteen points, dimension-major, so one pass computes sixteen
-//! distances with vector instructions (AVX-512 or AVX2 when the CPU has them, chosen
+//! distances with vector instructions (AVX2 + FMA on x86-64, NEON on aarch64, chosen
 //! at run time) and reads half the memory of doubles. Its distances are off by at
 //! most a bound E derived from the largest coordinate (see [`BlockedPoints::slack`]),
 //! so every point that can be among the exact two nearest lies within 2E of the
@@ -22,6 +22,10 @@ const PARALLEL_POINTS: usize = 4096;
 
 /// Candidates held before the list is compacted.
 const CANDIDATES: usize = 64;
+
+/// The largest padded dimension the single-precision filter takes (its query is a
+/// stack array of this many `f32`); points of more columns are scanned exactly.
+pub(crate) const MAX_FILTER_DIM: usize = 64;
 
 /// The two points nearest a query: ids and squared distances, nearest first; ties go
 /// to the lower id.
@@ -347,7 +351,7 @@ impl BlockedPoints {
         if prepared.iter().any(Option::is_none) {
             return group.iter().map(|x| exact_all(x)).collect();
         }
-        let mut xs32 = [[0.0f32; 64]; GROUP];
+        let mut xs32 = [[0.0f32; MAX_FILTER_DIM]; GROUP];
         let mut slack = 0.0f64;
         for (row, p) in xs32.iter_mut().zip(&prepared) {
             let (xf, e) = p.expect("checked above");
@@ -386,13 +390,13 @@ impl BlockedPoints {
 
     /// The query in single precision, padded, and 2E; `None` where the filter cannot
     /// be trusted (then the scan is exact).
-    fn coarse_query(&self, x: &[f64]) -> Option<([f32; 64], f64)> {
+    fn coarse_query(&self, x: &[f64]) -> Option<([f32; MAX_FILTER_DIM], f64)> {
         let query_abs = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let slack = 2.0 * self.slack(query_abs)?;
-        if self.dim4() > 64 {
+        if self.dim4() > MAX_FILTER_DIM {
             return None;
         }
-        let mut xf = [0.0f32; 64];
+        let mut xf = [0.0f32; MAX_FILTER_DIM];
         for (f, &v) in xf.iter_mut().zip(x) {
             *f = v as f32;
         }
@@ -627,7 +631,7 @@ fn filter_group(
     data: &[f32],
     first: usize,
     dim4: usize,
-    xs: &[[f32; 64]; GROUP],
+    xs: &[[f32; MAX_FILTER_DIM]; GROUP],
     slack: f64,
     found: &mut [Candidates; GROUP],
 ) {
@@ -707,6 +711,36 @@ mod tests {
                 let got = blocked.two_nearest(&x);
                 prop_assert_eq!(got, expected);
                 prop_assert_eq!(got.first_sq.to_bits(), expected.first_sq.to_bits());
+            }
+        }
+    }
+
+    /// Around and above the filter's largest dimension (the scan is then exact all
+    /// through): the plain kernel's answers, single and batched.
+    #[test]
+    fn dimensions_around_the_filter_limit() {
+        for dim in [
+            MAX_FILTER_DIM - 1,
+            MAX_FILTER_DIM,
+            MAX_FILTER_DIM + 1,
+            MAX_FILTER_DIM + 6,
+            2 * MAX_FILTER_DIM,
+        ] {
+            let mut next = sampler(dim as u64, 4);
+            let points: Vec<Vec<f64>> = (0..150)
+                .map(|_| (0..dim).map(|_| next()).collect())
+                .collect();
+            let mut blocked = BlockedPoints::new(dim);
+            for p in &points {
+                blocked.push(p);
+            }
+            let xs: Vec<Vec<f64>> = (0..9).map(|_| (0..dim).map(|_| next()).collect()).collect();
+            let refs: Vec<&[f64]> = xs.iter().map(Vec::as_slice).collect();
+            let batch = blocked.two_nearest_batch(&refs);
+            for (x, b) in xs.iter().zip(&batch) {
+                let expected = reference(&points, x);
+                assert_eq!(blocked.two_nearest(x), expected, "dim {dim}");
+                assert_eq!(*b, expected, "dim {dim}, batched");
             }
         }
     }

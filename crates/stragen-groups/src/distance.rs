@@ -3,6 +3,7 @@
 //!
 //! The kernels work on slices and allocate nothing.
 
+use crate::GroupError;
 use crate::{GroupId, Layout};
 use std::ops::Range;
 
@@ -45,17 +46,29 @@ pub struct GroupSet {
 }
 
 impl GroupSet {
-    /// The set of the given groups of `layout`; `None` if one is not a group of it or
-    /// the set is empty.
-    pub fn new(layout: &Layout, ids: impl IntoIterator<Item = GroupId>) -> Option<GroupSet> {
+    /// The set of the given groups of `layout`.
+    ///
+    /// # Errors
+    /// [`GroupError::NoGroups`] for an empty set, [`GroupError::UnknownGroup`] for an id
+    /// that is not a group of the layout.
+    pub fn new(
+        layout: &Layout,
+        ids: impl IntoIterator<Item = GroupId>,
+    ) -> Result<GroupSet, GroupError> {
         let mut ids: Vec<GroupId> = ids.into_iter().collect();
         ids.sort_unstable();
         ids.dedup();
-        if ids.is_empty() || ids.iter().any(|&g| layout.check_group(g).is_none()) {
-            return None;
+        if ids.is_empty() {
+            return Err(GroupError::NoGroups);
+        }
+        if let Some(&id) = ids.iter().find(|&&g| layout.check_group(g).is_none()) {
+            return Err(GroupError::UnknownGroup {
+                id,
+                groups: layout.groups().len(),
+            });
         }
         let ranges = ids.iter().map(|&g| layout.group(g).range()).collect();
-        Some(GroupSet { ids, ranges })
+        Ok(GroupSet { ids, ranges })
     }
 
     /// All groups of a layout.

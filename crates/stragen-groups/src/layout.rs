@@ -391,3 +391,26 @@ impl Layout {
             .map(|i| GroupId(i as u16))
     }
 }
+
+/// A group id or group parameter that does not fit a layout.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum GroupError {
+    /// The id is not one of the layout's groups.
+    #[error("group {} does not exist: the layout has {groups} groups", id.0)]
+    UnknownGroup {
+        /// The id given.
+        id: GroupId,
+        /// Groups in the layout.
+        groups: usize,
+    },
+    /// A set of groups with none in it.
+    #[error("a set of groups needs at least one group")]
+    NoGroups,
+    /// An activity percentage outside (0, 1).
+    #[error("the activity percentage P = {p} must be in (0, 1)")]
+    ActivityPercentage {
+        /// The value given.
+        p: f64,
+    },
+}

@@ -32,6 +32,24 @@ pub enum NormalizationError {
         /// The value.
         value: f64,
     },
+    /// Bounds of different lengths, or none.
+    #[error("{min} minima and {max} maxima: one of each per column is needed")]
+    BoundsLength {
+        /// Minima given.
+        min: usize,
+        /// Maxima given.
+        max: usize,
+    },
+    /// A column's bounds are not finite, or the minimum is above the maximum.
+    #[error("column {column}: bounds [{min}, {max}] are not finite and ordered")]
+    Bounds {
+        /// Column (0-based).
+        column: usize,
+        /// Its minimum.
+        min: f64,
+        /// Its maximum.
+        max: f64,
+    },
 }
 
 /// Each column mapped to [0, 1] by its own minimum and maximum; a constant column
@@ -87,14 +105,28 @@ impl Normalization {
     }
 
     /// Builds from known minima and maxima (e.g. a stored map).
-    pub fn from_bounds(min: Vec<f64>, max: Vec<f64>) -> Option<Normalization> {
-        let ok = min.len() == max.len()
-            && !min.is_empty()
-            && min
-                .iter()
-                .zip(&max)
-                .all(|(a, b)| a.is_finite() && b.is_finite() && a <= b);
-        ok.then_some(Normalization { min, max })
+    ///
+    /// # Errors
+    /// [`NormalizationError::BoundsLength`] for lengths that differ or are zero,
+    /// [`NormalizationError::Bounds`] naming the first column whose bounds are not
+    /// finite and ordered.
+    pub fn from_bounds(min: Vec<f64>, max: Vec<f64>) -> Result<Normalization, NormalizationError> {
+        if min.len() != max.len() || min.is_empty() {
+            return Err(NormalizationError::BoundsLength {
+                min: min.len(),
+                max: max.len(),
+            });
+        }
+        if let Some(column) = (0..min.len())
+            .find(|&j| !(min[j].is_finite() && max[j].is_finite() && min[j] <= max[j]))
+        {
+            return Err(NormalizationError::Bounds {
+                column,
+                min: min[column],
+                max: max[column],
+            });
+        }
+        Ok(Normalization { min, max })
     }
 
     /// Number of columns.

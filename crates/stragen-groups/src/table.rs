@@ -160,81 +160,12 @@ pub fn read_csv_from(
     layout: &Layout,
     min_rows: usize,
 ) -> Result<Table, TableError> {
-    let p = || path.to_path_buf();
-    let limited = LineLimit::new(reader);
     let mut csv = csv::ReaderBuilder::new()
         .has_headers(true)
         .flexible(true)
-        .from_reader(limited);
-    let malformed = |e: csv::Error, fallback_line: u64| {
-        let line = e.position().map_or(fallback_line, |pos| pos.line());
-        match e.into_kind() {
-            csv::ErrorKind::Io(io)
-                if io.kind() == std::io::ErrorKind::InvalidData
-                    && io.to_string().starts_with("line longer") =>
-            {
-                TableError::LineTooLong {
-                    path: p(),
-                    line,
-                    limit: MAX_LINE_BYTES,
-                }
-            }
-            csv::ErrorKind::Io(source) => TableError::Io { path: p(), source },
-            other => TableError::Malformed {
-                path: p(),
-                line,
-                message: format!("{other:?}"),
-            },
-        }
-    };
-    let header = csv.headers().map_err(|e| malformed(e, 1))?.clone();
-    let mut position = Vec::with_capacity(header.len());
-    let mut seen = vec![false; layout.dim()];
-    let mut unknown = Vec::new();
-    let mut repeated = Vec::new();
-    for name in header.iter() {
-        let name = name.trim();
-        match layout.column_index(name) {
-            Some(j) if seen[j] => repeated.push(name.to_owned()),
-            Some(j) => {
-                seen[j] = true;
-                position.push(j);
-            }
-            None => unknown.push(name.to_owned()),
-        }
-    }
-    let missing: Vec<&str> = layout
-        .columns()
-        .iter()
-        .zip(&seen)
-        .filter(|(_, s)| !**s)
-        .map(|(c, _)| c.name.as_str())
-        .collect();
-    if !(missing.is_empty() && unknown.is_empty() && repeated.is_empty()) {
-        let mut problems = Vec::new();
-        let list = |v: &[&str]| {
-            v.iter()
-                .take(8)
-                .map(|s| format!("`{s}`"))
-                .collect::<Vec<_>>()
-                .join(", ")
-        };
-        if !missing.is_empty() {
-            problems.push(format!("{} missing ({})", missing.len(), list(&missing)));
-        }
-        if !unknown.is_empty() {
-            let u: Vec<&str> = unknown.iter().map(String::as_str).collect();
-            problems.push(format!("{} not in the layout ({})", u.len(), list(&u)));
-        }
-        if !repeated.is_empty() {
-            let r: Vec<&str> = repeated.iter().map(String::as_str).collect();
-            problems.push(format!("repeated ({})", list(&r)));
-        }
-        return Err(TableError::Header {
-            path: p(),
-            problem: problems.join("; "),
-        });
-    }
+        .from_reader(LineLimit::new(reader));
+    let header = csv.headers().map_err(|e| malformed(path, e, 1))?.clone();
+    let position = header_positions(&header, layout, path)?;
     let dim = layout.dim();
     let mut values = Vec::new();
     let mut record = csv::StringRecord::new();
@@ -244,49 +175,16 @@ pub fn read_csv_from(
         match csv.read_record(&mut record) {
             Ok(true) => {}
             Ok(false) => break,
-            Err(e) => return Err(malformed(e, line + 1)),
+            Err(e) => return Err(malformed(path, e, line + 1)),
         }
         line = record.position().map_or(line + 1, |pos| pos.line());
-        if record.len() != dim {
-            return Err(TableError::FieldCount {
-                path: p(),
-                line,
-                expected: dim,
-                got: record.len(),
-            });
-        }
-        for (field, &j) in record.iter().zip(&position) {
-            let column = || layout.columns()[j].name.clone();
-            let text = field.trim();
-            if text.is_empty() {
-                return Err(TableError::EmptyField {
-                    path: p(),
-                    line,
-                    column: column(),
-                });
-            }
-            let value: f64 = text.parse().map_err(|_| TableError::NotANumber {
-                path: p(),
-                line,
-                column: column(),
-                value: text.chars().take(40).collect(),
-            })?;
-            if !value.is_finite() {
-                return Err(TableError::NotFinite {
-                    path: p(),
-                    line,
-                    column: column(),
-                    value,
-                });
-            }
-            row[j] = value;
-        }
+        parse_record(&record, &position, layout, path, line, &mut row)?;
         values.extend_from_slice(&row);
     }
     let rows = values.len() / dim;
     if rows < min_rows {
         return Err(TableError::TooFewRows {
-            path: p(),
+            path: path.to_path_buf(),
             rows,
             min: min_rows,
         });
@@ -294,15 +192,165 @@ pub fn read_csv_from(
     Ok(Table { dim, values })
 }
 
-/// A reader that fails once a line exceeds [`MAX_LINE_BYTES`].
+/// The CSV reader's error as ours, at `fallback_line` when it names none.
+fn malformed(path: &Path, e: csv::Error, fallback_line: u64) -> TableError {
+    let line = e.position().map_or(fallback_line, |pos| pos.line());
+    match e.into_kind() {
+        csv::ErrorKind::Io(io) if io.get_ref().is_some_and(|inner| inner.is::<LineTooLong>()) => {
+            let long = io
+                .get_ref()
+                .and_then(|inner| inner.downcast_ref::<LineTooLong>());
+            TableError::LineTooLong {
+                path: path.to_path_buf(),
+                line: long.map_or(line, |l| l.line),
+                limit: MAX_LINE_BYTES,
+            }
+        }
+        csv::ErrorKind::Io(source) => TableError::Io {
+            path: path.to_path_buf(),
+            source,
+        },
+        other => TableError::Malformed {
+            path: path.to_path_buf(),
+            line,
+            message: format!("{other:?}"),
+        },
+    }
+}
+
+/// The layout column of each header field, or the header's problems (missing,
+/// unknown, repeated names). Linear in the number of columns.
+fn header_positions(
+    header: &csv::StringRecord,
+    layout: &Layout,
+    path: &Path,
+) -> Result<Vec<usize>, TableError> {
+    let mut position = Vec::with_capacity(header.len());
+    let mut seen = vec![false; layout.dim()];
+    let mut unknown = Vec::new();
+    let mut repeated = Vec::new();
+    for name in header.iter() {
+        let name = name.trim();
+        match layout.column_index(name) {
+            Some(j) if seen[j] => repeated.push(name),
+            Some(j) => {
+                seen[j] = true;
+                position.push(j);
+            }
+            None => unknown.push(name),
+        }
+    }
+    let missing: Vec<&str> = layout
+        .columns()
+        .iter()
+        .zip(&seen)
+        .filter(|(_, s)| !**s)
+        .map(|(c, _)| c.name.as_str())
+        .collect();
+    if missing.is_empty() && unknown.is_empty() && repeated.is_empty() {
+        return Ok(position);
+    }
+    let list = |v: &[&str]| {
+        v.iter()
+            .take(8)
+            .map(|s| format!("`{s}`"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mut problems = Vec::new();
+    if !missing.is_empty() {
+        problems.push(format!("{} missing ({})", missing.len(), list(&missing)));
+    }
+    if !unknown.is_empty() {
+        problems.push(format!(
+            "{} not in the layout ({})",
+            unknown.len(),
+            list(&unknown)
+        ));
+    }
+    if !repeated.is_empty() {
+        problems.push(format!("repeated ({})", list(&repeated)));
+    }
+    Err(TableError::Header {
+        path: path.to_path_buf(),
+        problem: problems.join("; "),
+    })
+}
+
+/// One data row into `row` (layout order), or the first bad field's error.
+fn parse_record(
+    record: &csv::StringRecord,
+    position: &[usize],
+    layout: &Layout,
+    path: &Path,
+    line: u64,
+    row: &mut [f64],
+) -> Result<(), TableError> {
+    if record.len() != row.len() {
+        return Err(TableError::FieldCount {
+            path: path.to_path_buf(),
+            line,
+            expected: row.len(),
+            got: record.len(),
+        });
+    }
+    for (field, &j) in record.iter().zip(position) {
+        let column = || layout.columns()[j].name.clone();
+        let text = field.trim();
+        if text.is_empty() {
+            return Err(TableError::EmptyField {
+                path: path.to_path_buf(),
+                line,
+                column: column(),
+            });
+        }
+        let value: f64 = text.parse().map_err(|_| TableError::NotANumber {
+            path: path.to_path_buf(),
+            line,
+            column: column(),
+            value: text.chars().take(40).collect(),
+        })?;
+        if !value.is_finite() {
+            return Err(TableError::NotFinite {
+                path: path.to_path_buf(),
+                line,
+                column: column(),
+                value,
+            });
+        }
+        row[j] = value;
+    }
+    Ok(())
+}
+
+/// The error [`LineLimit`] fails with, recognised by type (not by its message).
+#[derive(Debug, thiserror::Error)]
+#[error("line {line} is longer than {MAX_LINE_BYTES} bytes")]
+struct LineTooLong {
+    /// 1-based.
+    line: u64,
+}
+
+/// A reader that fails once a line exceeds [`MAX_LINE_BYTES`]; a line ends at `\n` or
+/// `\r` (every line ending the CSV reader accepts: `\n`, `\r\n`, `\r`).
 struct LineLimit<R> {
     inner: R,
+    /// Bytes of the current line so far.
     current: usize,
+    /// Lines ended so far.
+    ended: u64,
+    /// The last byte was `\r` (a `\n` next ends no other line).
+    after_cr: bool,
 }
 
 impl<R> LineLimit<R> {
     fn new(inner: R) -> Self {
-        LineLimit { inner, current: 0 }
+        LineLimit {
+            inner,
+            current: 0,
+            ended: 0,
+            after_cr: false,
+        }
     }
 }
 
@@ -310,15 +358,24 @@ impl<R: Read> Read for LineLimit<R> {
     fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
         let n = self.inner.read(buf)?;
         for &b in &buf[..n] {
-            if b == b'\n' {
-                self.current = 0;
-            } else {
-                self.current += 1;
-                if self.current > MAX_LINE_BYTES {
-                    return Err(std::io::Error::new(
-                        std::io::ErrorKind::InvalidData,
-                        format!("line longer than {MAX_LINE_BYTES} bytes"),
-                    ));
+            match b {
+                b'\n' if self.after_cr => self.after_cr = false,
+                b'\n' | b'\r' => {
+                    self.current = 0;
+                    self.ended += 1;
+                    self.after_cr = b == b'\r';
+                }
+                _ => {
+                    self.after_cr = false;
+                    self.current += 1;
+                    if self.current > MAX_LINE_BYTES {
+                        return Err(std::io::Error::new(
+                            std::io::ErrorKind::InvalidData,
+                            LineTooLong {
+                                line: self.ended + 1,
+                            },
+                        ));
+                    }
                 }
             }
         }

@@ -91,9 +91,15 @@ fn activity_threshold_is_p_times_the_diagonal() {
     let mut xi = w.clone();
     xi[20] = 1.0;
     assert!(!a.needs_new_node(&xi, &w));
-    assert!(ActivityThresholds::new(&layout, zeta, 0.0).is_none());
-    assert!(ActivityThresholds::new(&layout, zeta, 1.0).is_none());
-    assert!(ActivityThresholds::new(&layout, GroupId(3), 0.5).is_none());
+    assert!(matches!(
+        ActivityThresholds::new(&layout, zeta, 0.0),
+        Err(stragen_groups::GroupError::ActivityPercentage { .. })
+    ));
+    assert!(ActivityThresholds::new(&layout, zeta, 1.0).is_err());
+    assert!(matches!(
+        ActivityThresholds::new(&layout, GroupId(3), 0.5),
+        Err(stragen_groups::GroupError::UnknownGroup { .. })
+    ));
 }
 
 #[test]
@@ -113,8 +119,14 @@ fn grouped_distances_stay_inside_their_group() {
     let set = GroupSet::new(&layout, [ang, pos, pos]).unwrap();
     assert_eq!(set.ids(), &[pos, ang]);
     assert_eq!(set.distance(&a, &b), 5.0);
-    assert!(GroupSet::new(&layout, [GroupId(9)]).is_none());
-    assert!(GroupSet::new(&layout, []).is_none());
+    assert!(matches!(
+        GroupSet::new(&layout, [GroupId(9)]),
+        Err(stragen_groups::GroupError::UnknownGroup { .. })
+    ));
+    assert_eq!(
+        GroupSet::new(&layout, []),
+        Err(stragen_groups::GroupError::NoGroups)
+    );
 }
 
 proptest! {

@@ -127,3 +127,26 @@ fn malformed_csv_and_missing_file() {
     assert!(matches!(e, TableError::Io { .. }));
     says(&e, &["/no/such.csv"]);
 }
+
+#[test]
+fn every_line_ending_is_read_and_measured() {
+    for end in ["\n", "\r\n", "\r"] {
+        let t = read(&["x,y,t", "1,2,3", "4,5,6", ""].join(end), 2).unwrap();
+        assert_eq!(t.row(1), &[4.0, 5.0, 6.0], "{end:?}");
+        // Many short lines whose total passes the limit are fine; one long line is not.
+        let short = format!(
+            "x,y,t{end}{}",
+            format!("1,2,3{end}").repeat(MAX_LINE_BYTES / 5 + 10)
+        );
+        assert!(read(&short, 1).is_ok(), "{end:?}");
+        let long = format!(
+            "x,y,t{end}1,2,3{end}{},1,1{end}",
+            "9".repeat(MAX_LINE_BYTES + 10)
+        );
+        let e = err(&long);
+        assert!(
+            matches!(e, TableError::LineTooLong { line: 3, .. }),
+            "{end:?}: {e}"
+        );
+    }
+}

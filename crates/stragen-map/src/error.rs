@@ -53,6 +53,9 @@ pub enum MapError {
     /// No two samples differ, so the map cannot start.
     #[error("all {0} samples are equal: the map needs two different samples to start")]
     AllSamplesEqual(usize),
+    /// A map's parts break its invariants ([`crate::Map::from_parts`]).
+    #[error("the map's parts are inconsistent: {0}")]
+    Inconsistent(#[from] Inconsistency),
     /// A map file could not be read.
     #[error(transparent)]
     File(#[from] MapFileError),
@@ -107,7 +110,7 @@ pub enum MapFileError {
         /// The file.
         path: PathBuf,
         /// What is wrong.
-        reason: String,
+        reason: Corruption,
     },
     /// The header announces more than this build will load.
     #[error("{} announces {size} bytes of payload, more than the {limit}-byte limit", path.display())]
@@ -118,5 +121,115 @@ pub enum MapFileError {
         size: u64,
         /// The limit.
         limit: u64,
+    },
+}
+
+/// How a map file's content is damaged.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum Corruption {
+    /// The header's format version is 0 (never written).
+    #[error("format version 0")]
+    VersionZero,
+    /// The payload's CRC-32 is not the header's.
+    #[error("checksum mismatch")]
+    Checksum,
+    /// The payload is not a map's encoding.
+    #[error("undecodable payload: {0}")]
+    Undecodable(String),
+    /// Bytes after the encoded map.
+    #[error("trailing bytes in the payload")]
+    TrailingBytes,
+    /// More payload bytes than the header announces.
+    #[error("{found} payload bytes, the header announces {announced}")]
+    LengthMismatch {
+        /// Bytes present.
+        found: u64,
+        /// Bytes announced.
+        announced: u64,
+    },
+    /// The decoded map breaks one of its invariants.
+    #[error(transparent)]
+    Inconsistent(#[from] Inconsistency),
+}
+
+/// An invariant that the parts of a map break ([`crate::Map::from_parts`], map files).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum Inconsistency {
+    /// The layout is invalid.
+    #[error("invalid layout: {0}")]
+    Layout(#[from] stragen_groups::LayoutError),
+    /// The stored dimension is not the layout's.
+    #[error("dimension {dim} but the layout has {columns} columns")]
+    Dimension {
+        /// Stored.
+        dim: usize,
+        /// The layout's.
+        columns: usize,
+    },
+    /// The normalization has another number of columns than the layout.
+    #[error("normalization of {got} columns for {dim}")]
+    NormalizationColumns {
+        /// The normalization's.
+        got: usize,
+        /// The layout's.
+        dim: usize,
+    },
+    /// The normalization's bounds are not finite and ordered.
+    #[error("normalization bounds: {0}")]
+    Normalization(#[from] NormalizationError),
+    /// The parameters are invalid for the layout.
+    #[error("invalid parameters: {0}")]
+    Params(#[from] ParamError),
+    /// The weights are not a whole number of nodes.
+    #[error("{len} weights are not a whole number of nodes of {dim}")]
+    RaggedWeights {
+        /// Weights given.
+        len: usize,
+        /// Values per node.
+        dim: usize,
+    },
+    /// A weight is NaN or infinite.
+    #[error("node {node}'s column {column}: the weight is not finite")]
+    WeightNotFinite {
+        /// The node.
+        node: usize,
+        /// The column.
+        column: usize,
+    },
+    /// An edge names a node that does not exist, or itself.
+    #[error("edge ({a}, {b}) is not between two of the {nodes} nodes in order")]
+    EdgeOutOfRange {
+        /// One end.
+        a: u32,
+        /// The other end.
+        b: u32,
+        /// Nodes in the map.
+        nodes: usize,
+    },
+    /// An edge is listed twice.
+    #[error("edge ({a}, {b}) appears twice")]
+    DuplicateEdge {
+        /// One end.
+        a: u32,
+        /// The other end.
+        b: u32,
+    },
+    /// The firing counts are not one per node.
+    #[error("{got} firing counts for {nodes} nodes (weights)")]
+    FiringCounts {
+        /// Counts given.
+        got: usize,
+        /// Nodes.
+        nodes: usize,
+    },
+    /// The pruning report names another number of nodes.
+    #[error("pruning report lists {got} nodes for {nodes}")]
+    PruneReportNodes {
+        /// Nodes listed.
+        got: usize,
+        /// Nodes.
+        nodes: usize,
     },
 }

@@ -10,6 +10,7 @@
 //! 24      …     payload: bincode 2 (standard config) of the map's serde form
 //! ```
 
+use crate::error::{Corruption, Inconsistency};
 use crate::graph::Graph;
 use crate::map::RngState;
 use crate::{Map, MapError, MapFileError, Params, PruneReport, TrainStats};
@@ -94,7 +95,7 @@ impl Map {
     /// Decodes the bytes of a map file; `path` is only used in errors.
     pub fn from_bytes(bytes: &[u8], path: &Path) -> Result<Map, MapFileError> {
         let p = || path.to_path_buf();
-        let corrupted = |reason: String| MapFileError::Corrupted { path: p(), reason };
+        let corrupted = |reason: Corruption| MapFileError::Corrupted { path: p(), reason };
         if bytes.len() < MAGIC.len() || bytes[..MAGIC.len()] != MAGIC {
             return Err(MapFileError::NotAMapFile { path: p() });
         }
@@ -115,7 +116,7 @@ impl Map {
             });
         }
         if version == 0 {
-            return Err(corrupted("format version 0".to_owned()));
+            return Err(corrupted(Corruption::VersionZero));
         }
         let length = u64::from_le_bytes(word(12, 8).try_into().expect("8 bytes"));
         if length > MAX_PAYLOAD {
@@ -134,22 +135,22 @@ impl Map {
             });
         }
         if body.len() as u64 > length {
-            return Err(corrupted(format!(
-                "{} bytes after the {length}-byte payload",
-                body.len() as u64 - length
-            )));
+            return Err(corrupted(Corruption::LengthMismatch {
+                found: body.len() as u64,
+                announced: length,
+            }));
         }
         let crc = u32::from_le_bytes(word(20, 4).try_into().expect("4 bytes"));
         if crc32fast::hash(body) != crc {
-            return Err(corrupted("checksum mismatch".to_owned()));
+            return Err(corrupted(Corruption::Checksum));
         }
         let (payload, used): (Payload, usize) =
             bincode::serde::decode_from_slice(body, config())
-                .map_err(|e| corrupted(format!("undecodable payload: {e}")))?;
+                .map_err(|e| corrupted(Corruption::Undecodable(e.to_string())))?;
         if used != body.len() {
-            return Err(corrupted("trailing bytes in the payload".to_owned()));
+            return Err(corrupted(Corruption::TrailingBytes));
         }
-        payload.into_map().map_err(corrupted)
+        payload.into_map().map_err(|e| corrupted(e.into()))
     }
 }
 
@@ -168,20 +169,19 @@ impl Payload {
     }
 
     /// Rebuilds the map, checking every invariant a decoded file could break.
-    fn into_map(self) -> Result<Map, String> {
-        let layout = Layout::new(self.layout).map_err(|e| format!("invalid layout: {e}"))?;
+    fn into_map(self) -> Result<Map, Inconsistency> {
+        let layout = Layout::new(self.layout)?;
         let dim = layout.dim();
         if self.dim as usize != dim {
-            return Err(format!(
-                "dimension {} but the layout has {dim} columns",
-                self.dim
-            ));
+            return Err(Inconsistency::Dimension {
+                dim: self.dim as usize,
+                columns: dim,
+            });
         }
         Normalization::from_bounds(
             self.normalization.min().to_vec(),
             self.normalization.max().to_vec(),
-        )
-        .ok_or("normalization bounds are not finite and ordered")?;
+        )?;
         let mut map = Map::assemble(
             layout,
             self.normalization,
@@ -191,16 +191,16 @@ impl Payload {
         )?;
         let nodes = map.node_count();
         if self.firings.len() != nodes {
-            return Err(format!(
-                "{} firing counts for {nodes} nodes (weights)",
-                self.firings.len()
-            ));
+            return Err(Inconsistency::FiringCounts {
+                got: self.firings.len(),
+                nodes,
+            });
         }
         if let Some(report) = self.prune.as_ref().filter(|r| r.old_ids.len() != nodes) {
-            return Err(format!(
-                "pruning report lists {} nodes for {nodes}",
-                report.old_ids.len()
-            ));
+            return Err(Inconsistency::PruneReportNodes {
+                got: report.old_ids.len(),
+                nodes,
+            });
         }
         map.graph.firings = self.firings;
         map.rng = self.rng;
@@ -223,12 +223,13 @@ impl Map {
     ) -> Result<Map, MapError> {
         let normalized = |(a, b): &(u32, u32)| (*a.min(b), *a.max(b));
         let edges: Vec<(u32, u32)> = edges.iter().map(normalized).collect();
-        Map::assemble(layout, normalization, params, weights, &edges).map_err(|reason| {
-            MapError::from(MapFileError::Corrupted {
-                path: "<from_parts>".into(),
-                reason,
-            })
-        })
+        Ok(Map::assemble(
+            layout,
+            normalization,
+            params,
+            weights,
+            &edges,
+        )?)
     }
 
     /// Checks and assembles; `Err` says what is inconsistent.
@@ -238,26 +239,26 @@ impl Map {
         params: Params,
         weights: Vec<f64>,
         edges: &[(u32, u32)],
-    ) -> Result<Map, String> {
+    ) -> Result<Map, Inconsistency> {
         let dim = layout.dim();
         if normalization.dim() != dim {
-            return Err(format!(
-                "normalization of {} columns for {dim}",
-                normalization.dim()
-            ));
+            return Err(Inconsistency::NormalizationColumns {
+                got: normalization.dim(),
+                dim,
+            });
         }
-        params
-            .given()
-            .check(&layout, 2)
-            .map_err(|e| format!("invalid parameters: {e}"))?;
+        params.given().check(&layout, 2)?;
         if !weights.len().is_multiple_of(dim) {
-            return Err(format!(
-                "{} weights are not a whole number of nodes of {dim}",
-                weights.len()
-            ));
+            return Err(Inconsistency::RaggedWeights {
+                len: weights.len(),
+                dim,
+            });
         }
-        if weights.iter().any(|w| !w.is_finite()) {
-            return Err("a node weight is not finite".to_owned());
+        if let Some(k) = weights.iter().position(|w| !w.is_finite()) {
+            return Err(Inconsistency::WeightNotFinite {
+                node: k / dim,
+                column: k % dim,
+            });
         }
         let nodes = weights.len() / dim;
         let mut graph = Graph::new(dim);
@@ -266,12 +267,10 @@ impl Map {
         graph.adjacency = vec![Vec::new(); nodes];
         for &(a, b) in edges {
             if a as usize >= nodes || b as usize >= nodes || a >= b {
-                return Err(format!(
-                    "edge ({a}, {b}) is not between two of the {nodes} nodes in order"
-                ));
+                return Err(Inconsistency::EdgeOutOfRange { a, b, nodes });
             }
             if !graph.add_edge(a, b) {
-                return Err(format!("edge ({a}, {b}) appears twice"));
+                return Err(Inconsistency::DuplicateEdge { a, b });
             }
         }
         let mut map = Map::empty(layout, normalization, params);
@@ -302,7 +301,7 @@ mod tests {
     fn rejects(payload: &Payload, what: &str) {
         match Map::from_bytes(&payload.signed(), Path::new("forged.stragen")) {
             Err(MapFileError::Corrupted { reason, .. }) => {
-                assert!(reason.contains(what), "{reason}")
+                assert!(reason.to_string().contains(what), "{reason}")
             }
             Err(other) => panic!("{other}"),
             Ok(_) => panic!("a forged map with a valid checksum loaded ({what})"),

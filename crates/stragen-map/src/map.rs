@@ -8,7 +8,7 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::ops::Range;
 use std::sync::OnceLock;
-use stragen_groups::{BlockedPoints, GroupSet, Layout, Normalization, squared_distance};
+use stragen_groups::{BlockedPoints, Layout, Normalization, squared_distance};
 
 /// The state of the map's random generator, so that pruning and validation continue
 /// the training's stream, also across map files.
@@ -155,7 +155,7 @@ impl Map {
     }
 
     /// The plain exact scan behind [`Map::two_nearest_eta`] (and its reference in
-    /// tests): every node, eight at a time (see [`BlockedPoints`]).
+    /// tests): every node, through the single-precision filter of [`BlockedPoints`].
     pub(crate) fn scan_two_nearest(&self, x: &[f64]) -> (u32, u32) {
         let t = self.eta.two_nearest(x);
         (t.first, t.second)
@@ -309,19 +309,6 @@ impl Map {
     /// The pruning report, if the map was pruned.
     pub fn prune_report(&self) -> Option<&PruneReport> {
         self.prune.as_ref()
-    }
-
-    /// The node nearest to `query` (a full normalized vector) on the groups of `groups`;
-    /// ties go to the lower id. `None` for an empty map.
-    pub fn nearest(&self, query: &[f64], groups: &GroupSet) -> Option<NodeId> {
-        let mut best = (f64::INFINITY, None);
-        for n in 0..self.graph.len() as u32 {
-            let d = groups.squared_distance(self.graph.weight(n), query);
-            if d < best.0 {
-                best = (d, Some(NodeId(n)));
-            }
-        }
-        best.1
     }
 }
 

@@ -554,6 +554,13 @@ mod tests {
                 c
             };
             prop_assert_eq!(kept_unused, used_components - g0.components().1);
+            // The pruned graph itself is the naive reference's, in old ids (step 3
+            // removed only isolated nodes, renumbering the rest in their old order).
+            let old: Vec<u32> = report.old_ids.iter().map(|n| n.0).collect();
+            let pruned: std::collections::BTreeSet<(u32, u32)> =
+                g.edges().map(|(a, b)| (old[a as usize], old[b as usize])).collect();
+            let naive: std::collections::BTreeSet<(u32, u32)> = g2.edges().collect();
+            prop_assert_eq!(pruned, naive);
             let _ = used_nodes;
         }
 

@@ -166,38 +166,20 @@ fn train_inner(
     // Re-checked against this data set's layout and size.
     let params = params.given().check(data.layout(), data.len())?;
     let given = params.given().clone();
-    let layout = data.layout();
     let activity =
-        ActivityThresholds::new(layout, given.zeta, given.p).expect("ζ and P were checked");
-    let mut map = Map::empty(layout.clone(), data.normalization().clone(), params.clone());
+        ActivityThresholds::new(data.layout(), given.zeta, given.p).expect("ζ and P were checked");
+    let mut map = Map::empty(
+        data.layout().clone(),
+        data.normalization().clone(),
+        params.clone(),
+    );
     let mut rng = map.rng.rng();
     let eta = map.eta_range.clone();
-
-    // Two initial nodes at two random samples that differ, outside the epochs.
-    let first = rng.random_range(0..data.len());
-    let second = (0..64)
-        .map(|_| rng.random_range(0..data.len()))
-        .find(|&j| data.row(j) != data.row(first))
-        .or_else(|| (0..data.len()).find(|&j| data.row(j) != data.row(first)))
-        .ok_or(MapError::AllSamplesEqual(data.len()))?;
-    let a = map.add_node(data.row(first));
-    let b = map.add_node(data.row(second));
-    map.graph.add_edge(a, b);
+    start(&mut map, data, &mut rng)?;
 
     let t_max = params.t_max();
-    let history_step = (t_max / HISTORY_POINTS).max(1);
-    let mut stats = crate::TrainStats {
-        iterations: t_max,
-        history_step,
-        history: vec![HistoryPoint {
-            iteration: 0,
-            nodes: 2,
-            edges: 1,
-        }],
-        ..Default::default()
-    };
+    let mut recorder = Recorder::new(t_max);
     let mut babbling = MotorBabbling::new(data.len(), given.q);
-    let mut epoch_insertions = 0;
     // Runs of 1024 iterations, each on a rayon worker: the scans of large maps split
     // over the pool with `join`, which is cheap from inside the pool and costs a
     // cross-thread wake-up from outside it. Motor Babbling and the noise never depend
@@ -223,67 +205,21 @@ fn train_inner(
     while from <= t_max {
         let to = batch(from);
         rayon::scope(|_| {
-            let mut train_run = || {
-                let n = (to + 1 - from) as usize;
-                let mut k = 0;
-                while k < n {
-                    // Up to four iterations searched together (see `LOOKAHEAD`).
-                    let g = LOOKAHEAD.min(n - k);
-                    let ahead =
-                        g > 1 && map.node_count() >= lookahead_nodes && map.index().is_none();
-                    let near = if ahead {
-                        let xs: Vec<&[f64]> =
-                            (k..k + g).map(|j| &current.xi(j)[eta.clone()]).collect();
-                        map.eta.k_nearest_batch(&xs, g + 1)
-                    } else {
-                        Vec::new()
-                    };
-                    let mut changed = [0u32; LOOKAHEAD];
-                    for j in 0..g {
-                        let t = from + (k + j) as u64;
-                        if let Some(epoch) = current.epoch_begun[k + j] {
-                            stats.epochs.push(EpochStats {
-                                epoch,
-                                end_iteration: t - 1,
-                                nodes: map.node_count() as u64,
-                                edges: map.edge_count() as u64,
-                                insertions: std::mem::take(&mut epoch_insertions),
-                            });
-                        }
-                        let xi = current.xi(k + j);
-                        let done = if ahead {
-                            let (s1, s2) =
-                                winners_after(&map, &xi[eta.clone()], &near[j], &changed[..j]);
-                            apply(&mut map, xi, s1, s2, &activity, &params)
-                        } else {
-                            step(&mut map, xi, &activity, &params)
-                        };
-                        match done {
-                            Step::Inserted { r, .. } => {
-                                changed[j] = r;
-                                stats.insertions += 1;
-                                epoch_insertions += 1;
-                            }
-                            Step::Moved { s1, .. } => {
-                                changed[j] = s1;
-                                stats.moves += 1;
-                            }
-                        }
-                        if t.is_multiple_of(history_step) || t == t_max {
-                            stats.history.push(HistoryPoint {
-                                iteration: t,
-                                nodes: map.node_count() as u64,
-                                edges: map.edge_count() as u64,
-                            });
-                        }
-                    }
-                    k += g;
-                }
+            let run = Run {
+                stimuli: &current,
+                from,
+                to,
+                activity: &activity,
+                params: &params,
+                lookahead_nodes,
             };
             if to < t_max {
-                rayon::join(train_run, || draw(&mut upcoming, to + 1, &mut rng));
+                rayon::join(
+                    || run.train(&mut map, &mut recorder),
+                    || draw(&mut upcoming, to + 1, &mut rng),
+                );
             } else {
-                train_run();
+                run.train(&mut map, &mut recorder);
             }
         });
         std::mem::swap(&mut current, &mut upcoming);
@@ -292,20 +228,136 @@ fn train_inner(
         }
         from = to + 1;
     }
-    stats.epochs.push(EpochStats {
-        epoch: babbling.epochs(),
-        end_iteration: t_max,
-        nodes: map.node_count() as u64,
-        edges: map.edge_count() as u64,
-        insertions: epoch_insertions,
-    });
+    map.stats = recorder.finish(babbling.epochs(), &map);
     progress(t_max);
-    map.stats = stats;
     map.rng = RngState::of(&rng);
     Ok(map)
 }
 
-/// What one training step did.
+/// Two initial nodes at two random samples that differ, joined, outside the epochs.
+fn start(map: &mut Map, data: &TrainingSet, rng: &mut ChaCha8Rng) -> Result<(), MapError> {
+    let first = rng.random_range(0..data.len());
+    let second = (0..64)
+        .map(|_| rng.random_range(0..data.len()))
+        .find(|&j| data.row(j) != data.row(first))
+        .or_else(|| (0..data.len()).find(|&j| data.row(j) != data.row(first)))
+        .ok_or(MapError::AllSamplesEqual(data.len()))?;
+    let a = map.add_node(data.row(first));
+    let b = map.add_node(data.row(second));
+    map.graph.add_edge(a, b);
+    Ok(())
+}
+
+/// The statistics of a training run, kept as it goes.
+struct Recorder {
+    stats: crate::TrainStats,
+    epoch_insertions: u64,
+}
+
+impl Recorder {
+    fn new(t_max: u64) -> Recorder {
+        Recorder {
+            stats: crate::TrainStats {
+                iterations: t_max,
+                history_step: (t_max / HISTORY_POINTS).max(1),
+                history: vec![HistoryPoint {
+                    iteration: 0,
+                    nodes: 2,
+                    edges: 1,
+                }],
+                ..Default::default()
+            },
+            epoch_insertions: 0,
+        }
+    }
+
+    /// Closes the epoch before iteration `t`.
+    fn epoch_ended(&mut self, epoch: u64, t: u64, map: &Map) {
+        self.stats.epochs.push(EpochStats {
+            epoch,
+            end_iteration: t - 1,
+            nodes: map.node_count() as u64,
+            edges: map.edge_count() as u64,
+            insertions: std::mem::take(&mut self.epoch_insertions),
+        });
+    }
+
+    /// Counts iteration `t`'s step and records the map's size every history step.
+    fn stepped(&mut self, t: u64, done: &Step, map: &Map) {
+        match done {
+            Step::Inserted { .. } => {
+                self.stats.insertions += 1;
+                self.epoch_insertions += 1;
+            }
+            Step::Moved { .. } => self.stats.moves += 1,
+        }
+        if t.is_multiple_of(self.stats.history_step) || t == self.stats.iterations {
+            self.stats.history.push(HistoryPoint {
+                iteration: t,
+                nodes: map.node_count() as u64,
+                edges: map.edge_count() as u64,
+            });
+        }
+    }
+
+    /// The statistics, the last epoch (`epochs` begun in all) closed.
+    fn finish(mut self, epochs: u64, map: &Map) -> crate::TrainStats {
+        self.epoch_ended(epochs, self.stats.iterations + 1, map);
+        self.stats
+    }
+}
+
+/// Iterations `from..=to` on stimuli drawn ahead.
+struct Run<'a> {
+    stimuli: &'a Stimuli,
+    from: u64,
+    to: u64,
+    activity: &'a ActivityThresholds,
+    params: &'a Params,
+    lookahead_nodes: usize,
+}
+
+impl Run<'_> {
+    fn train(&self, map: &mut Map, recorder: &mut Recorder) {
+        let eta = map.eta_range.clone();
+        let n = (self.to + 1 - self.from) as usize;
+        let mut k = 0;
+        while k < n {
+            // Up to four iterations searched together (see `LOOKAHEAD`).
+            let g = LOOKAHEAD.min(n - k);
+            let ahead = g > 1 && map.node_count() >= self.lookahead_nodes && map.index().is_none();
+            let near = if ahead {
+                let xs: Vec<&[f64]> = (k..k + g)
+                    .map(|j| &self.stimuli.xi(j)[eta.clone()])
+                    .collect();
+                map.eta.k_nearest_batch(&xs, g + 1)
+            } else {
+                Vec::new()
+            };
+            let mut changed = [0u32; LOOKAHEAD];
+            for j in 0..g {
+                let t = self.from + (k + j) as u64;
+                if let Some(epoch) = self.stimuli.epoch_begun[k + j] {
+                    recorder.epoch_ended(epoch, t, map);
+                }
+                let xi = self.stimuli.xi(k + j);
+                let done = if ahead {
+                    let (s1, s2) = winners_after(map, &xi[eta.clone()], &near[j], &changed[..j]);
+                    apply(map, xi, s1, s2, self.activity, self.params)
+                } else {
+                    step(map, xi, self.activity, self.params)
+                };
+                changed[j] = match done {
+                    Step::Inserted { r, .. } => r,
+                    Step::Moved { s1, .. } => s1,
+                };
+                recorder.stepped(t, &done, map);
+            }
+            k += g;
+        }
+    }
+}
+
 /// What one training step did (see [`Map::learn`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]

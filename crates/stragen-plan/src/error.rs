@@ -67,6 +67,20 @@ pub enum PlanError {
         /// The value.
         value: f64,
     },
+    /// A query item that is not `name=value`.
+    #[error("`{item}` is not of the form name=value")]
+    NotAPair {
+        /// The item as given.
+        item: String,
+    },
+    /// A query value that is not a number.
+    #[error("column `{column}`: `{value}` is not a number")]
+    NotANumber {
+        /// The column.
+        column: String,
+        /// The text given (at most 40 characters).
+        value: String,
+    },
     /// A query gives no value at all.
     #[error("the query gives no column")]
     EmptyQuery,

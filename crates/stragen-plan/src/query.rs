@@ -81,14 +81,12 @@ impl Query {
     pub fn parse_pairs(layout: &Layout, text: &str) -> Result<Query, PlanError> {
         let mut pairs = Vec::new();
         for item in text.split(',').map(str::trim).filter(|s| !s.is_empty()) {
-            let (name, value) = item
-                .split_once('=')
-                .ok_or_else(|| PlanError::UnknownColumn {
-                    name: format!("{item} (expected name=value)"),
-                })?;
-            let value: f64 = value.trim().parse().map_err(|_| PlanError::NotFinite {
+            let (name, value) = item.split_once('=').ok_or_else(|| PlanError::NotAPair {
+                item: item.chars().take(80).collect(),
+            })?;
+            let value: f64 = value.trim().parse().map_err(|_| PlanError::NotANumber {
                 column: name.trim().to_owned(),
-                value: f64::NAN,
+                value: value.trim().chars().take(40).collect(),
             })?;
             pairs.push((name.trim(), value));
         }

@@ -99,7 +99,7 @@ fn bad_queries_are_typed_errors() {
     ));
     assert!(matches!(
         Query::parse_pairs(&layout, "x=abc"),
-        Err(PlanError::NotFinite { .. })
+        Err(PlanError::NotANumber { .. })
     ));
 }
 
@@ -166,4 +166,25 @@ fn trajectories_carry_costs_times_and_files() {
         diffusion.nodes.last()
     );
     let _ = NodeId(0);
+}
+
+#[test]
+fn malformed_pairs_say_what_is_wrong() {
+    let layout = stragen_groups::Layout::from_json(
+        r#"{"groups": [{"name": "p", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": "m"}]}]}]}"#,
+    )
+    .unwrap();
+    let err = Query::parse_pairs(&layout, "x").unwrap_err();
+    assert!(
+        matches!(&err, PlanError::NotAPair { item } if item == "x"),
+        "{err}"
+    );
+    let err = Query::parse_pairs(&layout, "x=abc").unwrap_err();
+    assert!(
+        matches!(&err, PlanError::NotANumber { column, value } if column == "x" && value == "abc"),
+        "{err}"
+    );
+    assert_eq!(err.to_string(), "column `x`: `abc` is not a number");
+    let err = Query::parse_pairs(&layout, "x=inf").unwrap_err();
+    assert!(matches!(err, PlanError::NotFinite { .. }), "{err}");
 }
