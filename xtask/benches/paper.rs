@@ -39,9 +39,11 @@ fn paper(c: &mut Criterion) {
     for (name, data, p) in &sims {
         let params = MapParams::default()
             .with_p(*p)
-            .check(data.layout(), data.len())
+            .check(data.layout())
             .unwrap();
-        group.throughput(Throughput::Elements(params.t_max()));
+        group.throughput(Throughput::Elements(
+            params.fit(data.len()).unwrap().t_max(),
+        ));
         group.bench_with_input(BenchmarkId::new(*name, data.len()), data, |b, data| {
             b.iter(|| black_box(train(data, &params).unwrap().node_count()))
         });

@@ -53,7 +53,10 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     if !have_machete {
         let mut install = cargo();
         install.args(["install", "--locked", "cargo-machete@0.9.1"]);
-        step("cargo install cargo-machete (once, about 2 minutes)", install)?;
+        step(
+            "cargo install cargo-machete (once, about 2 minutes)",
+            install,
+        )?;
     }
     let mut machete = cargo();
     machete.arg("machete");

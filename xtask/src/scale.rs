@@ -80,11 +80,9 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         .with_p(p)
         .with_seed(seed)
         .with_iterations(draws.unwrap_or(samples))
-        .check(set.layout(), set.len())?;
-    println!(
-        "training: L = {samples}, t_max = {}, P = {p}",
-        params.t_max()
-    );
+        .check(set.layout())?;
+    let t_max = params.fit(set.len())?.t_max();
+    println!("training: L = {samples}, t_max = {t_max}, P = {p}");
     let t0 = Instant::now();
     let mut map = train_with_progress(&set, &params, |t| {
         if t % 500_000 == 0 {
@@ -98,7 +96,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     let history = &map.stats().history;
     let mean_nodes =
         history.iter().map(|h| h.nodes as f64).sum::<f64>() / history.len().max(1) as f64;
-    let ns_per_node = train_s * 1e9 / (params.t_max() as f64 * mean_nodes);
+    let ns_per_node = train_s * 1e9 / (t_max as f64 * mean_nodes);
     let t0 = Instant::now();
     let options = PruneOptions::of(&map);
     let report = prune_with_progress(&mut map, &set, options, |_| {})?;

@@ -87,8 +87,8 @@ pub(crate) fn train(args: TrainArgs, quiet: bool) -> Result<()> {
         seed: args.seed,
         preserve_connectivity: args.preserve_connectivity,
     }
-    .check(&layout, data.len())?;
-    let progress = bar(params.t_max(), "iterations", quiet);
+    .check(&layout)?;
+    let progress = bar(params.fit(data.len())?.t_max(), "iterations", quiet);
     let started = Instant::now();
     let map = train_with_progress(&data, &params, |t| progress.set_position(t))?;
     progress.finish_and_clear();
@@ -232,8 +232,8 @@ pub(crate) fn inspect(args: InspectArgs) -> Result<()> {
             "component_sizes": sizes,
             "degree_histogram": hist,
             "params": params.given(),
-            "t_max": params.t_max(),
-            "sigma_f": params.sigma_f(),
+            "t_max": map.schedule().t_max(),
+            "sigma_f": map.schedule().sigma_f(),
             "layout": map.layout().spec(),
             "stats": {
                 "iterations": map.stats().iterations,
@@ -270,9 +270,9 @@ pub(crate) fn inspect(args: InspectArgs) -> Result<()> {
         g.p,
         g.epsilon_b,
         g.alpha_f,
-        params.sigma_f(),
+        map.schedule().sigma_f(),
         g.q,
-        params.t_max(),
+        map.schedule().t_max(),
         g.noise,
         g.iterations,
         g.seed,

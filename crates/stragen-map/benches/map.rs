@@ -52,7 +52,7 @@ fn map_of(weights: Vec<f64>) -> Map {
 fn map_of_edges(weights: Vec<f64>, edges: &[(u32, u32)]) -> Map {
     let layout = positions_layout();
     let norm = Normalization::from_bounds(vec![0.0; 15], vec![1.0; 15]).unwrap();
-    let params = MapParams::default().check(&layout, 2).unwrap();
+    let params = MapParams::default().check(&layout).unwrap();
     Map::from_parts(layout, norm, params, weights, edges).unwrap()
 }
 
@@ -114,10 +114,10 @@ fn training(c: &mut Criterion) {
             })
             .collect();
         let data = TrainingSet::new(positions_layout(), rows).unwrap();
-        let params = MapParams::default()
-            .check(data.layout(), data.len())
-            .unwrap();
-        group.throughput(Throughput::Elements(params.t_max()));
+        let params = MapParams::default().check(data.layout()).unwrap();
+        group.throughput(Throughput::Elements(
+            params.fit(data.len()).unwrap().t_max(),
+        ));
         group.bench_with_input(BenchmarkId::new("samples", samples), &data, |b, data| {
             b.iter(|| black_box(train(data, &params).unwrap().node_count()))
         });

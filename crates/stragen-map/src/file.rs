@@ -13,7 +13,7 @@
 use crate::error::{Corruption, Inconsistency};
 use crate::graph::Graph;
 use crate::map::RngState;
-use crate::{Map, MapError, MapFileError, Params, PruneReport, TrainStats};
+use crate::{Map, MapError, MapFileError, MapParams, Params, PruneReport, Schedule, TrainStats};
 use serde::{Deserialize, Serialize};
 use std::io::Write;
 use std::path::Path;
@@ -29,11 +29,20 @@ pub const FORMAT_VERSION: u32 = 1;
 pub const MAX_PAYLOAD: u64 = 1 << 32;
 const HEADER: usize = 24;
 
+/// The parameters as stored: as given, with t_max and σ_f as resolved for the training
+/// data (the encoding of format version 1). Checked again when a file is read.
+#[derive(Serialize, Deserialize)]
+struct StoredParams {
+    given: MapParams,
+    t_max: u64,
+    sigma_f: f64,
+}
+
 #[derive(Serialize, Deserialize)]
 struct Payload {
     layout: LayoutSpec,
     normalization: Normalization,
-    params: Params,
+    params: StoredParams,
     dim: u32,
     weights: Vec<f64>,
     firings: Vec<u64>,
@@ -64,7 +73,11 @@ impl Map {
         let payload = Payload {
             layout: self.layout.spec(),
             normalization: self.normalization.clone(),
-            params: self.params.clone(),
+            params: StoredParams {
+                given: self.params.given().clone(),
+                t_max: self.schedule.t_max(),
+                sigma_f: self.schedule.sigma_f(),
+            },
             dim: self.graph.dim as u32,
             weights: self.graph.weights.clone(),
             firings: self.graph.firings.clone(),
@@ -182,10 +195,13 @@ impl Payload {
             self.normalization.min().to_vec(),
             self.normalization.max().to_vec(),
         )?;
+        let params = self.params.given.check(&layout)?;
+        let schedule = Schedule::new(self.params.t_max, self.params.sigma_f)?;
         let mut map = Map::assemble(
             layout,
             self.normalization,
-            self.params,
+            params,
+            schedule,
             self.weights,
             &self.edges,
         )?;
@@ -213,7 +229,8 @@ impl Payload {
 impl Map {
     /// Builds a map from explicit nodes (row-major normalized weights, `layout.dim()`
     /// per node) and edges — for maps made elsewhere, tests and benchmarks. Firing
-    /// counts start at 0.
+    /// counts start at 0; the schedule ([`Map::learn`]'s rate) is that of a training
+    /// on one row per node (at least two).
     pub fn from_parts(
         layout: Layout,
         normalization: Normalization,
@@ -223,10 +240,13 @@ impl Map {
     ) -> Result<Map, MapError> {
         let normalized = |(a, b): &(u32, u32)| (*a.min(b), *a.max(b));
         let edges: Vec<(u32, u32)> = edges.iter().map(normalized).collect();
+        let nodes = weights.len() / layout.dim().max(1);
+        let schedule = params.fit(nodes.max(2))?;
         Ok(Map::assemble(
             layout,
             normalization,
             params,
+            schedule,
             weights,
             &edges,
         )?)
@@ -237,6 +257,7 @@ impl Map {
         layout: Layout,
         normalization: Normalization,
         params: Params,
+        schedule: Schedule,
         weights: Vec<f64>,
         edges: &[(u32, u32)],
     ) -> Result<Map, Inconsistency> {
@@ -247,7 +268,7 @@ impl Map {
                 dim,
             });
         }
-        params.given().check(&layout, 2)?;
+        params.given().check(&layout)?;
         if !weights.len().is_multiple_of(dim) {
             return Err(Inconsistency::RaggedWeights {
                 len: weights.len(),
@@ -273,7 +294,7 @@ impl Map {
                 return Err(Inconsistency::DuplicateEdge { a, b });
             }
         }
-        let mut map = Map::empty(layout, normalization, params);
+        let mut map = Map::empty(layout, normalization, params, schedule);
         map.graph = graph;
         map.rebuild_eta();
         Ok(map)
@@ -293,7 +314,7 @@ mod tests {
         let data = TrainingSet::new(layout, (0..50).map(f64::from).collect()).unwrap();
         let params = MapParams::default()
             .with_p(0.05)
-            .check(data.layout(), data.len())
+            .check(data.layout())
             .unwrap();
         train(&data, &params).unwrap()
     }

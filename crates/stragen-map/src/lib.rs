@@ -23,7 +23,7 @@
 //!   {"name": "a", "columns": [{"name": "x", "unit": "m"}, {"name": "y", "unit": "m"}]}]}]}"#)?;
 //! let rows: Vec<f64> = (0..500).flat_map(|i| [f64::from(i), f64::from(i % 50)]).collect();
 //! let data = TrainingSet::new(layout, rows)?;
-//! let params = MapParams::default().with_p(0.02).with_seed(7).check(data.layout(), data.len())?;
+//! let params = MapParams::default().with_p(0.02).with_seed(7).check(data.layout())?;
 //! let mut map = train(&data, &params)?;
 //! let options = PruneOptions::of(&map);
 //! let report = prune(&mut map, &data, options)?;
@@ -51,7 +51,7 @@ pub use error::{MapError, MapFileError};
 pub use file::{FORMAT_VERSION, MAGIC, MAX_PAYLOAD};
 pub use graph::NodeId;
 pub use map::{INDEX_MIN_NODES, Map};
-pub use params::{MapParams, ParamError, Params};
+pub use params::{MapParams, ParamError, Params, Schedule};
 pub use prune::{GraphCounts, PruneOptions, PruneReport, prune, prune_used, prune_with_progress};
 pub use samples::TrainingSet;
 pub use stats::{EpochStats, HistoryPoint, TrainStats};

@@ -2,7 +2,7 @@
 
 use crate::graph::Graph;
 use crate::index::EtaIndex;
-use crate::{NodeId, Params, PruneReport, TrainStats};
+use crate::{NodeId, Params, PruneReport, Schedule, TrainStats};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -46,6 +46,7 @@ pub struct Map {
     pub(crate) layout: Layout,
     pub(crate) normalization: Normalization,
     pub(crate) params: Params,
+    pub(crate) schedule: Schedule,
     pub(crate) graph: Graph,
     pub(crate) eta_range: Range<usize>,
     /// The η columns of every node, contiguous and blocked for the scan; derived state.
@@ -66,7 +67,12 @@ pub struct Map {
 pub const INDEX_MIN_NODES: usize = 512;
 
 impl Map {
-    pub(crate) fn empty(layout: Layout, normalization: Normalization, params: Params) -> Map {
+    pub(crate) fn empty(
+        layout: Layout,
+        normalization: Normalization,
+        params: Params,
+        schedule: Schedule,
+    ) -> Map {
         let eta_range = layout.group(params.given().eta).range();
         let eta_dim = eta_range.len();
         let rng = RngState::of(&ChaCha8Rng::seed_from_u64(params.given().seed));
@@ -75,6 +81,7 @@ impl Map {
             layout,
             normalization,
             params,
+            schedule,
             eta_range,
             eta: BlockedPoints::new(eta_dim),
             rng,
@@ -228,6 +235,16 @@ impl Map {
         &self.params
     }
 
+    /// t_max and σ_f as resolved for the training's data.
+    pub fn schedule(&self) -> &Schedule {
+        &self.schedule
+    }
+
+    /// The learning rate ρ of a winner that has fired σ times ([`Schedule::rate`]).
+    pub fn rate(&self, sigma: u64) -> f64 {
+        self.schedule.rate(self.params.given(), sigma)
+    }
+
     /// Number of nodes.
     pub fn node_count(&self) -> usize {
         self.graph.len()
@@ -364,14 +381,21 @@ mod tests {
         .unwrap();
         let params = MapParams::default()
             .with_eta(stragen_groups::GroupId(1))
-            .check(&layout, 2)
+            .check(&layout)
             .unwrap();
         let norm = Normalization::from_bounds(vec![0.0; 17], vec![1.0; 17]).unwrap();
         let mut rng = ChaCha8Rng::seed_from_u64(4);
         for nodes in [2usize, 3, 50, 2000] {
             let weights = (0..nodes * 17).map(|_| rng.random::<f64>()).collect();
-            let map =
-                Map::assemble(layout.clone(), norm.clone(), params.clone(), weights, &[]).unwrap();
+            let map = Map::assemble(
+                layout.clone(),
+                norm.clone(),
+                params.clone(),
+                params.fit(nodes).unwrap(),
+                weights,
+                &[],
+            )
+            .unwrap();
             for _ in 0..200 {
                 let x: Vec<f64> = (0..15).map(|_| rng.random::<f64>()).collect();
                 assert_eq!(map.two_nearest_eta(&x), reference(&map, &x));
@@ -395,10 +419,11 @@ mod tests {
               {"name": "b", "columns": [{"name": "u", "unit": ""}, {"name": "v", "unit": ""}]}]}]}"#,
         )
         .unwrap();
-        let params = MapParams::default().check(&layout, 2).unwrap();
+        let params = MapParams::default().check(&layout).unwrap();
         let norm = Normalization::from_bounds(vec![0.0; 5], vec![1.0; 5]).unwrap();
         let mut rng = ChaCha8Rng::seed_from_u64(8);
-        let mut map = Map::empty(layout, norm, params);
+        let schedule = params.fit(2).unwrap();
+        let mut map = Map::empty(layout, norm, params, schedule);
         let mut checked = 0;
         for step in 0..12000 {
             if map.node_count() < 2 || rng.random::<f64>() < 0.3 {

@@ -59,10 +59,12 @@ pub enum ParamError {
 /// use stragen_map::{MapParams, ParamError};
 /// # let layout = Layout::from_json(r#"{"groups": [{"name": "p", "subgroups": [
 /// #   {"name": "a", "columns": [{"name": "x", "unit": "m"}]}]}]}"#).unwrap();
-/// let params = MapParams::default().with_p(0.003).check(&layout, 2000)?;
-/// assert_eq!(params.t_max(), 6000);
-/// assert_eq!(params.sigma_f(), 6.0);
-/// assert_eq!(MapParams::default().with_q(0).check(&layout, 10), Err(ParamError::Candidates(0)));
+/// let params = MapParams::default().with_p(0.003).check(&layout)?;
+/// // t_max and σ_f are resolved for the data when training starts.
+/// let schedule = params.fit(2000)?;
+/// assert_eq!(schedule.t_max(), 6000);
+/// assert_eq!(schedule.sigma_f(), 6.0);
+/// assert_eq!(MapParams::default().with_q(0).check(&layout), Err(ParamError::Candidates(0)));
 /// # Ok::<(), ParamError>(())
 /// ```
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -149,8 +151,14 @@ impl MapParams {
     setter!(/// Sets `preserve_connectivity`.
         with_preserve_connectivity, preserve_connectivity: bool);
 
-    /// Validates every parameter for `layout` and `samples` rows.
-    pub fn check(&self, layout: &Layout, samples: usize) -> Result<Params, ParamError> {
+    /// Validates every parameter that does not depend on the data: the values, and ζ
+    /// and η against `layout`. t_max and σ_f, which default from the number of rows L,
+    /// are resolved when training starts ([`Params::fit`], called by
+    /// [`crate::train`]).
+    ///
+    /// # Errors
+    /// One [`ParamError`] variant per rejected value.
+    pub fn check(&self, layout: &Layout) -> Result<Params, ParamError> {
         let in_open_unit = |v: f64| v > 0.0 && v < 1.0;
         if !in_open_unit(self.p) {
             return Err(ParamError::ActivityPercentage(self.p));
@@ -170,6 +178,12 @@ impl MapParams {
         if self.iterations == 0 {
             return Err(ParamError::PruneIterations(self.iterations));
         }
+        if self.t_max == Some(0) {
+            return Err(ParamError::TrainingIterations(0));
+        }
+        if let Some(sigma_f) = self.sigma_f.filter(|s| !(s.is_finite() && *s > 0.0)) {
+            return Err(ParamError::SigmaF(sigma_f));
+        }
         for (which, id) in [
             ("ζ (activity group)", self.zeta),
             ("η (neighbourhood group)", self.eta),
@@ -182,31 +196,17 @@ impl MapParams {
                 });
             }
         }
-        if samples < 2 {
-            return Err(ParamError::TooFewSamples(samples));
-        }
-        let t_max = self.t_max.unwrap_or(3 * samples as u64);
-        if t_max == 0 {
-            return Err(ParamError::TrainingIterations(t_max));
-        }
-        let sigma_f = self.sigma_f.unwrap_or(2.0 * t_max as f64 / samples as f64);
-        if !(sigma_f.is_finite() && sigma_f > 0.0) {
-            return Err(ParamError::SigmaF(sigma_f));
-        }
         Ok(Params {
             given: self.clone(),
-            t_max,
-            sigma_f,
         })
     }
 }
 
-/// Validated parameters with the derived defaults resolved.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// Parameters checked against a layout ([`MapParams::check`]); the only way to make
+/// one. What depends on the data is resolved by [`Params::fit`].
+#[derive(Clone, Debug, PartialEq)]
 pub struct Params {
     given: MapParams,
-    t_max: u64,
-    sigma_f: f64,
 }
 
 impl Params {
@@ -215,27 +215,67 @@ impl Params {
         &self.given
     }
 
-    /// t_max, resolved.
+    /// The schedule of a training on `samples` rows: t_max (default 3·L) and σ_f
+    /// (default 2·t_max/L).
+    ///
+    /// # Errors
+    /// [`ParamError::TooFewSamples`] below two rows, [`ParamError::SigmaF`] when the
+    /// default σ_f is not a positive finite number.
+    pub fn fit(&self, samples: usize) -> Result<Schedule, ParamError> {
+        if samples < 2 {
+            return Err(ParamError::TooFewSamples(samples));
+        }
+        let t_max = self.given.t_max.unwrap_or(3 * samples as u64);
+        let sigma_f = self
+            .given
+            .sigma_f
+            .unwrap_or(2.0 * t_max as f64 / samples as f64);
+        Schedule::new(t_max, sigma_f)
+    }
+}
+
+/// The schedule a map was trained with: t_max and σ_f resolved for its data, and the
+/// learning rate ρ.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Schedule {
+    t_max: u64,
+    sigma_f: f64,
+}
+
+impl Schedule {
+    /// A schedule of `t_max` iterations and `sigma_f` firings of rate decay.
+    ///
+    /// # Errors
+    /// [`ParamError::TrainingIterations`] for t_max = 0, [`ParamError::SigmaF`] for a
+    /// σ_f that is not a positive finite number.
+    pub fn new(t_max: u64, sigma_f: f64) -> Result<Schedule, ParamError> {
+        if t_max == 0 {
+            return Err(ParamError::TrainingIterations(t_max));
+        }
+        if !(sigma_f.is_finite() && sigma_f > 0.0) {
+            return Err(ParamError::SigmaF(sigma_f));
+        }
+        Ok(Schedule { t_max, sigma_f })
+    }
+
+    /// t_max: the training's iterations.
     pub fn t_max(&self) -> u64 {
         self.t_max
     }
 
-    /// σ_f, resolved.
+    /// σ_f: firings after which the rate stops decaying.
     pub fn sigma_f(&self) -> f64 {
         self.sigma_f
     }
 
     /// The learning rate ρ of a winner that has fired σ times (after the increment):
     /// ε_b·α_f^(σ/σ_f) while σ ≤ σ_f, ε_b·α_f after.
-    pub fn rate(&self, sigma: u64) -> f64 {
-        let MapParams {
-            epsilon_b, alpha_f, ..
-        } = self.given;
+    pub fn rate(&self, params: &MapParams, sigma: u64) -> f64 {
         let s = sigma as f64;
         if s <= self.sigma_f {
-            epsilon_b * alpha_f.powf(s / self.sigma_f)
+            params.epsilon_b * params.alpha_f.powf(s / self.sigma_f)
         } else {
-            epsilon_b * alpha_f
+            params.epsilon_b * params.alpha_f
         }
     }
 }

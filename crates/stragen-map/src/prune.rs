@@ -101,7 +101,7 @@ pub struct PruneReport {
 /// # let layout = Layout::from_json(r#"{"groups": [{"name": "p", "subgroups": [
 /// #   {"name": "a", "columns": [{"name": "x", "unit": "m"}]}]}]}"#).unwrap();
 /// let data = TrainingSet::new(layout, (0..300).map(|i| f64::from(i)).collect()).unwrap();
-/// let params = MapParams::default().with_p(0.02).check(data.layout(), data.len()).unwrap();
+/// let params = MapParams::default().with_p(0.02).check(data.layout()).unwrap();
 /// let mut map = train(&data, &params).unwrap();
 /// let options = PruneOptions::of(&map);
 /// let report = prune(&mut map, &data, options).unwrap();
@@ -178,7 +178,7 @@ pub fn prune_with_progress(
 /// # let layout = Layout::from_json(r#"{"groups": [{"name": "p", "subgroups": [
 /// #   {"name": "a", "columns": [{"name": "x", "unit": ""}]}]}]}"#).unwrap();
 /// # let norm = Normalization::from_bounds(vec![0.0], vec![1.0]).unwrap();
-/// # let params = MapParams::default().check(&layout, 2).unwrap();
+/// # let params = MapParams::default().check(&layout).unwrap();
 /// // A triangle 0–1–2 with node 3 hanging off 2; 3 was never used.
 /// let weights = vec![0.0, 0.1, 0.2, 0.3];
 /// let mut map = Map::from_parts(layout, norm, params, weights, &[(0, 1), (1, 2), (0, 2), (2, 3)]).unwrap();

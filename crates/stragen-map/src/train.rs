@@ -2,7 +2,7 @@
 
 use crate::map::RngState;
 use crate::stats::{EpochStats, HistoryPoint};
-use crate::{Map, MapError, MotorBabbling, NodeId, Params, TrainingSet};
+use crate::{Map, MapError, MapParams, MotorBabbling, NodeId, Params, Schedule, TrainingSet};
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
@@ -138,7 +138,7 @@ impl Stimuli {
 ///     .flat_map(|i| { let a = i as f64 / 199.0 * 1.5708; [a.cos(), a.sin()] })
 ///     .collect();
 /// let data = TrainingSet::new(layout, rows).unwrap();
-/// let params = MapParams::default().with_p(0.05).check(data.layout(), data.len()).unwrap();
+/// let params = MapParams::default().with_p(0.05).check(data.layout()).unwrap();
 /// let map = train(&data, &params).unwrap();
 /// assert!(map.node_count() > 10);
 /// assert_eq!(map.stats().iterations, 600);
@@ -163,21 +163,22 @@ fn train_inner(
     mut progress: impl FnMut(u64),
     lookahead_nodes: usize,
 ) -> Result<Map, MapError> {
-    // Re-checked against this data set's layout and size.
-    let params = params.given().check(data.layout(), data.len())?;
+    // The groups checked against this data set's layout; t_max and σ_f resolved for it.
+    let params = params.given().check(data.layout())?;
+    let schedule = params.fit(data.len())?;
     let given = params.given().clone();
-    let activity =
-        ActivityThresholds::new(data.layout(), given.zeta, given.p).expect("ζ and P were checked");
+    let rule = Rule::new(data.layout(), &params, schedule);
     let mut map = Map::empty(
         data.layout().clone(),
         data.normalization().clone(),
         params.clone(),
+        schedule,
     );
     let mut rng = map.rng.rng();
     let eta = map.eta_range.clone();
     start(&mut map, data, &mut rng)?;
 
-    let t_max = params.t_max();
+    let t_max = schedule.t_max();
     let mut recorder = Recorder::new(t_max);
     let mut babbling = MotorBabbling::new(data.len(), given.q);
     // Runs of 1024 iterations, each on a rayon worker: the scans of large maps split
@@ -209,8 +210,7 @@ fn train_inner(
                 stimuli: &current,
                 from,
                 to,
-                activity: &activity,
-                params: &params,
+                rule: &rule,
                 lookahead_nodes,
             };
             if to < t_max {
@@ -312,9 +312,38 @@ struct Run<'a> {
     stimuli: &'a Stimuli,
     from: u64,
     to: u64,
-    activity: &'a ActivityThresholds,
-    params: &'a Params,
+    rule: &'a Rule,
     lookahead_nodes: usize,
+}
+
+/// What a step needs besides the map: the activity thresholds of ζ and the learning
+/// rate's schedule.
+#[derive(Clone, Debug)]
+pub(crate) struct Rule {
+    activity: ActivityThresholds,
+    given: MapParams,
+    schedule: Schedule,
+}
+
+impl Rule {
+    pub(crate) fn new(
+        layout: &stragen_groups::Layout,
+        params: &Params,
+        schedule: Schedule,
+    ) -> Rule {
+        let given = params.given().clone();
+        Rule {
+            activity: ActivityThresholds::new(layout, given.zeta, given.p)
+                .expect("ζ and P were checked against the layout"),
+            given,
+            schedule,
+        }
+    }
+
+    /// ρ(σ).
+    pub(crate) fn rate(&self, sigma: u64) -> f64 {
+        self.schedule.rate(&self.given, sigma)
+    }
 }
 
 impl Run<'_> {
@@ -343,9 +372,9 @@ impl Run<'_> {
                 let xi = self.stimuli.xi(k + j);
                 let done = if ahead {
                     let (s1, s2) = winners_after(map, &xi[eta.clone()], &near[j], &changed[..j]);
-                    apply(map, xi, s1, s2, self.activity, self.params)
+                    apply(map, xi, s1, s2, self.rule)
                 } else {
-                    step(map, xi, self.activity, self.params)
+                    step(map, xi, self.rule)
                 };
                 changed[j] = match done {
                     Step::Inserted { r, .. } => r,
@@ -402,7 +431,7 @@ impl Map {
     /// # let layout = Layout::from_json(r#"{"groups": [{"name": "p", "subgroups": [
     /// #   {"name": "a", "columns": [{"name": "x", "unit": "m"}]}]}]}"#).unwrap();
     /// let data = TrainingSet::new(layout, (0..100).map(f64::from).collect()).unwrap();
-    /// let params = MapParams::default().with_p(0.05).check(data.layout(), data.len()).unwrap();
+    /// let params = MapParams::default().with_p(0.05).check(data.layout()).unwrap();
     /// let mut map = train(&data, &params).unwrap();
     /// let before = map.node_count();
     /// // A sample beyond the data: far from every node, so a node is inserted.
@@ -428,11 +457,8 @@ impl Map {
                 needed: 2,
             });
         }
-        let params = self.params.clone();
-        let given = params.given();
-        let activity = ActivityThresholds::new(self.layout(), given.zeta, given.p)
-            .expect("ζ and P were checked");
-        Ok(match step(self, xi, &activity, &params) {
+        let rule = Rule::new(self.layout(), &self.params, self.schedule);
+        Ok(match step(self, xi, &rule) {
             Step::Inserted { s1, s2, r, .. } => Learned::Inserted {
                 node: NodeId(r),
                 s1: NodeId(s1),
@@ -461,28 +487,16 @@ pub(crate) enum Step {
 }
 
 /// Steps 2–7 of spec section 5 for one presented (noisy) ξ.
-pub(crate) fn step(
-    map: &mut Map,
-    xi: &[f64],
-    activity: &ActivityThresholds,
-    params: &Params,
-) -> Step {
+pub(crate) fn step(map: &mut Map, xi: &[f64], rule: &Rule) -> Step {
     let (s1, s2) = map.two_nearest_eta_parallel(&xi[map.eta_range.clone()]);
-    apply(map, xi, s1, s2, activity, params)
+    apply(map, xi, s1, s2, rule)
 }
 
 /// Steps 3–7 with the winners found.
-fn apply(
-    map: &mut Map,
-    xi: &[f64],
-    s1: u32,
-    s2: u32,
-    activity: &ActivityThresholds,
-    params: &Params,
-) -> Step {
+fn apply(map: &mut Map, xi: &[f64], s1: u32, s2: u32, rule: &Rule) -> Step {
     map.graph.firings[s1 as usize] += 1;
     map.graph.add_edge(s1, s2);
-    if activity.needs_new_node(xi, map.graph.weight(s1)) {
+    if rule.activity.needs_new_node(xi, map.graph.weight(s1)) {
         let r = map.add_node(xi);
         map.graph.remove_edge(s1, s2);
         let mut pairs = [
@@ -502,7 +516,7 @@ fn apply(
             edges: [pairs[0].1, pairs[1].1],
         }
     } else {
-        let rate = params.rate(map.graph.firings[s1 as usize]);
+        let rate = rule.rate(map.graph.firings[s1 as usize]);
         map.move_node(s1, xi, rate);
         Step::Moved { s1, s2, rate }
     }
@@ -524,54 +538,52 @@ mod tests {
         .unwrap()
     }
 
-    fn setup(
-        p: f64,
-        nodes: &[[f64; 3]],
-        edges: &[(u32, u32)],
-    ) -> (Map, ActivityThresholds, Params) {
+    fn setup(p: f64, nodes: &[[f64; 3]], edges: &[(u32, u32)]) -> (Map, Rule) {
         let layout = layout();
-        let params = MapParams::default().with_p(p).check(&layout, 100).unwrap();
+        let params = MapParams::default().with_p(p).check(&layout).unwrap();
+        let schedule = params.fit(100).unwrap();
         let norm = stragen_groups::Normalization::fit(&[0.0, 0.0, 0.0, 1.0, 1.0, 1.0], 3).unwrap();
-        let activity = ActivityThresholds::new(&layout, GroupId(0), p).unwrap();
-        let mut map = Map::empty(layout, norm, params.clone());
+        let rule = Rule::new(&layout, &params, schedule);
+        assert_eq!(rule.activity.group(), GroupId(0));
+        let mut map = Map::empty(layout, norm, params.clone(), schedule);
         for n in nodes {
             map.add_node(n);
         }
         for &(a, b) in edges {
             map.graph.add_edge(a, b);
         }
-        (map, activity, params)
+        (map, rule)
     }
 
     #[test]
     fn winner_fires_edge_is_added_and_only_the_winner_moves() {
-        let (mut map, activity, params) = setup(
+        let (mut map, rule) = setup(
             0.5,
             &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.5]],
             &[],
         );
         let xi = [0.1, 0.0, 1.0];
-        let s = step(&mut map, &xi, &activity, &params);
+        let s = step(&mut map, &xi, &rule);
         assert_eq!(
             s,
             Step::Moved {
                 s1: 0,
                 s2: 1,
-                rate: params.rate(1)
+                rate: rule.rate(1)
             }
         );
         assert_eq!(map.graph.firings, vec![1, 0, 0]);
         assert!(map.graph.has_edge(0, 1));
         assert_eq!(map.edge_count(), 1);
         // Every group of the winner moves (q too), nobody else.
-        let rate = params.rate(1);
+        let rate = rule.rate(1);
         assert_eq!(map.graph.weight(0), &[rate * 0.1, 0.0, rate * 1.0]);
         assert_eq!(map.graph.weight(1), &[1.0, 0.0, 0.0]);
         assert_eq!(map.graph.weight(2), &[0.0, 1.0, 0.5]);
         // The η buffer follows the move.
         assert_eq!(map.eta.point(0), &map.graph.weight(0)[..2]);
         // Second time: the edge is not duplicated.
-        step(&mut map, &xi, &activity, &params);
+        step(&mut map, &xi, &rule);
         assert_eq!(map.edge_count(), 1);
         assert_eq!(map.graph.firings, vec![2, 0, 0]);
     }
@@ -597,7 +609,7 @@ mod tests {
         let params = MapParams::default()
             .with_p(0.05)
             .with_seed(3)
-            .check(data.layout(), data.len())
+            .check(data.layout())
             .unwrap();
         let ahead = train_inner(&data, &params, |_| {}, 64).unwrap();
         let plain = train_inner(&data, &params, |_| {}, usize::MAX).unwrap();
@@ -610,7 +622,7 @@ mod tests {
 
     #[test]
     fn learn_rejects_bad_samples_and_tiny_maps() {
-        let (mut map, _, _) = setup(0.5, &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], &[]);
+        let (mut map, _) = setup(0.5, &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], &[]);
         assert!(matches!(
             map.learn(&[0.1, 0.2]),
             Err(MapError::DimensionMismatch {
@@ -632,10 +644,10 @@ mod tests {
             Learned::Moved {
                 node: NodeId(0),
                 s2: NodeId(1),
-                rate: map.params().rate(1)
+                rate: map.rate(1)
             }
         );
-        let (mut one, _, _) = setup(0.5, &[[0.0, 0.0, 0.0]], &[]);
+        let (mut one, _) = setup(0.5, &[[0.0, 0.0, 0.0]], &[]);
         assert!(matches!(
             one.learn(&[0.1, 0.0, 0.0]),
             Err(MapError::TooFewNodes {
@@ -647,27 +659,26 @@ mod tests {
 
     #[test]
     fn ties_go_to_the_lower_id() {
-        let (mut map, activity, params) = setup(
+        let (mut map, rule) = setup(
             0.9,
             &[[0.5, 0.0, 0.0], [0.5, 0.0, 0.0], [0.5, 0.0, 0.0]],
             &[],
         );
-        let s = step(&mut map, &[0.5, 0.0, 0.0], &activity, &params);
+        let s = step(&mut map, &[0.5, 0.0, 0.0], &rule);
         assert_eq!(
             s,
             Step::Moved {
                 s1: 0,
                 s2: 1,
-                rate: params.rate(1)
+                rate: rule.rate(1)
             }
         );
     }
 
     #[test]
     fn a_far_stimulus_in_another_group_never_inserts() {
-        let (mut map, activity, params) =
-            setup(0.01, &[[0.0, 0.0, 0.0], [1.0, 1.0, 0.0]], &[(0, 1)]);
-        let s = step(&mut map, &[0.0, 0.0, 1.0], &activity, &params);
+        let (mut map, rule) = setup(0.01, &[[0.0, 0.0, 0.0], [1.0, 1.0, 0.0]], &[(0, 1)]);
+        let s = step(&mut map, &[0.0, 0.0, 1.0], &rule);
         assert!(matches!(s, Step::Moved { s1: 0, .. }));
         assert_eq!(map.node_count(), 2);
     }
@@ -675,9 +686,8 @@ mod tests {
     /// Rewiring case 1: r falls between s1 and s2, so s1–s2 is the longest and goes.
     #[test]
     fn insertion_between_the_winners_drops_their_edge() {
-        let (mut map, activity, params) =
-            setup(0.01, &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], &[(0, 1)]);
-        let s = step(&mut map, &[0.4, 0.0, 0.7], &activity, &params);
+        let (mut map, rule) = setup(0.01, &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], &[(0, 1)]);
+        let s = step(&mut map, &[0.4, 0.0, 0.7], &rule);
         assert_eq!(
             s,
             Step::Inserted {
@@ -704,8 +714,8 @@ mod tests {
     /// Rewiring case 2: r is beyond s1, so r–s2 is the longest: r–s1 and s1–s2 stay.
     #[test]
     fn insertion_beyond_the_winner_keeps_the_winners_edge() {
-        let (mut map, activity, params) = setup(0.01, &[[0.5, 0.0, 0.0], [1.0, 0.0, 0.0]], &[]);
-        let s = step(&mut map, &[0.3, 0.0, 0.0], &activity, &params);
+        let (mut map, rule) = setup(0.01, &[[0.5, 0.0, 0.0], [1.0, 0.0, 0.0]], &[]);
+        let s = step(&mut map, &[0.3, 0.0, 0.0], &rule);
         assert_eq!(
             s,
             Step::Inserted {
@@ -722,8 +732,8 @@ mod tests {
     /// close together: s1–s2 is the shortest and stays, then r–s1 (listed first of the tie).
     #[test]
     fn insertion_to_the_side_keeps_the_shortest_pair() {
-        let (mut map, activity, params) = setup(0.01, &[[0.45, 0.0, 0.0], [0.55, 0.0, 0.0]], &[]);
-        let s = step(&mut map, &[0.5, 0.5, 0.0], &activity, &params);
+        let (mut map, rule) = setup(0.01, &[[0.45, 0.0, 0.0], [0.55, 0.0, 0.0]], &[]);
+        let s = step(&mut map, &[0.5, 0.5, 0.0], &rule);
         assert_eq!(
             s,
             Step::Inserted {
@@ -741,14 +751,15 @@ mod tests {
         let layout = layout();
         let params = MapParams::default()
             .with_sigma_f(Some(6.0))
-            .check(&layout, 100)
+            .check(&layout)
             .unwrap();
+        let rule = Rule::new(&layout, &params, params.fit(100).unwrap());
         let (eb, af) = (0.2_f64, 0.1_f64);
         let close = |a: f64, b: f64| (a - b).abs() < 1e-15;
-        assert!(close(params.rate(0), eb));
-        assert!(close(params.rate(3), eb * af.powf(0.5)));
-        assert!(close(params.rate(6), eb * af));
-        assert!(close(params.rate(12), eb * af));
-        assert!(params.rate(5) > params.rate(6));
+        assert!(close(rule.rate(0), eb));
+        assert!(close(rule.rate(3), eb * af.powf(0.5)));
+        assert!(close(rule.rate(6), eb * af));
+        assert!(close(rule.rate(12), eb * af));
+        assert!(rule.rate(5) > rule.rate(6));
     }
 }

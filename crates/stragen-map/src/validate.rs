@@ -54,7 +54,7 @@ pub struct GroupValidation {
 /// # let layout = Layout::from_json(r#"{"groups": [{"name": "p", "subgroups": [
 /// #   {"name": "a", "columns": [{"name": "x", "unit": "m"}]}]}]}"#).unwrap();
 /// let data = TrainingSet::new(layout, (0..100).map(f64::from).collect()).unwrap();
-/// let params = MapParams::default().with_p(0.01).check(data.layout(), data.len()).unwrap();
+/// let params = MapParams::default().with_p(0.01).check(data.layout()).unwrap();
 /// let map = train(&data, &params).unwrap();
 /// let v = validate(&map, &data, 500).unwrap();
 /// assert!(v.error < 0.02); // nodes every ≈ 0.01

@@ -27,7 +27,7 @@ fn trained(seed: u64) -> Map {
     let params = MapParams::default()
         .with_p(0.02)
         .with_seed(seed)
-        .check(data.layout(), data.len())
+        .check(data.layout())
         .unwrap();
     let mut map = train(&data, &params).unwrap();
     let options = PruneOptions::of(&map);

@@ -13,20 +13,35 @@ fn layout() -> Layout {
 }
 
 fn rejected(params: MapParams) -> ParamError {
-    params.check(&layout(), 100).unwrap_err()
+    params.check(&layout()).unwrap_err()
 }
 
 #[test]
 fn defaults_are_the_papers() {
-    let p = MapParams::default().check(&layout(), 1000).unwrap();
+    let p = MapParams::default().check(&layout()).unwrap();
     let g = p.given();
     assert_eq!((g.zeta, g.eta), (GroupId(0), GroupId(0)));
     assert_eq!(
         (g.p, g.epsilon_b, g.alpha_f, g.q, g.noise, g.iterations),
         (0.01, 0.2, 0.1, 10, 0.001, 3000)
     );
-    assert_eq!(p.t_max(), 3000);
-    assert_eq!(p.sigma_f(), 6.0);
+    // Resolved for the data: t_max = 3·L, σ_f = 2·t_max/L.
+    let s = p.fit(1000).unwrap();
+    assert_eq!(s.t_max(), 3000);
+    assert_eq!(s.sigma_f(), 6.0);
+    let s = p.fit(400).unwrap();
+    assert_eq!((s.t_max(), s.sigma_f()), (1200, 6.0));
+}
+
+#[test]
+fn explicit_t_max_and_sigma_f_are_kept_at_fit() {
+    let p = MapParams::default()
+        .with_t_max(Some(50))
+        .with_sigma_f(Some(2.5))
+        .check(&layout())
+        .unwrap();
+    let s = p.fit(1000).unwrap();
+    assert_eq!((s.t_max(), s.sigma_f()), (50, 2.5));
 }
 
 #[test]
@@ -148,7 +163,11 @@ fn unknown_neighbourhood_group() {
 #[test]
 fn too_few_samples() {
     assert_eq!(
-        MapParams::default().check(&layout(), 1).unwrap_err(),
+        MapParams::default()
+            .check(&layout())
+            .unwrap()
+            .fit(1)
+            .unwrap_err(),
         ParamError::TooFewSamples(1)
     );
 }

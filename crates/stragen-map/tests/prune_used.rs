@@ -16,7 +16,7 @@ fn map(weights: Vec<f64>, edges: &[(u32, u32)]) -> Map {
     )
     .unwrap();
     let norm = Normalization::from_bounds(vec![0.0; 2], vec![1.0; 2]).unwrap();
-    let params = MapParams::default().check(&layout, 2).unwrap();
+    let params = MapParams::default().check(&layout).unwrap();
     Map::from_parts(layout, norm, params, weights, edges).unwrap()
 }
 

@@ -35,7 +35,7 @@ fn strip(rows: u32, cols: u32) -> Map {
         }
     }
     let norm = Normalization::from_bounds(vec![0.0; 2], vec![1.0; 2]).unwrap();
-    let params = MapParams::default().check(&layout, 2).unwrap();
+    let params = MapParams::default().check(&layout).unwrap();
     Map::from_parts(layout, norm, params, weights, &edges).unwrap()
 }
 

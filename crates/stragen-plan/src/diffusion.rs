@@ -606,7 +606,7 @@ impl Field for LogDomain<'_> {
 /// # let layout = Layout::from_json(r#"{"groups": [{"name": "p", "subgroups": [
 /// #   {"name": "a", "columns": [{"name": "x", "unit": ""}]}]}]}"#).unwrap();
 /// # let norm = Normalization::from_bounds(vec![0.0], vec![1.0]).unwrap();
-/// # let params = MapParams::default().check(&layout, 2).unwrap();
+/// # let params = MapParams::default().check(&layout).unwrap();
 /// // A chain of 2000 nodes: far beyond what plain f64 energies survive.
 /// let weights: Vec<f64> = (0..2000).map(|i| i as f64 / 2000.0).collect();
 /// let edges: Vec<(u32, u32)> = (0..1999).map(|i| (i, i + 1)).collect();
@@ -714,7 +714,7 @@ mod tests {
         )
         .unwrap();
         let norm = Normalization::from_bounds(vec![0.0], vec![1.0]).unwrap();
-        let params = MapParams::default().check(&layout, 2).unwrap();
+        let params = MapParams::default().check(&layout).unwrap();
         let weights = (0..n).map(|i| f64::from(i) / f64::from(n)).collect();
         Map::from_parts(layout, norm, params, weights, edges).unwrap()
     }

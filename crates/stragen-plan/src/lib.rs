@@ -23,7 +23,7 @@
 //!   {"name": "ang", "subgroups": [{"name": "a", "columns": [{"name": "q", "unit": "rad"}]}]}]}"#)?;
 //! let rows: Vec<f64> = (0..300).flat_map(|i| [f64::from(i).sin(), f64::from(i) / 100.0]).collect();
 //! let data = TrainingSet::new(layout.clone(), rows)?;
-//! let map = train(&data, &MapParams::default().with_p(0.02).check(&layout, 300)?)?;
+//! let map = train(&data, &MapParams::default().with_p(0.02).check(&layout)?)?;
 //! let planner = Planner::new(&map)?;
 //! let from = Query::parse_pairs(&layout, "q=0.1")?;
 //! let to = Query::parse_pairs(&layout, "q=2.9")?;

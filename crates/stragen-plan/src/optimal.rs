@@ -53,7 +53,7 @@ impl PartialOrd for Entry {
 /// # let layout = Layout::from_json(r#"{"groups": [{"name": "p", "subgroups": [
 /// #   {"name": "a", "columns": [{"name": "x", "unit": ""}]}]}]}"#).unwrap();
 /// # let norm = Normalization::from_bounds(vec![0.0], vec![1.0]).unwrap();
-/// # let params = MapParams::default().check(&layout, 2).unwrap();
+/// # let params = MapParams::default().check(&layout).unwrap();
 /// // A square 0-1-2 with a long diagonal 0-2.
 /// let map = Map::from_parts(layout.clone(), norm, params, vec![0.0, 0.1, 0.2], &[(0, 1), (1, 2), (0, 2)]).unwrap();
 /// let criterion = Criterion::named(&layout, "p").unwrap();

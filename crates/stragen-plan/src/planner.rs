@@ -26,7 +26,7 @@ pub enum Method {
 /// # let layout = Layout::from_json(r#"{"groups": [{"name": "p", "subgroups": [
 /// #   {"name": "a", "columns": [{"name": "x", "unit": "m"}]}]}]}"#).unwrap();
 /// let data = TrainingSet::new(layout.clone(), (0..200).map(f64::from).collect()).unwrap();
-/// let map = train(&data, &MapParams::default().with_p(0.02).check(&layout, 200).unwrap()).unwrap();
+/// let map = train(&data, &MapParams::default().with_p(0.02).check(&layout).unwrap()).unwrap();
 /// let planner = Planner::new(&map).unwrap();
 /// let from = Query::group(&layout, "p", &[0.0]).unwrap();
 /// let to = Query::group(&layout, "p", &[199.0]).unwrap();

@@ -202,7 +202,7 @@ pub struct Completion {
 /// #   {"name": "q", "subgroups": [{"name": "b", "columns": [{"name": "y", "unit": "m"}]}]}]}"#).unwrap();
 /// let rows: Vec<f64> = (0..100).flat_map(|i| [f64::from(i), 2.0 * f64::from(i)]).collect();
 /// let data = TrainingSet::new(layout.clone(), rows).unwrap();
-/// let map = train(&data, &MapParams::default().with_p(0.01).check(&layout, 100).unwrap()).unwrap();
+/// let map = train(&data, &MapParams::default().with_p(0.01).check(&layout).unwrap()).unwrap();
 /// let c = complete(&map, &Query::group(&layout, "p", &[40.0]).unwrap()).unwrap();
 /// assert!((c.values[1] - 80.0).abs() < 3.0); // y ≈ 2·x
 /// ```

@@ -18,7 +18,7 @@ fn layout() -> Layout {
 fn map(weights: Vec<f64>, edges: &[(u32, u32)]) -> Map {
     let layout = layout();
     let norm = Normalization::from_bounds(vec![0.0; 3], vec![1.0; 3]).unwrap();
-    let params = MapParams::default().check(&layout, 2).unwrap();
+    let params = MapParams::default().check(&layout).unwrap();
     Map::from_parts(layout, norm, params, weights, edges).unwrap()
 }
 

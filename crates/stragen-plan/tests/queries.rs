@@ -26,10 +26,7 @@ fn trained() -> Map {
     let data = TrainingSet::new(layout(), rows).unwrap();
     train(
         &data,
-        &MapParams::default()
-            .with_p(0.02)
-            .check(&layout(), 600)
-            .unwrap(),
+        &MapParams::default().with_p(0.02).check(&layout()).unwrap(),
     )
     .unwrap()
 }
@@ -107,7 +104,7 @@ fn bad_queries_are_typed_errors() {
 fn empty_map_is_an_error() {
     let layout = layout();
     let norm = stragen_groups::Normalization::from_bounds(vec![0.0; 4], vec![1.0; 4]).unwrap();
-    let params = MapParams::default().check(&layout, 2).unwrap();
+    let params = MapParams::default().check(&layout).unwrap();
     let map = Map::from_parts(layout.clone(), norm, params, vec![], &[]).unwrap();
     assert!(matches!(Planner::new(&map), Err(PlanError::EmptyMap)));
     let q = Query::parse_pairs(&layout, "x=0").unwrap();

@@ -75,7 +75,7 @@ pub(crate) fn build(
         .with_p(p)
         .with_iterations(iterations)
         .with_preserve_connectivity(preserve)
-        .check(data.layout(), data.len())?;
+        .check(data.layout())?;
     let started = Instant::now();
     let mut map = train(data, &params)?;
     let train_ms = started.elapsed().as_secs_f64() * 1e3;

@@ -91,7 +91,7 @@ pub(crate) fn run(options: &Options) -> Result<String> {
     if options.small {
         params = params.with_iterations(500);
     }
-    let checked = params.check(&layout, set.len())?;
+    let checked = params.check(&layout)?;
     let mut map = stragen_map::train(&set, &checked)?;
     let (trained_nodes, trained_edges) = (map.node_count(), map.edge_count());
     let prune_options = stragen_map::PruneOptions::of(&map);
