@@ -111,17 +111,18 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
         t.write_json(json)?;
     }
     let costs: Vec<String> = t
+        .path
         .costs
         .iter()
         .map(|c| format!("{} {:.6}", c.group, c.normalized))
         .collect();
     println!(
         "{}: {} points ({} hops), nodes {} → {}; costs (normalized): {}; start match {:.6}, target match {:.6}{}",
-        t.planner,
-        t.nodes.len(),
-        t.hops,
-        t.nodes[0],
-        t.nodes[t.hops],
+        t.path.planner,
+        t.path.nodes.len(),
+        t.path.hops,
+        t.path.nodes[0],
+        t.path.nodes[t.path.hops],
         costs.join(", "),
         t.start_distance,
         t.target_distance,

@@ -53,7 +53,7 @@ fn planners(c: &mut Criterion) {
             (NodeId(rows / 2 * cols), NodeId(rows / 2 * cols + cols - 1))
         };
         let cost = Cost::named(map.layout(), "pos").unwrap();
-        let hops = optimal_path(&map, start, target, &cost).unwrap().0.len() - 1;
+        let hops = optimal_path(&map, start, target, &cost).unwrap().hops;
         let label = format!("{nodes}-nodes-{hops}-hops");
         group.bench_function(BenchmarkId::new("diffusion", &label), |b| {
             b.iter(|| {

@@ -29,7 +29,7 @@
 //! let to = Query::parse_pairs(&layout, "q=2.9")?;
 //! let by_angle = Method::Optimal(Criterion::named(&layout, "ang")?);
 //! let t = planner.plan(&from, &to, &by_angle)?;
-//! assert!(t.hops >= 1);
+//! assert!(t.path.hops >= 1);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
@@ -37,17 +37,19 @@ mod criterion;
 mod diffusion;
 mod error;
 mod optimal;
+mod path;
 mod planner;
 mod query;
 mod trajectory;
 
 pub use criterion::Criterion;
-pub use diffusion::{DiffusionOptions, DiffusionPath, diffusion_path};
+pub use diffusion::{DiffusionOptions, diffusion_path};
 pub use error::PlanError;
 pub use optimal::optimal_path;
+pub use path::{Details, GroupCost, Path};
 pub use planner::{Method, Planner};
 pub use query::{Completion, Match, Query, complete, match_query};
-pub use trajectory::{GroupCost, Trajectory};
+pub use trajectory::Trajectory;
 
 use stragen_map::{Map, NodeId};
 

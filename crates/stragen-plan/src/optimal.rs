@@ -1,6 +1,6 @@
 //! Criterion-optimal planning: Dijkstra over the map's own adjacency.
 
-use crate::{Criterion, PlanError, check_route};
+use crate::{Criterion, Details, Path, PlanError, check_route};
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use stragen_map::{Map, NodeId};
@@ -38,8 +38,8 @@ impl PartialOrd for Entry {
 /// * `criterion` — the edge cost.
 ///
 /// # Returns
-/// The node chain, both ends included, and its cost; [`PlanError::NoRoute`] if the
-/// two are not connected.
+/// The [`Path`] (its [`Details::Optimal`] carries the cost under the criterion);
+/// [`PlanError::NoRoute`] if the two are not connected.
 ///
 /// # Complexity
 /// O((N + E) log N) time, O(N) memory; edge costs are computed on the fly from the
@@ -57,18 +57,32 @@ impl PartialOrd for Entry {
 /// // A square 0-1-2 with a long diagonal 0-2.
 /// let map = Map::from_parts(layout.clone(), norm, params, vec![0.0, 0.1, 0.2], &[(0, 1), (1, 2), (0, 2)]).unwrap();
 /// let criterion = Criterion::named(&layout, "p").unwrap();
-/// let (path, cost) = optimal_path(&map, NodeId(0), NodeId(2), &criterion).unwrap();
-/// assert_eq!(path, vec![NodeId(0), NodeId(2)]);
-/// assert!((cost - 0.2).abs() < 1e-15);
+/// let path = optimal_path(&map, NodeId(0), NodeId(2), &criterion).unwrap();
+/// assert_eq!(path.nodes, vec![NodeId(0), NodeId(2)]);
+/// assert!((path.cost("p").unwrap() - 0.2).abs() < 1e-15);
 /// ```
 pub fn optimal_path(
     map: &Map,
     start: NodeId,
     target: NodeId,
     criterion: &Criterion,
-) -> Result<(Vec<NodeId>, f64), PlanError> {
+) -> Result<Path, PlanError> {
     check_route(map, start, target, None)?;
-    Ok(dijkstra(map, start, target, criterion).expect("start and target are connected"))
+    Ok(found(map, start, target, criterion))
+}
+
+/// The optimal path between two nodes known to be connected.
+pub(crate) fn found(map: &Map, start: NodeId, target: NodeId, criterion: &Criterion) -> Path {
+    let (nodes, cost) =
+        dijkstra(map, start, target, criterion).expect("start and target are connected");
+    Path::new(
+        map,
+        nodes,
+        Details::Optimal {
+            criterion: criterion.name().to_owned(),
+            cost,
+        },
+    )
 }
 
 /// Dijkstra proper; `None` if the target is unreachable.

@@ -1,7 +1,7 @@
 //! Planning from queries to trajectories, one or a batch in parallel.
 
 use crate::{
-    Criterion, DiffusionOptions, PlanError, Query, Trajectory, diffusion_path, match_query,
+    Criterion, DiffusionOptions, Path, PlanError, Query, Trajectory, diffusion_path, match_query,
 };
 use rayon::prelude::*;
 use stragen_map::{Map, NodeId};
@@ -56,24 +56,12 @@ impl<'m> Planner<'m> {
         self.map
     }
 
-    /// The node path between two nodes.
-    pub fn path(
-        &self,
-        start: NodeId,
-        target: NodeId,
-        method: &Method,
-    ) -> Result<(Vec<NodeId>, Option<u64>), PlanError> {
+    /// The path between two nodes.
+    pub fn path(&self, start: NodeId, target: NodeId, method: &Method) -> Result<Path, PlanError> {
         crate::check_route(self.map, start, target, Some(&self.components))?;
         Ok(match method {
-            Method::Diffusion(options) => {
-                let p = diffusion_path(self.map, start, target, *options)?;
-                (p.nodes, Some(p.iterations))
-            }
-            Method::Optimal(criterion) => {
-                let (nodes, _) = crate::optimal::dijkstra(self.map, start, target, criterion)
-                    .expect("same component, so reachable");
-                (nodes, None)
-            }
+            Method::Diffusion(options) => diffusion_path(self.map, start, target, *options)?,
+            Method::Optimal(criterion) => crate::optimal::found(self.map, start, target, criterion),
         })
     }
 
@@ -81,15 +69,10 @@ impl<'m> Planner<'m> {
     pub fn plan(&self, from: &Query, to: &Query, method: &Method) -> Result<Trajectory, PlanError> {
         let start = match_query(self.map, from)?;
         let target = match_query(self.map, to)?;
-        let (nodes, iterations) = self.path(start.node, target.node, method)?;
-        let name = match method {
-            Method::Diffusion(_) => "diffusion".to_owned(),
-            Method::Optimal(c) => format!("optimal ({})", c.name()),
-        };
-        let mut t = Trajectory::new(self.map, name, nodes);
+        let path = self.path(start.node, target.node, method)?;
+        let mut t = Trajectory::new(self.map, path);
         t.start_distance = start.distance;
         t.target_distance = target.distance;
-        t.diffusion_iterations = iterations;
         Ok(t)
     }
 

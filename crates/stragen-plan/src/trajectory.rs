@@ -1,105 +1,60 @@
 //! Trajectories: node chains as rows in physical units, with costs and times.
 
-use crate::PlanError;
+use crate::{Path, PlanError};
 use serde::Serialize;
 use std::io::Write;
-use std::path::Path;
+
+use stragen_groups::GroupId;
 use stragen_groups::fsio::write_atomic;
-use stragen_groups::{GroupId, distance};
-use stragen_map::{Map, NodeId};
+use stragen_map::Map;
 
-/// The cost of a trajectory under one group's distance.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct GroupCost {
-    /// The group.
-    pub group: String,
-    /// Σ of edge distances on the group, normalized units.
-    pub normalized: f64,
-    /// Σ of edge distances on the group's columns in physical units (meaningful when
-    /// the group's columns share a unit).
-    pub physical: f64,
-}
-
-/// A planned trajectory.
+/// A planned trajectory: a [`Path`] with its rows in physical units.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Trajectory {
-    /// `diffusion` or `optimal (<criterion>)`.
-    pub planner: String,
-    /// The node chain, start and target included.
-    pub nodes: Vec<NodeId>,
-    /// Hops = nodes − 1.
-    pub hops: usize,
+    /// The path (planner, nodes, hops, costs, details); flattened into the JSON.
+    #[serde(flatten)]
+    pub path: Path,
     /// Column names.
     pub columns: Vec<String>,
     /// Column units.
     pub units: Vec<String>,
     /// One row per node, physical units.
     pub rows: Vec<Vec<f64>>,
-    /// The cost under every group's distance.
-    pub costs: Vec<GroupCost>,
     /// Distance of the start query to its node, normalized units, on its columns.
     pub start_distance: f64,
     /// Distance of the target query to its node.
     pub target_distance: f64,
     /// Time of each row (s), after [`Trajectory::time_by_max_speed`].
     pub times: Option<Vec<f64>>,
-    /// Diffusion iterations, for the diffusion planner.
-    pub diffusion_iterations: Option<u64>,
 }
 
 impl Trajectory {
-    pub(crate) fn new(map: &Map, planner: String, nodes: Vec<NodeId>) -> Trajectory {
+    /// The rows of `path` on `map`.
+    pub fn new(map: &Map, path: Path) -> Trajectory {
         let layout = map.layout();
-        let dim = layout.dim();
-        let rows: Vec<Vec<f64>> = nodes
+        let rows: Vec<Vec<f64>> = path
+            .nodes
             .iter()
             .map(|&n| {
-                let mut row = vec![0.0; dim];
+                let mut row = vec![0.0; layout.dim()];
                 map.weight_physical(n, &mut row);
                 row
             })
             .collect();
-        let costs = layout
-            .groups()
-            .iter()
-            .map(|g| {
-                let r = g.range();
-                let normalized = nodes
-                    .windows(2)
-                    .map(|w| distance(&map.weight(w[0])[r.clone()], &map.weight(w[1])[r.clone()]))
-                    .sum();
-                let physical = rows
-                    .windows(2)
-                    .map(|w| distance(&w[0][r.clone()], &w[1][r.clone()]))
-                    .sum();
-                GroupCost {
-                    group: g.name().to_owned(),
-                    normalized,
-                    physical,
-                }
-            })
-            .collect();
         Trajectory {
-            planner,
-            hops: nodes.len().saturating_sub(1),
-            nodes,
+            path,
             columns: layout.columns().iter().map(|c| c.name.clone()).collect(),
             units: layout.columns().iter().map(|c| c.unit.clone()).collect(),
             rows,
-            costs,
             start_distance: 0.0,
             target_distance: 0.0,
             times: None,
-            diffusion_iterations: None,
         }
     }
 
     /// The cost under the group called `name`, normalized units.
     pub fn cost(&self, name: &str) -> Option<f64> {
-        self.costs
-            .iter()
-            .find(|c| c.group == name)
-            .map(|c| c.normalized)
+        self.path.cost(name)
     }
 
     /// Gives each row a time: each step lasts as long as the fastest-moving column of
@@ -136,7 +91,7 @@ impl Trajectory {
     }
 
     /// Writes the rows as CSV: `step,node[,time_s],<columns>`.
-    pub fn write_csv(&self, path: &Path) -> Result<(), PlanError> {
+    pub fn write_csv(&self, path: &std::path::Path) -> Result<(), PlanError> {
         write_atomic(path, |w| {
             let mut out = csv::Writer::from_writer(w);
             let io = std::io::Error::other;
@@ -146,7 +101,7 @@ impl Trajectory {
             }
             header.extend(self.columns.iter().cloned());
             out.write_record(&header).map_err(io)?;
-            for (k, (node, row)) in self.nodes.iter().zip(&self.rows).enumerate() {
+            for (k, (node, row)) in self.path.nodes.iter().zip(&self.rows).enumerate() {
                 let mut record = vec![k.to_string(), node.0.to_string()];
                 if let Some(times) = &self.times {
                     record.push(times[k].to_string());
@@ -160,7 +115,7 @@ impl Trajectory {
     }
 
     /// Writes the trajectory as JSON (every field).
-    pub fn write_json(&self, path: &Path) -> Result<(), PlanError> {
+    pub fn write_json(&self, path: &std::path::Path) -> Result<(), PlanError> {
         let text = serde_json::to_string_pretty(self).expect("a trajectory serializes");
         write_atomic(path, |w| w.write_all(text.as_bytes()))?;
         Ok(())

@@ -4,7 +4,16 @@ use petgraph::graph::UnGraph;
 use proptest::prelude::*;
 use stragen_groups::{Layout, Normalization};
 use stragen_map::{Map, MapParams, NodeId};
-use stragen_plan::{Criterion, DiffusionOptions, PlanError, diffusion_path, optimal_path};
+use stragen_plan::{Criterion, Details, DiffusionOptions, PlanError, diffusion_path, optimal_path};
+
+/// The nodes and the criterion's cost of an optimal path.
+fn optimal(map: &Map, start: NodeId, target: NodeId, c: &Criterion) -> (Vec<NodeId>, f64) {
+    let path = optimal_path(map, start, target, c).unwrap();
+    match path.details {
+        Details::Optimal { cost, .. } => (path.nodes, cost),
+        other => panic!("an optimal path's details: {other:?}"),
+    }
+}
 
 fn layout() -> Layout {
     Layout::from_json(
@@ -50,7 +59,7 @@ fn chain_of_ten_thousand_nodes() {
     let path = diffusion_path(&map, NodeId(0), NodeId(n - 1), DiffusionOptions::default()).unwrap();
     assert_eq!(path.nodes.len() - 1, 9_999);
     assert_walk(&map, &path.nodes, NodeId(0), NodeId(n - 1));
-    assert_eq!(path.iterations, 9_999);
+    assert_eq!(path.details, Details::Diffusion { iterations: 9_999 });
 }
 
 #[test]
@@ -77,7 +86,7 @@ fn grid_of_one_hundred_by_one_hundred() {
     // The climb is a shortest hop path here: 198 hops corner to corner.
     assert_eq!(path.nodes.len() - 1, 198);
     let criterion = Criterion::named(map.layout(), "pos").unwrap();
-    let (optimal, cost) = optimal_path(&map, start, target, &criterion).unwrap();
+    let (optimal, cost) = optimal(&map, start, target, &criterion);
     assert_walk(&map, &optimal, start, target);
     assert!((cost - 1.98).abs() < 1e-9);
 }
@@ -154,7 +163,7 @@ proptest! {
         assert_walk(&map, &diffusion.nodes, start, target);
         for group in ["pos", "ang"] {
             let c = Criterion::named(map.layout(), group).unwrap();
-            let (optimal, cost) = optimal_path(&map, start, target, &c).unwrap();
+            let (optimal, cost) = optimal(&map, start, target, &c);
             assert_walk(&map, &optimal, start, target);
             prop_assert!((c.path_cost(&map, &optimal) - cost).abs() < 1e-9);
             prop_assert!(cost <= c.path_cost(&map, &diffusion.nodes) + 1e-12);

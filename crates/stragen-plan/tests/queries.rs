@@ -128,8 +128,8 @@ fn trajectories_carry_costs_times_and_files() {
             &Method::Optimal(Criterion::named(&layout, "pos").unwrap()),
         )
         .unwrap();
-    assert_eq!(diffusion.hops + 1, diffusion.rows.len());
-    assert_eq!(diffusion.costs.len(), 3);
+    assert_eq!(diffusion.path.hops + 1, diffusion.rows.len());
+    assert_eq!(diffusion.path.costs.len(), 3);
     assert!(optimal.cost("pos").unwrap() <= diffusion.cost("pos").unwrap() + 1e-12);
     assert!(diffusion.start_distance < 0.05 && diffusion.target_distance < 0.05);
     // Timing: no angle moves faster than 2 rad/s.
@@ -153,14 +153,14 @@ fn trajectories_carry_costs_times_and_files() {
     assert_eq!(text.lines().count(), timed.rows.len() + 1);
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.path().join("t.json")).unwrap()).unwrap();
-    assert_eq!(json["hops"], timed.hops);
+    assert_eq!(json["hops"], timed.path.hops);
     // Batch in parallel = one by one.
     let pairs = vec![(from.clone(), to.clone()), (to.clone(), from.clone())];
     let batch = planner.plan_batch(&pairs, &Method::Diffusion(DiffusionOptions::default()));
     assert_eq!(batch[0].as_ref().unwrap(), &diffusion);
     assert_eq!(
-        batch[1].as_ref().unwrap().nodes.first(),
-        diffusion.nodes.last()
+        batch[1].as_ref().unwrap().path.nodes.first(),
+        diffusion.path.nodes.last()
     );
     let _ = NodeId(0);
 }

@@ -112,8 +112,8 @@ pub(crate) fn run(
                         writeln!(
                             detail,
                             "| {label} | {direction} | {planner_name} | {} | {} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} |",
-                            t.hops + 1,
-                            t.hops,
+                            t.path.hops + 1,
+                            t.path.hops,
                             t.cost("positions").unwrap_or(f64::NAN),
                             t.cost("angles").unwrap_or(f64::NAN),
                             t.cost("torques").unwrap_or(f64::NAN),
@@ -122,7 +122,7 @@ pub(crate) fn run(
                         )?;
                         if direction == "fist-to-open" && *planner_name == "diffusion" {
                             closing.push(Row {
-                                hops: Some(t.hops),
+                                hops: Some(t.path.hops),
                                 note: String::new(),
                             });
                             planned.push(super::plots::Planned {

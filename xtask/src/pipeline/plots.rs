@@ -117,7 +117,7 @@ fn angles_chart<DB: DrawingBackend>(
     let mut chart = chart(
         &root,
         title,
-        (0f64..t.hops.max(1) as f64, lo..hi),
+        (0f64..t.path.hops.max(1) as f64, lo..hi),
         ("trajectory step", "joint angle (°)"),
     )?;
     for d in 0..5 {
@@ -243,10 +243,14 @@ fn map_chart<DB: DrawingBackend>(
         .legend(|(x, y)| Circle::new((x + 10, y), 3, BLUE.filled()));
     chart
         .draw_series(LineSeries::new(
-            t.nodes.iter().map(|n| coords[n.index()]),
+            t.path.nodes.iter().map(|n| coords[n.index()]),
             RED.stroke_width(3),
         ))?
-        .label(format!("{} ({} points)", t.planner, t.nodes.len()))
+        .label(format!(
+            "{} ({} points)",
+            t.path.planner,
+            t.path.nodes.len()
+        ))
         .legend(line_key(RED.stroke_width(3)));
     legend(&mut chart)?;
     root.present()
@@ -380,7 +384,7 @@ pub(crate) fn run(options: &Options, planned: &[Planned]) -> Result<String> {
         let name = format!("angles-{}", p.label);
         let title = format!(
             "{}: joint angles, closed fist → open hand ({})",
-            p.label, t.planner
+            p.label, t.path.planner
         );
         render!(dir, name, (1000, 560), |root| angles_chart(root, t, &title));
         link(&name, format!("joint angles along {}", p.label));
@@ -477,7 +481,7 @@ fn tip_path_chart<DB: DrawingBackend>(
                     t.rows.iter().map(|r| (r[0], r[axis])),
                     color.stroke_width(width),
                 ))?
-                .label(format!("{} ({} rows)", t.planner, t.rows.len()))
+                .label(format!("{} ({} rows)", t.path.planner, t.rows.len()))
                 .legend(line_key(color.stroke_width(width)));
             let first = &t.rows[0];
             let last = t.rows.last().expect("rows");

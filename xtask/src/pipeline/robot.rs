@@ -131,9 +131,9 @@ pub(crate) fn run(options: &Options) -> Result<String> {
         writeln!(
             table,
             "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.3} |",
-            t.planner,
+            t.path.planner,
             t.rows.len(),
-            t.hops,
+            t.path.hops,
             f.angles,
             f.tip,
             f.tip_displacement,
@@ -142,7 +142,7 @@ pub(crate) fn run(options: &Options) -> Result<String> {
         planned.push(t);
     }
     let plots = super::plots::robot(options, &map, &planned, &dir)?;
-    let same = if planned[0].nodes == planned[1].nodes {
+    let same = if planned[0].path.nodes == planned[1].path.nodes {
         format!(
             "The two planners return the same path: the pruned map is {} ({} edges on {} nodes), \
              so one path joins any two nodes. ",

@@ -1,0 +1,99 @@
+//! [`Path`]: what every planner returns — the node chain, its hops, its cost under
+//! every group, and what the planner did.
+
+use serde::Serialize;
+use stragen_groups::distance;
+use stragen_map::{Map, NodeId};
+
+/// The cost of a path under one group's distance.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct GroupCost {
+    /// The group.
+    pub group: String,
+    /// Σ of edge distances on the group, normalized units.
+    pub normalized: f64,
+    /// Σ of edge distances on the group's columns in physical units (meaningful when
+    /// the group's columns share a unit).
+    pub physical: f64,
+}
+
+/// What the planner that found a path did.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum Details {
+    /// The paper's energy diffusion.
+    Diffusion {
+        /// Diffusion steps run (the start's hop distance, plus any resumed steps).
+        iterations: u64,
+    },
+    /// The exact minimum-cost path under a criterion.
+    Optimal {
+        /// The criterion's name.
+        criterion: String,
+        /// The path's cost under it.
+        cost: f64,
+    },
+}
+
+/// A path on a map, as every planner returns it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Path {
+    /// `diffusion` or `optimal (<criterion>)`.
+    pub planner: String,
+    /// The node chain, start and target included.
+    pub nodes: Vec<NodeId>,
+    /// Hops = nodes − 1.
+    pub hops: usize,
+    /// The cost under every group's distance, in the layout's group order.
+    pub costs: Vec<GroupCost>,
+    /// What the planner did.
+    pub details: Details,
+}
+
+impl Path {
+    /// The path `nodes` of `map`, its costs computed.
+    pub(crate) fn new(map: &Map, nodes: Vec<NodeId>, details: Details) -> Path {
+        let layout = map.layout();
+        let mut a = vec![0.0; layout.dim()];
+        let mut b = vec![0.0; layout.dim()];
+        let mut costs: Vec<GroupCost> = layout
+            .groups()
+            .iter()
+            .map(|g| GroupCost {
+                group: g.name().to_owned(),
+                normalized: 0.0,
+                physical: 0.0,
+            })
+            .collect();
+        for w in nodes.windows(2) {
+            map.weight_physical(w[0], &mut a);
+            map.weight_physical(w[1], &mut b);
+            for (cost, g) in costs.iter_mut().zip(layout.groups()) {
+                let r = g.range();
+                cost.normalized +=
+                    distance(&map.weight(w[0])[r.clone()], &map.weight(w[1])[r.clone()]);
+                cost.physical += distance(&a[r.clone()], &b[r]);
+            }
+        }
+        let planner = match &details {
+            Details::Diffusion { .. } => "diffusion".to_owned(),
+            Details::Optimal { criterion, .. } => format!("optimal ({criterion})"),
+        };
+        Path {
+            planner,
+            hops: nodes.len().saturating_sub(1),
+            nodes,
+            costs,
+            details,
+        }
+    }
+
+    /// The cost under the group called `name`, normalized units.
+    pub fn cost(&self, name: &str) -> Option<f64> {
+        self.costs
+            .iter()
+            .find(|c| c.group == name)
+            .map(|c| c.normalized)
+    }
+}
