@@ -98,7 +98,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         history.iter().map(|h| h.nodes as f64).sum::<f64>() / history.len().max(1) as f64;
     let ns_per_node = train_s * 1e9 / (t_max as f64 * mean_nodes);
     let t0 = Instant::now();
-    let options = PruneOptions::of(&map);
+    let options = PruneOptions::default();
     let report = prune_with_progress(&mut map, &set, options, |_| {})?;
     let prune_s = t0.elapsed().as_secs_f64();
 

@@ -153,3 +153,57 @@ fn the_readme_commands_exist() {
         "only {checked} README commands found: the test reads the README wrongly"
     );
 }
+
+/// The README's Rust examples run: its ```rust blocks are doctests of `stragen-plan`
+/// (`ReadmeDoctests`); a ```rust,ignore block (one needing a robot crate) must stand,
+/// line for line, in some crate's `//!` documentation, where it is a doctest.
+#[test]
+fn the_readme_examples_are_doctests() {
+    let readme = read(&root().join("README.md"));
+    let plan = read(&root().join("crates/stragen-plan/src/lib.rs"));
+    assert!(
+        plan.contains("#[doc = include_str!(\"../../../README.md\")]"),
+        "stragen-plan no longer doctests the README"
+    );
+    let mut docs = Vec::new();
+    for dir in crate_dirs() {
+        let mut files = Vec::new();
+        rust_files(&root().join(&dir).join("src"), &mut files);
+        for f in files {
+            let lines: Vec<String> = read(&f)
+                .lines()
+                .filter_map(|l| {
+                    l.trim_start()
+                        .strip_prefix("//!")
+                        .map(|d| d.trim().to_owned())
+                })
+                .collect();
+            docs.push(lines);
+        }
+    }
+    let mut ignored = 0;
+    let mut lines = readme.lines();
+    while let Some(line) = lines.next() {
+        if line.trim() != "```rust,ignore" {
+            continue;
+        }
+        let block: Vec<String> = lines
+            .by_ref()
+            .take_while(|l| l.trim() != "```")
+            .map(|l| l.trim().to_owned())
+            .filter(|l| !l.is_empty())
+            .collect();
+        let found = docs.iter().any(|doc| {
+            let doc: Vec<&String> = doc.iter().filter(|l| !l.is_empty()).collect();
+            doc.windows(block.len())
+                .any(|w| w.iter().zip(&block).all(|(a, b)| *a == b))
+        });
+        assert!(
+            found,
+            "README block not found in any crate doc:\n{}",
+            block.join("\n")
+        );
+        ignored += 1;
+    }
+    assert!(ignored >= 1);
+}

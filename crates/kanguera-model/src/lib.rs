@@ -17,6 +17,19 @@
 //! * [`Tendon`], [`Cam`], [`Pulley`], [`Transmission`] — motor angle ↔ cable
 //!   displacement ↔ joint angle.
 //!
+//! # In a few lines
+//! ```
+//! use kanguera_model::{Hand, PalmOrientation};
+//!
+//! let hand = Hand::kanguera();                       // 190 mm, every number in HandParams
+//! let q = hand.expand(&[0.2; 16])?;                  // 16 actuated angles → 20 (θ4 = c·θ3)
+//! let tips = hand.fingertips(&q);                    // palm frame, m
+//! let tau = hand.gravity_torques(&q, &PalmOrientation::palm_down()); // N·m
+//! let urdf = hand.urdf_string()?;                    // fixtures/kanguera.urdf is this
+//! # assert!(tips[0].x > 0.0 && tau.iter().all(|t| t.is_finite()) && urdf.starts_with("<robot"));
+//! # Ok::<(), kanguera_model::ModelError>(())
+//! ```
+//!
 //! # Example
 //! ```
 //! use kanguera_model::{Cable, Cam, CamParams, Digit, Hand, Joint, JointId, PalmOrientation, Spool, Transmission};

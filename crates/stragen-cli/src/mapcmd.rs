@@ -128,13 +128,16 @@ pub(crate) struct PruneArgs {
 pub(crate) fn prune(args: PruneArgs, quiet: bool) -> Result<()> {
     let mut map = Map::load(&args.map)?;
     let data = load_data_for(&args.data, &map)?;
-    let mut options = PruneOptions::of(&map);
+    let mut options = PruneOptions::default();
     if let Some(i) = args.iterations {
-        options.iterations = i;
+        options = options.with_iterations(i);
     }
-    options.preserve_connectivity |= args.preserve_connectivity;
-    let progress = bar(options.iterations, "draws", quiet);
+    if args.preserve_connectivity {
+        options = options.with_preserve_connectivity(true);
+    }
+    let progress = bar(options.resolve(&map).iterations, "draws", quiet);
     let report = prune_with_progress(&mut map, &data, options, |d| progress.set_position(d))?;
+    let options = report.options;
     progress.finish_and_clear();
     let out = args.out.unwrap_or(args.map);
     map.save(&out)?;

@@ -95,7 +95,7 @@ impl Group {
 ///     { "name": "positions", "subgroups": [
 ///         { "name": "A", "columns": [ { "name": "A.x", "unit": "m" } ] } ] } ] }
 /// ```
-#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LayoutSpec {
     /// The groups, in order.
@@ -129,6 +129,12 @@ pub enum LayoutError {
     /// The layout has no group.
     #[error("the layout has no group")]
     NoGroups,
+    /// A [`LayoutBuilder`] was given a subgroup before any group.
+    #[error("subgroup `{subgroup}` comes before any group")]
+    SubgroupOutsideGroup {
+        /// The subgroup's name.
+        subgroup: String,
+    },
     /// A group has no subgroup.
     #[error("group `{group}` has no subgroup")]
     EmptyGroup {
@@ -217,7 +223,83 @@ pub struct Layout {
     groups: Vec<Group>,
 }
 
+/// Builds a [`Layout`] in code, group by group; [`LayoutBuilder::build`] validates it
+/// as [`Layout::new`] does.
+///
+/// # Example
+/// ```
+/// use stragen_groups::Layout;
+/// let layout = Layout::builder()
+///     .group("positions")
+///     .subgroup("tip", ["x", "y", "z"], "m")
+///     .group("angles")
+///     .subgroup("arm", ["q1", "q2"], "rad")
+///     .build()?;
+/// assert_eq!(layout.dim(), 5);
+/// assert_eq!(layout.columns()[3].name, "q1");
+/// # Ok::<(), stragen_groups::LayoutError>(())
+/// ```
+#[derive(Clone, Debug, Default)]
+pub struct LayoutBuilder {
+    spec: LayoutSpec,
+    error: Option<LayoutError>,
+}
+
+impl LayoutBuilder {
+    /// Starts a new group; the subgroups that follow belong to it.
+    pub fn group(mut self, name: impl Into<String>) -> LayoutBuilder {
+        self.spec.groups.push(GroupSpec {
+            name: name.into(),
+            subgroups: Vec::new(),
+        });
+        self
+    }
+
+    /// Adds a subgroup of `columns`, all in `unit`, to the current group.
+    pub fn subgroup<S: Into<String>>(
+        mut self,
+        name: impl Into<String>,
+        columns: impl IntoIterator<Item = S>,
+        unit: &str,
+    ) -> LayoutBuilder {
+        let sub = SubgroupSpec {
+            name: name.into(),
+            columns: columns
+                .into_iter()
+                .map(|c| Column {
+                    name: c.into(),
+                    unit: unit.to_owned(),
+                })
+                .collect(),
+        };
+        match self.spec.groups.last_mut() {
+            Some(group) => group.subgroups.push(sub),
+            None => {
+                self.error
+                    .get_or_insert(LayoutError::SubgroupOutsideGroup { subgroup: sub.name });
+            }
+        }
+        self
+    }
+
+    /// The layout.
+    ///
+    /// # Errors
+    /// As [`Layout::new`], and [`LayoutError::SubgroupOutsideGroup`].
+    pub fn build(self) -> Result<Layout, LayoutError> {
+        match self.error {
+            Some(e) => Err(e),
+            None => Layout::new(self.spec),
+        }
+    }
+}
+
 impl Layout {
+    /// A [`LayoutBuilder`].
+    pub fn builder() -> LayoutBuilder {
+        LayoutBuilder::default()
+    }
+
     /// Validates a spec.
     pub fn new(spec: LayoutSpec) -> Result<Layout, LayoutError> {
         if spec.groups.is_empty() {

@@ -40,8 +40,8 @@ pub use activity::ActivityThresholds;
 pub use blocked::{BlockedPoints, TwoNearest};
 pub use distance::{GroupSet, distance, squared_distance};
 pub use layout::{
-    Column, Group, GroupError, GroupId, GroupSpec, Layout, LayoutError, LayoutSpec, Subgroup,
-    SubgroupSpec,
+    Column, Group, GroupError, GroupId, GroupSpec, Layout, LayoutBuilder, LayoutError, LayoutSpec,
+    Subgroup, SubgroupSpec,
 };
 pub use normalize::{Normalization, NormalizationError};
 pub use table::{Table, TableError, read_csv};

@@ -145,7 +145,12 @@ impl Table {
 
 /// Reads `path` (CSV, header row of column names in any order) into the layout's
 /// column order, requiring at least `min_rows` data rows.
-pub fn read_csv(path: &Path, layout: &Layout, min_rows: usize) -> Result<Table, TableError> {
+pub fn read_csv(
+    path: impl AsRef<Path>,
+    layout: &Layout,
+    min_rows: usize,
+) -> Result<Table, TableError> {
+    let path = path.as_ref();
     let file = std::fs::File::open(path).map_err(|source| TableError::Io {
         path: path.to_path_buf(),
         source,

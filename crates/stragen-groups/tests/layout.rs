@@ -143,3 +143,42 @@ fn malformed_json_names_line_and_column() {
     let unknown = Layout::from_json(r#"{"groups": [], "extra": 1}"#).unwrap_err();
     assert!(matches!(unknown, LayoutError::Json { .. }), "{unknown}");
 }
+
+#[test]
+fn the_builder_makes_the_spec_s_layout_and_refuses_what_new_refuses() {
+    let built = Layout::builder()
+        .group("p")
+        .subgroup("a", ["x", "y"], "m")
+        .group("q")
+        .subgroup("b", ["t"], "rad")
+        .build()
+        .unwrap();
+    let json = Layout::from_json(
+        r#"{"groups": [
+          {"name": "p", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": "m"}, {"name": "y", "unit": "m"}]}]},
+          {"name": "q", "subgroups": [{"name": "b", "columns": [{"name": "t", "unit": "rad"}]}]}]}"#,
+    )
+    .unwrap();
+    assert_eq!(built, json);
+    assert_eq!(
+        Layout::builder()
+            .subgroup("a", ["x"], "m")
+            .group("p")
+            .build(),
+        Err(stragen_groups::LayoutError::SubgroupOutsideGroup {
+            subgroup: "a".into()
+        })
+    );
+    assert!(
+        Layout::builder().group("p").build().is_err(),
+        "an empty group"
+    );
+    assert!(
+        Layout::builder()
+            .group("p")
+            .subgroup("a", ["x", "x"], "m")
+            .build()
+            .is_err(),
+        "a repeated column"
+    );
+}

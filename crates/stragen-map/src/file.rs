@@ -90,14 +90,16 @@ impl Map {
     }
 
     /// Writes the map file atomically: a failure leaves any previous file intact.
-    pub fn save(&self, path: &Path) -> Result<(), MapError> {
+    pub fn save(&self, path: impl AsRef<Path>) -> Result<(), MapError> {
+        let path = path.as_ref();
         let bytes = self.to_bytes();
         write_atomic(path, |w| w.write_all(&bytes))?;
         Ok(())
     }
 
     /// Reads a map file.
-    pub fn load(path: &Path) -> Result<Map, MapError> {
+    pub fn load(path: impl AsRef<Path>) -> Result<Map, MapError> {
+        let path = path.as_ref();
         let bytes = std::fs::read(path).map_err(|source| MapFileError::Io {
             path: path.to_path_buf(),
             source,

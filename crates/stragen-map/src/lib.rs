@@ -25,7 +25,7 @@
 //! let data = TrainingSet::new(layout, rows)?;
 //! let params = MapParams::default().with_p(0.02).with_seed(7).check(data.layout())?;
 //! let mut map = train(&data, &params)?;
-//! let options = PruneOptions::of(&map);
+//! let options = PruneOptions::default();
 //! let report = prune(&mut map, &data, options)?;
 //! let v = validate(&map, &data, 1000)?;
 //! assert_eq!(report.after_isolated.nodes, map.node_count());
@@ -52,7 +52,9 @@ pub use file::{FORMAT_VERSION, MAGIC, MAX_PAYLOAD};
 pub use graph::NodeId;
 pub use map::{INDEX_MIN_NODES, Map};
 pub use params::{MapParams, ParamError, Params, Schedule};
-pub use prune::{GraphCounts, PruneOptions, PruneReport, prune, prune_used, prune_with_progress};
+pub use prune::{
+    GraphCounts, PruneOptions, PruneReport, Pruning, prune, prune_used, prune_with_progress,
+};
 pub use samples::TrainingSet;
 pub use stats::{EpochStats, HistoryPoint, TrainStats};
 pub use train::{Learned, train, train_with_progress};

@@ -6,24 +6,48 @@ use crate::{Map, MapError, NodeId, TrainingSet};
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
 
-/// How to prune.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+/// How to prune: each option the map's own parameter ([`crate::MapParams`]) unless
+/// set. `PruneOptions::default()` prunes as the map was configured.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct PruneOptions {
     /// I: Motor Babbling draws that decide what is used.
-    pub iterations: u64,
+    pub iterations: Option<u64>,
     /// Keep an unused node when deleting it would separate used nodes of its component.
-    pub preserve_connectivity: bool,
+    pub preserve_connectivity: Option<bool>,
 }
 
 impl PruneOptions {
-    /// The options in a map's parameters.
-    pub fn of(map: &Map) -> PruneOptions {
+    /// Sets I.
+    pub fn with_iterations(mut self, iterations: u64) -> PruneOptions {
+        self.iterations = Some(iterations);
+        self
+    }
+
+    /// Sets `preserve_connectivity`.
+    pub fn with_preserve_connectivity(mut self, preserve: bool) -> PruneOptions {
+        self.preserve_connectivity = Some(preserve);
+        self
+    }
+
+    /// The options for `map`: those set here, the map's parameters for the rest.
+    pub fn resolve(&self, map: &Map) -> Pruning {
         let p = map.params().given();
-        PruneOptions {
-            iterations: p.iterations,
-            preserve_connectivity: p.preserve_connectivity,
+        Pruning {
+            iterations: self.iterations.unwrap_or(p.iterations),
+            preserve_connectivity: self
+                .preserve_connectivity
+                .unwrap_or(p.preserve_connectivity),
         }
     }
+}
+
+/// The options a pruning ran with ([`PruneOptions::resolve`]), as its report keeps them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Pruning {
+    /// I: Motor Babbling draws that decided what is used (0 for [`prune_used`]).
+    pub iterations: u64,
+    /// Whether unused bridges between used nodes were kept.
+    pub preserve_connectivity: bool,
 }
 
 /// Nodes, edges and connected components at one point of pruning.
@@ -51,7 +75,7 @@ impl GraphCounts {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PruneReport {
     /// The options used.
-    pub options: PruneOptions,
+    pub options: Pruning,
     /// Nodes that won at least one of the I draws.
     pub used_nodes: usize,
     /// Edges s1–s2 seen in the I draws.
@@ -103,7 +127,7 @@ pub struct PruneReport {
 /// let data = TrainingSet::new(layout, (0..300).map(|i| f64::from(i)).collect()).unwrap();
 /// let params = MapParams::default().with_p(0.02).check(data.layout()).unwrap();
 /// let mut map = train(&data, &params).unwrap();
-/// let options = PruneOptions::of(&map);
+/// let options = PruneOptions::default();
 /// let report = prune(&mut map, &data, options).unwrap();
 /// assert_eq!(report.after_isolated.nodes, map.node_count());
 /// assert!(report.after_edges.components == report.before.components);
@@ -126,6 +150,7 @@ pub fn prune_with_progress(
     if data.layout() != map.layout() {
         return Err(MapError::LayoutMismatch);
     }
+    let options = options.resolve(map);
     if options.iterations == 0 {
         return Err(crate::ParamError::PruneIterations(0).into());
     }
@@ -208,7 +233,7 @@ pub fn prune_used(
         }
         set.insert((a.0.min(b.0), a.0.max(b.0)));
     }
-    let options = PruneOptions {
+    let options = Pruning {
         iterations: 0,
         preserve_connectivity,
     };
@@ -220,7 +245,7 @@ fn apply(
     map: &mut Map,
     used_nodes: &[bool],
     used_edges: &HashSet<(u32, u32)>,
-    options: PruneOptions,
+    options: Pruning,
 ) -> PruneReport {
     // The graph is taken out (not copied) while the η buffer measures the edges.
     let dim = map.graph.dim;
@@ -330,7 +355,7 @@ pub(crate) fn prune_graph(
     };
 
     PruneReport {
-        options: PruneOptions {
+        options: Pruning {
             iterations: 0,
             preserve_connectivity: preserve,
         },

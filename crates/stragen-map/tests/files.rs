@@ -30,7 +30,7 @@ fn trained(seed: u64) -> Map {
         .check(data.layout())
         .unwrap();
     let mut map = train(&data, &params).unwrap();
-    let options = PruneOptions::of(&map);
+    let options = PruneOptions::default();
     prune(&mut map, &data, options).unwrap();
     map
 }

@@ -51,7 +51,17 @@ pub use planner::{Method, Planner};
 pub use query::{Completion, Match, Query, complete, match_query};
 pub use trajectory::Trajectory;
 
-use stragen_map::{Map, NodeId};
+// The common path in one crate: layouts, training, pruning and validation re-exported.
+pub use stragen_groups::{GroupId, Layout, LayoutBuilder, LayoutError};
+pub use stragen_map::{
+    Map, MapError, MapParams, NodeId, ParamError, Params, PruneOptions, PruneReport, TrainingSet,
+    Validation, prune, train, validate,
+};
+
+/// The README's examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+struct ReadmeDoctests;
 
 /// [`PlanError::EmptyMap`] or [`PlanError::UnknownNode`] for the first node that is
 /// not in the map.

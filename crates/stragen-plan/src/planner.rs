@@ -6,13 +6,32 @@ use crate::{
 use rayon::prelude::*;
 use stragen_map::{Map, NodeId};
 
-/// Which planner.
+/// Which planner. The default is the paper's diffusion with default options.
 #[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum Method {
     /// The paper's energy diffusion (fewest hops, roughly).
     Diffusion(DiffusionOptions),
     /// The exact minimum-cost path under a criterion.
     Optimal(Criterion),
+}
+
+impl Default for Method {
+    fn default() -> Method {
+        Method::diffusion()
+    }
+}
+
+impl Method {
+    /// The paper's diffusion with default options.
+    pub fn diffusion() -> Method {
+        Method::Diffusion(DiffusionOptions::default())
+    }
+
+    /// The exact minimum-cost path under `criterion`.
+    pub fn optimal(criterion: Criterion) -> Method {
+        Method::Optimal(criterion)
+    }
 }
 
 /// Plans on one map: caches the map's components, answers queries read-only, so one

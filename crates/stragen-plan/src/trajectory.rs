@@ -91,7 +91,8 @@ impl Trajectory {
     }
 
     /// Writes the rows as CSV: `step,node[,time_s],<columns>`.
-    pub fn write_csv(&self, path: &std::path::Path) -> Result<(), PlanError> {
+    pub fn write_csv(&self, path: impl AsRef<std::path::Path>) -> Result<(), PlanError> {
+        let path = path.as_ref();
         write_atomic(path, |w| {
             let mut out = csv::Writer::from_writer(w);
             let io = std::io::Error::other;
@@ -115,7 +116,8 @@ impl Trajectory {
     }
 
     /// Writes the trajectory as JSON (every field).
-    pub fn write_json(&self, path: &std::path::Path) -> Result<(), PlanError> {
+    pub fn write_json(&self, path: impl AsRef<std::path::Path>) -> Result<(), PlanError> {
+        let path = path.as_ref();
         let text = serde_json::to_string_pretty(self).expect("a trajectory serializes");
         write_atomic(path, |w| w.write_all(text.as_bytes()))?;
         Ok(())

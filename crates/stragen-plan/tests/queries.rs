@@ -146,8 +146,8 @@ fn trajectories_carry_costs_times_and_files() {
         Err(PlanError::InvalidSpeed(_))
     ));
     let dir = tempfile::tempdir().unwrap();
-    timed.write_csv(&dir.path().join("t.csv")).unwrap();
-    timed.write_json(&dir.path().join("t.json")).unwrap();
+    timed.write_csv(dir.path().join("t.csv")).unwrap();
+    timed.write_json(dir.path().join("t.json")).unwrap();
     let text = std::fs::read_to_string(dir.path().join("t.csv")).unwrap();
     assert!(text.starts_with("step,node,time_s,x,y,q,t\n"));
     assert_eq!(text.lines().count(), timed.rows.len() + 1);

@@ -145,6 +145,6 @@ fn same_seed_same_bytes_other_seed_other_bytes() {
         &std::fs::read_to_string(dir.path().join("a.layout.json")).unwrap(),
     )
     .unwrap();
-    let table = stragen_groups::read_csv(&dir.path().join("a.csv"), &layout, 1).unwrap();
+    let table = stragen_groups::read_csv(dir.path().join("a.csv"), &layout, 1).unwrap();
     assert_eq!(table.len(), 10_000);
 }

@@ -80,7 +80,7 @@ pub(crate) fn build(
     let mut map = train(data, &params)?;
     let train_ms = started.elapsed().as_secs_f64() * 1e3;
     let (trained_nodes, trained_edges) = (map.node_count(), map.edge_count());
-    let options = PruneOptions::of(&map);
+    let options = PruneOptions::default();
     prune(&mut map, data, options)?;
     let validation = validate(&map, data, params.given().iterations)?;
     Ok(Trained {

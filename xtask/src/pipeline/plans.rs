@@ -101,8 +101,8 @@ pub(crate) fn run(
                     Ok(mut t) => {
                         let angles = layout.group_id(ANGLES).expect("angles group");
                         t.time_by_max_speed(&map, angles, 2.0)?;
-                        t.write_csv(&dir.join(format!("{stem}.csv")))?;
-                        t.write_json(&dir.join(format!("{stem}.json")))?;
+                        t.write_csv(dir.join(format!("{stem}.csv")))?;
+                        t.write_json(dir.join(format!("{stem}.json")))?;
                         write_motor_angles(
                             &dir.join(format!("{stem}-motors.csv")),
                             &t,

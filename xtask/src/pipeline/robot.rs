@@ -94,7 +94,7 @@ pub(crate) fn run(options: &Options) -> Result<String> {
     let checked = params.check(&layout)?;
     let mut map = stragen_map::train(&set, &checked)?;
     let (trained_nodes, trained_edges) = (map.node_count(), map.edge_count());
-    let prune_options = stragen_map::PruneOptions::of(&map);
+    let prune_options = stragen_map::PruneOptions::default();
     stragen_map::prune(&mut map, &set, prune_options)?;
     let validation = stragen_map::validate(&map, &set, checked.given().iterations)?;
     let report = map.prune_report().expect("pruned").clone();
@@ -125,8 +125,8 @@ pub(crate) fn run(options: &Options) -> Result<String> {
     ] {
         let mut t = planner.plan(&from, &to, &method)?;
         t.time_by_max_speed(&map, angles, 1.0)?;
-        t.write_csv(&dir.join(format!("panda-{name}.csv")))?;
-        t.write_json(&dir.join(format!("panda-{name}.json")))?;
+        t.write_csv(dir.join(format!("panda-{name}.csv")))?;
+        t.write_json(dir.join(format!("panda-{name}.json")))?;
         let f = travel(&map, &t);
         writeln!(
             table,
