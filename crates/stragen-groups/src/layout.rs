@@ -474,7 +474,7 @@ impl Layout {
     }
 }
 
-/// A group id or group parameter that does not fit a layout.
+/// A group id, or a set of groups, that does not fit a layout.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum GroupError {
@@ -489,10 +489,4 @@ pub enum GroupError {
     /// A set of groups with none in it.
     #[error("a set of groups needs at least one group")]
     NoGroups,
-    /// An activity percentage outside (0, 1).
-    #[error("the activity percentage P = {p} must be in (0, 1)")]
-    ActivityPercentage {
-        /// The value given.
-        p: f64,
-    },
 }

@@ -1,13 +1,12 @@
 //! Grouped state vectors for STRAGEN: the column [`Layout`] (groups and subgroups of
-//! named columns), per-column [`Normalization`], grouped distances ([`GroupSet`],
-//! [`Layout::group_distance`]) and the activity test that decides when the map grows
-//! ([`ActivityThresholds`]), and [`BlockedPoints`], the exact nearest-neighbour scan the
-//! map's searches run on (vectorized, single-precision filter, double-precision answer).
-//! Nothing here knows of any robot.
+//! named columns, from JSON or [`Layout::builder`]), per-column [`Normalization`],
+//! grouped distances ([`GroupSet`], [`Layout::group_distance`], the slice kernel
+//! [`squared_distance`]), data tables ([`table::read_csv`], [`table::write_rows`]) and
+//! atomic file writes ([`fsio::write_atomic`]). Nothing here knows of any robot or map.
 //!
 //! # Example
 //! ```
-//! use stragen_groups::{ActivityThresholds, GroupSet, Layout, Normalization};
+//! use stragen_groups::{GroupSet, Layout, Normalization};
 //! let layout = Layout::from_json(r#"{"groups": [
 //!   {"name": "positions", "subgroups": [
 //!     {"name": "tip", "columns": [{"name": "x", "unit": "m"}, {"name": "y", "unit": "m"}]}]},
@@ -22,13 +21,9 @@
 //! norm.normalize_row(&rows[3..], &mut b);
 //! assert_eq!(layout.group_distance(positions, &a, &b), 2f64.sqrt());
 //! assert_eq!(GroupSet::all(&layout).distance(&a, &b), 3f64.sqrt());
-//! let activity = ActivityThresholds::new(&layout, positions, 0.01).unwrap();
-//! assert!(activity.needs_new_node(&a, &b));
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-mod activity;
-mod blocked;
 mod distance;
 pub mod fsio;
 mod layout;
@@ -36,8 +31,6 @@ mod normalize;
 pub mod table;
 mod table_writer;
 
-pub use activity::ActivityThresholds;
-pub use blocked::{BlockedPoints, TwoNearest};
 pub use distance::{GroupSet, distance, squared_distance};
 pub use layout::{
     Column, Group, GroupError, GroupId, GroupSpec, Layout, LayoutBuilder, LayoutError, LayoutSpec,

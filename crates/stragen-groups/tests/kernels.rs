@@ -3,8 +3,7 @@
 use proptest::prelude::*;
 use std::io::Write;
 use stragen_groups::{
-    ActivityThresholds, GroupId, GroupSet, Layout, Normalization, NormalizationError, distance,
-    fsio, squared_distance,
+    GroupId, GroupSet, Layout, Normalization, NormalizationError, distance, fsio, squared_distance,
 };
 
 fn kanguera_like() -> Layout {
@@ -64,41 +63,6 @@ fn normalization_rejects_bad_data() {
             column: 0,
             ..
         })
-    ));
-}
-
-/// Spec section 3: with P = 1 % a 3-D subgroup inserts beyond 0.01·√3 ≈ 0.0173.
-#[test]
-fn activity_threshold_is_p_times_the_diagonal() {
-    let layout = kanguera_like();
-    let zeta = layout.group_id("positions").unwrap();
-    let a = ActivityThresholds::new(&layout, zeta, 0.01).unwrap();
-    assert_eq!(a.thresholds().len(), 5);
-    let w = vec![0.5; layout.dim()];
-    let radius = 0.01 * 3f64.sqrt();
-    for k in 0..5 {
-        let mut xi = w.clone();
-        xi[3 * k] += radius * 0.999;
-        assert!(!a.needs_new_node(&xi, &w), "subgroup {k} inside");
-        xi[3 * k] = 0.5 + radius * 1.001;
-        assert!(a.needs_new_node(&xi, &w), "subgroup {k} outside");
-        let mut act = [0.0; 5];
-        a.activities(&xi, &w, &mut act);
-        assert!(act[k] < a.thresholds()[k]);
-        assert!(act.iter().enumerate().all(|(j, &v)| j == k || v == 1.0));
-    }
-    // A change in another group never triggers insertion.
-    let mut xi = w.clone();
-    xi[20] = 1.0;
-    assert!(!a.needs_new_node(&xi, &w));
-    assert!(matches!(
-        ActivityThresholds::new(&layout, zeta, 0.0),
-        Err(stragen_groups::GroupError::ActivityPercentage { .. })
-    ));
-    assert!(ActivityThresholds::new(&layout, zeta, 1.0).is_err());
-    assert!(matches!(
-        ActivityThresholds::new(&layout, GroupId(3), 0.5),
-        Err(stragen_groups::GroupError::UnknownGroup { .. })
     ));
 }
 

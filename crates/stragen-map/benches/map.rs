@@ -239,7 +239,7 @@ fn bmu_parallel(c: &mut Criterion) {
         .unwrap();
     let mut group = c.benchmark_group("bmu/parallel/cube");
     for nodes in [10_000usize, 100_000] {
-        let mut points = stragen_groups::BlockedPoints::new(15);
+        let mut points = stragen_map::BlockedPoints::new(15);
         for _ in 0..nodes {
             let p: [f64; 15] = std::array::from_fn(|_| rng.random());
             points.push(&p);

@@ -33,21 +33,22 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+mod activity;
 mod babbling;
 mod error;
 mod file;
 mod graph;
-mod index;
 mod map;
 mod params;
 mod prune;
 mod samples;
+mod search;
 mod stats;
 mod train;
 mod validate;
 
 pub use babbling::MotorBabbling;
-pub use error::{MapError, MapFileError};
+pub use error::{Corruption, Inconsistency, MapError, MapFileError};
 pub use file::{FORMAT_VERSION, MAGIC, MAX_PAYLOAD};
 pub use graph::NodeId;
 pub use map::{INDEX_MIN_NODES, Map};
@@ -59,3 +60,7 @@ pub use samples::TrainingSet;
 pub use stats::{EpochStats, HistoryPoint, TrainStats};
 pub use train::{Learned, train, train_with_progress};
 pub use validate::{GroupValidation, Validation, validate};
+
+#[cfg(feature = "bench-internals")]
+#[doc(hidden)]
+pub use search::{BlockedPoints, TwoNearest};

@@ -1,14 +1,15 @@
 //! The trained map: nodes in normalized units with their layout and normalization.
 
 use crate::graph::Graph;
-use crate::index::EtaIndex;
+use crate::search::index::EtaIndex;
+use crate::search::scan::BlockedPoints;
 use crate::{NodeId, Params, PruneReport, Schedule, TrainStats};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::ops::Range;
 use std::sync::OnceLock;
-use stragen_groups::{BlockedPoints, Layout, Normalization, squared_distance};
+use stragen_groups::{Layout, Normalization, squared_distance};
 
 /// The state of the map's random generator, so that pruning and validation continue
 /// the training's stream, also across map files.
@@ -197,8 +198,10 @@ impl Map {
         }
     }
 
-    /// [`Map::best_two`] by the plain exact scan, whatever the map's size: the reference
-    /// the index is checked against, and the brute-force side of the benchmarks.
+    /// [`Map::best_two`] by the plain exact scan, whatever the map's size: the
+    /// brute-force side of the benchmarks (feature `bench-internals`).
+    #[cfg(feature = "bench-internals")]
+    #[doc(hidden)]
     pub fn best_two_scan(&self, eta_values: &[f64]) -> (NodeId, NodeId) {
         assert!(self.node_count() >= 2, "best_two_scan needs two nodes");
         assert_eq!(eta_values.len(), self.eta_range.len(), "a point of group η");

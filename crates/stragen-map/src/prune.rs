@@ -109,7 +109,7 @@ pub struct PruneReport {
 /// # Arguments
 /// * `map` — a trained map; its nodes are renumbered (see [`NodeId`]).
 /// * `data` — the training set (same layout as the map).
-/// * `options` — I and `preserve_connectivity` ([`PruneOptions::of`] for the map's own).
+/// * `options` — I and `preserve_connectivity` (`PruneOptions::default()`: the map's own).
 ///
 /// # Returns
 /// The report, also kept in the map.

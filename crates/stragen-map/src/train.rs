@@ -1,12 +1,13 @@
 //! Training (spec section 5).
 
+use crate::activity::ActivityThresholds;
 use crate::map::RngState;
 use crate::stats::{EpochStats, HistoryPoint};
 use crate::{Map, MapError, MapParams, MotorBabbling, NodeId, Params, Schedule, TrainingSet};
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
-use stragen_groups::{ActivityThresholds, squared_distance};
+use stragen_groups::squared_distance;
 
 /// Number of history points kept, about.
 const HISTORY_POINTS: u64 = 500;

@@ -11,8 +11,8 @@
 //! that of a plain scan with [`squared_distance`], bit for bit and ties included, on
 //! every CPU.
 
-use crate::squared_distance;
 use multiversion::multiversion;
+use stragen_groups::squared_distance;
 
 /// Points per single-precision block.
 const LANES: usize = 16;
@@ -200,7 +200,7 @@ impl BlockedPoints {
     ///
     /// # Example
     /// ```
-    /// use stragen_groups::BlockedPoints;
+    /// use stragen_map::BlockedPoints;
     /// let mut points = BlockedPoints::new(2);
     /// for p in [[0.0, 0.0], [1.0, 0.0], [0.0, 2.0]] {
     ///     points.push(&p);
@@ -287,7 +287,7 @@ impl BlockedPoints {
     ///
     /// # Example
     /// ```
-    /// use stragen_groups::BlockedPoints;
+    /// use stragen_map::BlockedPoints;
     /// let mut points = BlockedPoints::new(1);
     /// for v in [0.0, 1.0, 2.0, 3.0] {
     ///     points.push(&[v]);
@@ -661,8 +661,8 @@ fn filter_group(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::squared_distance;
     use proptest::prelude::*;
+    use stragen_groups::squared_distance;
 
     /// Seeded values in [0, 1): multiples of 1/steps (ties galore), or any with 0.
     fn sampler(seed: u64, steps: u32) -> impl FnMut() -> f64 {

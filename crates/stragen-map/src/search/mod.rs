@@ -1,0 +1,13 @@
+//! Best-matching search over the η columns of the nodes: [`scan`] (every node, a
+//! single-precision filter then exact distances) and [`index`] (an exact k-d tree for
+//! large structured maps). Both answer exactly as a plain scan with
+//! `stragen_groups::squared_distance` does, ties to the lower id.
+
+// Public inside for the benchmarks (feature `bench-internals`), private otherwise.
+#![cfg_attr(not(feature = "bench-internals"), allow(unreachable_pub, dead_code))]
+
+pub(crate) mod index;
+pub(crate) mod scan;
+
+#[cfg(feature = "bench-internals")]
+pub use scan::{BlockedPoints, TwoNearest};
