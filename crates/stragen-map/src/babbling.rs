@@ -1,6 +1,7 @@
 //! Motor Babbling, the input order p(ξ) (spec section 4).
 
 use crate::TrainingSet;
+use crate::search::BestTwo;
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use std::ops::Range;
@@ -104,7 +105,7 @@ pub(crate) fn clean_winners(
     mut visit: impl FnMut(u64, usize, u32, u32),
 ) {
     use rayon::prelude::*;
-    let eta = map.eta_range.clone();
+    let eta = map.store.eta_range();
     let mut babbling = MotorBabbling::new(data.len(), map.params().given().q);
     let mut rows = Vec::with_capacity(BATCH as usize);
     let mut winners = Vec::with_capacity(BATCH as usize);
@@ -122,7 +123,11 @@ pub(crate) fn clean_winners(
                 .map(|chunk| {
                     let xs: Vec<&[f64]> =
                         chunk.iter().map(|&i| &data.row(i)[eta.clone()]).collect();
-                    map.two_nearest_eta_batch(&xs)
+                    map.store
+                        .best_two_batch(&xs)
+                        .iter()
+                        .map(BestTwo::ids)
+                        .collect::<Vec<_>>()
                 })
                 .collect();
             winners.clear();

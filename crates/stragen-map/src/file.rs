@@ -78,10 +78,10 @@ impl Map {
                 t_max: self.schedule.t_max(),
                 sigma_f: self.schedule.sigma_f(),
             },
-            dim: self.graph.dim as u32,
-            weights: self.graph.weights.clone(),
-            firings: self.graph.firings.clone(),
-            edges: self.graph.edges().collect(),
+            dim: self.store.graph().dim as u32,
+            weights: self.store.graph().weights.clone(),
+            firings: self.store.graph().firings.clone(),
+            edges: self.store.graph().edges().collect(),
             rng: self.rng,
             stats: self.stats.clone(),
             prune: self.prune.clone(),
@@ -220,7 +220,7 @@ impl Payload {
                 nodes,
             });
         }
-        map.graph.firings = self.firings;
+        map.store.set_firings(self.firings);
         map.rng = self.rng;
         map.stats = self.stats;
         map.prune = self.prune;
@@ -297,8 +297,7 @@ impl Map {
             }
         }
         let mut map = Map::empty(layout, normalization, params, schedule);
-        map.graph = graph;
-        map.rebuild_eta();
+        map.store.restructure(|g, _| *g = graph);
         Ok(map)
     }
 }

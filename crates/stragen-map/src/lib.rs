@@ -44,6 +44,7 @@ mod prune;
 mod samples;
 mod search;
 mod stats;
+mod store;
 mod train;
 mod validate;
 
@@ -51,16 +52,18 @@ pub use babbling::MotorBabbling;
 pub use error::{Corruption, Inconsistency, MapError, MapFileError};
 pub use file::{FORMAT_VERSION, MAGIC, MAX_PAYLOAD};
 pub use graph::NodeId;
-pub use map::{INDEX_MIN_NODES, Map};
+pub use map::Map;
 pub use params::{MapParams, ParamError, Params, Schedule};
 pub use prune::{
     GraphCounts, PruneOptions, PruneReport, Pruning, prune, prune_used, prune_with_progress,
 };
 pub use samples::TrainingSet;
 pub use stats::{EpochStats, HistoryPoint, TrainStats};
+pub use store::INDEX_MIN_NODES;
 pub use train::{Learned, train, train_with_progress};
 pub use validate::{GroupValidation, Validation, validate};
 
+pub use search::BestTwo;
 #[cfg(feature = "bench-internals")]
 #[doc(hidden)]
-pub use search::{BlockedPoints, TwoNearest};
+pub use search::BlockedPoints;

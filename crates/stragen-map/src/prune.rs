@@ -167,7 +167,7 @@ pub fn prune_with_progress(
                 progress(draw);
             }
             used_nodes[s1 as usize] = true;
-            if map.graph.has_edge(s1, s2) {
+            if map.store.graph().has_edge(s1, s2) {
                 used_edges.insert((s1.min(s2), s1.max(s2)));
             }
         },
@@ -247,20 +247,18 @@ fn apply(
     used_edges: &HashSet<(u32, u32)>,
     options: Pruning,
 ) -> PruneReport {
-    // The graph is taken out (not copied) while the η buffer measures the edges.
-    let dim = map.graph.dim;
-    let mut graph = std::mem::replace(&mut map.graph, Graph::new(dim));
-    let lengths = |a: u32, b: u32| map.eta_distance(a, b);
-    let mut report = prune_graph(
-        &mut graph,
-        used_nodes,
-        used_edges,
-        lengths,
-        options.preserve_connectivity,
-    );
+    // The graph is changed in place while the η buffer (of the nodes before) measures
+    // the edges; the store rebuilds η and the index after.
+    let mut report = map.store.restructure(|graph, lengths| {
+        prune_graph(
+            graph,
+            used_nodes,
+            used_edges,
+            |a, b| lengths.length(a, b),
+            options.preserve_connectivity,
+        )
+    });
     report.options = options;
-    map.graph = graph;
-    map.rebuild_eta();
     map.prune = Some(report.clone());
     report
 }

@@ -2,7 +2,9 @@
 
 use crate::activity::ActivityThresholds;
 use crate::map::RngState;
+use crate::search::BestTwo;
 use crate::stats::{EpochStats, HistoryPoint};
+use crate::store::Search;
 use crate::{Map, MapError, MapParams, MotorBabbling, NodeId, Params, Schedule, TrainingSet};
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
@@ -31,30 +33,16 @@ const LOOKAHEAD_NODES: usize = 1024;
 /// nodes in `near` are unchanged, so the two best unchanged nodes are in `near`; the
 /// changed ones are measured again. Order: distance, then id (the scan's tie rule).
 fn winners_after(map: &Map, x: &[f64], near: &[(u32, f64)], changed: &[u32]) -> (u32, u32) {
-    let mut best = [(u32::MAX, f64::INFINITY); 2];
-    let mut offer = |id: u32, sq: f64| {
-        let before = |a: (u32, f64), b: (u32, f64)| a.1 < b.1 || (a.1 == b.1 && a.0 < b.0);
-        if best.contains(&(id, sq)) {
-            return;
-        }
-        if before((id, sq), best[1]) {
-            if before((id, sq), best[0]) {
-                best[1] = best[0];
-                best[0] = (id, sq);
-            } else {
-                best[1] = (id, sq);
-            }
-        }
-    };
+    let mut best = BestTwo::NONE;
     for &(id, sq) in near {
         if !changed.contains(&id) {
-            offer(id, sq);
+            best.offer(id, sq);
         }
     }
     for &c in changed {
-        offer(c, squared_distance(map.eta.point(c as usize), x));
+        best.offer(c, squared_distance(map.store.eta_point(c), x));
     }
-    (best[0].0, best[1].0)
+    best.ids()
 }
 
 /// Iterations per run (and between progress calls).
@@ -176,7 +164,7 @@ fn train_inner(
         schedule,
     );
     let mut rng = map.rng.rng();
-    let eta = map.eta_range.clone();
+    let eta = map.store.eta_range();
     start(&mut map, data, &mut rng)?;
 
     let t_max = schedule.t_max();
@@ -243,9 +231,9 @@ fn start(map: &mut Map, data: &TrainingSet, rng: &mut ChaCha8Rng) -> Result<(), 
         .find(|&j| data.row(j) != data.row(first))
         .or_else(|| (0..data.len()).find(|&j| data.row(j) != data.row(first)))
         .ok_or(MapError::AllSamplesEqual(data.len()))?;
-    let a = map.add_node(data.row(first));
-    let b = map.add_node(data.row(second));
-    map.graph.add_edge(a, b);
+    let a = map.store.add_node(data.row(first));
+    let b = map.store.add_node(data.row(second));
+    map.store.add_edge(a, b);
     Ok(())
 }
 
@@ -349,18 +337,19 @@ impl Rule {
 
 impl Run<'_> {
     fn train(&self, map: &mut Map, recorder: &mut Recorder) {
-        let eta = map.eta_range.clone();
+        let eta = map.store.eta_range();
         let n = (self.to + 1 - self.from) as usize;
         let mut k = 0;
         while k < n {
             // Up to four iterations searched together (see `LOOKAHEAD`).
             let g = LOOKAHEAD.min(n - k);
-            let ahead = g > 1 && map.node_count() >= self.lookahead_nodes && map.index().is_none();
+            let ahead =
+                g > 1 && map.node_count() >= self.lookahead_nodes && map.store.index().is_none();
             let near = if ahead {
                 let xs: Vec<&[f64]> = (k..k + g)
                     .map(|j| &self.stimuli.xi(j)[eta.clone()])
                     .collect();
-                map.eta.k_nearest_batch(&xs, g + 1)
+                map.store.k_nearest_batch(&xs, g + 1)
             } else {
                 Vec::new()
             };
@@ -489,26 +478,32 @@ pub(crate) enum Step {
 
 /// Steps 2–7 of spec section 5 for one presented (noisy) ξ.
 pub(crate) fn step(map: &mut Map, xi: &[f64], rule: &Rule) -> Step {
-    let (s1, s2) = map.two_nearest_eta_parallel(&xi[map.eta_range.clone()]);
+    let (s1, s2) = map
+        .store
+        .best_two(&xi[map.store.eta_range()], Search::Parallel)
+        .ids();
     apply(map, xi, s1, s2, rule)
 }
 
 /// Steps 3–7 with the winners found.
 fn apply(map: &mut Map, xi: &[f64], s1: u32, s2: u32, rule: &Rule) -> Step {
-    map.graph.firings[s1 as usize] += 1;
-    map.graph.add_edge(s1, s2);
-    if rule.activity.needs_new_node(xi, map.graph.weight(s1)) {
-        let r = map.add_node(xi);
-        map.graph.remove_edge(s1, s2);
+    map.store.fire(s1);
+    map.store.add_edge(s1, s2);
+    if rule
+        .activity
+        .needs_new_node(xi, map.store.graph().weight(s1))
+    {
+        let r = map.store.add_node(xi);
+        map.store.remove_edge(s1, s2);
         let mut pairs = [
-            (map.eta_distance(r, s1), (r, s1)),
-            (map.eta_distance(r, s2), (r, s2)),
-            (map.eta_distance(s1, s2), (s1, s2)),
+            (map.store.eta_distance(r, s1), (r, s1)),
+            (map.store.eta_distance(r, s2), (r, s2)),
+            (map.store.eta_distance(s1, s2), (s1, s2)),
         ];
         // Stable: equal distances keep the order listed.
         pairs.sort_by(|x, y| x.0.total_cmp(&y.0));
         for &(_, (p, q)) in &pairs[..2] {
-            map.graph.add_edge(p, q);
+            map.store.add_edge(p, q);
         }
         Step::Inserted {
             s1,
@@ -517,8 +512,8 @@ fn apply(map: &mut Map, xi: &[f64], s1: u32, s2: u32, rule: &Rule) -> Step {
             edges: [pairs[0].1, pairs[1].1],
         }
     } else {
-        let rate = rule.rate(map.graph.firings[s1 as usize]);
-        map.move_node(s1, xi, rate);
+        let rate = rule.rate(map.store.graph().firings[s1 as usize]);
+        map.store.move_node(s1, xi, rate);
         Step::Moved { s1, s2, rate }
     }
 }
@@ -548,10 +543,10 @@ mod tests {
         assert_eq!(rule.activity.group(), GroupId(0));
         let mut map = Map::empty(layout, norm, params.clone(), schedule);
         for n in nodes {
-            map.add_node(n);
+            map.store.add_node(n);
         }
         for &(a, b) in edges {
-            map.graph.add_edge(a, b);
+            map.store.add_edge(a, b);
         }
         (map, rule)
     }
@@ -573,20 +568,20 @@ mod tests {
                 rate: rule.rate(1)
             }
         );
-        assert_eq!(map.graph.firings, vec![1, 0, 0]);
-        assert!(map.graph.has_edge(0, 1));
+        assert_eq!(map.store.graph().firings, vec![1, 0, 0]);
+        assert!(map.store.graph().has_edge(0, 1));
         assert_eq!(map.edge_count(), 1);
         // Every group of the winner moves (q too), nobody else.
         let rate = rule.rate(1);
-        assert_eq!(map.graph.weight(0), &[rate * 0.1, 0.0, rate * 1.0]);
-        assert_eq!(map.graph.weight(1), &[1.0, 0.0, 0.0]);
-        assert_eq!(map.graph.weight(2), &[0.0, 1.0, 0.5]);
+        assert_eq!(map.store.graph().weight(0), &[rate * 0.1, 0.0, rate * 1.0]);
+        assert_eq!(map.store.graph().weight(1), &[1.0, 0.0, 0.0]);
+        assert_eq!(map.store.graph().weight(2), &[0.0, 1.0, 0.5]);
         // The η buffer follows the move.
-        assert_eq!(map.eta.point(0), &map.graph.weight(0)[..2]);
+        assert_eq!(map.store.eta_point(0), &map.store.graph().weight(0)[..2]);
         // Second time: the edge is not duplicated.
         step(&mut map, &xi, &rule);
         assert_eq!(map.edge_count(), 1);
-        assert_eq!(map.graph.firings, vec![2, 0, 0]);
+        assert_eq!(map.store.graph().firings, vec![2, 0, 0]);
     }
 
     /// Searching ahead builds the same map as one search per iteration, bit for bit:
@@ -615,8 +610,8 @@ mod tests {
         let ahead = train_inner(&data, &params, |_| {}, 64).unwrap();
         let plain = train_inner(&data, &params, |_| {}, usize::MAX).unwrap();
         assert!(ahead.node_count() > 1024, "{} nodes", ahead.node_count());
-        assert!(ahead.index().is_none());
-        assert_eq!(ahead.graph, plain.graph);
+        assert!(ahead.store.index().is_none());
+        assert_eq!(ahead.store.graph(), plain.store.graph());
         assert_eq!(ahead.stats, plain.stats);
         assert_eq!(ahead.rng, plain.rng);
     }
@@ -698,15 +693,15 @@ mod tests {
                 edges: [(2, 0), (2, 1)]
             }
         );
-        assert!(!map.graph.has_edge(0, 1));
-        assert!(map.graph.has_edge(2, 0) && map.graph.has_edge(2, 1));
+        assert!(!map.store.graph().has_edge(0, 1));
+        assert!(map.store.graph().has_edge(2, 0) && map.store.graph().has_edge(2, 1));
         assert_eq!(
-            map.graph.weight(2),
+            map.store.graph().weight(2),
             &[0.4, 0.0, 0.7],
             "w_r = ξ, every group"
         );
         assert_eq!(
-            map.graph.firings,
+            map.store.graph().firings,
             vec![1, 0, 0],
             "σ counts insertion steps too"
         );
@@ -726,7 +721,11 @@ mod tests {
                 edges: [(2, 0), (0, 1)]
             }
         );
-        assert!(map.graph.has_edge(0, 1) && map.graph.has_edge(0, 2) && !map.graph.has_edge(1, 2));
+        assert!(
+            map.store.graph().has_edge(0, 1)
+                && map.store.graph().has_edge(0, 2)
+                && !map.store.graph().has_edge(1, 2)
+        );
     }
 
     /// Rewiring case 3: r off to the side, equally far from s1 and s2 and the winners
@@ -744,7 +743,7 @@ mod tests {
                 edges: [(0, 1), (2, 0)]
             }
         );
-        assert!(!map.graph.has_edge(2, 1));
+        assert!(!map.store.graph().has_edge(2, 1));
     }
 
     #[test]

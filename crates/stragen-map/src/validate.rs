@@ -81,7 +81,7 @@ pub fn validate(map: &Map, data: &TrainingSet, iterations: u64) -> Result<Valida
     let mut column_max = vec![0.0_f64; layout.dim()];
     crate::babbling::clean_winners(map, data, &mut rng, iterations, |_, i, best, _| {
         let x = data.row(i);
-        let w = map.graph.weight(best);
+        let w = map.store.graph().weight(best);
         total += distance(x, w);
         for (sum, g) in group_sums.iter_mut().zip(groups) {
             *sum += distance(&x[g.range()], &w[g.range()]);

@@ -81,6 +81,10 @@ pub enum PlanError {
         /// The text given (at most 40 characters).
         value: String,
     },
+    /// A query so far outside the map's range that its distance to every node
+    /// overflows.
+    #[error("the query is so far outside the map's range that no node is at a finite distance")]
+    QueryOutOfRange,
     /// A query gives no value at all.
     #[error("the query gives no column")]
     EmptyQuery,

@@ -161,7 +161,8 @@ pub fn match_query(map: &Map, query: &Query) -> Result<Match, PlanError> {
         return Err(PlanError::EmptyMap);
     }
     let target = query.normalized(map.normalization());
-    let mut best = (f64::INFINITY, NodeId(0));
+    // The map's one rule for "nearest": squared distance, then the lower id.
+    let mut best = stragen_map::BestTwo::NONE;
     for n in map.node_ids() {
         let w = map.weight(n);
         let d: f64 = query
@@ -170,13 +171,14 @@ pub fn match_query(map: &Map, query: &Query) -> Result<Match, PlanError> {
             .zip(&target)
             .map(|(&j, &t)| (w[j] - t) * (w[j] - t))
             .sum();
-        if d < best.0 {
-            best = (d, n);
-        }
+        best.offer(n.0, d);
+    }
+    if !best.first_sq.is_finite() {
+        return Err(PlanError::QueryOutOfRange);
     }
     Ok(Match {
-        node: best.1,
-        distance: best.0.sqrt(),
+        node: NodeId(best.first),
+        distance: best.first_sq.sqrt(),
     })
 }
 

@@ -185,3 +185,26 @@ fn malformed_pairs_say_what_is_wrong() {
     let err = Query::parse_pairs(&layout, "x=inf").unwrap_err();
     assert!(matches!(err, PlanError::NotFinite { .. }), "{err}");
 }
+
+#[test]
+fn a_query_beyond_every_finite_distance_is_an_error_not_node_0() {
+    let layout = stragen_groups::Layout::from_json(
+        r#"{"groups": [{"name": "p", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": "m"}]}]}]}"#,
+    )
+    .unwrap();
+    let data = TrainingSet::new(layout.clone(), (0..50).map(f64::from).collect()).unwrap();
+    let map = train(
+        &data,
+        &MapParams::default().with_p(0.05).check(&layout).unwrap(),
+    )
+    .unwrap();
+    let far = Query::pairs(&layout, [("x", 1e300)]).unwrap();
+    assert!(matches!(
+        match_query(&map, &far),
+        Err(PlanError::QueryOutOfRange)
+    ));
+    // A far but representable query still matches the nearest node (the last).
+    let near = Query::pairs(&layout, [("x", 1e6)]).unwrap();
+    let m = match_query(&map, &near).unwrap();
+    assert!(map.weight(m.node)[0] > 0.9);
+}

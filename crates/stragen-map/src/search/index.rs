@@ -36,6 +36,7 @@ pub(crate) struct EtaIndex {
     built_with: usize,
 }
 
+use super::best::BestTwo;
 use stragen_groups::squared_distance as dist_sq;
 
 fn box_dist_sq(lo: &[f64], hi: &[f64], x: &[f64]) -> f64 {
@@ -219,35 +220,27 @@ impl EtaIndex {
     }
 
     /// The two nearest points to `x`, (lower id on equal distances). Needs ≥ 2 points.
-    pub(crate) fn two_nearest(&self, eta: &[f64], x: &[f64]) -> (u32, u32) {
-        let (a, b, _) = self.two_nearest_counted(eta, x);
-        (a, b)
+    pub(crate) fn two_nearest(&self, eta: &[f64], x: &[f64]) -> BestTwo {
+        self.two_nearest_counted(eta, x).0
     }
 
     /// [`EtaIndex::two_nearest`] and the number of points whose distance it computed.
-    pub(crate) fn two_nearest_counted(&self, eta: &[f64], x: &[f64]) -> (u32, u32, usize) {
+    pub(crate) fn two_nearest_counted(&self, eta: &[f64], x: &[f64]) -> (BestTwo, usize) {
         let mut examined = 0;
-        let mut best = [(f64::INFINITY, u32::MAX); 2];
+        let mut best = BestTwo::NONE;
         // Depth-first: the stack holds at most about one entry per level, so a fixed
         // array serves (no allocation per query); a degenerate tree spills to the heap.
         let mut stack = Stack::default();
         stack.push((0.0, 0));
-        let better = |d: f64, p: u32, than: (f64, u32)| d < than.0 || (d == than.0 && p < than.1);
         while let Some((bound, node)) = stack.pop() {
-            if bound > best[1].0 {
+            if bound > best.second_sq {
                 continue;
             }
             match &self.nodes[node as usize].kind {
                 Kind::Leaf(points) => {
                     examined += points.len();
                     for &p in points {
-                        let d = dist_sq(self.point(eta, p), x);
-                        if better(d, p, best[0]) {
-                            best[1] = best[0];
-                            best[0] = (d, p);
-                        } else if better(d, p, best[1]) {
-                            best[1] = (d, p);
-                        }
+                        best.offer(p, dist_sq(self.point(eta, p), x));
                     }
                 }
                 Kind::Inner { left, right, .. } => {
@@ -265,7 +258,7 @@ impl EtaIndex {
                 }
             }
         }
-        (best[0].1, best[1].1, examined)
+        (best, examined)
     }
 
     /// `true` if the tree prunes well on these points: 32 probes, each halfway between
@@ -283,7 +276,7 @@ impl EtaIndex {
             .collect();
         let examined: usize = probes
             .iter()
-            .map(|x| self.two_nearest_counted(eta, x).2)
+            .map(|x| self.two_nearest_counted(eta, x).1)
             .sum();
         examined * 4 < probes.len() * n
     }

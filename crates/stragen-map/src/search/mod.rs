@@ -6,8 +6,10 @@
 // Public inside for the benchmarks (feature `bench-internals`), private otherwise.
 #![cfg_attr(not(feature = "bench-internals"), allow(unreachable_pub, dead_code))]
 
+pub(crate) mod best;
 pub(crate) mod index;
 pub(crate) mod scan;
 
+pub use best::BestTwo;
 #[cfg(feature = "bench-internals")]
-pub use scan::{BlockedPoints, TwoNearest};
+pub use scan::BlockedPoints;

@@ -11,6 +11,7 @@
 //! that of a plain scan with [`squared_distance`], bit for bit and ties included, on
 //! every CPU.
 
+use super::best::BestTwo;
 use multiversion::multiversion;
 use stragen_groups::squared_distance;
 
@@ -26,56 +27,6 @@ const CANDIDATES: usize = 64;
 /// The largest padded dimension the single-precision filter takes (its query is a
 /// stack array of this many `f32`); points of more columns are scanned exactly.
 pub(crate) const MAX_FILTER_DIM: usize = 64;
-
-/// The two points nearest a query: ids and squared distances, nearest first; ties go
-/// to the lower id.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct TwoNearest {
-    /// Nearest point.
-    pub first: u32,
-    /// Its squared distance.
-    pub first_sq: f64,
-    /// Second-nearest point.
-    pub second: u32,
-    /// Its squared distance.
-    pub second_sq: f64,
-}
-
-impl TwoNearest {
-    const NONE: TwoNearest = TwoNearest {
-        first: u32::MAX,
-        first_sq: f64::INFINITY,
-        second: u32::MAX,
-        second_sq: f64::INFINITY,
-    };
-
-    /// Offers a point; points must come in increasing id order for ties to go to the
-    /// lower id.
-    #[inline]
-    fn offer(&mut self, id: u32, sq: f64) {
-        if sq < self.second_sq {
-            if sq < self.first_sq {
-                (self.second, self.second_sq) = (self.first, self.first_sq);
-                (self.first, self.first_sq) = (id, sq);
-            } else {
-                (self.second, self.second_sq) = (id, sq);
-            }
-        }
-    }
-
-    /// The two nearest of `self` (lower ids) and `later` (higher ids).
-    fn merge(mut self, later: TwoNearest) -> TwoNearest {
-        for (id, sq) in [
-            (later.first, later.first_sq),
-            (later.second, later.second_sq),
-        ] {
-            if id != u32::MAX {
-                self.offer(id, sq);
-            }
-        }
-        self
-    }
-}
 
 /// A growable set of points of dimension `dim`, ids 0, 1, 2, … in insertion order.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -209,14 +160,14 @@ impl BlockedPoints {
     /// assert_eq!((near.first, near.second), (1, 0));
     /// assert_eq!(near.first_sq, stragen_groups::squared_distance(&[1.0, 0.0], &[0.9, 0.1]));
     /// ```
-    pub fn two_nearest(&self, x: &[f64]) -> TwoNearest {
+    pub fn two_nearest(&self, x: &[f64]) -> BestTwo {
         assert_eq!(x.len(), self.dim, "a query of dimension {}", self.dim);
         self.scan_range(x, 0, self.len.div_ceil(LANES))
     }
 
     /// [`two_nearest`](Self::two_nearest), split over the rayon pool when the set is
     /// large; the same answer.
-    pub fn two_nearest_parallel(&self, x: &[f64]) -> TwoNearest {
+    pub fn two_nearest_parallel(&self, x: &[f64]) -> BestTwo {
         assert_eq!(x.len(), self.dim, "a query of dimension {}", self.dim);
         let blocks = self.len.div_ceil(LANES);
         if self.len < PARALLEL_POINTS || rayon::current_num_threads() < 2 {
@@ -231,7 +182,7 @@ impl BlockedPoints {
     }
 
     /// The exact two nearest among blocks `lo..hi`.
-    fn scan_range(&self, x: &[f64], lo: usize, hi: usize) -> TwoNearest {
+    fn scan_range(&self, x: &[f64], lo: usize, hi: usize) -> BestTwo {
         let (first, end) = (lo * LANES, (hi * LANES).min(self.len));
         let Some((xf, slack)) = self.coarse_query(x) else {
             return self.exact(x, &mut (first..end));
@@ -254,7 +205,7 @@ impl BlockedPoints {
     ///
     /// # Panics
     /// If a query is not `dim` long.
-    pub fn two_nearest_batch(&self, xs: &[&[f64]]) -> Vec<TwoNearest> {
+    pub fn two_nearest_batch(&self, xs: &[&[f64]]) -> Vec<BestTwo> {
         let blocks = self.len.div_ceil(LANES);
         let mut out = Vec::with_capacity(xs.len());
         for group in xs.chunks(GROUP) {
@@ -265,7 +216,7 @@ impl BlockedPoints {
                 self.k_nearest_range(group, 2, 0, blocks)
                     .into_iter()
                     .map(|near| {
-                        let mut best = TwoNearest::NONE;
+                        let mut best = BestTwo::NONE;
                         // Sorted by distance then id: offering in that order keeps it.
                         for (id, sq) in near {
                             best.offer(id, sq);
@@ -404,8 +355,8 @@ impl BlockedPoints {
     }
 
     /// Exact two nearest among `ids`.
-    fn exact(&self, x: &[f64], ids: &mut dyn Iterator<Item = usize>) -> TwoNearest {
-        let mut best = TwoNearest::NONE;
+    fn exact(&self, x: &[f64], ids: &mut dyn Iterator<Item = usize>) -> BestTwo {
+        let mut best = BestTwo::NONE;
         for i in ids {
             best.offer(i as u32, squared_distance(self.point(i), x));
         }
@@ -420,7 +371,7 @@ impl BlockedPoints {
         found: &Candidates,
         slack: f64,
         range: std::ops::Range<usize>,
-    ) -> TwoNearest {
+    ) -> BestTwo {
         if found.overflowed {
             return self.exact(x, &mut range.clone());
         }
@@ -680,8 +631,8 @@ mod tests {
         }
     }
 
-    fn reference(points: &[Vec<f64>], x: &[f64]) -> TwoNearest {
-        let mut best = TwoNearest::NONE;
+    fn reference(points: &[Vec<f64>], x: &[f64]) -> BestTwo {
+        let mut best = BestTwo::NONE;
         for (i, p) in points.iter().enumerate() {
             best.offer(i as u32, squared_distance(p, x));
         }
