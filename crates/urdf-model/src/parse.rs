@@ -134,41 +134,106 @@ fn parse(text: &str) -> Result<Model, Problem> {
     if robot.links.is_empty() {
         return Err(Problem::NoLinks);
     }
+    let mut doc = Document::index(&robot, text)?;
+    let kinds = doc.check_joints()?;
+    doc.check_links()?;
+    let tree = doc.tree_order()?;
+    let mimics = doc.mimics(&kinds, &tree)?;
+    let links = doc.links(&tree);
+    let mut joints = doc.joints(&kinds, &tree, &mimics);
+    let actuated = resolve_coordinates(&mut joints)?;
+    Ok(Model {
+        name: robot.name,
+        links,
+        joints,
+        actuated,
+    })
+}
 
-    // Names.
-    let mut link_index: HashMap<&str, usize> = HashMap::with_capacity(robot.links.len());
-    for (i, link) in robot.links.iter().enumerate() {
-        if link_index.insert(&link.name, i).is_some() {
-            return Err(Problem::DuplicateLink {
-                link: link.name.clone(),
-                line: lines_of(text, "link", &link.name)
-                    .get(1)
-                    .copied()
-                    .unwrap_or(0),
-            });
+/// The URDF as read, its text (for line numbers) and its name indices.
+struct Document<'a> {
+    robot: &'a urdf_rs::Robot,
+    text: &'a str,
+    link_index: HashMap<&'a str, usize>,
+    joint_index: HashMap<&'a str, usize>,
+    /// The joint whose child each link is (document indices).
+    parent_of: Vec<Option<usize>>,
+    /// The joints whose parent each link is, in document order.
+    children: Vec<Vec<usize>>,
+}
+
+/// The tree order: links depth first from the root, children in document order.
+struct Tree {
+    /// Document index of the k-th link in tree order.
+    order: Vec<usize>,
+    /// Tree index of each document link.
+    new_link: Vec<u32>,
+    /// Document index of tree joint k (the parent joint of tree link k + 1).
+    joint_order: Vec<usize>,
+    /// Tree index of each document joint.
+    new_joint: Vec<u32>,
+}
+
+impl<'a> Document<'a> {
+    /// Name indices; duplicate names refused.
+    fn index(robot: &'a urdf_rs::Robot, text: &'a str) -> Result<Document<'a>, Problem> {
+        let second_line = |tag, name| lines_of(text, tag, name).get(1).copied().unwrap_or(0);
+        let mut link_index = HashMap::with_capacity(robot.links.len());
+        for (i, link) in robot.links.iter().enumerate() {
+            if link_index.insert(link.name.as_str(), i).is_some() {
+                return Err(Problem::DuplicateLink {
+                    link: link.name.clone(),
+                    line: second_line("link", &link.name),
+                });
+            }
         }
-    }
-    let mut joint_index: HashMap<&str, usize> = HashMap::with_capacity(robot.joints.len());
-    for (i, joint) in robot.joints.iter().enumerate() {
-        if joint_index.insert(&joint.name, i).is_some() {
-            return Err(Problem::DuplicateJoint {
-                joint: joint.name.clone(),
-                line: lines_of(text, "joint", &joint.name)
-                    .get(1)
-                    .copied()
-                    .unwrap_or(0),
-            });
+        let mut joint_index = HashMap::with_capacity(robot.joints.len());
+        for (i, joint) in robot.joints.iter().enumerate() {
+            if joint_index.insert(joint.name.as_str(), i).is_some() {
+                return Err(Problem::DuplicateJoint {
+                    joint: joint.name.clone(),
+                    line: second_line("joint", &joint.name),
+                });
+            }
         }
+        Ok(Document {
+            robot,
+            text,
+            link_index,
+            joint_index,
+            parent_of: vec![None; robot.links.len()],
+            children: vec![Vec::new(); robot.links.len()],
+        })
     }
 
-    // Types, ends, numbers.
-    let mut parent_of: Vec<Option<usize>> = vec![None; robot.links.len()];
-    let mut children: Vec<Vec<usize>> = vec![Vec::new(); robot.links.len()];
-    let mut kinds = Vec::with_capacity(robot.joints.len());
-    for (i, joint) in robot.joints.iter().enumerate() {
-        let line = || line_of(text, "joint", &joint.name);
-        let element = || format!("joint `{}`", joint.name);
-        let kind = match joint.joint_type {
+    fn joint_line(&self, name: &str) -> usize {
+        line_of(self.text, "joint", name)
+    }
+
+    /// Every joint's type, ends and numbers; fills the parent and child lists.
+    fn check_joints(&mut self) -> Result<Vec<JointKind>, Problem> {
+        let mut kinds = Vec::with_capacity(self.robot.joints.len());
+        for (i, joint) in self.robot.joints.iter().enumerate() {
+            let kind = self.joint_kind(joint)?;
+            kinds.push(kind);
+            let (parent, child) = self.ends(joint)?;
+            if let Some(first) = self.parent_of[child] {
+                return Err(Problem::TwoParents {
+                    link: joint.child.link.clone(),
+                    first: self.robot.joints[first].name.clone(),
+                    second: joint.name.clone(),
+                    line: self.joint_line(&joint.name),
+                });
+            }
+            self.parent_of[child] = Some(i);
+            self.children[parent].push(i);
+            self.check_joint_numbers(joint, kind)?;
+        }
+        Ok(kinds)
+    }
+
+    fn joint_kind(&self, joint: &urdf_rs::Joint) -> Result<JointKind, Problem> {
+        Ok(match joint.joint_type {
             urdf_rs::JointType::Fixed => JointKind::Fixed,
             urdf_rs::JointType::Revolute => JointKind::Revolute,
             urdf_rs::JointType::Continuous => JointKind::Continuous,
@@ -181,34 +246,35 @@ fn parse(text: &str) -> Result<Model, Problem> {
                         urdf_rs::JointType::Planar => "planar",
                         _ => "spherical",
                     },
-                    line: line(),
+                    line: self.joint_line(&joint.name),
                 });
             }
-        };
-        kinds.push(kind);
+        })
+    }
+
+    /// The document indices of a joint's parent and child links.
+    fn ends(&self, joint: &urdf_rs::Joint) -> Result<(usize, usize), Problem> {
         let end = |role: &'static str, name: &str| {
-            link_index
+            self.link_index
                 .get(name)
                 .copied()
                 .ok_or_else(|| Problem::MissingLink {
                     joint: joint.name.clone(),
                     role,
                     link: name.to_owned(),
-                    line: line(),
+                    line: self.joint_line(&joint.name),
                 })
         };
-        let parent = end("parent", &joint.parent.link)?;
-        let child = end("child", &joint.child.link)?;
-        if let Some(first) = parent_of[child] {
-            return Err(Problem::TwoParents {
-                link: joint.child.link.clone(),
-                first: robot.joints[first].name.clone(),
-                second: joint.name.clone(),
-                line: line(),
-            });
-        }
-        parent_of[child] = Some(i);
-        children[parent].push(i);
+        Ok((
+            end("parent", &joint.parent.link)?,
+            end("child", &joint.child.link)?,
+        ))
+    }
+
+    /// Origin, axis, limits and mimic numbers of one joint.
+    fn check_joint_numbers(&self, joint: &urdf_rs::Joint, kind: JointKind) -> Result<(), Problem> {
+        let line = || self.joint_line(&joint.name);
+        let element = || format!("joint `{}`", joint.name);
         finite(&joint.origin.xyz.0, element, "<origin xyz>", line)?;
         finite(&joint.origin.rpy.0, element, "<origin rpy>", line)?;
         if kind.is_movable() {
@@ -232,18 +298,19 @@ fn parse(text: &str) -> Result<Model, Problem> {
                     line: line(),
                 });
             }
-            if l.velocity.is_nan() || l.effort.is_nan() {
-                let (field, value) = if l.velocity.is_nan() {
-                    ("<limit velocity>", l.velocity)
-                } else {
-                    ("<limit effort>", l.effort)
-                };
-                return Err(Problem::NotFinite {
-                    element: element(),
-                    field,
-                    value,
-                    line: line(),
-                });
+            // Velocity and effort may be absent (infinite), never NaN.
+            for (field, value) in [
+                ("<limit velocity>", l.velocity),
+                ("<limit effort>", l.effort),
+            ] {
+                if value.is_nan() {
+                    return Err(Problem::NotFinite {
+                        element: element(),
+                        field,
+                        value,
+                        line: line(),
+                    });
+                }
             }
         }
         if let (true, Some(m)) = (kind.is_movable(), &joint.mimic) {
@@ -255,177 +322,204 @@ fn parse(text: &str) -> Result<Model, Problem> {
             )?;
             finite(&[m.offset.unwrap_or(0.0)], element, "<mimic offset>", line)?;
         }
-    }
-    for link in &robot.links {
-        let line = || line_of(text, "link", &link.name);
-        let element = || format!("link `{}`", link.name);
-        let inertial = &link.inertial;
-        finite(&[inertial.mass.value], element, "<mass value>", line)?;
-        if inertial.mass.value < 0.0 {
-            return Err(Problem::NegativeMass {
-                link: link.name.clone(),
-                mass: inertial.mass.value,
-                line: line(),
-            });
-        }
-        finite(
-            &inertial.origin.xyz.0,
-            element,
-            "<inertial><origin xyz>",
-            line,
-        )?;
-        finite(
-            &inertial.origin.rpy.0,
-            element,
-            "<inertial><origin rpy>",
-            line,
-        )?;
-        let i = &inertial.inertia;
-        finite(
-            &[i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz],
-            element,
-            "<inertia>",
-            line,
-        )?;
+        Ok(())
     }
 
-    // The root and the tree order (depth first, children in document order).
-    let roots: Vec<usize> = (0..robot.links.len())
-        .filter(|&l| parent_of[l].is_none())
-        .collect();
-    let root = match roots.as_slice() {
-        [] => {
-            return Err(Problem::Cycle {
-                link: robot.links[0].name.clone(),
-            });
-        }
-        [root] => *root,
-        _ => {
-            return Err(Problem::SeveralRoots {
-                roots: roots.iter().map(|&l| robot.links[l].name.clone()).collect(),
-            });
-        }
-    };
-    let mut order = Vec::with_capacity(robot.links.len());
-    let mut stack = vec![root];
-    while let Some(l) = stack.pop() {
-        order.push(l);
-        stack.extend(
-            children[l]
-                .iter()
-                .rev()
-                .map(|&j| link_index[robot.joints[j].child.link.as_str()]),
-        );
-    }
-    if order.len() < robot.links.len() {
-        let mut seen = vec![false; robot.links.len()];
-        for &l in &order {
-            seen[l] = true;
-        }
-        let cut = (0..robot.links.len())
-            .find(|&l| !seen[l])
-            .expect("a link was not reached");
-        return Err(Problem::Cycle {
-            link: robot.links[cut].name.clone(),
-        });
-    }
-    let mut new_link = vec![0u32; robot.links.len()];
-    for (k, &l) in order.iter().enumerate() {
-        new_link[l] = k as u32;
-    }
-    // Joint k moves link k + 1.
-    let joint_order: Vec<usize> = order[1..]
-        .iter()
-        .map(|&l| parent_of[l].expect("only the root has no parent"))
-        .collect();
-    let mut new_joint = vec![0u32; robot.joints.len()];
-    for (k, &j) in joint_order.iter().enumerate() {
-        new_joint[j] = k as u32;
-    }
-
-    // Mimics as written (ignored on fixed joints).
-    let mut mimic: Vec<Option<Mimic>> = vec![None; robot.joints.len()];
-    for (i, joint) in robot.joints.iter().enumerate() {
-        let (true, Some(m)) = (kinds[i].is_movable(), &joint.mimic) else {
-            continue;
-        };
-        let line = || line_of(text, "joint", &joint.name);
-        let Some(&source) = joint_index.get(m.joint.as_str()) else {
-            return Err(Problem::MimicMissing {
-                joint: joint.name.clone(),
-                source_joint: m.joint.clone(),
-                line: line(),
-            });
-        };
-        if !kinds[source].is_movable() {
-            return Err(Problem::MimicOfFixed {
-                joint: joint.name.clone(),
-                source_joint: m.joint.clone(),
-                line: line(),
-            });
-        }
-        mimic[i] = Some(Mimic {
-            joint: JointId(new_joint[source]),
-            multiplier: m.multiplier.unwrap_or(1.0),
-            offset: m.offset.unwrap_or(0.0),
-        });
-    }
-
-    let links: Vec<Link> = order
-        .iter()
-        .map(|&l| {
-            let link = &robot.links[l];
+    /// Every link's mass properties.
+    fn check_links(&self) -> Result<(), Problem> {
+        for link in &self.robot.links {
+            let line = || line_of(self.text, "link", &link.name);
+            let element = || format!("link `{}`", link.name);
             let inertial = &link.inertial;
-            let frame = isometry(&inertial.origin);
-            let i = &inertial.inertia;
-            let local = Matrix3::new(
-                i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz,
-            );
-            let r = frame.rotation.to_rotation_matrix();
-            Link {
-                name: link.name.clone(),
-                inertial: Inertial {
+            finite(&[inertial.mass.value], element, "<mass value>", line)?;
+            if inertial.mass.value < 0.0 {
+                return Err(Problem::NegativeMass {
+                    link: link.name.clone(),
                     mass: inertial.mass.value,
-                    com: Point3::from(frame.translation.vector),
-                    inertia: r.matrix() * local * r.matrix().transpose(),
-                },
-                children: children[l].iter().map(|&j| JointId(new_joint[j])).collect(),
+                    line: line(),
+                });
             }
-        })
-        .collect();
-    let mut joints: Vec<Joint> = joint_order
-        .iter()
-        .map(|&j| {
-            let joint = &robot.joints[j];
-            let kind = kinds[j];
-            let l = &joint.limit;
-            Joint {
-                name: joint.name.clone(),
-                kind,
-                parent: LinkId(new_link[link_index[joint.parent.link.as_str()]]),
-                child: LinkId(new_link[link_index[joint.child.link.as_str()]]),
-                origin: isometry(&joint.origin),
-                axis: Unit::try_new(Vector3::from(joint.axis.xyz.0), 0.0)
-                    .unwrap_or(Vector3::x_axis()),
-                limits: matches!(kind, JointKind::Revolute | JointKind::Prismatic).then_some(
-                    Limits {
-                        lower: l.lower,
-                        upper: l.upper,
-                        velocity: if l.velocity.is_finite() {
-                            l.velocity
-                        } else {
-                            0.0
-                        },
-                        effort: if l.effort.is_finite() { l.effort } else { 0.0 },
-                    },
-                ),
-                mimic: mimic[j],
-                coordinate: None,
-            }
-        })
-        .collect();
+            finite(
+                &inertial.origin.xyz.0,
+                element,
+                "<inertial><origin xyz>",
+                line,
+            )?;
+            finite(
+                &inertial.origin.rpy.0,
+                element,
+                "<inertial><origin rpy>",
+                line,
+            )?;
+            let i = &inertial.inertia;
+            finite(
+                &[i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz],
+                element,
+                "<inertia>",
+                line,
+            )?;
+        }
+        Ok(())
+    }
 
-    // Actuated coordinates in tree order, then every mimic resolved down its chain.
+    /// One root, every link reached from it; the tree order.
+    fn tree_order(&self) -> Result<Tree, Problem> {
+        let links = &self.robot.links;
+        let roots: Vec<usize> = (0..links.len())
+            .filter(|&l| self.parent_of[l].is_none())
+            .collect();
+        let root = match roots.as_slice() {
+            [] => {
+                return Err(Problem::Cycle {
+                    link: links[0].name.clone(),
+                });
+            }
+            [root] => *root,
+            _ => {
+                return Err(Problem::SeveralRoots {
+                    roots: roots.iter().map(|&l| links[l].name.clone()).collect(),
+                });
+            }
+        };
+        let mut order = Vec::with_capacity(links.len());
+        let mut stack = vec![root];
+        while let Some(l) = stack.pop() {
+            order.push(l);
+            stack.extend(
+                self.children[l]
+                    .iter()
+                    .rev()
+                    .map(|&j| self.link_index[self.robot.joints[j].child.link.as_str()]),
+            );
+        }
+        if order.len() < links.len() {
+            // Links that have a parent but are not reached hang on a cycle.
+            let mut seen = vec![false; links.len()];
+            for &l in &order {
+                seen[l] = true;
+            }
+            let cut = (0..links.len())
+                .find(|&l| !seen[l])
+                .expect("a link was not reached");
+            return Err(Problem::Cycle {
+                link: links[cut].name.clone(),
+            });
+        }
+        let mut new_link = vec![0u32; links.len()];
+        for (k, &l) in order.iter().enumerate() {
+            new_link[l] = k as u32;
+        }
+        let joint_order: Vec<usize> = order[1..]
+            .iter()
+            .map(|&l| self.parent_of[l].expect("only the root has no parent"))
+            .collect();
+        let mut new_joint = vec![0u32; self.robot.joints.len()];
+        for (k, &j) in joint_order.iter().enumerate() {
+            new_joint[j] = k as u32;
+        }
+        Ok(Tree {
+            order,
+            new_link,
+            joint_order,
+            new_joint,
+        })
+    }
+
+    /// The mimics as written, in tree ids (ignored on fixed joints), by document joint.
+    fn mimics(&self, kinds: &[JointKind], tree: &Tree) -> Result<Vec<Option<Mimic>>, Problem> {
+        let mut mimic = vec![None; self.robot.joints.len()];
+        for (i, joint) in self.robot.joints.iter().enumerate() {
+            let (true, Some(m)) = (kinds[i].is_movable(), &joint.mimic) else {
+                continue;
+            };
+            let Some(&source) = self.joint_index.get(m.joint.as_str()) else {
+                return Err(Problem::MimicMissing {
+                    joint: joint.name.clone(),
+                    source_joint: m.joint.clone(),
+                    line: self.joint_line(&joint.name),
+                });
+            };
+            if !kinds[source].is_movable() {
+                return Err(Problem::MimicOfFixed {
+                    joint: joint.name.clone(),
+                    source_joint: m.joint.clone(),
+                    line: self.joint_line(&joint.name),
+                });
+            }
+            mimic[i] = Some(Mimic {
+                joint: JointId(tree.new_joint[source]),
+                multiplier: m.multiplier.unwrap_or(1.0),
+                offset: m.offset.unwrap_or(0.0),
+            });
+        }
+        Ok(mimic)
+    }
+
+    /// The links in tree order, inertias turned into the link frames.
+    fn links(&self, tree: &Tree) -> Vec<Link> {
+        tree.order
+            .iter()
+            .map(|&l| {
+                let link = &self.robot.links[l];
+                let inertial = &link.inertial;
+                let frame = isometry(&inertial.origin);
+                let i = &inertial.inertia;
+                let local = Matrix3::new(
+                    i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz,
+                );
+                let r = frame.rotation.to_rotation_matrix();
+                Link {
+                    name: link.name.clone(),
+                    inertial: Inertial {
+                        mass: inertial.mass.value,
+                        com: Point3::from(frame.translation.vector),
+                        inertia: r.matrix() * local * r.matrix().transpose(),
+                    },
+                    children: self.children[l]
+                        .iter()
+                        .map(|&j| JointId(tree.new_joint[j]))
+                        .collect(),
+                }
+            })
+            .collect()
+    }
+
+    /// The joints in tree order, coordinates not yet resolved.
+    fn joints(&self, kinds: &[JointKind], tree: &Tree, mimics: &[Option<Mimic>]) -> Vec<Joint> {
+        tree.joint_order
+            .iter()
+            .map(|&j| {
+                let joint = &self.robot.joints[j];
+                let kind = kinds[j];
+                let l = &joint.limit;
+                let finite_or_zero = |v: f64| if v.is_finite() { v } else { 0.0 };
+                Joint {
+                    name: joint.name.clone(),
+                    kind,
+                    parent: LinkId(tree.new_link[self.link_index[joint.parent.link.as_str()]]),
+                    child: LinkId(tree.new_link[self.link_index[joint.child.link.as_str()]]),
+                    origin: isometry(&joint.origin),
+                    axis: Unit::try_new(Vector3::from(joint.axis.xyz.0), 0.0)
+                        .unwrap_or(Vector3::x_axis()),
+                    limits: matches!(kind, JointKind::Revolute | JointKind::Prismatic).then_some(
+                        Limits {
+                            lower: l.lower,
+                            upper: l.upper,
+                            velocity: finite_or_zero(l.velocity),
+                            effort: finite_or_zero(l.effort),
+                        },
+                    ),
+                    mimic: mimics[j],
+                    coordinate: None,
+                }
+            })
+            .collect()
+    }
+}
+
+/// Numbers the actuated joints in tree order, then resolves every mimic down its chain
+/// to one of them; the actuated joints.
+fn resolve_coordinates(joints: &mut [Joint]) -> Result<Vec<JointId>, Problem> {
     let mut actuated = Vec::new();
     for (k, joint) in joints.iter_mut().enumerate() {
         if joint.is_actuated() {
@@ -448,13 +542,15 @@ fn parse(text: &str) -> Result<Model, Problem> {
         let mut chain = vec![k];
         let mut at = k;
         let resolved = loop {
-            let m = joints[at].mimic.expect("only mimics are followed");
-            let next = m.joint.index();
+            let next = joints[at]
+                .mimic
+                .expect("only mimics are followed")
+                .joint
+                .index();
             if let Some(c) = joints[next].coordinate {
                 break c;
             }
-            if chain.contains(&next) {
-                let start = chain.iter().position(|&c| c == next).expect("on the chain");
+            if let Some(start) = chain.iter().position(|&c| c == next) {
                 let mut names: Vec<String> = chain[start..]
                     .iter()
                     .map(|&c| joints[c].name.clone())
@@ -477,13 +573,7 @@ fn parse(text: &str) -> Result<Model, Problem> {
             joints[j].coordinate = Some(c);
         }
     }
-
-    Ok(Model {
-        name: robot.name,
-        links,
-        joints,
-        actuated,
-    })
+    Ok(actuated)
 }
 
 #[cfg(test)]

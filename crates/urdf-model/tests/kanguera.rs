@@ -6,7 +6,7 @@ use kanguera_model::{Digit, Hand, Joint, JointId, Link, PalmOrientation, Rolling
 use nalgebra::Vector3;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use urdf_model::Model;
+use urdf_model::{Model, TipForce};
 
 fn fixture() -> std::path::PathBuf {
     std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/kanguera.urdf")
@@ -79,4 +79,57 @@ fn fingertips_and_gravity_torques_match_the_hand_model() {
     );
     assert!(worst_tip < 1e-12, "fingertips differ by {worst_tip:e} m");
     assert!(worst_tau < 1e-12, "torques differ by {worst_tau:e} N·m");
+}
+
+/// Tip forces: τ += Jᵀ·F through the URDF equals the hand model's fingertip torques
+/// (forces the fingertips exert, palm frame = the URDF's root frame).
+#[test]
+fn tip_force_torques_match_the_hand_model() {
+    let hand = Hand::kanguera();
+    let model = Model::from_urdf_file(fixture()).unwrap();
+    let mut data = model.data();
+    let mut rng = ChaCha8Rng::seed_from_u64(13);
+    let slots: Vec<usize> = JointId::actuated()
+        .map(|j| {
+            let id = model.joint_id(&independent_joint_name(j).unwrap()).unwrap();
+            model.joint(id).coordinate.unwrap().actuated
+        })
+        .collect();
+    let tips: Vec<_> = Digit::ALL
+        .iter()
+        .map(|&d| model.link_id(&link_name(d, Link::Tip)).unwrap())
+        .collect();
+    let mut worst = 0.0f64;
+    for _ in 0..300 {
+        let theta: Vec<f64> = JointId::actuated()
+            .map(|j| hand.limits(j).lerp(rng.random::<f64>()))
+            .collect();
+        let angles = hand.expand(&theta).unwrap();
+        let mut q = vec![0.0; 16];
+        for (k, joint) in JointId::actuated().enumerate() {
+            q[slots[k]] = share(&hand, joint) * theta[k];
+        }
+        let forces: [[f64; 3]; 5] =
+            std::array::from_fn(|_| std::array::from_fn(|_| rng.random::<f64>() - 0.5));
+        let hand_tau = hand.actuated_torques(&hand.fingertip_torques(&angles, &forces).unwrap());
+        model.forward(&mut data, &q).unwrap();
+        let tip_forces: Vec<TipForce> = tips
+            .iter()
+            .zip(&forces)
+            .map(|(&link, f)| TipForce {
+                link,
+                point: nalgebra::Point3::origin(),
+                force: Vector3::from(*f),
+            })
+            .collect();
+        let mut tau = vec![0.0; 16];
+        model
+            .add_force_torques(&data, &tip_forces, &mut tau)
+            .unwrap();
+        for (k, joint) in JointId::actuated().enumerate() {
+            worst = worst.max((share(&hand, joint) * tau[slots[k]] - hand_tau[k]).abs());
+        }
+    }
+    println!("300 configurations with random tip forces: torques within {worst:.2e} N·m");
+    assert!(worst < 1e-12, "tip-force torques differ by {worst:e} N·m");
 }
