@@ -106,6 +106,25 @@ fn misplaced(args: &Args) -> Option<&'static str> {
     list.iter().find(|(given, _)| *given).map(|(_, name)| *name)
 }
 
+/// Writes the CSV and its layout (`--layout`, or beside the CSV) with a progress bar.
+fn write_with_progress<E>(
+    args: &Args,
+    quiet: bool,
+    write: impl FnOnce(&Path, &Path, &mut dyn FnMut(u64)) -> Result<(), E>,
+) -> Result<()>
+where
+    anyhow::Error: From<E>,
+{
+    let layout = args
+        .layout
+        .clone()
+        .unwrap_or_else(|| layout_path_for(&args.out));
+    let progress = bar(args.samples, "rows", quiet);
+    write(&args.out, &layout, &mut |n| progress.set_position(n))?;
+    progress.finish_and_clear();
+    Ok(())
+}
+
 /// A data set of the robot described by `urdf`.
 fn run_urdf(args: &Args, urdf: &Path, quiet: bool) -> Result<(&'static str, u64)> {
     let mode = match args.mode {
@@ -125,13 +144,9 @@ fn run_urdf(args: &Args, urdf: &Path, quiet: bool) -> Result<(&'static str, u64)
         .with_gravity(args.gravity)
         .with_tips(args.tips.iter().cloned())
         .check(&model)?;
-    let layout = args
-        .layout
-        .clone()
-        .unwrap_or_else(|| layout_path_for(&args.out));
-    let progress = bar(args.samples, "rows", quiet);
-    data.write_csv(&args.out, &layout, |n| progress.set_position(n))?;
-    progress.finish_and_clear();
+    write_with_progress(args, quiet, |csv, layout, progress| {
+        data.write_csv(csv, layout, progress)
+    })?;
     Ok((mode.name(), args.samples))
 }
 
@@ -183,12 +198,8 @@ fn run_kanguera(args: &Args, quiet: bool) -> Result<(&'static str, u64)> {
         .with_palm_rpy(args.palm)
         .with_grip_force(args.grip)
         .check(&Hand::kanguera())?;
-    let layout = args
-        .layout
-        .clone()
-        .unwrap_or_else(|| layout_path_for(&args.out));
-    let progress = bar(args.samples, "rows", quiet);
-    data.write_csv(&args.out, &layout, |n| progress.set_position(n))?;
-    progress.finish_and_clear();
+    write_with_progress(args, quiet, |csv, layout, progress| {
+        data.write_csv(csv, layout, progress)
+    })?;
     Ok((mode.name(), args.samples))
 }

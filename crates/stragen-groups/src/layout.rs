@@ -257,20 +257,29 @@ impl LayoutBuilder {
 
     /// Adds a subgroup of `columns`, all in `unit`, to the current group.
     pub fn subgroup<S: Into<String>>(
-        mut self,
+        self,
         name: impl Into<String>,
         columns: impl IntoIterator<Item = S>,
         unit: &str,
     ) -> LayoutBuilder {
+        self.subgroup_of(
+            name,
+            columns.into_iter().map(|c| Column {
+                name: c.into(),
+                unit: unit.to_owned(),
+            }),
+        )
+    }
+
+    /// Adds a subgroup of `columns`, each with its own unit, to the current group.
+    pub fn subgroup_of(
+        mut self,
+        name: impl Into<String>,
+        columns: impl IntoIterator<Item = Column>,
+    ) -> LayoutBuilder {
         let sub = SubgroupSpec {
             name: name.into(),
-            columns: columns
-                .into_iter()
-                .map(|c| Column {
-                    name: c.into(),
-                    unit: unit.to_owned(),
-                })
-                .collect(),
+            columns: columns.into_iter().collect(),
         };
         match self.spec.groups.last_mut() {
             Some(group) => group.subgroups.push(sub),

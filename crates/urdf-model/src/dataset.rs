@@ -11,7 +11,7 @@ use rand_chacha::ChaCha8Rng;
 use std::f64::consts::TAU;
 use std::io::Write;
 use std::path::Path;
-use stragen_groups::{Column, GroupSpec, Layout, LayoutSpec, SubgroupSpec};
+use stragen_groups::{Column, Layout};
 
 /// Name of the tip-position group.
 pub const POSITIONS: &str = "positions";
@@ -225,63 +225,31 @@ fn layout_for(model: &Model, tips: &[LinkId]) -> Result<(Vec<usize>, Layout), Ur
         .iter()
         .flat_map(|(_, j)| j.iter().copied())
         .collect();
-    let column = |name: String, unit: &str| Column {
-        name,
-        unit: unit.to_owned(),
-    };
     let joint = |a: usize| model.joint(model.actuated()[a]);
-    let spec = LayoutSpec {
-        groups: vec![
-            GroupSpec {
-                name: POSITIONS.to_owned(),
-                subgroups: tips
-                    .iter()
-                    .map(|&t| {
-                        let name = &model.link(t).name;
-                        SubgroupSpec {
-                            name: name.clone(),
-                            columns: ["x", "y", "z"]
-                                .iter()
-                                .map(|a| column(format!("{name}.{a}"), "m"))
-                                .collect(),
-                        }
-                    })
-                    .collect(),
-            },
-            GroupSpec {
-                name: ANGLES.to_owned(),
-                subgroups: branches
-                    .iter()
-                    .map(|(name, joints)| SubgroupSpec {
-                        name: name.clone(),
-                        columns: joints
-                            .iter()
-                            .map(|&a| column(joint(a).name.clone(), joint(a).kind.position_unit()))
-                            .collect(),
-                    })
-                    .collect(),
-            },
-            GroupSpec {
-                name: TORQUES.to_owned(),
-                subgroups: branches
-                    .iter()
-                    .map(|(name, joints)| SubgroupSpec {
-                        name: name.clone(),
-                        columns: joints
-                            .iter()
-                            .map(|&a| {
-                                column(
-                                    format!("{}.tau", joint(a).name),
-                                    joint(a).kind.torque_unit(),
-                                )
-                            })
-                            .collect(),
-                    })
-                    .collect(),
-            },
-        ],
+    let mut builder = Layout::builder().group(POSITIONS);
+    for &tip in tips {
+        let name = &model.link(tip).name;
+        builder = builder.subgroup(name, ["x", "y", "z"].map(|a| format!("{name}.{a}")), "m");
+    }
+    // Angles and torques: one subgroup per branch, each column in its joint's unit.
+    let angle = |a: usize| Column {
+        name: joint(a).name.clone(),
+        unit: joint(a).kind.position_unit().to_owned(),
     };
-    Ok((order, Layout::new(spec)?))
+    let torque = |a: usize| Column {
+        name: format!("{}.tau", joint(a).name),
+        unit: joint(a).kind.torque_unit().to_owned(),
+    };
+    for (group, column) in [
+        (ANGLES, &angle as &dyn Fn(usize) -> Column),
+        (TORQUES, &torque),
+    ] {
+        builder = builder.group(group);
+        for (name, joints) in &branches {
+            builder = builder.subgroup_of(name, joints.iter().map(|&a| column(a)));
+        }
+    }
+    Ok((order, builder.build()?))
 }
 
 /// One joint's babbling phase: φ(t) = φ₀ + ω·t + Σ (b/ν)·sin(ν·t + ψ).

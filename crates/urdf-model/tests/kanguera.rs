@@ -23,6 +23,21 @@ fn share(hand: &Hand, joint: JointId) -> f64 {
     }
 }
 
+/// The URDF coordinate of each of the hand's 16 actuated angles, and the tip links.
+fn slots_and_tips(model: &Model) -> (Vec<usize>, Vec<urdf_model::LinkId>) {
+    let slots = JointId::actuated()
+        .map(|j| {
+            let id = model.joint_id(&independent_joint_name(j).unwrap()).unwrap();
+            model.joint(id).coordinate.unwrap().actuated
+        })
+        .collect();
+    let tips = Digit::ALL
+        .iter()
+        .map(|&d| model.link_id(&link_name(d, Link::Tip)).unwrap())
+        .collect();
+    (slots, tips)
+}
+
 #[test]
 fn fingertips_and_gravity_torques_match_the_hand_model() {
     let hand = Hand::kanguera();
@@ -36,16 +51,7 @@ fn fingertips_and_gravity_torques_match_the_hand_model() {
         PalmOrientation::from_rpy(0.3, -0.7, 1.1).unwrap(),
     ];
     let (mut worst_tip, mut worst_tau) = (0.0f64, 0.0f64);
-    let slots: Vec<usize> = JointId::actuated()
-        .map(|j| {
-            let id = model.joint_id(&independent_joint_name(j).unwrap()).unwrap();
-            model.joint(id).coordinate.unwrap().actuated
-        })
-        .collect();
-    let tips: Vec<_> = Digit::ALL
-        .iter()
-        .map(|&d| model.link_id(&link_name(d, Link::Tip)).unwrap())
-        .collect();
+    let (slots, tips) = slots_and_tips(&model);
     for trial in 0..1000 {
         let theta: Vec<f64> = JointId::actuated()
             .map(|j| hand.limits(j).lerp(rng.random::<f64>()))
@@ -89,16 +95,7 @@ fn tip_force_torques_match_the_hand_model() {
     let model = Model::from_urdf_file(fixture()).unwrap();
     let mut data = model.data();
     let mut rng = ChaCha8Rng::seed_from_u64(13);
-    let slots: Vec<usize> = JointId::actuated()
-        .map(|j| {
-            let id = model.joint_id(&independent_joint_name(j).unwrap()).unwrap();
-            model.joint(id).coordinate.unwrap().actuated
-        })
-        .collect();
-    let tips: Vec<_> = Digit::ALL
-        .iter()
-        .map(|&d| model.link_id(&link_name(d, Link::Tip)).unwrap())
-        .collect();
+    let (slots, tips) = slots_and_tips(&model);
     let mut worst = 0.0f64;
     for _ in 0..300 {
         let theta: Vec<f64> = JointId::actuated()
