@@ -46,3 +46,49 @@ pub(crate) fn parse_group(layout: &Layout, given: &str) -> Result<GroupId> {
         names.len()
     )
 }
+
+/// `true` if `a` and `b` name one file: the same device and inode when both exist
+/// (symbolic and hard links included), else the same canonical path.
+fn same_file(a: &Path, b: &Path) -> bool {
+    #[cfg(unix)]
+    if let (Ok(ma), Ok(mb)) = (std::fs::metadata(a), std::fs::metadata(b)) {
+        use std::os::unix::fs::MetadataExt;
+        return ma.dev() == mb.dev() && ma.ino() == mb.ino();
+    }
+    // A file not there yet: compare where it would be.
+    let canonical = |p: &Path| {
+        let parent = match p.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d,
+            _ => Path::new("."),
+        };
+        parent
+            .canonicalize()
+            .ok()
+            .map(|d| d.join(p.file_name().unwrap_or_default()))
+    };
+    match (canonical(a), canonical(b)) {
+        (Some(x), Some(y)) => x == y,
+        _ => false,
+    }
+}
+
+/// Refuses, before any work, an output that is the same file as an input or as another
+/// output (`train -o` over its data, `export -o` over its map, `generate --layout` = `-o`).
+pub(crate) fn refuse_overwrite(outputs: &[(&str, &Path)], inputs: &[(&str, &Path)]) -> Result<()> {
+    for (k, &(out_name, out)) in outputs.iter().enumerate() {
+        let others = inputs
+            .iter()
+            .map(|&(n, p)| (n, p, "input"))
+            .chain(outputs[..k].iter().map(|&(n, p)| (n, p, "output")));
+        for (name, path, role) in others {
+            if same_file(out, path) {
+                bail!(
+                    "{out_name} {} is the same file as the {role} {name} {}: refusing to overwrite it",
+                    out.display(),
+                    path.display()
+                );
+            }
+        }
+    }
+    Ok(())
+}

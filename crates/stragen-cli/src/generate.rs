@@ -1,5 +1,6 @@
 //! `stragen generate`: a Kanguera hand data set, or one of any robot from its URDF.
 
+use crate::common::refuse_overwrite;
 use crate::progress::{bar, mib, peak_rss_bytes};
 use anyhow::Result;
 use clap::ValueEnum;
@@ -161,6 +162,12 @@ pub(crate) fn run(args: Args, quiet: bool) -> Result<()> {
             }
         );
     }
+    let layout = args
+        .layout
+        .clone()
+        .unwrap_or_else(|| layout_path_for(&args.out));
+    let inputs: Vec<(&str, &Path)> = args.urdf.iter().map(|u| ("--urdf", u.as_path())).collect();
+    refuse_overwrite(&[("-o", &args.out), ("--layout", &layout)], &inputs)?;
     let started = Instant::now();
     let (mode_name, samples) = match &args.urdf {
         Some(urdf) => run_urdf(&args, urdf, quiet)?,
@@ -168,12 +175,12 @@ pub(crate) fn run(args: Args, quiet: bool) -> Result<()> {
     };
     if args.stats {
         let seconds = started.elapsed().as_secs_f64();
-        println!(
+        outln!(
             "{samples} rows of {mode_name} to {} in {seconds:.2} s: {:.0} rows/s, peak memory {}",
             args.out.display(),
             samples as f64 / seconds,
             mib(peak_rss_bytes())
-        );
+        )?;
     }
     Ok(())
 }

@@ -3,6 +3,34 @@
 //!
 //! Exit codes: 0 on success, 2 on bad usage, 1 on any other error (one line on stderr).
 
+/// `println!` that returns an error instead of panicking when standard output is closed
+/// or full; `main` ends quietly on a closed pipe (like other Unix tools) and with exit 1
+/// and a message on any other failure.
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout().lock(), $($arg)*)
+            .map_err(|e| anyhow::Error::from(e).context("cannot write to standard output"))
+    }};
+}
+
+/// `print!`, the same way as [`outln`].
+macro_rules! out {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        write!(std::io::stdout().lock(), $($arg)*)
+            .map_err(|e| anyhow::Error::from(e).context("cannot write to standard output"))
+    }};
+}
+
+/// `eprintln!` that never panics (a closed standard error loses the message).
+macro_rules! errln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr().lock(), $($arg)*);
+    }};
+}
+
 mod common;
 mod generate;
 mod mapcmd;
@@ -55,13 +83,29 @@ fn main() -> ExitCode {
         Command::Complete(args) => plancmd::complete_cmd(args),
         Command::Export(args) => plancmd::export(args),
     };
+    // What is still buffered must reach standard output too (a full disk shows here).
+    let result = result.and_then(|()| {
+        use std::io::Write as _;
+        std::io::stdout()
+            .flush()
+            .map_err(|e| anyhow::Error::from(e).context("cannot write to standard output"))
+    });
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        Err(err) if closed_pipe(&err) => ExitCode::SUCCESS,
         Err(err) => {
-            eprintln!("stragen: error: {}", one_line(&err));
+            errln!("stragen: error: {}", one_line(&err));
             ExitCode::from(1)
         }
     }
+}
+
+/// `true` if the error is standard output's reader having gone (`stragen … | head`).
+fn closed_pipe(err: &anyhow::Error) -> bool {
+    err.chain().any(|e| {
+        e.downcast_ref::<std::io::Error>()
+            .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+    })
 }
 
 /// The error and its causes on one line.

@@ -1,6 +1,6 @@
 //! `stragen train | prune | validate | inspect`.
 
-use crate::common::{load_data_for, load_layout, load_training_set, parse_group};
+use crate::common::{load_data_for, load_layout, load_training_set, parse_group, refuse_overwrite};
 use crate::progress::bar;
 use anyhow::Result;
 use std::path::PathBuf;
@@ -60,6 +60,10 @@ pub(crate) struct TrainArgs {
 }
 
 pub(crate) fn train(args: TrainArgs, quiet: bool) -> Result<()> {
+    refuse_overwrite(
+        &[("-o", &args.out)],
+        &[("--data", &args.data), ("--layout", &args.layout)],
+    )?;
     let layout = load_layout(&args.layout)?;
     let data = load_training_set(&args.data, &layout)?;
     let constant = data.normalization().constant_columns();
@@ -68,7 +72,7 @@ pub(crate) fn train(args: TrainArgs, quiet: bool) -> Result<()> {
             .iter()
             .map(|&j| layout.columns()[j].name.as_str())
             .collect();
-        eprintln!(
+        errln!(
             "note: constant columns normalize to 0.5: {}",
             names.join(", ")
         );
@@ -93,7 +97,7 @@ pub(crate) fn train(args: TrainArgs, quiet: bool) -> Result<()> {
     let map = train_with_progress(&data, &params, |t| progress.set_position(t))?;
     progress.finish_and_clear();
     map.save(&args.out)?;
-    println!(
+    outln!(
         "trained on {} samples: {} nodes, {} edges, {} insertions in {:.3} s → {}",
         data.len(),
         map.node_count(),
@@ -101,7 +105,7 @@ pub(crate) fn train(args: TrainArgs, quiet: bool) -> Result<()> {
         map.stats().insertions,
         started.elapsed().as_secs_f64(),
         args.out.display()
-    );
+    )?;
     Ok(())
 }
 
@@ -126,6 +130,10 @@ pub(crate) struct PruneArgs {
 }
 
 pub(crate) fn prune(args: PruneArgs, quiet: bool) -> Result<()> {
+    // Pruning over its own --map stays allowed (the file is replaced atomically).
+    if let Some(out) = &args.out {
+        refuse_overwrite(&[("-o", out)], &[("--data", &args.data)])?;
+    }
     let mut map = Map::load(&args.map)?;
     let data = load_data_for(&args.data, &map)?;
     let mut options = PruneOptions::default();
@@ -147,13 +155,15 @@ pub(crate) fn prune(args: PruneArgs, quiet: bool) -> Result<()> {
             g.nodes, g.edges, g.components
         )
     };
-    println!(
+    outln!(
         "used: {} nodes, {} edges in {} draws",
-        report.used_nodes, report.used_edges, options.iterations
-    );
-    println!("before:               {}", c(&report.before));
-    println!("unused edges deleted: {}", c(&report.after_edges));
-    println!(
+        report.used_nodes,
+        report.used_edges,
+        options.iterations
+    )?;
+    outln!("before:               {}", c(&report.before))?;
+    outln!("unused edges deleted: {}", c(&report.after_edges))?;
+    outln!(
         "unused nodes deleted: {}{}",
         c(&report.after_unused_nodes),
         if options.preserve_connectivity {
@@ -161,12 +171,12 @@ pub(crate) fn prune(args: PruneArgs, quiet: bool) -> Result<()> {
         } else {
             String::new()
         }
-    );
-    println!(
+    )?;
+    outln!(
         "isolated deleted:     {} → {}",
         c(&report.after_isolated),
         out.display()
-    );
+    )?;
     Ok(())
 }
 
@@ -189,20 +199,24 @@ pub(crate) fn validate_cmd(args: ValidateArgs) -> Result<()> {
     let data = load_data_for(&args.data, &map)?;
     let iterations = args.iterations.unwrap_or(map.params().given().iterations);
     let v = validate(&map, &data, iterations)?;
-    println!(
+    outln!(
         "validation error e = {:.6} (mean of {} draws, normalized units)",
-        v.error, v.iterations
-    );
+        v.error,
+        v.iterations
+    )?;
     for g in &v.groups {
-        println!(
+        outln!(
             "  {:<12} mean {:.6}, largest column error {:.4} % of range",
-            g.name, g.mean_error, g.max_column_percent
-        );
+            g.name,
+            g.mean_error,
+            g.max_column_percent
+        )?;
     }
-    println!(
+    outln!(
         "largest column error: {:.4} % (`{}`)",
-        v.max_column_percent, v.max_column
-    );
+        v.max_column_percent,
+        v.max_column
+    )?;
     Ok(())
 }
 
@@ -245,19 +259,19 @@ pub(crate) fn inspect(args: InspectArgs) -> Result<()> {
             },
             "pruned": map.prune_report().is_some(),
         });
-        println!("{}", serde_json::to_string_pretty(&value)?);
+        outln!("{}", serde_json::to_string_pretty(&value)?)?;
         return Ok(());
     }
     let g = params.given();
     let group = |id: stragen_groups::GroupId| map.layout().group(id).name().to_owned();
-    println!(
+    outln!(
         "{} nodes, {} edges, {} components (largest: {:?})",
         map.node_count(),
         map.edge_count(),
         count,
         &sizes[..sizes.len().min(5)]
-    );
-    println!(
+    )?;
+    outln!(
         "degree histogram (degree: nodes): {}",
         hist.iter()
             .enumerate()
@@ -265,8 +279,8 @@ pub(crate) fn inspect(args: InspectArgs) -> Result<()> {
             .map(|(d, n)| format!("{d}: {n}"))
             .collect::<Vec<_>>()
             .join(", ")
-    );
-    println!(
+    )?;
+    outln!(
         "params: ζ = {}, η = {}, P = {}, ε_b = {}, α_f = {}, σ_f = {}, Q = {}, t_max = {}, noise = {}, I = {}, seed = {}, preserve_connectivity = {}",
         group(g.zeta),
         group(g.eta),
@@ -280,8 +294,8 @@ pub(crate) fn inspect(args: InspectArgs) -> Result<()> {
         g.iterations,
         g.seed,
         g.preserve_connectivity
-    );
-    println!(
+    )?;
+    outln!(
         "layout: {} columns in {} groups ({})",
         map.layout().dim(),
         map.layout().groups().len(),
@@ -291,8 +305,8 @@ pub(crate) fn inspect(args: InspectArgs) -> Result<()> {
             .map(|g| format!("{} {}", g.name(), g.dim()))
             .collect::<Vec<_>>()
             .join(", ")
-    );
-    println!(
+    )?;
+    outln!(
         "training: {} iterations, {} insertions; pruned: {}",
         map.stats().iterations,
         map.stats().insertions,
@@ -301,6 +315,6 @@ pub(crate) fn inspect(args: InspectArgs) -> Result<()> {
         } else {
             "no"
         }
-    );
+    )?;
     Ok(())
 }

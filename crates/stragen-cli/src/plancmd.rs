@@ -1,6 +1,6 @@
 //! `stragen plan | complete | export`.
 
-use crate::common::parse_group;
+use crate::common::{parse_group, refuse_overwrite};
 use anyhow::{Context, Result, bail};
 use clap::ValueEnum;
 use std::fmt::Write as _;
@@ -88,6 +88,18 @@ pub(crate) struct PlanArgs {
 }
 
 pub(crate) fn plan(args: PlanArgs) -> Result<()> {
+    let outputs: Vec<(&str, &Path)> = [("-o", &args.out), ("--json", &args.json)]
+        .into_iter()
+        .filter_map(|(n, p)| p.as_deref().map(|p| (n, p)))
+        .collect();
+    let query_files: Vec<(&str, &Path)> = [("--from", &args.from), ("--to", &args.to)]
+        .into_iter()
+        .map(|(n, q)| (n, Path::new(q.as_str())))
+        .filter(|(_, p)| p.is_file())
+        .collect();
+    let mut inputs = vec![("--map", args.map.as_path())];
+    inputs.extend(query_files);
+    refuse_overwrite(&outputs, &inputs)?;
     let map = Map::load(&args.map)?;
     let layout = map.layout();
     let from = parse_query(layout, &args.from)?;
@@ -116,7 +128,7 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
         .iter()
         .map(|c| format!("{} {:.6}", c.group, c.normalized))
         .collect();
-    println!(
+    outln!(
         "{}: {} points ({} hops), nodes {} → {}; costs (normalized): {}; start match {:.6}, target match {:.6}{}",
         t.path.planner,
         t.path.nodes.len(),
@@ -130,7 +142,7 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
             "; duration {:.3} s",
             ts[ts.len() - 1]
         ))
-    );
+    )?;
     Ok(())
 }
 
@@ -149,6 +161,14 @@ pub(crate) struct CompleteArgs {
 }
 
 pub(crate) fn complete_cmd(args: CompleteArgs) -> Result<()> {
+    if let Some(out) = &args.out {
+        let mut inputs = vec![("--map", args.map.as_path())];
+        let query = Path::new(args.query.as_str());
+        if query.is_file() {
+            inputs.push(("--query", query));
+        }
+        refuse_overwrite(&[("-o", out)], &inputs)?;
+    }
     let map = Map::load(&args.map)?;
     let layout = map.layout();
     let query = parse_query(layout, &args.query)?;
@@ -167,11 +187,12 @@ pub(crate) fn complete_cmd(args: CompleteArgs) -> Result<()> {
     )?;
     match &args.out {
         Some(path) => stragen_groups::fsio::write_atomic(path, |w| w.write_all(text.as_bytes()))?,
-        None => print!("{text}"),
+        None => out!("{text}")?,
     }
-    eprintln!(
+    errln!(
         "matched node {} at distance {:.6} (normalized, on the columns given)",
-        c.matched.node, c.matched.distance
+        c.matched.node,
+        c.matched.distance
     );
     Ok(())
 }
@@ -206,6 +227,7 @@ fn xml_escape(s: &str) -> String {
 }
 
 pub(crate) fn export(args: ExportArgs) -> Result<()> {
+    refuse_overwrite(&[("-o", &args.out)], &[("--map", &args.map)])?;
     let map = Map::load(&args.map)?;
     let layout = map.layout();
     let mut row = vec![0.0; layout.dim()];
@@ -268,11 +290,11 @@ pub(crate) fn export(args: ExportArgs) -> Result<()> {
         }
     };
     stragen_groups::fsio::write_atomic(&args.out, |w| w.write_all(text.as_bytes()))?;
-    println!(
+    outln!(
         "{} nodes, {} edges → {}",
         map.node_count(),
         map.edge_count(),
         args.out.display()
-    );
+    )?;
     Ok(())
 }

@@ -1,7 +1,7 @@
 //! The column layout: named columns with units, in groups and subgroups.
 
 use serde::{Deserialize, Serialize};
-use std::collections::HashSet;
+use std::collections::{HashMap, HashSet};
 use std::fmt;
 use std::ops::Range;
 
@@ -221,6 +221,9 @@ pub enum LayoutError {
 pub struct Layout {
     columns: Vec<Column>,
     groups: Vec<Group>,
+    /// Column name → index: name look-ups (matching a CSV header) are O(1), so checking
+    /// a header is linear in its length.
+    by_name: HashMap<String, usize>,
 }
 
 /// Builds a [`Layout`] in code, group by group; [`LayoutBuilder::build`] validates it
@@ -389,7 +392,16 @@ impl Layout {
                 subgroups,
             });
         }
-        Ok(Layout { columns, groups })
+        let by_name = columns
+            .iter()
+            .enumerate()
+            .map(|(j, c)| (c.name.clone(), j))
+            .collect();
+        Ok(Layout {
+            columns,
+            groups,
+            by_name,
+        })
     }
 
     /// Parses and validates a layout from JSON text.
@@ -440,7 +452,7 @@ impl Layout {
 
     /// Index of the column named `name`.
     pub fn column_index(&self, name: &str) -> Option<usize> {
-        self.columns.iter().position(|c| c.name == name)
+        self.by_name.get(name).copied()
     }
 
     /// All groups, in order.

@@ -150,3 +150,16 @@ fn every_line_ending_is_read_and_measured() {
         );
     }
 }
+
+/// Matching a header against the layout is linear (issue 13, class 7): 10⁵ columns, one
+/// misnamed, rejected naming it (a quadratic match took 55 s here).
+#[test]
+fn a_wide_header_is_matched_by_name_lookup() {
+    let names: Vec<String> = (0..100_000).map(|k| format!("c{k}")).collect();
+    let layout = Layout::builder().group("g").subgroup("s", names.iter().cloned(), "m").build().unwrap();
+    let mut header = names.clone();
+    header[77_777] = "typo".to_owned();
+    let text = format!("{}\n", header.join(","));
+    let e = read_csv_from(text.as_bytes(), Path::new("wide.csv"), &layout, 1).unwrap_err();
+    says(&e, &["wide.csv", "line 1", "`c77777`", "`typo`"]);
+}
