@@ -103,6 +103,25 @@ pub fn parse_order(s: &str) -> Result<[Digit; 5], DataError> {
     Ok(order)
 }
 
+/// Checks a parallel mode's variation (finite, not negative); the CLI checks it in every
+/// mode, so that a bad value is never silently ignored.
+pub fn check_variation(variation: f64) -> Result<(), DataError> {
+    if !variation.is_finite() {
+        return Err(DataError::NotFinite {
+            what: "variation",
+            value: variation,
+        });
+    }
+    if variation < 0.0 {
+        return Err(DataError::InvalidParameter {
+            what: "variation",
+            value: variation,
+            reason: "must not be negative",
+        });
+    }
+    Ok(())
+}
+
 fn check_order(order: &[Digit; 5]) -> Result<(), DataError> {
     let mut seen = [false; 5];
     for d in order {
@@ -215,19 +234,7 @@ impl DatasetParams {
         match self.mode {
             Mode::Sequential { order } => check_order(&order)?,
             Mode::Parallel { variation } => {
-                if !variation.is_finite() {
-                    return Err(DataError::NotFinite {
-                        what: "variation",
-                        value: variation,
-                    });
-                }
-                if variation < 0.0 {
-                    return Err(DataError::InvalidParameter {
-                        what: "variation",
-                        value: variation,
-                        reason: "must not be negative",
-                    });
-                }
+                check_variation(variation)?;
                 let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
                 for e in &mut exponents {
                     let z: f64 = rng.sample(StandardNormal);

@@ -29,7 +29,7 @@ mod layout;
 mod poses;
 mod write;
 
-pub use dataset::{Dataset, DatasetParams, Mode, Rows, parse_order};
+pub use dataset::{Dataset, DatasetParams, Mode, Rows, check_variation, parse_order};
 pub use error::DataError;
 pub use layout::{ANGLES, DIM, POSITIONS, TORQUES, column_names, layout};
 pub use poses::{CLOSED_DEG, OPEN_DEG, Poses};

@@ -4,7 +4,7 @@ use crate::common::refuse_overwrite;
 use crate::progress::{bar, mib, peak_rss_bytes};
 use anyhow::Result;
 use clap::ValueEnum;
-use kanguera_data::{DatasetParams, Mode, layout_path_for, parse_order};
+use kanguera_data::{DatasetParams, Mode, check_variation, layout_path_for, parse_order};
 use kanguera_model::Hand;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -128,6 +128,12 @@ where
 
 /// A data set of the robot described by `urdf`.
 fn run_urdf(args: &Args, urdf: &Path, quiet: bool) -> Result<(&'static str, u64)> {
+    if !(args.period.is_finite() && args.period >= 2.0) {
+        anyhow::bail!(
+            "--period {} is invalid: must be a finite number of rows ≥ 2",
+            args.period
+        );
+    }
     let mode = match args.mode {
         ModeName::Workspace => UrdfMode::Workspace,
         ModeName::Babble => UrdfMode::Babble {
@@ -187,10 +193,11 @@ pub(crate) fn run(args: Args, quiet: bool) -> Result<()> {
 
 /// A Kanguera hand data set.
 fn run_kanguera(args: &Args, quiet: bool) -> Result<(&'static str, u64)> {
+    // Every option is checked, also those the mode does not use.
+    let order = parse_order(&args.order)?;
+    check_variation(args.variation)?;
     let mode = match args.mode {
-        ModeName::Sequential => Mode::Sequential {
-            order: parse_order(&args.order)?,
-        },
+        ModeName::Sequential => Mode::Sequential { order },
         ModeName::Parallel => Mode::Parallel {
             variation: args.variation,
         },

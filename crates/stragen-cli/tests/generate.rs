@@ -55,6 +55,10 @@ fn bad_input_exits_1_with_one_line_and_no_file() {
         vec!["--grip", "NaN"],
         vec!["--palm", "0,NaN,0"],
         vec!["--mode", "sequential", "--order", "ABCDA"],
+        // Options the mode does not use are still checked (issue 13, class 11).
+        vec!["--mode", "sequential", "--variation=-1"],
+        vec!["--mode", "workspace", "--order", "XYZ"],
+        vec!["--mode", "parallel", "--variation", "inf"],
     ] {
         let out = stragen()
             .arg("generate")
@@ -172,6 +176,16 @@ fn urdf_errors_exit_1_with_one_line_and_no_file() {
                 "babble".into(),
                 "--period".into(),
                 "0".into(),
+            ],
+            "period",
+        ),
+        (
+            vec![
+                "--urdf".into(),
+                panda().into(),
+                "--mode".into(),
+                "sweep".into(),
+                "--period=-3".into(),
             ],
             "period",
         ),

@@ -43,6 +43,23 @@ pub fn write_atomic(
         path: path.to_path_buf(),
         source,
     };
+    // Something that is not a regular file is never replaced by one: a character device
+    // (`/dev/null`, a terminal) is written into directly; a FIFO (which could block), a
+    // socket, a directory or a block device is refused.
+    if let Ok(meta) = std::fs::metadata(path)
+        && !meta.is_file()
+    {
+        let kind = special_kind(&meta);
+        if kind == "character device" {
+            let mut file = std::fs::OpenOptions::new().write(true).open(path).map_err(err)?;
+            let mut w = BufWriter::with_capacity(1 << 16, &mut file);
+            write(&mut w).map_err(err)?;
+            return w.flush().map_err(err);
+        }
+        return Err(err(std::io::Error::other(format!(
+            "it is a {kind}, not a regular file: refusing to replace it"
+        ))));
+    }
     let dir = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
@@ -66,6 +83,28 @@ pub fn write_atomic(
     tmp.as_file().sync_all().map_err(err)?;
     tmp.persist(path).map_err(|e| err(e.error))?;
     Ok(())
+}
+
+/// What a non-regular file is.
+fn special_kind(meta: &std::fs::Metadata) -> &'static str {
+    let t = meta.file_type();
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        if t.is_char_device() {
+            return "character device";
+        }
+        if t.is_fifo() {
+            return "FIFO";
+        }
+        if t.is_socket() {
+            return "socket";
+        }
+        if t.is_block_device() {
+            return "block device";
+        }
+    }
+    if t.is_dir() { "directory" } else { "special file" }
 }
 
 #[cfg(unix)]

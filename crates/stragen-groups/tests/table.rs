@@ -156,7 +156,11 @@ fn every_line_ending_is_read_and_measured() {
 #[test]
 fn a_wide_header_is_matched_by_name_lookup() {
     let names: Vec<String> = (0..100_000).map(|k| format!("c{k}")).collect();
-    let layout = Layout::builder().group("g").subgroup("s", names.iter().cloned(), "m").build().unwrap();
+    let layout = Layout::builder()
+        .group("g")
+        .subgroup("s", names.iter().cloned(), "m")
+        .build()
+        .unwrap();
     let mut header = names.clone();
     header[77_777] = "typo".to_owned();
     let text = format!("{}\n", header.join(","));
