@@ -8,7 +8,7 @@ use stragen_map::{Map, TrainingSet};
 /// Reads and validates a layout JSON file.
 pub(crate) fn load_layout(path: &Path) -> Result<Layout> {
     let text =
-        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+        stragen_groups::fsio::read_to_string_bounded(path, stragen_groups::MAX_LAYOUT_BYTES)?;
     Layout::from_json(&text).with_context(|| format!("invalid layout {}", path.display()))
 }
 

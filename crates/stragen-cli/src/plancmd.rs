@@ -15,19 +15,34 @@ use stragen_plan::{Criterion, DiffusionOptions, Method, Planner, Query, complete
 fn parse_query(layout: &Layout, given: &str) -> Result<Query> {
     let path = Path::new(given);
     if path.is_file() {
-        let mut reader =
-            csv::Reader::from_path(path).with_context(|| format!("cannot read {given}"))?;
+        // A header and one row: bounded like a data file's lines.
+        let limit = 2 * stragen_groups::table::MAX_LINE_BYTES as u64 + 2;
+        let text = stragen_groups::fsio::read_to_string_bounded(path, limit)?;
+        if let Some(k) = text
+            .split(['\n', '\r'])
+            .position(|line| line.len() > stragen_groups::table::MAX_LINE_BYTES)
+        {
+            bail!(
+                "{given}, line {}: longer than {} bytes",
+                k + 1,
+                stragen_groups::table::MAX_LINE_BYTES
+            );
+        }
+        let mut reader = csv::Reader::from_reader(text.as_bytes());
         let header: Vec<String> = reader
             .headers()
             .with_context(|| format!("{given}: cannot read the header"))?
             .iter()
             .map(|h| h.trim().to_owned())
             .collect();
-        let record = reader
-            .records()
+        let mut records = reader.records();
+        let record = records
             .next()
             .with_context(|| format!("{given}: no data row after the header"))?
             .with_context(|| format!("{given}, line 2"))?;
+        if records.next().is_some() {
+            bail!("{given}: a query is one row; line 3 holds another (a batch is not supported)");
+        }
         if record.len() != header.len() {
             bail!(
                 "{given}, line 2: {} fields, the header has {}",

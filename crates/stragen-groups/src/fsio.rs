@@ -17,6 +17,66 @@ pub struct WriteError {
     pub source: std::io::Error,
 }
 
+/// A file could not be read within its limit.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum ReadError {
+    /// The file could not be opened or read.
+    #[error("cannot read {}: {source}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The OS error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// The file holds more than the limit (it was not read further).
+    #[error("{} is larger than the limit of {limit} bytes for this kind of file", path.display())]
+    TooLarge {
+        /// The file.
+        path: PathBuf,
+        /// The limit.
+        limit: u64,
+    },
+    /// The file is not UTF-8 text.
+    #[error("{} is not UTF-8 text", path.display())]
+    NotText {
+        /// The file.
+        path: PathBuf,
+    },
+}
+
+/// Reads at most `limit` bytes of text from `path` (a device such as `/dev/zero` or a
+/// large sparse file fails at the limit instead of filling memory).
+///
+/// # Example
+/// ```
+/// let dir = tempfile::tempdir().unwrap();
+/// let path = dir.path().join("small.txt");
+/// std::fs::write(&path, "0123456789").unwrap();
+/// assert_eq!(stragen_groups::fsio::read_to_string_bounded(&path, 10).unwrap(), "0123456789");
+/// assert!(stragen_groups::fsio::read_to_string_bounded(&path, 9).is_err());
+/// ```
+pub fn read_to_string_bounded(path: &Path, limit: u64) -> Result<String, ReadError> {
+    use std::io::Read;
+    let io = |source| ReadError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let file = File::open(path).map_err(io)?;
+    let mut bytes = Vec::new();
+    file.take(limit + 1).read_to_end(&mut bytes).map_err(io)?;
+    if bytes.len() as u64 > limit {
+        return Err(ReadError::TooLarge {
+            path: path.to_path_buf(),
+            limit,
+        });
+    }
+    String::from_utf8(bytes).map_err(|_| ReadError::NotText {
+        path: path.to_path_buf(),
+    })
+}
+
 /// Writes `path` atomically: `write` fills a buffered temporary file in the same
 /// folder, which is synced and renamed over `path` only if `write` succeeds. On any
 /// error the temporary file is removed and `path` keeps its old content.
@@ -51,7 +111,10 @@ pub fn write_atomic(
     {
         let kind = special_kind(&meta);
         if kind == "character device" {
-            let mut file = std::fs::OpenOptions::new().write(true).open(path).map_err(err)?;
+            let mut file = std::fs::OpenOptions::new()
+                .write(true)
+                .open(path)
+                .map_err(err)?;
             let mut w = BufWriter::with_capacity(1 << 16, &mut file);
             write(&mut w).map_err(err)?;
             return w.flush().map_err(err);
@@ -104,7 +167,11 @@ fn special_kind(meta: &std::fs::Metadata) -> &'static str {
             return "block device";
         }
     }
-    if t.is_dir() { "directory" } else { "special file" }
+    if t.is_dir() {
+        "directory"
+    } else {
+        "special file"
+    }
 }
 
 #[cfg(unix)]

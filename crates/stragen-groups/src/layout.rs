@@ -226,6 +226,9 @@ pub struct Layout {
     by_name: HashMap<String, usize>,
 }
 
+/// Largest layout file read, bytes (16 MiB: a hundred thousand columns take about 5 MiB).
+pub const MAX_LAYOUT_BYTES: u64 = 16 << 20;
+
 /// Builds a [`Layout`] in code, group by group; [`LayoutBuilder::build`] validates it
 /// as [`Layout::new`] does.
 ///

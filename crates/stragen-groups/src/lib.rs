@@ -34,7 +34,7 @@ mod table_writer;
 pub use distance::{GroupSet, distance, squared_distance};
 pub use layout::{
     Column, Group, GroupError, GroupId, GroupSpec, Layout, LayoutBuilder, LayoutError, LayoutSpec,
-    Subgroup, SubgroupSpec,
+    MAX_LAYOUT_BYTES, Subgroup, SubgroupSpec,
 };
 pub use normalize::{Normalization, NormalizationError};
 pub use table::{Table, TableError, read_csv};

@@ -52,6 +52,45 @@ struct Payload {
     prune: Option<PruneReport>,
 }
 
+/// Checks a map file's header (its first [`HEADER`] bytes, or fewer for a short file):
+/// the magic, the version, the announced payload length (returned).
+fn check_header(bytes: &[u8], path: &Path) -> Result<u64, MapFileError> {
+    let p = || path.to_path_buf();
+    if bytes.len() < MAGIC.len() || bytes[..MAGIC.len()] != MAGIC {
+        return Err(MapFileError::NotAMapFile { path: p() });
+    }
+    if bytes.len() < HEADER {
+        return Err(MapFileError::Truncated {
+            path: p(),
+            expected: HEADER as u64,
+            found: bytes.len() as u64,
+        });
+    }
+    let version = u32::from_le_bytes(bytes[8..12].try_into().expect("4 bytes"));
+    if version > FORMAT_VERSION {
+        return Err(MapFileError::NewerVersion {
+            path: p(),
+            found: version,
+            supported: FORMAT_VERSION,
+        });
+    }
+    if version == 0 {
+        return Err(MapFileError::Corrupted {
+            path: p(),
+            reason: Corruption::VersionZero,
+        });
+    }
+    let length = u64::from_le_bytes(bytes[12..20].try_into().expect("8 bytes"));
+    if length > MAX_PAYLOAD {
+        return Err(MapFileError::TooLarge {
+            path: p(),
+            size: length,
+            limit: MAX_PAYLOAD,
+        });
+    }
+    Ok(length)
+}
+
 /// The header (magic, version, length, CRC-32) followed by the payload.
 fn framed(body: &[u8]) -> Vec<u8> {
     let mut out = Vec::with_capacity(HEADER + body.len());
@@ -97,13 +136,25 @@ impl Map {
         Ok(())
     }
 
-    /// Reads a map file.
+    /// Reads a map file: the header first (magic, version, announced length — so that
+    /// `/dev/zero` or a foreign file fails after 24 bytes), then at most the announced
+    /// payload ([`MAX_PAYLOAD`] at most) and one byte more.
     pub fn load(path: impl AsRef<Path>) -> Result<Map, MapError> {
+        use std::io::Read;
         let path = path.as_ref();
-        let bytes = std::fs::read(path).map_err(|source| MapFileError::Io {
+        let io = |source| MapFileError::Io {
             path: path.to_path_buf(),
             source,
-        })?;
+        };
+        let file = std::fs::File::open(path).map_err(io)?;
+        let mut bytes = Vec::with_capacity(HEADER);
+        let mut head = file.take(HEADER as u64);
+        head.read_to_end(&mut bytes).map_err(io)?;
+        let length = check_header(&bytes, path)?;
+        head.into_inner()
+            .take(length + 1)
+            .read_to_end(&mut bytes)
+            .map_err(io)?;
         Ok(Map::from_bytes(&bytes, path)?)
     }
 
@@ -111,36 +162,8 @@ impl Map {
     pub fn from_bytes(bytes: &[u8], path: &Path) -> Result<Map, MapFileError> {
         let p = || path.to_path_buf();
         let corrupted = |reason: Corruption| MapFileError::Corrupted { path: p(), reason };
-        if bytes.len() < MAGIC.len() || bytes[..MAGIC.len()] != MAGIC {
-            return Err(MapFileError::NotAMapFile { path: p() });
-        }
-        if bytes.len() < HEADER {
-            return Err(MapFileError::Truncated {
-                path: p(),
-                expected: HEADER as u64,
-                found: bytes.len() as u64,
-            });
-        }
+        let length = check_header(bytes, path)?;
         let word = |at: usize, n: usize| &bytes[at..at + n];
-        let version = u32::from_le_bytes(word(8, 4).try_into().expect("4 bytes"));
-        if version > FORMAT_VERSION {
-            return Err(MapFileError::NewerVersion {
-                path: p(),
-                found: version,
-                supported: FORMAT_VERSION,
-            });
-        }
-        if version == 0 {
-            return Err(corrupted(Corruption::VersionZero));
-        }
-        let length = u64::from_le_bytes(word(12, 8).try_into().expect("8 bytes"));
-        if length > MAX_PAYLOAD {
-            return Err(MapFileError::TooLarge {
-                path: p(),
-                size: length,
-                limit: MAX_PAYLOAD,
-            });
-        }
         let body = &bytes[HEADER..];
         if (body.len() as u64) < length {
             return Err(MapFileError::Truncated {
