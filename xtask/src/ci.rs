@@ -43,9 +43,16 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     step("cargo fmt --check", fmt)?;
 
     // Unused dependencies (cargo-machete, installed once at a pinned version; 0.10
-    // needs a newer toolchain than this workspace's).
-    let have_machete = cargo()
-        .args(["machete", "--version"])
+    // needs a newer toolchain than this workspace's). Run as its own binary with the
+    // folder to scan: as `cargo machete` under `cargo run`, it took its subcommand name
+    // for a folder.
+    let machete = || {
+        let mut cmd = Command::new("cargo-machete");
+        cmd.current_dir(workspace_root());
+        cmd
+    };
+    let have_machete = machete()
+        .arg("--version")
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::null())
         .status()
@@ -58,9 +65,9 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             install,
         )?;
     }
-    let mut machete = cargo();
-    machete.arg("machete");
-    step("cargo machete (unused dependencies)", machete)?;
+    let mut unused = machete();
+    unused.arg(workspace_root());
+    step("cargo-machete (unused dependencies)", unused)?;
 
     let mut clippy = cargo();
     clippy.args([
