@@ -244,6 +244,13 @@ fn xml_escape(s: &str) -> String {
 pub(crate) fn export(args: ExportArgs) -> Result<()> {
     refuse_overwrite(&[("-o", &args.out)], &[("--map", &args.map)])?;
     let map = Map::load(&args.map)?;
+    if map.node_count() < 2 {
+        bail!(
+            "{}: the map has {} node(s); a map has at least 2 (it is trained from two)",
+            args.map.display(),
+            map.node_count()
+        );
+    }
     let layout = map.layout();
     let mut row = vec![0.0; layout.dim()];
     let text = match args.format {

@@ -105,6 +105,18 @@ impl Map {
         (NodeId(a), NodeId(b))
     }
 
+    /// `Err(TooFewNodes)` below `needed` nodes (a map is trained from two; pruning,
+    /// validation and planning need two).
+    pub(crate) fn require_nodes(&self, needed: usize) -> Result<(), crate::MapError> {
+        if self.node_count() < needed {
+            return Err(crate::MapError::TooFewNodes {
+                nodes: self.node_count(),
+                needed,
+            });
+        }
+        Ok(())
+    }
+
     /// The layout of the nodes' vectors.
     pub fn layout(&self) -> &Layout {
         &self.layout

@@ -150,6 +150,7 @@ pub fn prune_with_progress(
     if data.layout() != map.layout() {
         return Err(MapError::LayoutMismatch);
     }
+    map.require_nodes(2)?;
     let options = options.resolve(map);
     if options.iterations == 0 {
         return Err(crate::ParamError::PruneIterations(0).into());
@@ -226,6 +227,7 @@ pub fn prune_used(
             got: used_nodes.len(),
         });
     }
+    map.require_nodes(2)?;
     let mut set = HashSet::with_capacity(used_edges.len());
     for &(a, b) in used_edges {
         if a.index() >= map.node_count() || b.index() >= map.node_count() || !map.has_edge(a, b) {
@@ -237,7 +239,22 @@ pub fn prune_used(
         iterations: 0,
         preserve_connectivity,
     };
-    Ok(apply(map, used_nodes, &set, options))
+    // A used edge between used nodes survives with its two ends. Without one, pruning
+    // could leave fewer than two nodes: then the map is kept as it was and that is an
+    // error (the copy is made only in that rare case).
+    let safe = set
+        .iter()
+        .any(|&(a, b)| used_nodes[a as usize] && used_nodes[b as usize]);
+    let before = (!safe).then(|| map.clone());
+    let report = apply(map, used_nodes, &set, options);
+    if let Some(before) = before
+        && map.node_count() < 2
+    {
+        let nodes = map.node_count();
+        *map = before;
+        return Err(MapError::TooFewNodes { nodes, needed: 2 });
+    }
+    Ok(report)
 }
 
 /// Steps 2 and 3 on the map, keeping the report in it.

@@ -66,13 +66,7 @@ pub fn validate(map: &Map, data: &TrainingSet, iterations: u64) -> Result<Valida
     if iterations == 0 {
         return Err(crate::ParamError::PruneIterations(0).into());
     }
-    if map.node_count() == 0 {
-        return Err(MapError::DimensionMismatch {
-            what: "the map (no nodes)",
-            expected: 1,
-            got: 0,
-        });
-    }
+    map.require_nodes(2)?;
     let layout = map.layout();
     let mut rng = map.rng.rng();
     let groups = layout.groups();

@@ -54,7 +54,15 @@ proptest! {
         let set: HashSet<(u32, u32)> = used.iter().map(|(a, b)| (a.0.min(b.0), a.0.max(b.0))).collect();
         let expected = naive_kept_edges(&m, &set);
         let every = vec![true; m.node_count()];
-        let report = prune_used(&mut m, &every, &used, false).unwrap();
+        let report = match prune_used(&mut m, &every, &used, false) {
+            Ok(report) => report,
+            // Every node used: fewer than two survive only when no edge does.
+            Err(MapError::TooFewNodes { .. }) => {
+                prop_assert!(expected.is_empty());
+                return Ok(());
+            }
+            Err(e) => panic!("{e}"),
+        };
         prop_assert_eq!(report.after_edges.edges, expected.len());
         prop_assert_eq!(report.options.iterations, 0);
         let mut got: Vec<(u32, u32)> = m
@@ -67,6 +75,27 @@ proptest! {
         got.sort_unstable();
         prop_assert_eq!(got, expected);
     }
+}
+
+#[test]
+fn pruning_that_would_leave_fewer_than_two_nodes_is_refused_and_changes_nothing() {
+    let mut m = map(vec![0.0, 0.0, 1.0, 0.0, 2.0, 0.0], &[(0, 1), (1, 2)]);
+    let bytes = m.to_bytes();
+    let err = prune_used(&mut m, &[false, true, false], &[], false).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            MapError::TooFewNodes {
+                nodes: 0,
+                needed: 2
+            }
+        ),
+        "{err}"
+    );
+    assert_eq!(m.to_bytes(), bytes, "the map is as it was");
+    // No used edge, but every node used: the connected nodes stay, allowed.
+    let report = prune_used(&mut m, &[true, true, true], &[], false).unwrap();
+    assert_eq!(report.after_isolated.nodes, 3);
 }
 
 #[test]

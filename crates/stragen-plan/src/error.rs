@@ -7,8 +7,14 @@ use stragen_map::NodeId;
 #[non_exhaustive]
 pub enum PlanError {
     /// The map has no node.
-    #[error("the map is empty")]
+    #[error("the map is empty: no node")]
     EmptyMap,
+    /// The map has one node: nothing to plan or match between.
+    #[error("the map has {nodes} node; planning and matching need at least 2")]
+    TooFewNodes {
+        /// Nodes in the map.
+        nodes: usize,
+    },
     /// Start and target lie in different components of the map.
     #[error(
         "no route: start {start} is in component {start_component}, target {target} in component {target_component}"

@@ -63,12 +63,21 @@ pub use stragen_map::{
 #[doc = include_str!("../../../README.md")]
 struct ReadmeDoctests;
 
-/// [`PlanError::EmptyMap`] or [`PlanError::UnknownNode`] for the first node that is
+/// [`PlanError::EmptyMap`] or [`PlanError::TooFewNodes`] below two nodes.
+pub(crate) fn usable(map: &Map) -> Result<(), PlanError> {
+    match map.node_count() {
+        0 => Err(PlanError::EmptyMap),
+        1 => Err(PlanError::TooFewNodes { nodes: 1 }),
+        _ => Ok(()),
+    }
+}
+
+/// [`PlanError::EmptyMap`], [`PlanError::TooFewNodes`] or [`PlanError::UnknownNode`] for the first node that is
 /// not in the map.
 pub(crate) fn unknown_node(map: &Map, nodes: &[NodeId]) -> Option<PlanError> {
     let count = map.node_count();
-    if count == 0 {
-        return Some(PlanError::EmptyMap);
+    if let Err(e) = usable(map) {
+        return Some(e);
     }
     nodes
         .iter()

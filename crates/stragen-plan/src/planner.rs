@@ -61,9 +61,7 @@ pub struct Planner<'m> {
 impl<'m> Planner<'m> {
     /// A planner on `map` (which must have nodes).
     pub fn new(map: &'m Map) -> Result<Planner<'m>, PlanError> {
-        if map.node_count() == 0 {
-            return Err(PlanError::EmptyMap);
-        }
+        crate::usable(map)?;
         Ok(Planner {
             map,
             components: map.components().0,

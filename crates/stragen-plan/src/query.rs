@@ -157,9 +157,7 @@ pub struct Match {
 /// # Complexity
 /// O(N·k) for k columns given.
 pub fn match_query(map: &Map, query: &Query) -> Result<Match, PlanError> {
-    if map.node_count() == 0 {
-        return Err(PlanError::EmptyMap);
-    }
+    crate::usable(map)?;
     let target = query.normalized(map.normalization());
     // The map's one rule for "nearest": squared distance, then the lower id.
     let mut best = stragen_map::BestTwo::NONE;
