@@ -32,6 +32,17 @@ pub enum NormalizationError {
         /// The value.
         value: f64,
     },
+    /// A column's range `max − min` is not a finite number (its values span more than
+    /// f64 can hold).
+    #[error("column {column}: the range of its values, {min} to {max}, overflows")]
+    RangeOverflow {
+        /// Column (0-based).
+        column: usize,
+        /// Its minimum.
+        min: f64,
+        /// Its maximum.
+        max: f64,
+    },
     /// Bounds of different lengths, or none.
     #[error("{min} minima and {max} maxima: one of each per column is needed")]
     BoundsLength {
@@ -101,6 +112,13 @@ impl Normalization {
                 max[j] = max[j].max(v);
             }
         }
+        if let Some(column) = (0..dim).find(|&j| !(max[j] - min[j]).is_finite()) {
+            return Err(NormalizationError::RangeOverflow {
+                column,
+                min: min[column],
+                max: max[column],
+            });
+        }
         Ok(Normalization { min, max })
     }
 
@@ -117,9 +135,10 @@ impl Normalization {
                 max: max.len(),
             });
         }
-        if let Some(column) = (0..min.len())
-            .find(|&j| !(min[j].is_finite() && max[j].is_finite() && min[j] <= max[j]))
-        {
+        if let Some(column) = (0..min.len()).find(|&j| {
+            !(min[j].is_finite() && max[j].is_finite() && min[j] <= max[j])
+                || !(max[j] - min[j]).is_finite()
+        }) {
             return Err(NormalizationError::Bounds {
                 column,
                 min: min[column],

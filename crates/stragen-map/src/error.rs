@@ -34,6 +34,19 @@ pub enum MapError {
         /// The column (0-based).
         column: usize,
     },
+    /// A row normalizes to a value that is not finite or beyond
+    /// [`crate::MAX_NORMALIZED`]: far outside the range the normalization knows.
+    #[error(
+        "row {row}, column `{column}`: normalized value {value} is outside every range the map can measure (|v| ≤ 1e100)"
+    )]
+    OutOfRange {
+        /// Row (0-based).
+        row: usize,
+        /// The column.
+        column: String,
+        /// The normalized value.
+        value: f64,
+    },
     /// A pair of nodes given as an edge is not one.
     #[error("{a}–{b} is not an edge of the map")]
     UnknownEdge {

@@ -53,11 +53,11 @@ pub use error::{Corruption, Inconsistency, MapError, MapFileError};
 pub use file::{FORMAT_VERSION, MAGIC, MAX_PAYLOAD};
 pub use graph::NodeId;
 pub use map::Map;
-pub use params::{MapParams, ParamError, Params, Schedule};
+pub use params::{MAX_NOISE, MapParams, ParamError, Params, Schedule};
 pub use prune::{
     GraphCounts, PruneOptions, PruneReport, Pruning, prune, prune_used, prune_with_progress,
 };
-pub use samples::TrainingSet;
+pub use samples::{MAX_NORMALIZED, TrainingSet};
 pub use stats::{EpochStats, HistoryPoint, TrainStats};
 pub use store::INDEX_MIN_NODES;
 pub use train::{Learned, train, train_with_progress};

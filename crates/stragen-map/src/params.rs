@@ -25,8 +25,8 @@ pub enum ParamError {
     /// t_max must be at least 1.
     #[error("the number of training iterations t_max must be at least 1, got {0}")]
     TrainingIterations(u64),
-    /// The noise must be finite and not negative.
-    #[error("the training noise must be finite and ≥ 0, got {0}")]
+    /// The noise must be between 0 and [`MAX_NOISE`] (normalized units).
+    #[error("the training noise must be in [0, 1] (normalized units), got {0}")]
     Noise(f64),
     /// I must be at least 1.
     #[error("the pruning and validation iterations I must be at least 1, got {0}")]
@@ -172,7 +172,9 @@ impl MapParams {
         if self.q == 0 {
             return Err(ParamError::Candidates(self.q));
         }
-        if !(self.noise.is_finite() && self.noise >= 0.0) {
+        // Normalized units: the data span [0, 1]; noise beyond that drowns the data (and
+        // a huge one overflows the nodes' weights).
+        if !(self.noise >= 0.0 && self.noise <= MAX_NOISE) {
             return Err(ParamError::Noise(self.noise));
         }
         if self.iterations == 0 {
@@ -201,6 +203,9 @@ impl MapParams {
         })
     }
 }
+
+/// Largest training noise, normalized units (the data span [0, 1]).
+pub const MAX_NOISE: f64 = 1.0;
 
 /// Parameters checked against a layout ([`MapParams::check`]); the only way to make
 /// one. What depends on the data is resolved by [`Params::fit`].

@@ -3,6 +3,10 @@
 use crate::MapError;
 use stragen_groups::{Layout, Normalization};
 
+/// Largest normalized magnitude accepted (the map's range is 0..1): beyond it squared
+/// distances could overflow, and the row is far outside anything the map represents.
+pub const MAX_NORMALIZED: f64 = 1e100;
+
 /// Rows of a layout in normalized units, with the normalization that maps them back.
 #[derive(Clone, Debug)]
 pub struct TrainingSet {
@@ -36,6 +40,16 @@ impl TrainingSet {
         // Checks shape and finiteness.
         Normalization::fit(&rows, layout.dim())?;
         normalization.normalize_in_place(&mut rows);
+        // Spec section 1: a normalized value that is not finite is an error, never a
+        // silent infinity; nor one so large that a distance would overflow.
+        if let Some(k) = rows.iter().position(|v| !(v.abs() <= MAX_NORMALIZED)) {
+            let d = layout.dim();
+            return Err(MapError::OutOfRange {
+                row: k / d,
+                column: layout.columns()[k % d].name.clone(),
+                value: rows[k],
+            });
+        }
         Ok(TrainingSet {
             layout,
             normalization,

@@ -171,3 +171,21 @@ fn too_few_samples() {
         ParamError::TooFewSamples(1)
     );
 }
+
+#[test]
+fn noise_beyond_the_data_s_span() {
+    assert_eq!(
+        rejected(MapParams::default().with_noise(1.5)),
+        ParamError::Noise(1.5)
+    );
+    assert_eq!(
+        rejected(MapParams::default().with_noise(1e300)),
+        ParamError::Noise(1e300)
+    );
+    assert!(
+        MapParams::default()
+            .with_noise(1.0)
+            .check(&layout())
+            .is_ok()
+    );
+}
