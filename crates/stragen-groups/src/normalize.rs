@@ -136,8 +136,10 @@ impl Normalization {
             });
         }
         if let Some(column) = (0..min.len()).find(|&j| {
-            !(min[j].is_finite() && max[j].is_finite() && min[j] <= max[j])
-                || !(max[j] - min[j]).is_finite()
+            !(min[j].is_finite()
+                && max[j].is_finite()
+                && min[j] <= max[j]
+                && (max[j] - min[j]).is_finite())
         }) {
             return Err(NormalizationError::Bounds {
                 column,

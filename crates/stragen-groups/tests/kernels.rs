@@ -138,6 +138,9 @@ fn failed_write_keeps_the_previous_file() {
 #[test]
 fn a_range_that_overflows_is_an_error_naming_the_column() {
     let err = Normalization::fit(&[0.0, -1e308, 1.0, 1e308], 2).unwrap_err();
-    assert!(matches!(err, NormalizationError::RangeOverflow { column: 1, .. }), "{err}");
+    assert!(
+        matches!(err, NormalizationError::RangeOverflow { column: 1, .. }),
+        "{err}"
+    );
     assert!(Normalization::from_bounds(vec![-1e308], vec![1e308]).is_err());
 }
