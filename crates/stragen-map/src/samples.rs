@@ -42,7 +42,10 @@ impl TrainingSet {
         normalization.normalize_in_place(&mut rows);
         // Spec section 1: a normalized value that is not finite is an error, never a
         // silent infinity; nor one so large that a distance would overflow.
-        if let Some(k) = rows.iter().position(|v| !(v.abs() <= MAX_NORMALIZED)) {
+        if let Some(k) = rows
+            .iter()
+            .position(|v| v.is_nan() || v.abs() > MAX_NORMALIZED)
+        {
             let d = layout.dim();
             return Err(MapError::OutOfRange {
                 row: k / d,
