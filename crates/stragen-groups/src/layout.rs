@@ -155,6 +155,15 @@ pub enum LayoutError {
         /// Which item, e.g. `column 3 of subgroup A of group positions`.
         what: String,
     },
+    /// A column name that a CSV header or a `name=value` query could not carry back
+    /// unchanged.
+    #[error("column name {column:?} {reason}")]
+    BadColumnName {
+        /// The name.
+        column: String,
+        /// What is wrong with it.
+        reason: &'static str,
+    },
     /// Two groups have one name.
     #[error("two groups are named `{group}`")]
     DuplicateGroup {
@@ -224,6 +233,20 @@ pub struct Layout {
     /// Column name → index: name look-ups (matching a CSV header) are O(1), so checking
     /// a header is linear in its length.
     by_name: HashMap<String, usize>,
+}
+
+/// Why a column name cannot be written and read back (CSV headers are trimmed when
+/// read; queries are `name=value,…`), if it cannot.
+fn unwritable(name: &str) -> Option<&'static str> {
+    if name.trim() != name {
+        Some("has leading or trailing white space, which a CSV header loses")
+    } else if name.chars().any(char::is_control) {
+        Some("contains a control character (line break, tab, …)")
+    } else if name.contains([',', '=']) {
+        Some("contains `,` or `=`, which a `name=value,…` query cannot carry")
+    } else {
+        None
+    }
 }
 
 /// Largest layout file read, bytes (16 MiB: a hundred thousand columns take about 5 MiB).
@@ -373,6 +396,12 @@ impl Layout {
                                 s.name,
                                 g.name
                             ),
+                        });
+                    }
+                    if let Some(reason) = unwritable(&c.name) {
+                        return Err(LayoutError::BadColumnName {
+                            column: c.name,
+                            reason,
                         });
                     }
                     if !column_names.insert(c.name.clone()) {

@@ -182,3 +182,35 @@ fn the_builder_makes_the_spec_s_layout_and_refuses_what_new_refuses() {
         "a repeated column"
     );
 }
+
+/// Every name a layout accepts round-trips through a CSV header and a query (issue 13,
+/// class 9); the others are refused at load.
+#[test]
+fn names_that_cannot_round_trip_are_refused() {
+    for bad in [" x", "x ", "a\nb", "a\tb", "a,b", "a=b", "\u{7}"] {
+        let err = Layout::builder()
+            .group("g")
+            .subgroup("s", [bad], "m")
+            .build()
+            .unwrap_err();
+        assert!(
+            matches!(err, stragen_groups::LayoutError::BadColumnName { .. }),
+            "{bad:?}: {err}"
+        );
+    }
+    // Quotes, non-ASCII and XML's special characters are fine: CSV quotes them, XML escapes.
+    let names = ["q\"uote", "θ₁", "a<b>&c", "it's"];
+    let layout = Layout::builder()
+        .group("g")
+        .subgroup("s", names, "rad")
+        .build()
+        .unwrap();
+    let mut out = csv::Writer::from_writer(Vec::new());
+    out.write_record(names).unwrap();
+    out.write_record(["1", "2", "3", "4"]).unwrap();
+    let text = out.into_inner().unwrap();
+    let table =
+        stragen_groups::table::read_csv_from(&text[..], std::path::Path::new("q.csv"), &layout, 1)
+            .unwrap();
+    assert_eq!(table.row(0), &[1.0, 2.0, 3.0, 4.0]);
+}
