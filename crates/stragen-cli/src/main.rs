@@ -72,6 +72,12 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    // SIGINT or SIGTERM during a write: remove the temporary file (the target keeps its
+    // old content) and end as a shell expects, with 130.
+    let _ = ctrlc::set_handler(|| {
+        stragen_groups::fsio::remove_active_temporaries();
+        std::process::exit(130);
+    });
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Generate(args) => generate::run(args, cli.quiet),

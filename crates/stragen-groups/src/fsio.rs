@@ -127,10 +127,12 @@ pub fn write_atomic(
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
     };
+    remove_stale_temporaries(dir);
     let mut tmp = tempfile::Builder::new()
-        .prefix(".stragen-tmp-")
+        .prefix(&format!("{TEMP_PREFIX}{}-", std::process::id()))
         .tempfile_in(dir)
         .map_err(err)?;
+    let _active = Active::register(tmp.path());
     {
         let mut w = BufWriter::with_capacity(1 << 16, tmp.as_file_mut());
         write(&mut w).map_err(err)?;
@@ -146,6 +148,67 @@ pub fn write_atomic(
     tmp.as_file().sync_all().map_err(err)?;
     tmp.persist(path).map_err(|e| err(e.error))?;
     Ok(())
+}
+
+/// Temporary files are `.stragen-tmp-<pid>-<random>` in the target's folder.
+pub const TEMP_PREFIX: &str = ".stragen-tmp-";
+
+/// The temporary files being written now, for [`remove_active_temporaries`].
+static ACTIVE: std::sync::Mutex<Vec<PathBuf>> = std::sync::Mutex::new(Vec::new());
+
+/// A temporary file registered while it is written.
+struct Active(PathBuf);
+
+impl Active {
+    fn register(path: &Path) -> Active {
+        if let Ok(mut active) = ACTIVE.lock() {
+            active.push(path.to_path_buf());
+        }
+        Active(path.to_path_buf())
+    }
+}
+
+impl Drop for Active {
+    fn drop(&mut self) {
+        if let Ok(mut active) = ACTIVE.lock() {
+            active.retain(|p| p != &self.0);
+        }
+    }
+}
+
+/// Removes the temporary files this process is writing now — for a SIGINT or SIGTERM
+/// handler that then exits (the targets keep their old content). A SIGKILL cannot be
+/// handled: what it leaves is removed by the next write into the same folder
+/// (`write_atomic` removes temporaries of processes that no longer run).
+pub fn remove_active_temporaries() {
+    if let Ok(active) = ACTIVE.lock() {
+        for path in active.iter() {
+            let _ = std::fs::remove_file(path);
+        }
+    }
+}
+
+/// Removes `.stragen-tmp-<pid>-…` files in `dir` whose process is gone (Linux: no
+/// `/proc/<pid>`). Best effort; other files are never touched.
+fn remove_stale_temporaries(dir: &Path) {
+    if !Path::new("/proc/self").exists() {
+        return;
+    }
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        let Some(rest) = name.to_str().and_then(|n| n.strip_prefix(TEMP_PREFIX)) else {
+            continue;
+        };
+        let Some(pid) = rest.split('-').next().and_then(|p| p.parse::<u32>().ok()) else {
+            continue;
+        };
+        if pid != std::process::id() && !Path::new(&format!("/proc/{pid}")).exists() {
+            let _ = std::fs::remove_file(entry.path());
+        }
+    }
 }
 
 /// What a non-regular file is.
