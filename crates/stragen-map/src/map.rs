@@ -89,7 +89,7 @@ impl Map {
 
     /// The best- and second-best-matching nodes of a point given by its η columns
     /// (`D_η` normalized values); ties go to the lower id. This is the search training,
-    /// pruning and validation use: the index from [`INDEX_MIN_NODES`] nodes on, the scan
+    /// pruning and validation use: the index from [`INDEX_MIN_NODES`](crate::INDEX_MIN_NODES) nodes on, the scan
     /// below.
     ///
     /// # Panics
