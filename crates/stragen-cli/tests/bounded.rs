@@ -2,63 +2,14 @@
 //! layout, map, URDF or query fails at its limit with a message, quickly and in bounded
 //! memory; a query file is one row.
 
-use std::path::Path;
-use std::process::Command;
+mod common;
 
-fn run(dir: &Path, args: &[&str]) -> (Option<i32>, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_stragen"))
-        .current_dir(dir)
-        .arg("--quiet")
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
-fn ok(dir: &Path, args: &[&str]) {
-    let (code, stderr) = run(dir, args);
-    assert_eq!(code, Some(0), "{args:?}: {stderr}");
-}
-
-fn fails(dir: &Path, args: &[&str], message: &str) {
-    let (code, stderr) = run(dir, args);
-    assert_eq!(code, Some(1), "{args:?}: {stderr}");
-    assert!(stderr.contains(message), "{args:?}: {stderr}");
-}
+use common::{fails, ok, trained};
 
 #[test]
 fn endless_and_huge_inputs_fail_at_their_limits() {
-    let tmp = tempfile::tempdir().unwrap();
+    let tmp = trained();
     let dir = tmp.path();
-    ok(
-        dir,
-        &[
-            "generate",
-            "--mode",
-            "sequential",
-            "-n",
-            "200",
-            "-o",
-            "d.csv",
-        ],
-    );
-    ok(
-        dir,
-        &[
-            "train",
-            "--data",
-            "d.csv",
-            "--layout",
-            "d.layout.json",
-            "-o",
-            "m.stragen",
-            "--p",
-            "0.02",
-        ],
-    );
     // A 3 GiB sparse file: nothing is read beyond what decides.
     let sparse = dir.join("sparse.bin");
     std::fs::File::create(&sparse)
@@ -121,34 +72,8 @@ fn endless_and_huge_inputs_fail_at_their_limits() {
 
 #[test]
 fn a_query_file_is_one_row_of_bounded_lines() {
-    let tmp = tempfile::tempdir().unwrap();
+    let tmp = trained();
     let dir = tmp.path();
-    ok(
-        dir,
-        &[
-            "generate",
-            "--mode",
-            "sequential",
-            "-n",
-            "200",
-            "-o",
-            "d.csv",
-        ],
-    );
-    ok(
-        dir,
-        &[
-            "train",
-            "--data",
-            "d.csv",
-            "--layout",
-            "d.layout.json",
-            "-o",
-            "m.stragen",
-            "--p",
-            "0.02",
-        ],
-    );
     std::fs::write(dir.join("one.csv"), "B.theta2\n1.4\n").unwrap();
     ok(
         dir,

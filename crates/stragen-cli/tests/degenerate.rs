@@ -1,23 +1,11 @@
 //! Maps with no node or one node, loaded from valid files (issue 13, class 2): typed
 //! errors from every command that needs nodes, never a panic.
 
-use std::path::Path;
-use std::process::Command;
+mod common;
+
+use common::run;
 use stragen_groups::{Layout, Normalization};
 use stragen_map::{Map, MapParams};
-
-fn run(dir: &Path, args: &[&str]) -> (Option<i32>, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_stragen"))
-        .current_dir(dir)
-        .arg("--quiet")
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
 #[test]
 fn maps_of_zero_and_one_node_give_errors_not_panics() {

@@ -2,30 +2,9 @@
 //! would overflow are typed errors naming the column, never a panic or a silent
 //! infinity.
 
-use std::path::Path;
-use std::process::Command;
+mod common;
 
-fn run(dir: &Path, args: &[&str]) -> (Option<i32>, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_stragen"))
-        .current_dir(dir)
-        .arg("--quiet")
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
-fn fails(dir: &Path, args: &[&str], message: &str) {
-    let (code, stderr) = run(dir, args);
-    assert_eq!(code, Some(1), "{args:?}: {stderr}");
-    assert!(
-        stderr.contains(message) && !stderr.contains("panicked"),
-        "{args:?}: {stderr}"
-    );
-}
+use common::{fails, run};
 
 #[test]
 fn overflowing_values_are_errors() {

@@ -2,57 +2,14 @@
 //! names the same file — the same path, a symbolic link, a hard link — and the input is
 //! untouched; `prune` over its own `--map` stays allowed.
 
-use std::path::Path;
-use std::process::Command;
+mod common;
 
-fn stragen(dir: &Path, args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_stragen"))
-        .current_dir(dir)
-        .arg("--quiet")
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn ok(dir: &Path, args: &[&str]) {
-    let out = stragen(dir, args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
+use common::{ok, run, trained};
 
 #[test]
 fn outputs_that_are_inputs_are_refused() {
-    let tmp = tempfile::tempdir().unwrap();
+    let tmp = trained();
     let dir = tmp.path();
-    ok(
-        dir,
-        &[
-            "generate",
-            "--mode",
-            "sequential",
-            "-n",
-            "200",
-            "-o",
-            "d.csv",
-        ],
-    );
-    ok(
-        dir,
-        &[
-            "train",
-            "--data",
-            "d.csv",
-            "--layout",
-            "d.layout.json",
-            "-o",
-            "m.stragen",
-            "--p",
-            "0.02",
-        ],
-    );
     std::os::unix::fs::symlink(dir.join("d.csv"), dir.join("link.csv")).unwrap();
     std::fs::hard_link(dir.join("m.stragen"), dir.join("hard.stragen")).unwrap();
     let cases: &[&[&str]] = &[
@@ -141,9 +98,8 @@ fn outputs_that_are_inputs_are_refused() {
         .map(|f| std::fs::read(dir.join(f)).unwrap())
         .collect();
     for args in cases {
-        let out = stragen(dir, args);
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(1), "{args:?}: {stderr}");
+        let (code, stderr) = run(dir, args);
+        assert_eq!(code, Some(1), "{args:?}: {stderr}");
         assert!(
             stderr.contains("is the same file as the"),
             "{args:?}: {stderr}"

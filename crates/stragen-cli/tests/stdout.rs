@@ -3,6 +3,9 @@
 //! `stragen inspect … | head -1`), and with exit 1 and one message when the output is full
 //! (`/dev/full`) — never a panic.
 
+mod common;
+
+use common::trained;
 use std::path::Path;
 use std::process::{Command, Stdio};
 
@@ -10,15 +13,6 @@ fn stragen(dir: &Path) -> Command {
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_stragen"));
     cmd.current_dir(dir).arg("--quiet");
     cmd
-}
-
-fn ok(dir: &Path, args: &[&str]) {
-    let out = stragen(dir).args(args).output().unwrap();
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
 }
 
 /// Each command line that prints to standard output.
@@ -70,41 +64,9 @@ fn printing_commands() -> Vec<Vec<&'static str>> {
     ]
 }
 
-fn setup() -> tempfile::TempDir {
-    let tmp = tempfile::tempdir().unwrap();
-    let dir = tmp.path();
-    ok(
-        dir,
-        &[
-            "generate",
-            "--mode",
-            "sequential",
-            "-n",
-            "200",
-            "-o",
-            "d.csv",
-        ],
-    );
-    ok(
-        dir,
-        &[
-            "train",
-            "--data",
-            "d.csv",
-            "--layout",
-            "d.layout.json",
-            "-o",
-            "m.stragen",
-            "--p",
-            "0.02",
-        ],
-    );
-    tmp
-}
-
 #[test]
 fn a_closed_pipe_ends_quietly() {
-    let tmp = setup();
+    let tmp = trained();
     for args in printing_commands() {
         // The reader is gone before the command starts: every write fails with EPIPE.
         let (reader, writer) = std::io::pipe().unwrap();
@@ -127,7 +89,7 @@ fn a_closed_pipe_ends_quietly() {
 
 #[test]
 fn a_full_output_is_an_error_with_a_message() {
-    let tmp = setup();
+    let tmp = trained();
     for args in printing_commands() {
         let full = std::fs::OpenOptions::new()
             .write(true)
