@@ -1,13 +1,20 @@
 //! `cargo xtask fuzz --seconds N [--target NAME]`: runs each fuzz target (cargo-fuzz on
 //! the nightly toolchain) for N seconds. New interesting inputs land in
-//! `fuzz/corpus/<target>/`, which `crates/stragen-map/tests/fuzz_corpus.rs` replays.
+//! `fuzz/corpus/<target>/`, which `crates/stragen-plan/tests/fuzz_corpus.rs` replays with the same checks
+//! (`fuzz/checks/`).
 
 use crate::ci::workspace_root;
 use anyhow::{Context, Result, bail};
 use std::process::Command;
 
 /// The fuzz targets, in `fuzz/fuzz_targets/`.
-pub(crate) const TARGETS: [&str; 3] = ["csv_table", "layout_json", "map_file"];
+pub(crate) const TARGETS: [&str; 5] = [
+    "csv_table",
+    "layout_json",
+    "map_file",
+    "normalization",
+    "query",
+];
 
 pub(crate) fn run(args: &[String]) -> Result<()> {
     let mut seconds = 60u64;

@@ -8,58 +8,33 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use stragen_groups::Layout;
 use stragen_map::Map;
-use stragen_plan::{Criterion, DiffusionOptions, Method, Planner, Query, complete};
+use stragen_plan::{Criterion, DiffusionOptions, Method, Planner, Query, QueryRow, complete};
 
-/// A query given as a CSV file (header + one row, any subset of the columns) or as
-/// `name=value,…`.
-fn parse_query(layout: &Layout, given: &str) -> Result<Query> {
+/// A query given as a CSV file (header + the row `row` chooses, any subset of the
+/// columns) or as `name=value,…`.
+fn parse_query(layout: &Layout, given: &str, row: Option<RowName>) -> Result<Query> {
     let path = Path::new(given);
     if path.is_file() {
-        // A header and one row: bounded like a data file's lines.
-        let limit = 2 * stragen_groups::table::MAX_LINE_BYTES as u64 + 2;
-        let text = stragen_groups::fsio::read_to_string_bounded(path, limit)?;
-        if let Some(k) = text
-            .split(['\n', '\r'])
-            .position(|line| line.len() > stragen_groups::table::MAX_LINE_BYTES)
-        {
-            bail!(
-                "{given}, line {}: longer than {} bytes",
-                k + 1,
-                stragen_groups::table::MAX_LINE_BYTES
-            );
-        }
-        let mut reader = csv::Reader::from_reader(text.as_bytes());
-        let header: Vec<String> = reader
-            .headers()
-            .with_context(|| format!("{given}: cannot read the header"))?
-            .iter()
-            .map(|h| h.trim().to_owned())
-            .collect();
-        let mut records = reader.records();
-        let record = records
-            .next()
-            .with_context(|| format!("{given}: no data row after the header"))?
-            .with_context(|| format!("{given}, line 2"))?;
-        if records.next().is_some() {
-            bail!("{given}: a query is one row; line 3 holds another (a batch is not supported)");
-        }
-        if record.len() != header.len() {
-            bail!(
-                "{given}, line 2: {} fields, the header has {}",
-                record.len(),
-                header.len()
-            );
-        }
-        let mut pairs = Vec::new();
-        for (name, field) in header.iter().zip(record.iter()) {
-            let value: f64 = field.trim().parse().with_context(|| {
-                format!("{given}, line 2, column `{name}`: `{field}` is not a number")
-            })?;
-            pairs.push((name.as_str(), value));
-        }
-        return Query::pairs(layout, pairs).with_context(|| format!("query {given}"));
+        let row = match row {
+            None => QueryRow::Only,
+            Some(RowName::First) => QueryRow::First,
+            Some(RowName::Last) => QueryRow::Last,
+        };
+        return Ok(Query::read_csv(layout, path, row)?);
+    }
+    if row.is_some() {
+        bail!("`{given}` is not a file: a row can only be chosen in a query file");
     }
     Query::parse_pairs(layout, given).with_context(|| format!("query `{given}`"))
+}
+
+/// Which row of a query file (a trajectory CSV written by `stragen plan`, say).
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub(crate) enum RowName {
+    /// The first row.
+    First,
+    /// The last row.
+    Last,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -82,6 +57,12 @@ pub(crate) struct PlanArgs {
     /// Target, as --from.
     #[arg(long)]
     to: String,
+    /// Take this row of the --from file (which may then hold many, e.g. a trajectory).
+    #[arg(long, value_enum)]
+    from_row: Option<RowName>,
+    /// Take this row of the --to file.
+    #[arg(long, value_enum)]
+    to_row: Option<RowName>,
     /// Which planner.
     #[arg(long, value_enum, default_value = "diffusion")]
     planner: PlannerName,
@@ -117,8 +98,8 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
     refuse_overwrite(&outputs, &inputs)?;
     let map = Map::load(&args.map)?;
     let layout = map.layout();
-    let from = parse_query(layout, &args.from)?;
-    let to = parse_query(layout, &args.to)?;
+    let from = parse_query(layout, &args.from, args.from_row)?;
+    let to = parse_query(layout, &args.to, args.to_row)?;
     let method = match args.planner {
         PlannerName::Diffusion => Method::Diffusion(DiffusionOptions::default()),
         PlannerName::Optimal => Method::Optimal(Criterion::group(
@@ -170,6 +151,9 @@ pub(crate) struct CompleteArgs {
     /// The partial state: a CSV file (header + one row) or `name=value,…`.
     #[arg(long)]
     query: String,
+    /// Take this row of the --query file (which may then hold many, e.g. a trajectory).
+    #[arg(long, value_enum)]
+    query_row: Option<RowName>,
     /// Write the completed row (CSV with header) here instead of standard output.
     #[arg(long, short = 'o')]
     out: Option<PathBuf>,
@@ -186,7 +170,7 @@ pub(crate) fn complete_cmd(args: CompleteArgs) -> Result<()> {
     }
     let map = Map::load(&args.map)?;
     let layout = map.layout();
-    let query = parse_query(layout, &args.query)?;
+    let query = parse_query(layout, &args.query, args.query_row)?;
     let c = complete(&map, &query)?;
     let mut text = String::new();
     let names: Vec<&str> = layout.columns().iter().map(|c| c.name.as_str()).collect();

@@ -112,3 +112,91 @@ fn a_query_file_is_one_row_of_bounded_lines() {
         "long.csv, line 2: longer than",
     );
 }
+
+#[test]
+fn a_trajectory_is_read_back_as_a_query_by_its_first_or_last_row() {
+    let tmp = trained();
+    let dir = tmp.path();
+    let plan = |from: &str, to: &str, out: &str, extra: &[&str]| {
+        let mut args = vec![
+            "plan",
+            "--map",
+            "m.stragen",
+            "--from",
+            from,
+            "--to",
+            to,
+            "-o",
+            out,
+        ];
+        args.extend_from_slice(extra);
+        ok(dir, &args);
+        std::fs::read_to_string(dir.join(out)).unwrap()
+    };
+    let first = plan("B.theta2=1.4", "B.theta2=0", "t1.csv", &[]);
+    // The next plan starts where the first one ended.
+    let second = plan(
+        "t1.csv",
+        "B.theta2=1.4",
+        "t2.csv",
+        &["--from-row", "last", "--max-speed", "1"],
+    );
+    let last_row = |text: &str| -> Vec<String> {
+        text.lines()
+            .last()
+            .unwrap()
+            .split(',')
+            .map(str::to_owned)
+            .collect()
+    };
+    let first_row = |text: &str| -> Vec<String> {
+        text.lines()
+            .nth(1)
+            .unwrap()
+            .split(',')
+            .map(str::to_owned)
+            .collect()
+    };
+    // Same node (column 2 is `node`); the timed file's own first row is read back too.
+    assert_eq!(last_row(&first)[1], first_row(&second)[1]);
+    let third = plan(
+        "t2.csv",
+        "t2.csv",
+        "t3.csv",
+        &["--from-row", "first", "--to-row", "last"],
+    );
+    assert_eq!(first_row(&third)[1], first_row(&second)[1]);
+    assert_eq!(last_row(&third)[1], last_row(&second)[1]);
+    // Without a row, a trajectory is refused, naming the line of the second row.
+    fails(
+        dir,
+        &["complete", "--map", "m.stragen", "--query", "t1.csv"],
+        "t1.csv, line 3: a query is one row",
+    );
+    ok(
+        dir,
+        &[
+            "complete",
+            "--map",
+            "m.stragen",
+            "--query",
+            "t1.csv",
+            "--query-row",
+            "last",
+        ],
+    );
+    // A row of something that is not a file is an error, not ignored.
+    fails(
+        dir,
+        &[
+            "complete",
+            "--map",
+            "m.stragen",
+            "--query",
+            "B.theta2=1",
+            "--query-row",
+            "last",
+        ],
+        "a row can only be chosen in a query file",
+    );
+}

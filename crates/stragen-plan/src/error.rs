@@ -91,6 +91,19 @@ pub enum PlanError {
     /// overflows.
     #[error("the query is so far outside the map's range that no node is at a finite distance")]
     QueryOutOfRange,
+    /// A query file that cannot be read as a query.
+    #[error("{}, line {line}: {problem}", path.display())]
+    QueryFile {
+        /// The file.
+        path: std::path::PathBuf,
+        /// The line (1-based, the header is line 1).
+        line: u64,
+        /// What is wrong.
+        problem: String,
+    },
+    /// A query file that cannot be read within its limit.
+    #[error(transparent)]
+    Read(#[from] stragen_groups::fsio::ReadError),
     /// A query gives no value at all.
     #[error("the query gives no column")]
     EmptyQuery,

@@ -48,7 +48,10 @@ pub use error::PlanError;
 pub use optimal::optimal_path;
 pub use path::{Details, GroupCost, Path};
 pub use planner::{Method, Planner};
-pub use query::{Completion, Match, Query, complete, match_query};
+pub use query::{
+    Completion, MAX_QUERY_BYTES, MAX_TRAJECTORY_QUERY_BYTES, Match, Query, QueryRow,
+    TRAJECTORY_COLUMNS, complete, match_query,
+};
 pub use trajectory::Trajectory;
 
 // The common path in one crate: layouts, training, pruning and validation re-exported.

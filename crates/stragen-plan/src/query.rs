@@ -1,8 +1,35 @@
 //! Queries: full or partial vectors in physical units, matched to a node.
 
 use crate::PlanError;
+use std::path::Path;
+use stragen_groups::table::MAX_LINE_BYTES;
 use stragen_groups::{GroupId, Layout, Normalization};
 use stragen_map::{Map, NodeId};
+
+/// The largest query file read: a header and one row of [`MAX_LINE_BYTES`] each. A
+/// trajectory file read for its first or last row ([`QueryRow`]) may hold many rows
+/// and is bounded by [`MAX_TRAJECTORY_QUERY_BYTES`] instead.
+pub const MAX_QUERY_BYTES: u64 = 2 * MAX_LINE_BYTES as u64 + 2;
+
+/// The largest trajectory CSV read for its first or last row, bytes (256 MiB).
+pub const MAX_TRAJECTORY_QUERY_BYTES: u64 = 256 << 20;
+
+/// Which row of a query CSV file is the query.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum QueryRow {
+    /// The file holds exactly one row (a second row is an error, never ignored).
+    #[default]
+    Only,
+    /// The first row: for example the start of a trajectory written by `stragen plan`.
+    First,
+    /// The last row: for example the end of a trajectory written by `stragen plan`.
+    Last,
+}
+
+/// The bookkeeping columns of a trajectory CSV, skipped by [`QueryRow::First`] and
+/// [`QueryRow::Last`] when the layout has no column of that name.
+pub const TRAJECTORY_COLUMNS: [&str; 3] = ["step", "node", "time_s"];
 
 /// A start or target state: values for some columns, in physical units.
 ///
@@ -91,6 +118,131 @@ impl Query {
             pairs.push((name.trim(), value));
         }
         Query::pairs(layout, pairs)
+    }
+
+    /// Reads a query CSV file: a header naming any subset of the layout's columns,
+    /// then the row chosen by `row`. Bounded: [`MAX_QUERY_BYTES`] for
+    /// [`QueryRow::Only`], [`MAX_TRAJECTORY_QUERY_BYTES`] otherwise, and no line longer
+    /// than [`MAX_LINE_BYTES`].
+    ///
+    /// # Errors
+    /// [`PlanError::QueryFile`] naming the file, the line and what is wrong, or the
+    /// errors of [`Query::pairs`].
+    pub fn read_csv(layout: &Layout, path: &Path, row: QueryRow) -> Result<Query, PlanError> {
+        let limit = match row {
+            QueryRow::Only => MAX_QUERY_BYTES,
+            QueryRow::First | QueryRow::Last => MAX_TRAJECTORY_QUERY_BYTES,
+        };
+        let text = stragen_groups::fsio::read_to_string_bounded(path, limit)?;
+        Query::from_csv(layout, &text, path, row)
+    }
+
+    /// Parses the text of a query CSV file (see [`Query::read_csv`]); `path` only
+    /// names the file in errors.
+    ///
+    /// # Example
+    /// ```
+    /// # use stragen_groups::Layout;
+    /// use stragen_plan::{Query, QueryRow};
+    /// # let layout = Layout::from_json(r#"{"groups": [{"name": "p", "subgroups": [
+    /// #   {"name": "a", "columns": [{"name": "x", "unit": "m"}, {"name": "y", "unit": "m"}]}]}]}"#).unwrap();
+    /// let path = std::path::Path::new("plan.csv");
+    /// let trajectory = "step,node,x,y\n0,4,0.5,1\n1,7,0.25,2\n";
+    /// let last = Query::from_csv(&layout, trajectory, path, QueryRow::Last).unwrap();
+    /// assert_eq!(last.values(), &[0.25, 2.0]);
+    /// let err = Query::from_csv(&layout, trajectory, path, QueryRow::Only).unwrap_err();
+    /// assert!(err.to_string().contains("line 3"), "{err}");
+    /// ```
+    pub fn from_csv(
+        layout: &Layout,
+        text: &str,
+        path: &Path,
+        row: QueryRow,
+    ) -> Result<Query, PlanError> {
+        let fail = |line: u64, problem: String| PlanError::QueryFile {
+            path: path.to_path_buf(),
+            line,
+            problem,
+        };
+        // Lines end at \n, \r\n or \r, as the CSV reader reads them.
+        let mut line_no = 0u64;
+        for line in text.split('\n').flat_map(|l| l.split('\r')) {
+            line_no += 1;
+            if line.len() > MAX_LINE_BYTES {
+                return Err(fail(line_no, format!("longer than {MAX_LINE_BYTES} bytes")));
+            }
+        }
+        let mut reader = csv::ReaderBuilder::new()
+            .has_headers(false)
+            .flexible(true)
+            .from_reader(text.as_bytes());
+        let mut records = reader.records();
+        let line_of =
+            |r: &csv::StringRecord, fallback: u64| r.position().map_or(fallback, |p| p.line());
+        let header = match records.next() {
+            None => return Err(fail(1, "empty: no header".to_owned())),
+            Some(Err(e)) => return Err(fail(1, format!("malformed CSV: {e}"))),
+            Some(Ok(h)) => h,
+        };
+        let names: Vec<&str> = header.iter().map(str::trim).collect();
+        let skip: Vec<bool> = names
+            .iter()
+            .map(|n| {
+                row != QueryRow::Only
+                    && TRAJECTORY_COLUMNS.contains(n)
+                    && layout.column_index(n).is_none()
+            })
+            .collect();
+        let mut chosen: Option<csv::StringRecord> = None;
+        let mut rows = 0u64;
+        for record in records {
+            let record = record.map_err(|e| {
+                let line = e.position().map_or(rows + 2, |p| p.line());
+                fail(line, format!("malformed CSV: {e}"))
+            })?;
+            rows += 1;
+            let line = line_of(&record, rows + 1);
+            if record.len() != names.len() {
+                return Err(fail(
+                    line,
+                    format!("{} fields, the header has {}", record.len(), names.len()),
+                ));
+            }
+            match row {
+                QueryRow::Only if rows > 1 => {
+                    return Err(fail(
+                        line,
+                        "a query is one row and this is another (give a row to choose \
+                         the first or the last)"
+                            .to_owned(),
+                    ));
+                }
+                QueryRow::First if chosen.is_some() => {}
+                _ => chosen = Some(record),
+            }
+        }
+        let Some(record) = chosen else {
+            return Err(fail(2, "no data row after the header".to_owned()));
+        };
+        let line = line_of(&record, 2);
+        let mut pairs = Vec::with_capacity(names.len());
+        for ((name, field), skipped) in names.iter().zip(record.iter()).zip(&skip) {
+            if *skipped {
+                continue;
+            }
+            let field = field.trim();
+            let value: f64 = field.parse().map_err(|_| {
+                fail(
+                    line,
+                    format!(
+                        "column `{name}`: `{}` is not a number",
+                        field.chars().take(40).collect::<String>()
+                    ),
+                )
+            })?;
+            pairs.push((*name, value));
+        }
+        Query::pairs(layout, pairs).map_err(|e| fail(line, e.to_string()))
     }
 
     fn from_indexed(

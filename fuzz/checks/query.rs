@@ -1,0 +1,82 @@
+//! Queries never panic: any text as `name=value,…` or as a query CSV file (each row
+//! choice) is a typed error or a query whose values are finite; an accepted query is
+//! matched, completed and planned to on a small trained map without a panic, and every
+//! number it reports is finite.
+//!
+//! Shared by the fuzz target `fuzz/fuzz_targets/query.rs` and the corpus replay
+//! `crates/stragen-plan/tests/fuzz_corpus.rs`, through `fuzz/checks/mod.rs`.
+
+use std::path::Path;
+use std::sync::OnceLock;
+use stragen_groups::{GroupId, Layout};
+use stragen_map::{Map, MapParams, TrainingSet, train};
+use stragen_plan::{Criterion, Method, PlanError, Planner, Query, QueryRow, complete, match_query};
+
+fn map() -> &'static Map {
+    static MAP: OnceLock<Map> = OnceLock::new();
+    MAP.get_or_init(|| {
+        let layout = Layout::from_json(super::LAYOUT).expect("valid layout");
+        let rows: Vec<f64> = (0..300)
+            .flat_map(|i| {
+                let s = f64::from(i) / 50.0;
+                [s.cos(), s.sin(), s]
+            })
+            .collect();
+        let data = TrainingSet::new(layout.clone(), rows).expect("valid data");
+        let params = MapParams::default()
+            .with_p(0.05)
+            .check(&layout)
+            .expect("valid parameters");
+        train(&data, &params).expect("trains")
+    })
+}
+
+fn exercise(map: &Map, query: &Query) {
+    assert!(query.values().iter().all(|v| v.is_finite()));
+    match match_query(map, query) {
+        Ok(m) => {
+            assert!(m.distance.is_finite() && m.node.index() < map.node_count());
+            let c = complete(map, query).expect("a matched query completes");
+            assert_eq!(c.matched, m);
+            assert!(c.values.iter().all(|v| v.is_finite()));
+        }
+        Err(PlanError::QueryOutOfRange) => return,
+        Err(e) => panic!("a parsed query fails to match: {e}"),
+    }
+    let planner = Planner::new(map).expect("a trained map plans");
+    let target = Query::parse_pairs(map.layout(), "x=1,y=0").expect("valid query");
+    let optimal = Method::Optimal(Criterion::group(map.layout(), GroupId(0)).expect("criterion"));
+    for method in [Method::default(), optimal] {
+        match planner.plan(query, &target, &method) {
+            Ok(t) => {
+                assert_eq!(t.rows.len(), t.path.nodes.len());
+                assert!(t.start_distance.is_finite());
+                assert!(t.rows.iter().flatten().all(|v| v.is_finite()));
+            }
+            Err(PlanError::NoRoute { .. }) => {}
+            Err(e) => panic!("a matched query fails to plan: {e}"),
+        }
+    }
+}
+
+pub(crate) fn check(data: &[u8]) -> bool {
+    let Ok(text) = std::str::from_utf8(data) else {
+        return false;
+    };
+    let map = map();
+    let mut accepted = false;
+    if let Ok(q) = Query::parse_pairs(map.layout(), text) {
+        exercise(map, &q);
+        accepted = true;
+    }
+    for row in [QueryRow::Only, QueryRow::First, QueryRow::Last] {
+        match Query::from_csv(map.layout(), text, Path::new("fuzz.csv"), row) {
+            Ok(q) => {
+                exercise(map, &q);
+                accepted = true;
+            }
+            Err(e) => assert!(e.to_string().starts_with("fuzz.csv, line "), "{e}"),
+        }
+    }
+    accepted
+}
