@@ -11,7 +11,7 @@ pub(crate) fn check(data: &[u8]) -> bool {
     let layout = Layout::from_json(super::LAYOUT).expect("valid layout");
     match read_csv_from(data, Path::new("fuzz.csv"), &layout, 1) {
         Ok(table) => {
-            assert!(table.len() >= 1);
+            assert!(!table.is_empty());
             assert_eq!(table.values().len(), table.len() * layout.dim());
             assert!(table.values().iter().all(|v| v.is_finite()));
             true
