@@ -11,6 +11,8 @@
 //!   [`Map::learn`] — one training step on a sample, for online learning.
 //! * [`Map`] — nodes ([`NodeId`]), edges, statistics; [`Map::save`] / [`Map::load`]
 //!   write and read map files.
+//! * [`Known`] ([`Map::known`]) — whether a state or a straight segment is known to the
+//!   map: training on it would insert no node (spec section 13).
 //!
 //! Everything random comes from one seeded generator: the same data, parameters and
 //! seed give the same map, bit for bit.
@@ -38,6 +40,7 @@ mod babbling;
 mod error;
 mod file;
 mod graph;
+mod known;
 mod map;
 mod params;
 mod prune;
@@ -52,6 +55,7 @@ pub use babbling::MotorBabbling;
 pub use error::{Corruption, Inconsistency, MapError, MapFileError};
 pub use file::{FORMAT_VERSION, MAGIC, MAX_PAYLOAD};
 pub use graph::NodeId;
+pub use known::Known;
 pub use map::Map;
 pub use params::{MAX_NOISE, MapParams, ParamError, Params, Schedule};
 pub use prune::{

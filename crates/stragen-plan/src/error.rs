@@ -104,6 +104,23 @@ pub enum PlanError {
     /// A query file that cannot be read within its limit.
     #[error(transparent)]
     Read(#[from] stragen_groups::fsio::ReadError),
+    /// A query matched beyond the map's threshold distance, with strict planning.
+    #[error(
+        "the {which} query is {distance:.6} from its nearest node {node} (normalized), beyond the map's threshold {threshold:.6}: the map knows no state near it"
+    )]
+    FarQuery {
+        /// `start` or `target`.
+        which: &'static str,
+        /// The node matched.
+        node: NodeId,
+        /// Its distance, normalized units.
+        distance: f64,
+        /// The threshold, normalized units.
+        threshold: f64,
+    },
+    /// A roadmap that cannot be built or used as asked.
+    #[error("roadmap: {0}")]
+    InvalidRoadmap(String),
     /// A query gives no value at all.
     #[error("the query gives no column")]
     EmptyQuery,

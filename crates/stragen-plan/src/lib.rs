@@ -6,6 +6,12 @@
 //!   as the fallback), so paths of any length work, exactly as the recurrence computes.
 //! * [`optimal_path`] — beyond the paper: the exact minimum-cost path where an edge
 //!   costs a [`Criterion`] (a group's distance, or a weighted sum).
+//! * [`Roadmap`], [`roadmap_path`] — beyond the paper (spec section 13): the nodes
+//!   joined to their k nearest neighbours on η where the straight segment is known to
+//!   the map, and the criterion-optimal path on that graph.
+//! * [`shortcut`] — any path's sub-paths replaced by known straight segments; with
+//!   [`PlanOptions::shortcut`] a trajectory's rows are nodes and segment samples, all
+//!   known to the map.
 //! * [`Query`], [`match_query`], [`complete`] — full or partial start and target
 //!   vectors in physical units, matched on the columns they give; pattern completion.
 //! * [`Planner`] — queries to [`Trajectory`]s (rows in physical units, hops, costs under
@@ -40,6 +46,8 @@ mod optimal;
 mod path;
 mod planner;
 mod query;
+mod roadmap;
+mod shortcut;
 mod trajectory;
 
 pub use criterion::Criterion;
@@ -47,18 +55,20 @@ pub use diffusion::{DiffusionOptions, diffusion_path};
 pub use error::PlanError;
 pub use optimal::optimal_path;
 pub use path::{Details, GroupCost, Path};
-pub use planner::{Method, Planner};
+pub use planner::{Method, PlanOptions, Planner, RoadmapOptions};
 pub use query::{
     Completion, MAX_QUERY_BYTES, MAX_TRAJECTORY_QUERY_BYTES, Match, Query, QueryRow,
     TRAJECTORY_COLUMNS, complete, match_query,
 };
+pub use roadmap::{DEFAULT_K, MAX_K, Roadmap, roadmap_path};
+pub use shortcut::{is_known_path, shortcut};
 pub use trajectory::Trajectory;
 
 // The common path in one crate: layouts, training, pruning and validation re-exported.
 pub use stragen_groups::{GroupId, Layout, LayoutBuilder, LayoutError};
 pub use stragen_map::{
-    Map, MapError, MapParams, NodeId, ParamError, Params, PruneOptions, PruneReport, TrainingSet,
-    Validation, prune, train, validate,
+    Known, Map, MapError, MapParams, NodeId, ParamError, Params, PruneOptions, PruneReport,
+    TrainingSet, Validation, prune, train, validate,
 };
 
 /// The README's examples, compiled and run as doctests.

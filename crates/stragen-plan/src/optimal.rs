@@ -73,8 +73,8 @@ pub fn optimal_path(
 
 /// The optimal path between two nodes known to be connected.
 pub(crate) fn found(map: &Map, start: NodeId, target: NodeId, criterion: &Criterion) -> Path {
-    let (nodes, cost) =
-        dijkstra(map, start, target, criterion).expect("start and target are connected");
+    let (nodes, cost) = dijkstra(map, start, target, criterion, |n| map.neighbor_indices(n))
+        .expect("start and target are connected");
     Path::new(
         map,
         nodes,
@@ -85,12 +85,15 @@ pub(crate) fn found(map: &Map, start: NodeId, target: NodeId, criterion: &Criter
     )
 }
 
-/// Dijkstra proper; `None` if the target is unreachable.
-pub(crate) fn dijkstra(
+/// Dijkstra proper over the adjacency `neighbors` (the map's own, or a roadmap's), an
+/// edge costing the criterion between its nodes' vectors; `None` if the target is
+/// unreachable.
+pub(crate) fn dijkstra<'a>(
     map: &Map,
     start: NodeId,
     target: NodeId,
     criterion: &Criterion,
+    neighbors: impl Fn(NodeId) -> &'a [u32],
 ) -> Option<(Vec<NodeId>, f64)> {
     let n = map.node_count();
     let mut dist = vec![f64::INFINITY; n];
@@ -108,7 +111,7 @@ pub(crate) fn dijkstra(
         if cost > dist[node as usize] {
             continue;
         }
-        for &m in map.neighbor_indices(NodeId(node)) {
+        for &m in neighbors(NodeId(node)) {
             let c = cost + criterion.edge_cost(map, NodeId(node), NodeId(m));
             if c < dist[m as usize] {
                 dist[m as usize] = c;

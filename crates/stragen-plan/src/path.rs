@@ -34,6 +34,15 @@ pub enum Details {
         /// The path's cost under it.
         cost: f64,
     },
+    /// The criterion-optimal path on a roadmap of known segments (spec section 13).
+    Roadmap {
+        /// The criterion's name.
+        criterion: String,
+        /// The path's cost under it.
+        cost: f64,
+        /// Nearest neighbours each node was offered to.
+        k: usize,
+    },
 }
 
 /// A path on a map, as every planner returns it.
@@ -45,6 +54,12 @@ pub struct Path {
     pub nodes: Vec<NodeId>,
     /// Hops = nodes − 1.
     pub hops: usize,
+    /// Per hop: `true` where the hop is a straight segment known to the map (a roadmap
+    /// edge or a shortcut), which a trajectory samples; `false` for an edge of the map,
+    /// whose ends are its rows.
+    pub straight: Vec<bool>,
+    /// Whether the path was shortcut ([`crate::shortcut`]).
+    pub shortcut: bool,
     /// The cost under every group's distance, in the layout's group order.
     pub costs: Vec<GroupCost>,
     /// What the planner did.
@@ -52,8 +67,21 @@ pub struct Path {
 }
 
 impl Path {
-    /// The path `nodes` of `map`, its costs computed.
+    /// The path `nodes` of `map` along map edges, its costs computed.
     pub(crate) fn new(map: &Map, nodes: Vec<NodeId>, details: Details) -> Path {
+        let straight = vec![false; nodes.len().saturating_sub(1)];
+        Path::with_segments(map, nodes, straight, details)
+    }
+
+    /// The path `nodes` of `map` whose hop h is a straight known segment where
+    /// `straight[h]`, its costs computed.
+    pub(crate) fn with_segments(
+        map: &Map,
+        nodes: Vec<NodeId>,
+        straight: Vec<bool>,
+        details: Details,
+    ) -> Path {
+        debug_assert_eq!(straight.len(), nodes.len().saturating_sub(1));
         let layout = map.layout();
         let mut a = vec![0.0; layout.dim()];
         let mut b = vec![0.0; layout.dim()];
@@ -79,11 +107,14 @@ impl Path {
         let planner = match &details {
             Details::Diffusion { .. } => "diffusion".to_owned(),
             Details::Optimal { criterion, .. } => format!("optimal ({criterion})"),
+            Details::Roadmap { criterion, k, .. } => format!("roadmap ({criterion}, k = {k})"),
         };
         Path {
             planner,
             hops: nodes.len().saturating_sub(1),
             nodes,
+            straight,
+            shortcut: false,
             costs,
             details,
         }

@@ -302,6 +302,18 @@ pub struct Match {
     pub node: NodeId,
     /// Euclidean distance on the query's columns, normalized units.
     pub distance: f64,
+    /// The map's threshold distance on the query's columns: P·√(columns given), the
+    /// training's insertion rule (spec section 3) applied to them. A query farther
+    /// than this from its node [`is_far`](Match::is_far): no state the map learned
+    /// is that close.
+    pub threshold: f64,
+}
+
+impl Match {
+    /// Whether the query matched beyond the map's threshold distance.
+    pub fn is_far(&self) -> bool {
+        self.distance > self.threshold
+    }
 }
 
 /// The best-matching node of a query, on the columns it gives.
@@ -329,6 +341,7 @@ pub fn match_query(map: &Map, query: &Query) -> Result<Match, PlanError> {
     Ok(Match {
         node: NodeId(best.first),
         distance: best.first_sq.sqrt(),
+        threshold: map.params().given().p * (query.columns.len() as f64).sqrt(),
     })
 }
 

@@ -6,7 +6,7 @@ use std::io::Write;
 
 use stragen_groups::GroupId;
 use stragen_groups::fsio::write_atomic;
-use stragen_map::Map;
+use stragen_map::{Known, Map, NodeId};
 
 /// A planned trajectory: a [`Path`] with its rows in physical units.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -18,37 +18,64 @@ pub struct Trajectory {
     pub columns: Vec<String>,
     /// Column units.
     pub units: Vec<String>,
-    /// One row per node, physical units.
+    /// The rows, physical units: one per node, and on a straight hop
+    /// ([`Path::straight`]) its sample points between the nodes, at most half the map's
+    /// smallest threshold distance apart on ζ.
     pub rows: Vec<Vec<f64>>,
+    /// The node of each row; `None` for a segment's sample point.
+    pub row_nodes: Vec<Option<NodeId>>,
     /// Distance of the start query to its node, normalized units, on its columns.
     pub start_distance: f64,
     /// Distance of the target query to its node.
     pub target_distance: f64,
     /// Time of each row (s), after [`Trajectory::time_by_max_speed`].
     pub times: Option<Vec<f64>>,
+    /// What a user should know about the plan: a query that matched far from every
+    /// node (see [`Match::is_far`](crate::Match::is_far)).
+    pub warnings: Vec<String>,
 }
 
 impl Trajectory {
     /// The rows of `path` on `map`.
     pub fn new(map: &Map, path: Path) -> Trajectory {
         let layout = map.layout();
-        let rows: Vec<Vec<f64>> = path
-            .nodes
-            .iter()
-            .map(|&n| {
+        let node_row = |n: NodeId| {
+            let mut row = vec![0.0; layout.dim()];
+            map.weight_physical(n, &mut row);
+            row
+        };
+        let mut rows = Vec::with_capacity(path.nodes.len());
+        let mut row_nodes = Vec::with_capacity(path.nodes.len());
+        let known = path.straight.contains(&true).then(|| map.known());
+        let mut sample = vec![0.0; layout.dim()];
+        for (h, &n) in path.nodes.iter().enumerate() {
+            rows.push(node_row(n));
+            row_nodes.push(Some(n));
+            let (Some(known), Some(&next), Some(true)) =
+                (&known, path.nodes.get(h + 1), path.straight.get(h).copied())
+            else {
+                continue;
+            };
+            let (a, b) = (map.weight(n), map.weight(next));
+            let steps = known.steps(a, b);
+            for i in 1..steps {
+                Known::sample_into(a, b, i, steps, &mut sample);
                 let mut row = vec![0.0; layout.dim()];
-                map.weight_physical(n, &mut row);
-                row
-            })
-            .collect();
+                map.normalization().denormalize_row(&sample, &mut row);
+                rows.push(row);
+                row_nodes.push(None);
+            }
+        }
         Trajectory {
             path,
             columns: layout.columns().iter().map(|c| c.name.clone()).collect(),
             units: layout.columns().iter().map(|c| c.unit.clone()).collect(),
             rows,
+            row_nodes,
             start_distance: 0.0,
             target_distance: 0.0,
             times: None,
+            warnings: Vec::new(),
         }
     }
 
@@ -90,7 +117,8 @@ impl Trajectory {
         Ok(())
     }
 
-    /// Writes the rows as CSV: `step,node[,time_s],<columns>`.
+    /// Writes the rows as CSV: `step,node[,time_s],<columns>` (`node` empty for a
+    /// segment's sample point).
     pub fn write_csv(&self, path: impl AsRef<std::path::Path>) -> Result<(), PlanError> {
         let path = path.as_ref();
         write_atomic(path, |w| {
@@ -102,8 +130,9 @@ impl Trajectory {
             }
             header.extend(self.columns.iter().cloned());
             out.write_record(&header).map_err(io)?;
-            for (k, (node, row)) in self.path.nodes.iter().zip(&self.rows).enumerate() {
-                let mut record = vec![k.to_string(), node.0.to_string()];
+            for (k, (node, row)) in self.row_nodes.iter().zip(&self.rows).enumerate() {
+                let node = node.map_or(String::new(), |n| n.0.to_string());
+                let mut record = vec![k.to_string(), node];
                 if let Some(times) = &self.times {
                     record.push(times[k].to_string());
                 }

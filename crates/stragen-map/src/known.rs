@@ -1,0 +1,267 @@
+//! The states a map knows (spec section 13): a state is known when training on it
+//! would insert no node — on every subgroup k of ζ its distance to its best-matching
+//! node (found on η, as training finds it) is at most the threshold distance P·√D_ζk,
+//! i.e. its activity is at least ā_k. A straight segment is known when its points,
+//! sampled at most half the smallest threshold distance apart on ζ, all are.
+//!
+//! Everything here is in normalized units and uses the map's own best-matching search
+//! and the training's own insertion test, so "known" means exactly "training would not
+//! grow here".
+
+use crate::activity::ActivityThresholds;
+use crate::store::Search;
+use crate::{Map, MapError, NodeId};
+use std::ops::Range;
+
+/// The known-state test of one map, with its buffers: cheap to make, one per thread.
+///
+/// # Example
+/// ```
+/// # use stragen_groups::Layout;
+/// # use stragen_map::{MapParams, TrainingSet, train};
+/// # let layout = Layout::from_json(r#"{"groups": [{"name": "p", "subgroups": [
+/// #   {"name": "a", "columns": [{"name": "x", "unit": "m"}, {"name": "y", "unit": "m"}]}]}]}"#).unwrap();
+/// // Samples on the segment y = 0 and on the segment x = 0 (an L).
+/// let rows: Vec<f64> = (0..400)
+///     .flat_map(|i| {
+///         let s = f64::from(i % 200) / 199.0;
+///         if i < 200 { [s, 0.0] } else { [0.0, s] }
+///     })
+///     .collect();
+/// let data = TrainingSet::new(layout.clone(), rows).unwrap();
+/// let map = train(&data, &MapParams::default().with_p(0.02).check(&layout).unwrap()).unwrap();
+/// let mut known = map.known();
+/// assert!(known.state(&[0.5, 0.0]).unwrap());
+/// assert!(!known.state(&[0.5, 0.5]).unwrap());
+/// // Along the L's arms, not across its corner.
+/// assert!(known.segment(&[0.0, 0.0], &[1.0, 0.0]).unwrap());
+/// assert!(!known.segment(&[1.0, 0.0], &[0.0, 1.0]).unwrap());
+/// ```
+#[derive(Clone, Debug)]
+pub struct Known<'m> {
+    map: &'m Map,
+    activity: ActivityThresholds,
+    eta: Range<usize>,
+    /// ζ's subgroups' column ranges (to measure a segment's length on each).
+    zeta_subgroups: Vec<Range<usize>>,
+    /// Half the smallest threshold distance: the sampling step along a segment.
+    step: f64,
+    point: Vec<f64>,
+    a: Vec<f64>,
+    b: Vec<f64>,
+}
+
+impl Map {
+    /// The known-state test of this map (see [`Known`]).
+    ///
+    /// # Panics
+    /// Never for a map trained or loaded by this crate (its ζ and P were checked).
+    pub fn known(&self) -> Known<'_> {
+        let given = self.params.given();
+        let activity = ActivityThresholds::new(&self.layout, given.zeta, given.p)
+            .expect("ζ and P were checked against the layout");
+        let zeta_subgroups: Vec<Range<usize>> = self
+            .layout
+            .group(given.zeta)
+            .subgroups()
+            .iter()
+            .map(|s| s.range())
+            .collect();
+        let step = self
+            .threshold_distances()
+            .into_iter()
+            .fold(f64::INFINITY, f64::min)
+            / 2.0;
+        let dim = self.layout.dim();
+        Known {
+            map: self,
+            activity,
+            eta: self.store.eta_range(),
+            zeta_subgroups,
+            step,
+            point: vec![0.0; dim],
+            a: vec![0.0; dim],
+            b: vec![0.0; dim],
+        }
+    }
+
+    /// The threshold distance P·√D_ζk of each subgroup k of ζ, normalized units: a
+    /// state farther than this from its best-matching node on some subgroup would get
+    /// a node of its own in training.
+    pub fn threshold_distances(&self) -> Vec<f64> {
+        let given = self.params.given();
+        self.layout
+            .group(given.zeta)
+            .subgroups()
+            .iter()
+            .map(|s| given.p * (s.dim() as f64).sqrt())
+            .collect()
+    }
+}
+
+impl<'m> Known<'m> {
+    /// The map.
+    pub fn map(&self) -> &'m Map {
+        self.map
+    }
+
+    /// The sampling step along a segment: half the smallest threshold distance on ζ,
+    /// normalized units.
+    pub fn step(&self) -> f64 {
+        self.step
+    }
+
+    /// Whether a whole normalized vector (`D` values) is known to the map.
+    ///
+    /// # Complexity
+    /// One best-matching search on η (the map's index or scan) and one activity test.
+    ///
+    /// # Panics
+    /// If `x` is not `D` long or the map has fewer than two nodes.
+    pub fn normalized(&self, x: &[f64]) -> bool {
+        assert_eq!(x.len(), self.map.layout.dim(), "a whole normalized vector");
+        let best = self.map.store.best_two(&x[self.eta.clone()], Search::Auto);
+        if !best.first_sq.is_finite() {
+            return false;
+        }
+        let w = self.map.weight(NodeId(best.first));
+        !self.activity.needs_new_node(x, w)
+    }
+
+    /// Whether a state in physical units (`D` values) is known to the map.
+    ///
+    /// # Errors
+    /// [`MapError::DimensionMismatch`] for a vector of the wrong length,
+    /// [`MapError::SampleNotFinite`] for a NaN or an infinity, [`MapError::TooFewNodes`]
+    /// below two nodes.
+    pub fn state(&mut self, state: &[f64]) -> Result<bool, MapError> {
+        self.check(state)?;
+        let mut point = std::mem::take(&mut self.point);
+        self.map.normalization.normalize_row(state, &mut point);
+        let known = point.iter().all(|v| v.is_finite()) && self.normalized(&point);
+        self.point = point;
+        Ok(known)
+    }
+
+    /// Whether the straight segment between two states in physical units is known.
+    ///
+    /// # Errors
+    /// As [`Known::state`], for either end.
+    pub fn segment(&mut self, from: &[f64], to: &[f64]) -> Result<bool, MapError> {
+        self.check(from)?;
+        self.check(to)?;
+        let (mut a, mut b) = (std::mem::take(&mut self.a), std::mem::take(&mut self.b));
+        self.map.normalization.normalize_row(from, &mut a);
+        self.map.normalization.normalize_row(to, &mut b);
+        let known = a.iter().chain(&b).all(|v| v.is_finite()) && self.segment_normalized(&a, &b);
+        (self.a, self.b) = (a, b);
+        Ok(known)
+    }
+
+    /// How many equal steps the segment `a`–`b` (normalized) is cut into so that no
+    /// step is longer than [`Known::step`] on any subgroup of ζ (at least 1).
+    pub fn steps(&self, a: &[f64], b: &[f64]) -> usize {
+        let longest = self
+            .zeta_subgroups
+            .iter()
+            .map(|r| stragen_groups::distance(&a[r.clone()], &b[r.clone()]))
+            .fold(0.0, f64::max);
+        // Bounded: a segment across the unit hypercube needs about 2·√D/step steps.
+        ((longest / self.step).ceil() as usize).clamp(1, 1 << 24)
+    }
+
+    /// The point `i/steps` of the way from `a` to `b` (normalized), into `out`; `i = 0`
+    /// and `i = steps` give `a` and `b` exactly.
+    pub fn sample_into(a: &[f64], b: &[f64], i: usize, steps: usize, out: &mut [f64]) {
+        if i == steps {
+            out.copy_from_slice(b);
+            return;
+        }
+        let t = i as f64 / steps as f64;
+        for ((o, &x), &y) in out.iter_mut().zip(a).zip(b) {
+            *o = x + t * (y - x);
+        }
+    }
+
+    /// Whether the straight segment between two normalized vectors is known: its
+    /// [`Known::steps`] + 1 sample points all are. The points are tested middle first
+    /// (bisection order), so a segment that leaves the map fails after few searches;
+    /// the answer does not depend on the order.
+    ///
+    /// # Complexity
+    /// Up to `steps + 1` best-matching searches.
+    pub fn segment_normalized(&mut self, a: &[f64], b: &[f64]) -> bool {
+        let steps = self.steps(a, b);
+        let mut point = std::mem::take(&mut self.point);
+        let known = bisection_order(steps).all(|i| {
+            Known::sample_into(a, b, i, steps, &mut point);
+            self.normalized(&point)
+        });
+        self.point = point;
+        known
+    }
+
+    fn check(&self, state: &[f64]) -> Result<(), MapError> {
+        self.map.require_nodes(2)?;
+        if state.len() != self.map.layout.dim() {
+            return Err(MapError::DimensionMismatch {
+                what: "a state",
+                expected: self.map.layout.dim(),
+                got: state.len(),
+            });
+        }
+        if let Some(column) = state.iter().position(|v| !v.is_finite()) {
+            return Err(MapError::SampleNotFinite { column });
+        }
+        Ok(())
+    }
+}
+
+/// 0..=steps, each once, in bisection order: the ends, then the middle, then the
+/// middles of the halves, and so on (a van der Corput sequence over the index range).
+fn bisection_order(steps: usize) -> impl Iterator<Item = usize> {
+    let mut levels = 1usize;
+    while levels < steps {
+        levels *= 2;
+    }
+    let ends = [0, steps].into_iter().take(if steps == 0 { 1 } else { 2 });
+    // Index i of the level grid (0..levels) maps to round(i·steps/levels); each index of
+    // 0..=steps is visited the first time it comes up.
+    let mut seen = vec![false; steps + 1];
+    seen[0] = true;
+    seen[steps] = true;
+    let mut stride = levels;
+    let inner = std::iter::from_fn(move || {
+        while stride > 1 {
+            stride /= 2;
+            let found: Vec<usize> = (stride..levels)
+                .step_by(2 * stride)
+                .map(|i| i * steps / levels)
+                .filter(|&k| !std::mem::replace(&mut seen[k], true))
+                .collect();
+            if !found.is_empty() {
+                return Some(found);
+            }
+        }
+        None
+    })
+    .flatten();
+    ends.chain(inner)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bisection_order_visits_every_index_once() {
+        for steps in 0..70 {
+            let mut seen: Vec<usize> = bisection_order(steps).collect();
+            if steps > 1 {
+                assert_eq!(seen[2], steps / 2, "{steps}: middle after the ends");
+            }
+            seen.sort_unstable();
+            assert_eq!(seen, (0..=steps).collect::<Vec<_>>(), "{steps}");
+        }
+    }
+}

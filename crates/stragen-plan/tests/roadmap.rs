@@ -1,0 +1,252 @@
+//! Roadmap planning and shortcutting (spec section 13) on babbled walks over regions
+//! whose geodesics are known in closed form: a disc, an annulus and an L.
+//!
+//! The data is what a user babbling a real robot records: one long smooth random walk
+//! (a heading that drifts, steps that would leave the region turned back). The map is
+//! trained and pruned as the paper does; the roadmap with shortcutting must then find a
+//! path within 1.1× of the geodesic whose every row is known to the map, and on the L it
+//! must not cut the corner.
+
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::f64::consts::PI;
+use stragen_groups::{GroupId, Layout};
+use stragen_map::{Map, MapParams, PruneOptions, TrainingSet, prune, train};
+use stragen_plan::{
+    Criterion, DEFAULT_K, Method, PlanOptions, Planner, Query, Trajectory, is_known_path, shortcut,
+};
+
+fn layout() -> Layout {
+    Layout::from_json(
+        r#"{"groups": [{"name": "pos", "subgroups": [{"name": "xy", "columns": [
+        {"name": "x", "unit": "m"}, {"name": "y", "unit": "m"}]}]}]}"#,
+    )
+    .unwrap()
+}
+
+/// A smooth random walk of `n` points inside `inside`, starting at `start`.
+fn walk(n: usize, start: [f64; 2], seed: u64, inside: impl Fn(f64, f64) -> bool) -> Vec<f64> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let (mut x, mut y) = (start[0], start[1]);
+    let mut heading: f64 = rng.random_range(0.0..2.0 * PI);
+    let step = 0.01;
+    let mut rows = Vec::with_capacity(2 * n);
+    while rows.len() < 2 * n {
+        heading += rng.random_range(-0.35..0.35);
+        let (nx, ny) = (x + step * heading.cos(), y + step * heading.sin());
+        if inside(nx, ny) {
+            (x, y) = (nx, ny);
+            rows.extend([x, y]);
+        } else {
+            heading += rng.random_range(PI / 2.0..3.0 * PI / 2.0);
+        }
+    }
+    rows
+}
+
+/// The map of a walk: trained and pruned as in the paper (P = 2 %).
+fn map_of(rows: Vec<f64>) -> Map {
+    let layout = layout();
+    let data = TrainingSet::new(layout.clone(), rows).unwrap();
+    let params = MapParams::default()
+        .with_p(0.02)
+        .with_seed(3)
+        .check(&layout)
+        .unwrap();
+    let mut map = train(&data, &params).unwrap();
+    prune(&mut map, &data, PruneOptions::default()).unwrap();
+    map
+}
+
+fn plan(map: &Map, from: [f64; 2], to: [f64; 2], method: &Method, short: bool) -> Trajectory {
+    let layout = map.layout();
+    let q = |p: [f64; 2]| Query::group(layout, "pos", &p).unwrap();
+    let options = PlanOptions {
+        shortcut: short,
+        strict: true,
+    };
+    Planner::new(map)
+        .unwrap()
+        .plan_with(&q(from), &q(to), method, options)
+        .unwrap()
+}
+
+fn roadmap(map: &Map) -> Method {
+    Method::roadmap(
+        Criterion::group(map.layout(), GroupId(0)).unwrap(),
+        DEFAULT_K,
+    )
+}
+
+fn length(t: &Trajectory) -> f64 {
+    t.rows
+        .windows(2)
+        .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
+        .sum()
+}
+
+fn ends(t: &Trajectory) -> ([f64; 2], [f64; 2]) {
+    let (a, b) = (&t.rows[0], &t.rows[t.rows.len() - 1]);
+    ([a[0], a[1]], [b[0], b[1]])
+}
+
+/// Every row of the trajectory is known to the map, and the path keeps its promise.
+fn assert_known(map: &Map, t: &Trajectory) {
+    let mut known = map.known();
+    for (k, row) in t.rows.iter().enumerate() {
+        assert!(known.state(row).unwrap(), "row {k} {row:?} is not known");
+    }
+    assert!(is_known_path(map, &t.path));
+}
+
+/// The largest step between rows, physical units.
+fn largest_step(t: &Trajectory) -> f64 {
+    t.rows
+        .windows(2)
+        .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn on_a_disc_the_path_is_nearly_straight_and_known() {
+    let map = map_of(walk(30_000, [0.0, 0.0], 1, |x, y| x.hypot(y) <= 1.0));
+    let t = plan(&map, [-0.7, -0.3], [0.6, 0.5], &roadmap(&map), true);
+    let (a, b) = ends(&t);
+    let geodesic = (b[0] - a[0]).hypot(b[1] - a[1]);
+    let ratio = length(&t) / geodesic;
+    assert!(ratio <= 1.1, "disc: {ratio:.4} × the geodesic");
+    assert_known(&map, &t);
+    // Rows are at most half the threshold distance apart (normalized: the disc's
+    // bounding box is 2 m wide, so physical = 2 × normalized).
+    let threshold = map.threshold_distances()[0];
+    assert!(largest_step(&t) <= 2.0 * threshold / 2.0 + 1e-12);
+    // The paper's diffusion on the same pruned map replays the walk's edges.
+    let diffusion = plan(&map, [-0.7, -0.3], [0.6, 0.5], &Method::diffusion(), false);
+    assert!(length(&diffusion) > length(&t));
+}
+
+/// The annulus geodesic between two points: straight when the segment misses the inner
+/// circle, else tangent, arc, tangent.
+fn annulus_geodesic(a: [f64; 2], b: [f64; 2], r: f64) -> f64 {
+    let (ra, rb) = (a[0].hypot(a[1]), b[0].hypot(b[1]));
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let len2 = dx * dx + dy * dy;
+    let t = (-(a[0] * dx + a[1] * dy) / len2).clamp(0.0, 1.0);
+    let closest = (a[0] + t * dx).hypot(a[1] + t * dy);
+    if closest >= r {
+        return len2.sqrt();
+    }
+    let theta = ((a[0] * b[0] + a[1] * b[1]) / (ra * rb))
+        .clamp(-1.0, 1.0)
+        .acos();
+    (ra * ra - r * r).sqrt()
+        + (rb * rb - r * r).sqrt()
+        + r * (theta - (r / ra).acos() - (r / rb).acos())
+}
+
+#[test]
+fn around_an_annulus_the_path_follows_the_geodesic_and_stays_known() {
+    let inner = 0.4;
+    let map = map_of(walk(40_000, [0.7, 0.0], 2, |x, y| {
+        let r = x.hypot(y);
+        (inner..=1.0).contains(&r)
+    }));
+    let t = plan(&map, [-0.7, 0.05], [0.7, -0.05], &roadmap(&map), true);
+    let (a, b) = ends(&t);
+    let geodesic = annulus_geodesic(a, b, inner);
+    let ratio = length(&t) / geodesic;
+    assert!(
+        ratio <= 1.1,
+        "annulus: {ratio:.4} × the geodesic {geodesic:.4}"
+    );
+    assert_known(&map, &t);
+    // No row inside the hole.
+    for row in &t.rows {
+        assert!(row[0].hypot(row[1]) > inner - 0.03, "{row:?} in the hole");
+    }
+}
+
+#[test]
+fn on_an_l_the_path_does_not_cut_the_corner() {
+    let arm = 0.4;
+    let inside = |x: f64, y: f64| {
+        (0.0..=1.0).contains(&x) && (0.0..=1.0).contains(&y) && (x <= arm || y <= arm)
+    };
+    let map = map_of(walk(40_000, [0.2, 0.2], 3, inside));
+    let (from, to) = ([0.9, 0.2], [0.2, 0.9]);
+    let t = plan(&map, from, to, &roadmap(&map), true);
+    assert_known(&map, &t);
+    // No row in the missing square, beyond the map's reach from its edges.
+    for row in &t.rows {
+        assert!(
+            row[0] <= arm + 0.05 || row[1] <= arm + 0.05,
+            "{row:?} cuts the corner"
+        );
+    }
+    // The straight line is not known; the geodesic goes by the corner (arm, arm).
+    let mut known = map.known();
+    assert!(!known.segment(&from, &to).unwrap());
+    let (a, b) = ends(&t);
+    let geodesic = (a[0] - arm).hypot(a[1] - arm) + (b[0] - arm).hypot(b[1] - arm);
+    let ratio = length(&t) / geodesic;
+    assert!(ratio <= 1.1, "L: {ratio:.4} × the geodesic");
+}
+
+#[test]
+fn shortcutting_any_planner_keeps_its_ends_and_only_shortens() {
+    let map = map_of(walk(20_000, [0.0, 0.0], 4, |x, y| x.hypot(y) <= 1.0));
+    let criterion = Criterion::group(map.layout(), GroupId(0)).unwrap();
+    for method in [
+        Method::diffusion(),
+        Method::optimal(criterion.clone()),
+        Method::roadmap(criterion, 6),
+    ] {
+        let t = plan(&map, [-0.5, 0.5], [0.5, -0.6], &method, false);
+        let short = shortcut(&map, &t.path);
+        assert_eq!(short.nodes.first(), t.path.nodes.first());
+        assert_eq!(short.nodes.last(), t.path.nodes.last());
+        assert!(short.cost("pos").unwrap() <= t.path.cost("pos").unwrap() + 1e-12);
+        assert!(is_known_path(&map, &short));
+        // Deterministic, and a fixed point.
+        assert_eq!(shortcut(&map, &t.path), short);
+        let again = shortcut(&map, &short);
+        assert_eq!(again.nodes, short.nodes);
+    }
+}
+
+#[test]
+fn a_far_query_is_a_warning_or_with_strict_an_error() {
+    let map = map_of(walk(5_000, [0.0, 0.0], 5, |x, y| x.hypot(y) <= 1.0));
+    let layout = map.layout();
+    let planner = Planner::new(&map).unwrap();
+    // Beyond the disc, the unit square's corner holds no data.
+    let (far, near) = (
+        Query::group(layout, "pos", &[0.98, 0.98]).unwrap(),
+        Query::group(layout, "pos", &[0.0, 0.0]).unwrap(),
+    );
+    let t = planner.plan(&far, &near, &Method::diffusion()).unwrap();
+    assert_eq!(t.warnings.len(), 1, "{:?}", t.warnings);
+    assert!(t.warnings[0].contains("start query") && t.warnings[0].contains("threshold"));
+    let strict = PlanOptions {
+        shortcut: false,
+        strict: true,
+    };
+    let e = planner
+        .plan_with(&near, &far, &Method::diffusion(), strict)
+        .unwrap_err();
+    assert!(
+        matches!(
+            e,
+            stragen_plan::PlanError::FarQuery {
+                which: "target",
+                ..
+            }
+        ),
+        "{e}"
+    );
+    assert!(
+        planner
+            .plan_with(&near, &near, &Method::diffusion(), strict)
+            .is_ok()
+    );
+}
