@@ -3,10 +3,12 @@
 mod ci;
 mod fuzz;
 mod generate;
+mod geodesic;
 mod oracles;
 mod output;
 mod pipeline;
 mod release;
+mod roadmap;
 mod scale;
 mod venv;
 
@@ -19,6 +21,7 @@ Commands:
   pipeline   the paper's experiments end to end, into target/pipeline (--out DIR)
   generate   `stragen generate` in release, printing rows/s and peak memory (--help)
   fuzz       each fuzz target for --seconds N (cargo-fuzz, nightly)
+  roadmap    roadmap planning and shortcutting measured on a babbled Panda (--help)
   scale      the thousand-fold run: 10^6 samples, train, prune, plan (--help)
   oracles    urdf-model against Pinocchio (Python venv with pinned wheels in target/)
   ci         fmt check, clippy (warnings denied), all tests, the oracles, docs
@@ -33,6 +36,7 @@ fn main() -> Result<()> {
         Some("generate") => generate::run(&args[1..]),
         Some("fuzz") => fuzz::run(&args[1..]),
         Some("scale") => scale::run(&args[1..]),
+        Some("roadmap") => roadmap::run(&args[1..]),
         Some("oracles") => oracles::run(&args[1..]),
         Some("help" | "--help" | "-h") | None => {
             print!("{HELP}");

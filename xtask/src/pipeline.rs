@@ -10,7 +10,7 @@ mod hand;
 mod maps;
 mod plans;
 mod plots;
-mod robot;
+pub(crate) mod robot;
 
 use crate::ci::workspace_root;
 use crate::output::write_atomic;

@@ -21,7 +21,7 @@ cargo xtask scale [--samples L] [--p P] [--prune-draws I] [--queries Q] [--seed 
   --seed S          seed of the data and the map           [0]
 ";
 
-fn percentile(sorted: &[f64], q: f64) -> f64 {
+pub(crate) fn percentile(sorted: &[f64], q: f64) -> f64 {
     if sorted.is_empty() {
         return f64::NAN;
     }
@@ -29,7 +29,7 @@ fn percentile(sorted: &[f64], q: f64) -> f64 {
     sorted[k]
 }
 
-fn peak_rss_mib() -> String {
+pub(crate) fn peak_rss_mib() -> String {
     std::fs::read_to_string("/proc/self/status")
         .ok()
         .and_then(|s| {

@@ -8,7 +8,9 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use stragen_groups::Layout;
 use stragen_map::Map;
-use stragen_plan::{Criterion, DiffusionOptions, Method, Planner, Query, QueryRow, complete};
+use stragen_plan::{
+    Criterion, DiffusionOptions, Method, PlanOptions, Planner, Query, QueryRow, complete,
+};
 
 /// A query given as a CSV file (header + the row `row` chooses, any subset of the
 /// columns) or as `name=value,…`.
@@ -43,6 +45,9 @@ pub(crate) enum PlannerName {
     Diffusion,
     /// The exact minimum-cost path under --criterion.
     Optimal,
+    /// The minimum-cost path under --criterion on the roadmap of known segments between
+    /// each node and its --k nearest neighbours (spec section 13).
+    Roadmap,
 }
 
 /// Options of `stragen plan`.
@@ -66,9 +71,21 @@ pub(crate) struct PlanArgs {
     /// Which planner.
     #[arg(long, value_enum, default_value = "diffusion")]
     planner: PlannerName,
-    /// Group whose distance an edge costs (optimal planner): a name or 1-based number.
+    /// Group whose distance an edge costs (optimal and roadmap planners): a name or
+    /// 1-based number.
     #[arg(long, default_value = "1")]
     criterion: String,
+    /// Nearest neighbours (on η) each node is offered to on the roadmap.
+    #[arg(long, default_value_t = stragen_plan::DEFAULT_K)]
+    k: usize,
+    /// Replace sub-paths by straight segments the map knows, until none applies: every
+    /// row is then a node or a sample of a known segment.
+    #[arg(long)]
+    shortcut: bool,
+    /// A start or target that matches beyond the map's threshold distance is an error
+    /// (otherwise a warning on standard error and in the trajectory JSON).
+    #[arg(long)]
+    strict: bool,
     /// Time the rows so no column of --speed-group moves faster than this (units/s).
     #[arg(long)]
     max_speed: Option<f64>,
@@ -106,9 +123,23 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
             layout,
             parse_group(layout, &args.criterion)?,
         )?),
+        PlannerName::Roadmap => Method::roadmap(
+            Criterion::group(layout, parse_group(layout, &args.criterion)?)?,
+            args.k,
+        ),
     };
+    if !matches!(args.planner, PlannerName::Roadmap) && args.k != stragen_plan::DEFAULT_K {
+        bail!("--k applies to --planner roadmap only");
+    }
     let planner = Planner::new(&map)?;
-    let mut t = planner.plan(&from, &to, &method)?;
+    let options = PlanOptions {
+        shortcut: args.shortcut,
+        strict: args.strict,
+    };
+    let mut t = planner.plan_with(&from, &to, &method, options)?;
+    for w in &t.warnings {
+        errln!("warning: {w}");
+    }
     if let Some(speed) = args.max_speed {
         t.time_by_max_speed(&map, parse_group(layout, &args.speed_group)?, speed)?;
     }
@@ -125,7 +156,7 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
         .map(|c| format!("{} {:.6}", c.group, c.normalized))
         .collect();
     outln!(
-        "{}: {} points ({} hops), nodes {} → {}; costs (normalized): {}; start match {:.6}, target match {:.6}{}",
+        "{}: {} rows ({} hops), nodes {} → {}; costs (normalized): {}; start match {:.6}, target match {:.6}{}",
         t.path.planner,
         t.path.nodes.len(),
         t.path.hops,

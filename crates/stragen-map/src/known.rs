@@ -185,7 +185,8 @@ impl<'m> Known<'m> {
 
     /// Whether the straight segment between two normalized vectors is known: its
     /// [`Known::steps`] + 1 sample points all are. The points are tested middle first
-    /// (bisection order), so a segment that leaves the map fails after few searches;
+    /// (bisection order, the ends last), so a segment that leaves the map fails after
+    /// few searches;
     /// the answer does not depend on the order.
     ///
     /// # Complexity
@@ -217,8 +218,9 @@ impl<'m> Known<'m> {
     }
 }
 
-/// 0..=steps, each once, in bisection order: the ends, then the middle, then the
-/// middles of the halves, and so on (a van der Corput sequence over the index range).
+/// 0..=steps, each once, in bisection order: the middle, then the middles of the
+/// halves, and so on (a van der Corput sequence over the index range), the ends last
+/// (they are usually nodes, which are known).
 fn bisection_order(steps: usize) -> impl Iterator<Item = usize> {
     let mut levels = 1usize;
     while levels < steps {
@@ -246,7 +248,7 @@ fn bisection_order(steps: usize) -> impl Iterator<Item = usize> {
         None
     })
     .flatten();
-    ends.chain(inner)
+    inner.chain(ends)
 }
 
 #[cfg(test)]
@@ -258,7 +260,8 @@ mod tests {
         for steps in 0..70 {
             let mut seen: Vec<usize> = bisection_order(steps).collect();
             if steps > 1 {
-                assert_eq!(seen[2], steps / 2, "{steps}: middle after the ends");
+                assert_eq!(seen[0], steps / 2, "{steps}: the middle first");
+                assert_eq!(seen[seen.len() - 2..], [0, steps], "{steps}: the ends last");
             }
             seen.sort_unstable();
             assert_eq!(seen, (0..=steps).collect::<Vec<_>>(), "{steps}");

@@ -474,7 +474,9 @@ fn tip_path_chart<DB: DrawingBackend>(
             // that coincide stay visible as such.
             let (color, width) = match k {
                 0 => (RGBColor(240, 120, 120).to_rgba(), 6),
-                _ => (RGBColor(30, 60, 160).to_rgba(), 2),
+                1 => (RGBColor(30, 60, 160).to_rgba(), 2),
+                2 => (RGBColor(20, 140, 60).to_rgba(), 3),
+                _ => (RGBColor(200, 120, 0).to_rgba(), 2),
             };
             chart
                 .draw_series(LineSeries::new(

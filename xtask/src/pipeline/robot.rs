@@ -6,9 +6,10 @@ use super::Options;
 use crate::ci::workspace_root;
 use anyhow::Result;
 use std::fmt::Write;
+use stragen_groups::GroupId;
 use stragen_groups::table::layout_path_for;
 use stragen_map::{Map, MapParams, TrainingSet};
-use stragen_plan::{Criterion, DiffusionOptions, Method, Planner, Query, Trajectory};
+use stragen_plan::{Criterion, DEFAULT_K, DiffusionOptions, Method, PlanOptions, Planner, Query};
 use urdf_model::{ANGLES, DatasetParams, Mode, Model, POSITIONS};
 
 /// The robot's URDF, inside the workspace.
@@ -33,8 +34,8 @@ pub(crate) struct Travel {
     pub(crate) largest_step: f64,
 }
 
-/// Travel figures of `t` (positions in the first three columns, angles next).
-pub(crate) fn travel(map: &Map, t: &Trajectory) -> Travel {
+/// Travel figures of the rows of a trajectory (or of any sequence of states).
+pub(crate) fn travel(map: &Map, rows: &[Vec<f64>]) -> Travel {
     let layout = map.layout();
     let angles = layout
         .group(layout.group_id(ANGLES).expect("angles"))
@@ -49,23 +50,38 @@ pub(crate) fn travel(map: &Map, t: &Trajectory) -> Travel {
             .sum::<f64>()
             .sqrt()
     };
-    let steps: Vec<f64> = t
-        .rows
+    let steps: Vec<f64> = rows
         .windows(2)
         .map(|w| norm(&w[0][angles.clone()], &w[1][angles.clone()]))
         .collect();
-    let first = &t.rows[0];
-    let last = t.rows.last().expect("a trajectory has rows");
+    let first = &rows[0];
+    let last = rows.last().expect("a trajectory has rows");
     Travel {
         angles: steps.iter().sum(),
-        tip: t
-            .rows
+        tip: rows
             .windows(2)
             .map(|w| norm(&w[0][tip.clone()], &w[1][tip.clone()]))
             .sum(),
         tip_displacement: norm(&first[tip.clone()], &last[tip.clone()]),
         largest_step: steps.iter().cloned().fold(0.0, f64::max),
     }
+}
+
+/// The largest step between consecutive rows on `group`, normalized units.
+pub(crate) fn largest_normalized_step(map: &Map, rows: &[Vec<f64>], group: GroupId) -> f64 {
+    let r = map.layout().group(group).range();
+    let norm = map.normalization();
+    rows.windows(2)
+        .map(|w| {
+            r.clone()
+                .map(|j| {
+                    let d = norm.normalize(j, w[1][j]) - norm.normalize(j, w[0][j]);
+                    d * d
+                })
+                .sum::<f64>()
+                .sqrt()
+        })
+        .fold(0.0, f64::max)
 }
 
 pub(crate) fn run(options: &Options) -> Result<String> {
@@ -116,33 +132,80 @@ pub(crate) fn run(options: &Options) -> Result<String> {
          |---|---:|---:|---:|---:|---:|---:|\n",
     );
     let mut planned = Vec::new();
-    for (name, method) in [
-        ("diffusion", Method::Diffusion(DiffusionOptions::default())),
+    let criterion = Criterion::named(&layout, ANGLES)?;
+    let plans = [
         (
-            "optimal",
-            Method::Optimal(Criterion::named(&layout, ANGLES)?),
+            "diffusion",
+            Method::Diffusion(DiffusionOptions::default()),
+            false,
         ),
-    ] {
-        let mut t = planner.plan(&from, &to, &method)?;
-        t.time_by_max_speed(&map, angles, 1.0)?;
-        t.write_csv(dir.join(format!("panda-{name}.csv")))?;
-        t.write_json(dir.join(format!("panda-{name}.json")))?;
-        let f = travel(&map, &t);
+        (
+            "diffusion-shortcut",
+            Method::Diffusion(DiffusionOptions::default()),
+            true,
+        ),
+        ("optimal", Method::Optimal(criterion.clone()), false),
+        (
+            "roadmap",
+            Method::roadmap(criterion.clone(), DEFAULT_K),
+            false,
+        ),
+        (
+            "roadmap-shortcut",
+            Method::roadmap(criterion, DEFAULT_K),
+            true,
+        ),
+    ];
+    let mut row = |name: &str, rows: &[Vec<f64>], hops: String| -> Result<Travel> {
+        let f = travel(&map, rows);
         writeln!(
             table,
-            "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.3} |",
-            t.path.planner,
-            t.rows.len(),
-            t.path.hops,
+            "| {name} | {} | {hops} | {:.3} | {:.3} | {:.3} | {:.3} |",
+            rows.len(),
             f.angles,
             f.tip,
             f.tip_displacement,
             f.largest_step
         )?;
+        Ok(f)
+    };
+    for (name, method, shortcut) in plans {
+        let options = PlanOptions {
+            shortcut,
+            strict: false,
+        };
+        let mut t = planner.plan_with(&from, &to, &method, options)?;
+        t.time_by_max_speed(&map, angles, 1.0)?;
+        t.write_csv(dir.join(format!("panda-{name}.csv")))?;
+        t.write_json(dir.join(format!("panda-{name}.json")))?;
+        row(&t.path.planner, &t.rows, t.path.hops.to_string())?;
         planned.push(t);
     }
-    let plots = super::plots::robot(options, &map, &planned, &dir)?;
-    let same = if planned[0].path.nodes == planned[1].path.nodes {
+    // The references: the straight line between the plan's ends, and the data's own
+    // geodesic between the two babbled states the queries give.
+    let ends = [
+        planned[0].rows[0].clone(),
+        planned[0].rows.last().expect("rows").clone(),
+    ];
+    row(
+        "straight line (not known to the map)",
+        &ends,
+        "–".to_owned(),
+    )?;
+    let angle_columns = layout.group(angles).range();
+    let (path, _) = crate::geodesic::SampleGraph::new(&rows, angle_columns, 10)
+        .path(0, rows.len() / 2)
+        .ok_or_else(|| anyhow::anyhow!("the samples' 10-NN graph does not join the queries"))?;
+    let through: Vec<Vec<f64>> = path.iter().map(|&i| rows[i].clone()).collect();
+    let geodesic = row(
+        "the data's geodesic (Dijkstra on the samples' 10-NN graph)",
+        &through,
+        "–".to_owned(),
+    )?;
+    let threshold = map.threshold_distances()[0];
+    let shown = [planned[0].clone(), planned[1].clone(), planned[4].clone()];
+    let plots = super::plots::robot(options, &map, &shown, &dir)?;
+    let same = if planned[0].path.nodes == planned[2].path.nodes {
         format!(
             "The two planners return the same path: the pruned map is {} ({} edges on {} nodes), \
              so one path joins any two nodes. ",
@@ -175,17 +238,27 @@ pub(crate) fn run(options: &Options) -> Result<String> {
          | {samples} | {trained_nodes} | {trained_edges} | {} | {} | {} | {:.6} | {:.3} % |\n\n\
          From the first babbled state to the one half-way through the data \
          (`panda/panda-<planner>.csv|json`, timed at 1 rad/s):\n\n{table}\n\
-         {same}Both follow the pruned graph, which keeps the edges babbling used: the plan \
-         retraces the babbled motion ({:.1} m of tip travel for a {:.2} m displacement) instead of \
-         taking a short way. Roadmap planning and shortcutting (spec section 13) are what \
-         shorten it.\n\n{plots}\n",
+         {same}The paper's planners follow the pruned graph, which keeps the edges babbling \
+         used: the plan retraces the babbled motion ({:.1} m of tip travel for a {:.2} m \
+         displacement). The roadmap (spec section 13: each node joined to its {DEFAULT_K} \
+         nearest on the angles where the straight segment is known to the map) with \
+         shortcutting travels {:.3} rad in the joints, {:.2}× the data's own geodesic ({:.3} rad), \
+         every row known to the map; its largest joint step is {:.4} in normalized units \
+         ({:.3} rad), within half the map's threshold distance {:.4}: rows on a segment are \
+         sampled that closely.\n\n{plots}\n",
         P * 100.0,
         report.after_isolated.nodes,
         report.after_isolated.edges,
         report.after_isolated.components,
         validation.error,
         validation_angles,
-        travel(&map, &planned[0]).tip,
-        travel(&map, &planned[0]).tip_displacement,
+        travel(&map, &planned[0].rows).tip,
+        travel(&map, &planned[0].rows).tip_displacement,
+        travel(&map, &planned[4].rows).angles,
+        travel(&map, &planned[4].rows).angles / geodesic.angles,
+        geodesic.angles,
+        largest_normalized_step(&map, &planned[4].rows, angles),
+        travel(&map, &planned[4].rows).largest_step,
+        threshold,
     ))
 }

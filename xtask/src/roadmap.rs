@@ -1,0 +1,201 @@
+//! `cargo xtask roadmap`: roadmap planning and shortcutting (spec section 13) measured on
+//! a babbled arm from its URDF (the Franka Emika Panda) — the map's size, the roadmap's
+//! build time, query times, and each plan's joint and tip travel against the straight
+//! line and the data's own geodesic (Dijkstra on the samples' k-NN graph).
+
+use crate::geodesic::SampleGraph;
+use crate::pipeline::robot::{TIP, URDF, largest_normalized_step, travel};
+use crate::scale::{peak_rss_mib, percentile};
+use anyhow::{Context, Result, bail};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::time::Instant;
+use stragen_map::{MapParams, PruneOptions, TrainingSet, prune, train};
+use stragen_plan::{Criterion, Method, PlanError, PlanOptions, Planner, Query, Roadmap};
+use urdf_model::{ANGLES, DatasetParams, Mode, Model};
+
+const HELP: &str = "\
+cargo xtask roadmap [--samples L] [--p P] [--period T] [--k K,K,…] [--queries Q] [--geodesics G] [--seed S]
+
+  --samples L     babbled Panda rows                      [40000]
+  --p P           activity percentage (ζ = η = angles)    [0.03]
+  --period T      mean rows of one swing of a joint       [300]
+  --k K,…         roadmap neighbours, each measured       [4,8,12,16,24]
+  --queries Q     random pairs of samples planned          [100]
+  --geodesics G   of those, compared with the data's own geodesic [20]
+  --seed S        seed of the data, the map and the pairs  [0]
+";
+
+pub(crate) fn run(args: &[String]) -> Result<()> {
+    if args.iter().any(|a| a == "--help" || a == "-h") {
+        print!("{HELP}");
+        return Ok(());
+    }
+    if let Some(done) = crate::release::rerun_in_release("roadmap", args) {
+        return done;
+    }
+    let (mut samples, mut p, mut period, mut queries, mut geodesics, mut seed) =
+        (40_000u64, 0.03, 300.0, 100usize, 20usize, 0u64);
+    let mut ks = vec![4usize, 8, 12, 16, 24];
+    let mut it = args.iter();
+    while let Some(arg) = it.next() {
+        let mut value = || it.next().with_context(|| format!("{arg} needs a value"));
+        match arg.as_str() {
+            "--samples" => samples = value()?.parse()?,
+            "--p" => p = value()?.parse()?,
+            "--period" => period = value()?.parse()?,
+            "--k" => {
+                ks = value()?
+                    .split(',')
+                    .map(|k| k.trim().parse().context("--k: numbers"))
+                    .collect::<Result<_>>()?
+            }
+            "--queries" => queries = value()?.parse()?,
+            "--geodesics" => geodesics = value()?.parse()?,
+            "--seed" => seed = value()?.parse()?,
+            other => bail!("unknown option `{other}`\n\n{HELP}"),
+        }
+    }
+    let model = Model::from_urdf_file(crate::ci::workspace_root().join(URDF))?;
+    let data = DatasetParams::new(Mode::Babble { period }, samples)
+        .with_seed(seed)
+        .with_tips([TIP])
+        .check(&model)?;
+    let layout = data.layout().clone();
+    let rows = data.rows();
+    let set = TrainingSet::new(layout.clone(), rows.concat())?;
+    let angles = layout.group_id(ANGLES).context("angles group")?;
+    let params = MapParams::default()
+        .with_p(p)
+        .with_seed(seed)
+        .with_preserve_connectivity(true)
+        .with_zeta(angles)
+        .with_eta(angles)
+        .check(&layout)?;
+    let t0 = Instant::now();
+    let mut map = train(&set, &params)?;
+    let trained = map.node_count();
+    prune(&mut map, &set, PruneOptions::default())?;
+    println!(
+        "Panda babble: {samples} rows (period {period}), P = {p}: trained {trained} nodes, pruned to {} nodes / {} edges in {:.1} s; threshold distance {:.4} (normalized)",
+        map.node_count(),
+        map.edge_count(),
+        t0.elapsed().as_secs_f64(),
+        map.threshold_distances()[0]
+    );
+    let t0 = Instant::now();
+    let graph = SampleGraph::new(&rows, layout.group(angles).range(), 10);
+    println!(
+        "the samples' 10-NN graph on the angles: {:.1} s",
+        t0.elapsed().as_secs_f64()
+    );
+
+    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x20ad);
+    let pairs: Vec<(usize, usize)> = (0..queries)
+        .map(|_| {
+            (
+                rng.random_range(0..rows.len()),
+                rng.random_range(0..rows.len()),
+            )
+        })
+        .collect();
+    let query = |i: usize| Query::full(&layout, &rows[i]);
+    let references: Vec<Option<f64>> = pairs
+        .iter()
+        .take(geodesics)
+        .map(|&(a, b)| {
+            let (path, _) = graph.path(a, b)?;
+            let through: Vec<Vec<f64>> = path.iter().map(|&i| rows[i].clone()).collect();
+            Some(travel(&map, &through).angles)
+        })
+        .collect();
+    let criterion = Criterion::named(&layout, ANGLES)?;
+    println!();
+    println!(
+        "| planner | build s | planned | no route | median rows | median ms | p90 ms | median joint travel / geodesic | worst | median tip travel / straight | largest step / threshold |"
+    );
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let mut runs: Vec<(String, Method, bool, f64)> = vec![
+        ("diffusion".to_owned(), Method::diffusion(), false, 0.0),
+        (
+            "diffusion + shortcut".to_owned(),
+            Method::diffusion(),
+            true,
+            0.0,
+        ),
+    ];
+    for &k in &ks {
+        let t0 = Instant::now();
+        let r = Roadmap::build(&map, k)?;
+        let build = t0.elapsed().as_secs_f64();
+        println!(
+            "roadmap k = {k}: {} candidate edges, {} kept, {} components, built in {build:.2} s",
+            r.candidate_count(),
+            r.edge_count(),
+            r.component_count()
+        );
+        for short in [false, true] {
+            let name = format!("roadmap k = {k}{}", if short { " + shortcut" } else { "" });
+            runs.push((name, Method::roadmap(criterion.clone(), k), short, build));
+        }
+    }
+    let threshold = map.threshold_distances()[0];
+    for (name, method, short, build) in &runs {
+        let planner = match method {
+            Method::Roadmap(o) => Planner::with_roadmap(&map, Roadmap::build(&map, o.k)?)?,
+            _ => Planner::new(&map)?,
+        };
+        let options = PlanOptions {
+            shortcut: *short,
+            strict: false,
+        };
+        let (mut times, mut lens, mut ratios, mut tips, mut steps) =
+            (Vec::new(), Vec::new(), Vec::new(), Vec::new(), 0.0f64);
+        let mut no_route = 0;
+        for (q, &(a, b)) in pairs.iter().enumerate() {
+            let (from, to) = (query(a)?, query(b)?);
+            let t0 = Instant::now();
+            let t = match planner.plan_with(&from, &to, method, options) {
+                Ok(t) => t,
+                Err(PlanError::NoRoute { .. }) => {
+                    no_route += 1;
+                    continue;
+                }
+                Err(e) => return Err(e.into()),
+            };
+            times.push(t0.elapsed().as_secs_f64() * 1e3);
+            lens.push(t.rows.len() as f64);
+            let f = travel(&map, &t.rows);
+            if let Some(Some(g)) = references.get(q) {
+                if *g > 0.0 {
+                    ratios.push(f.angles / g);
+                }
+            }
+            if f.tip_displacement > 1e-3 {
+                tips.push(f.tip / f.tip_displacement);
+            }
+            steps = steps.max(largest_normalized_step(&map, &t.rows, angles) / threshold);
+        }
+        for v in [&mut times, &mut lens, &mut ratios, &mut tips] {
+            v.sort_by(f64::total_cmp);
+        }
+        println!(
+            "| {name} | {} | {} | {no_route} | {:.0} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1} | {:.3} |",
+            if *build > 0.0 {
+                format!("{build:.2}")
+            } else {
+                "–".to_owned()
+            },
+            times.len(),
+            percentile(&lens, 0.5),
+            percentile(&times, 0.5),
+            percentile(&times, 0.9),
+            percentile(&ratios, 0.5),
+            ratios.last().copied().unwrap_or(f64::NAN),
+            percentile(&tips, 0.5),
+            steps
+        );
+    }
+    println!("peak memory {}", peak_rss_mib());
+    Ok(())
+}
