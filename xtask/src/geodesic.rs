@@ -1,23 +1,33 @@
 //! The data's own geodesic: the shortest path through the recorded samples, on the
-//! graph joining each sample to its k nearest (Euclidean, on chosen columns) — the
-//! reference a planner's path is measured against. Dijkstra is petgraph's (A* with a
+//! graph joining each sample to its k nearest and to every sample within a radius
+//! (Euclidean, on chosen columns) — the reference a planner's path is measured against.
+//! Babbled samples lie close together along the motion, so the k nearest alone only
+//! join a sample to its own stretch of motion; the radius (the map's threshold distance)
+//! also joins the stretches that pass near each other. Dijkstra is petgraph's (A* with a
 //! zero heuristic, which returns the path), independent of the planners measured.
 
 use petgraph::graph::{NodeIndex, UnGraph};
 use rayon::prelude::*;
 use std::ops::Range;
 
-/// The `k`-nearest-neighbour graph of recorded rows, measured on some columns.
+/// The graph of recorded rows joining each to its `k` nearest and to all within
+/// `radius`, measured on some columns.
 pub(crate) struct SampleGraph {
     graph: UnGraph<(), f64>,
     ids: Vec<NodeIndex>,
 }
 
 impl SampleGraph {
-    /// Joins each of `rows` to its `k` nearest on `columns` (Euclidean).
+    /// Joins each of `rows` to its `k` nearest on `columns` and to every row within
+    /// `radius` (Euclidean).
     ///
     /// O(L²·D) for the neighbours (an exact scan on all cores).
-    pub(crate) fn new(rows: &[Vec<f64>], columns: Range<usize>, k: usize) -> SampleGraph {
+    pub(crate) fn new(
+        rows: &[Vec<f64>],
+        columns: Range<usize>,
+        k: usize,
+        radius: f64,
+    ) -> SampleGraph {
         let dist = |a: &[f64], b: &[f64]| {
             a[columns.clone()]
                 .iter()
@@ -38,9 +48,10 @@ impl SampleGraph {
                     all.select_nth_unstable_by(k - 1, |a, b| {
                         a.1.total_cmp(&b.1).then(a.0.cmp(&b.0))
                     });
-                    all.truncate(k);
                 }
-                all
+                let mut kept: Vec<(usize, f64)> = all[..k].to_vec();
+                kept.extend(all[k..].iter().filter(|&&(_, d)| d <= radius));
+                kept
             })
             .collect();
         let mut graph = UnGraph::<(), f64>::with_capacity(rows.len(), rows.len() * k);

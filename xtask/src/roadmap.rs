@@ -1,10 +1,13 @@
 //! `cargo xtask roadmap`: roadmap planning and shortcutting (spec section 13) measured on
 //! a babbled arm from its URDF (the Franka Emika Panda) — the map's size, the roadmap's
-//! build time, query times, and each plan's joint and tip travel against the straight
-//! line and the data's own geodesic (Dijkstra on the samples' k-NN graph).
+//! build time, query times, and each plan's joint travel (normalized, as the planners
+//! measure it) against the data's own geodesic (Dijkstra on the samples' dense graph)
+//! and its tip travel against the straight line.
 
 use crate::geodesic::SampleGraph;
-use crate::pipeline::robot::{TIP, URDF, largest_normalized_step, travel};
+use crate::pipeline::robot::{
+    TIP, URDF, largest_normalized_step, normalized_rows, normalized_travel, travel,
+};
 use crate::scale::{peak_rss_mib, percentile};
 use anyhow::{Context, Result, bail};
 use rand::{RngExt, SeedableRng};
@@ -84,9 +87,15 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         map.threshold_distances()[0]
     );
     let t0 = Instant::now();
-    let graph = SampleGraph::new(&rows, layout.group(angles).range(), 10);
+    let normalized = normalized_rows(&map, &rows);
+    let graph = SampleGraph::new(
+        &normalized,
+        layout.group(angles).range(),
+        10,
+        map.threshold_distances()[0],
+    );
     println!(
-        "the samples' 10-NN graph on the angles: {:.1} s",
+        "the samples' graph (10 nearest and all within the threshold distance) on the normalized angles: {:.1} s",
         t0.elapsed().as_secs_f64()
     );
 
@@ -104,11 +113,27 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         .iter()
         .take(geodesics)
         .map(|&(a, b)| {
-            let (path, _) = graph.path(a, b)?;
-            let through: Vec<Vec<f64>> = path.iter().map(|&i| rows[i].clone()).collect();
-            Some(travel(&map, &through).angles)
+            let (_, length) = graph.path(a, b)?;
+            Some(length)
         })
         .collect();
+    // The straight line between the two samples, on the normalized angles: a lower bound.
+    let straight: Vec<f64> = pairs
+        .iter()
+        .take(geodesics)
+        .map(|&(a, b)| normalized_travel(&map, &[rows[a].clone(), rows[b].clone()], angles))
+        .collect();
+    let mut lower: Vec<f64> = straight
+        .iter()
+        .zip(&references)
+        .filter_map(|(s, g)| g.map(|g| s / g))
+        .collect();
+    lower.sort_by(f64::total_cmp);
+    println!(
+        "the data's geodesic against the straight line: straight / geodesic median {:.3}, least {:.3}",
+        percentile(&lower, 0.5),
+        lower.first().copied().unwrap_or(f64::NAN)
+    );
     let criterion = Criterion::named(&layout, ANGLES)?;
     println!();
     println!(
@@ -168,7 +193,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             let f = travel(&map, &t.rows);
             if let Some(Some(g)) = references.get(q) {
                 if *g > 0.0 {
-                    ratios.push(f.angles / g);
+                    ratios.push(normalized_travel(&map, &t.rows, angles) / g);
                 }
             }
             if f.tip_displacement > 1e-3 {

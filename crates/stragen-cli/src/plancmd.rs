@@ -78,8 +78,9 @@ pub(crate) struct PlanArgs {
     /// Nearest neighbours (on η) each node is offered to on the roadmap.
     #[arg(long, default_value_t = stragen_plan::DEFAULT_K)]
     k: usize,
-    /// Replace sub-paths by straight segments the map knows, until none applies: every
-    /// row is then a node or a sample of a known segment.
+    /// Replace sub-paths by straight segments the map knows, as far ahead as they reach,
+    /// until no two consecutive hops can be merged; a straight hop's rows are samples
+    /// known to the map.
     #[arg(long)]
     shortcut: bool,
     /// A start or target that matches beyond the map's threshold distance is an error

@@ -186,8 +186,7 @@ impl<'m> Known<'m> {
     /// Whether the straight segment between two normalized vectors is known: its
     /// [`Known::steps`] + 1 sample points all are. The points are tested middle first
     /// (bisection order, the ends last), so a segment that leaves the map fails after
-    /// few searches;
-    /// the answer does not depend on the order.
+    /// few searches; the answer does not depend on the order.
     ///
     /// # Complexity
     /// Up to `steps + 1` best-matching searches.

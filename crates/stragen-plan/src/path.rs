@@ -120,6 +120,12 @@ impl Path {
         }
     }
 
+    /// Hops that are map edges, not straight known segments: all of them for the
+    /// paper's planners, none for a roadmap path whose known edges sufficed.
+    pub fn map_edges(&self) -> usize {
+        self.straight.iter().filter(|s| !**s).count()
+    }
+
     /// The cost under the group called `name`, normalized units.
     pub fn cost(&self, name: &str) -> Option<f64> {
         self.costs

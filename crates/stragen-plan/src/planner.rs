@@ -173,6 +173,13 @@ impl<'m> Planner<'m> {
         if options.shortcut {
             path = shortcut(self.map, &path);
         }
+        if matches!(method, Method::Roadmap(_)) && path.map_edges() > 0 {
+            warnings.push(format!(
+                "the roadmap's known segments do not join the start to the target: the path \
+                 takes {} of the map's edges, whose straight segments are not known to the map",
+                path.map_edges()
+            ));
+        }
         let mut t = Trajectory::new(self.map, path);
         t.start_distance = start.distance;
         t.target_distance = target.distance;

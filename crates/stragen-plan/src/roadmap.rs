@@ -8,25 +8,36 @@ use serde::Serialize;
 use stragen_groups::squared_distance;
 use stragen_map::{Map, NodeId};
 
-/// The default number of nearest neighbours a node is offered to (see
-/// `docs/BENCHMARKS.md`, "Roadmap": from k = 12 on, paths on the disc, annulus and Panda
-/// maps are within 2 % of those at k = 32, and the build stays linear in k).
-pub const DEFAULT_K: usize = 12;
+/// The default number of nearest neighbours a node is offered to. Measured on a babbled
+/// Panda map of 10⁴ nodes (`cargo xtask roadmap`, `docs/BENCHMARKS.md`): the known
+/// edges form 15, 12, 8 and 8 components at k = 8, 12, 24 and 32, while path lengths and
+/// query times do not change beyond noise from k = 12 on; 24 is where the components stop
+/// falling.
+pub const DEFAULT_K: usize = 24;
 
 /// The largest k accepted.
 pub const MAX_K: usize = 256;
 
+/// A compressed undirected adjacency with its components.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+struct Adjacency {
+    offsets: Vec<u32>,
+    targets: Vec<u32>,
+    components: Vec<u32>,
+}
+
 /// A roadmap over a map's nodes: undirected edges between near nodes whose straight
-/// segment is known, as a compressed adjacency, with its connected components.
+/// segment is known, as a compressed adjacency, with its connected components; and the
+/// same joined with the map's own edges, the fallback where the known edges alone do not
+/// join a start to its target.
 ///
 /// Build it once per map ([`Roadmap::build`], or lazily through
 /// [`Planner`](crate::Planner)); plans on it only read it.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Roadmap {
     k: usize,
-    offsets: Vec<u32>,
-    targets: Vec<u32>,
-    components: Vec<u32>,
+    known: Adjacency,
+    joined: Adjacency,
     candidates: usize,
 }
 
@@ -107,10 +118,61 @@ impl Roadmap {
             )
             .flatten()
             .collect();
-        Ok(Roadmap::from_edges(n, k, candidates.len(), &kept))
+        let mut joined: Vec<(u32, u32)> = kept.clone();
+        joined.extend(map.edges().map(|(a, b)| (a.0.min(b.0), a.0.max(b.0))));
+        joined.sort_unstable();
+        joined.dedup();
+        Ok(Roadmap {
+            k,
+            known: Adjacency::from_edges(n, &kept),
+            joined: Adjacency::from_edges(n, &joined),
+            candidates: candidates.len(),
+        })
     }
 
-    fn from_edges(n: usize, k: usize, candidates: usize, edges: &[(u32, u32)]) -> Roadmap {
+    /// The neighbours of a node on the roadmap, increasing.
+    pub fn neighbors(&self, n: NodeId) -> &[u32] {
+        self.known.neighbors(n)
+    }
+
+    /// The k it was built with (at most N − 1).
+    pub fn k(&self) -> usize {
+        self.k
+    }
+
+    /// Edges kept (known segments).
+    pub fn edge_count(&self) -> usize {
+        self.known.targets.len() / 2
+    }
+
+    /// Candidate edges tested (distinct k-nearest pairs).
+    pub fn candidate_count(&self) -> usize {
+        self.candidates
+    }
+
+    /// Connected components of the known edges.
+    pub fn component_count(&self) -> usize {
+        self.known.component_count()
+    }
+
+    /// Every node's component label on the known edges.
+    pub fn components(&self) -> &[u32] {
+        &self.known.components
+    }
+
+    /// Connected components of the known edges joined with the map's edges.
+    pub fn joined_component_count(&self) -> usize {
+        self.joined.component_count()
+    }
+
+    /// Whether `a`–`b` is an edge of the roadmap (a known segment).
+    pub fn has_edge(&self, a: NodeId, b: NodeId) -> bool {
+        self.neighbors(a).binary_search(&b.0).is_ok()
+    }
+}
+
+impl Adjacency {
+    fn from_edges(n: usize, edges: &[(u32, u32)]) -> Adjacency {
         let mut degree = vec![0u32; n + 1];
         for &(a, b) in edges {
             degree[a as usize] += 1;
@@ -131,15 +193,13 @@ impl Roadmap {
         for i in 0..n {
             targets[offsets[i] as usize..offsets[i + 1] as usize].sort_unstable();
         }
-        let mut roadmap = Roadmap {
-            k,
+        let mut adjacency = Adjacency {
             offsets,
             targets,
             components: Vec::new(),
-            candidates,
         };
-        roadmap.components = roadmap.label_components();
-        roadmap
+        adjacency.components = adjacency.label_components();
+        adjacency
     }
 
     /// Component labels 0, 1, … in order of each component's lowest node.
@@ -167,47 +227,24 @@ impl Roadmap {
         label
     }
 
-    /// The neighbours of a node on the roadmap, increasing.
-    pub fn neighbors(&self, n: NodeId) -> &[u32] {
+    fn neighbors(&self, n: NodeId) -> &[u32] {
         &self.targets[self.offsets[n.index()] as usize..self.offsets[n.index() + 1] as usize]
     }
 
-    /// The k it was built with (at most N − 1).
-    pub fn k(&self) -> usize {
-        self.k
-    }
-
-    /// Edges kept (known segments).
-    pub fn edge_count(&self) -> usize {
-        self.targets.len() / 2
-    }
-
-    /// Candidate edges tested (distinct k-nearest pairs).
-    pub fn candidate_count(&self) -> usize {
-        self.candidates
-    }
-
-    /// Connected components.
-    pub fn component_count(&self) -> usize {
+    fn component_count(&self) -> usize {
         self.components.iter().max().map_or(0, |&c| c as usize + 1)
-    }
-
-    /// Every node's component label.
-    pub fn components(&self) -> &[u32] {
-        &self.components
-    }
-
-    /// Whether `a`–`b` is an edge of the roadmap.
-    pub fn has_edge(&self, a: NodeId, b: NodeId) -> bool {
-        self.neighbors(a).binary_search(&b.0).is_ok()
     }
 }
 
 /// The criterion-optimal path from `start` to `target` on `roadmap` (built on `map`).
 ///
+/// When the known edges alone do not join the two, the path is planned on the known edges
+/// joined with the map's own (the motions babbling made), and the map edges it takes are
+/// its hops with `straight` false — [`Path::map_edges`] counts them.
+///
 /// # Returns
-/// The [`Path`] (every hop a known straight segment, [`Details::Roadmap`]), or
-/// [`PlanError::NoRoute`] naming the roadmap's components, [`PlanError::UnknownNode`].
+/// The [`Path`] ([`Details::Roadmap`]), or [`PlanError::NoRoute`] naming the components
+/// of the joined graph, [`PlanError::UnknownNode`].
 ///
 /// # Complexity
 /// O((N + E) log N) for E roadmap edges.
@@ -218,18 +255,29 @@ pub fn roadmap_path(
     target: NodeId,
     criterion: &Criterion,
 ) -> Result<Path, PlanError> {
-    if roadmap.components.len() != map.node_count() {
+    if roadmap.known.components.len() != map.node_count() {
         return Err(PlanError::InvalidRoadmap(format!(
             "built on a map of {} nodes, used on one of {}",
-            roadmap.components.len(),
+            roadmap.known.components.len(),
             map.node_count()
         )));
     }
-    crate::check_route(map, start, target, Some(&roadmap.components))?;
+    let known = &roadmap.known;
+    let graph = match crate::check_route(map, start, target, Some(&known.components)) {
+        Ok(()) => known,
+        Err(PlanError::NoRoute { .. }) => {
+            crate::check_route(map, start, target, Some(&roadmap.joined.components))?;
+            &roadmap.joined
+        }
+        Err(e) => return Err(e),
+    };
     let (nodes, cost) =
-        crate::optimal::dijkstra(map, start, target, criterion, |n| roadmap.neighbors(n))
-            .expect("start and target share a roadmap component");
-    let straight = vec![true; nodes.len() - 1];
+        crate::optimal::dijkstra(map, start, target, criterion, |n| graph.neighbors(n))
+            .expect("start and target share a component");
+    let straight = nodes
+        .windows(2)
+        .map(|w| roadmap.has_edge(w[0], w[1]))
+        .collect();
     Ok(Path::with_segments(
         map,
         nodes,

@@ -4,11 +4,19 @@
 use crate::Path;
 use stragen_map::{Map, NodeId};
 
-/// Shortens `path` on `map`: from its start, the hop goes to the farthest later node of
-/// the path whose straight segment is known ([`stragen_map::Known`]), and so on from
-/// there, so no shortcut between two of the result's nodes applies any more. A hop to
-/// the next node whose segment is not known stays the map's edge (unsampled), as the
-/// planner gave it.
+/// Shortens `path` on `map`, in two deterministic phases:
+/// 1. From the start, the hop goes as far along the path as a known straight segment
+///    reaches ([`stragen_map::Known`]), found by doubling (1, 2, 4, … nodes ahead) until a
+///    segment is not known, then bisection between the last known and the first unknown;
+///    and so on from the node reached. A hop to the next node whose segment is not known
+///    stays the map's edge (unsampled), as the planner gave it.
+/// 2. Then, until none applies, two consecutive hops are merged into one wherever the
+///    segment between their outer ends is known (scanning from the start).
+///
+/// So no two consecutive hops of the result can be replaced by one known segment. (The
+/// exhaustive search for the farthest known node from every node costs O(K²) segment
+/// tests; doubling finds the same node whenever the known segments from a node form a
+/// run, as they do inside the tube of known states around a babbled motion.)
 ///
 /// # Arguments
 /// * `map` — the map the path was planned on.
@@ -17,11 +25,11 @@ use stragen_map::{Map, NodeId};
 /// # Returns
 /// The shortened path: its nodes a subsequence of the given ones (start and target
 /// kept), `straight[h]` true for each known segment, costs recomputed, `shortcut` set.
-/// Deterministic: the same path and map give the same result.
+/// The same path and map give the same result.
 ///
 /// # Complexity
-/// O(K²) segment tests for K nodes in the worst case (each up to a few best-matching
-/// searches, middle first); O(K) when long shortcuts apply, as on a roadmap's path.
+/// O(K log K) segment tests for K nodes, each up to a few best-matching searches
+/// (middle first, so a segment that leaves the map costs about one).
 ///
 /// # Example
 /// ```
@@ -48,23 +56,59 @@ pub fn shortcut(map: &Map, path: &Path) -> Path {
         return same;
     }
     let mut known = map.known();
+    let mut segment = |a: NodeId, b: NodeId| known.segment_normalized(map.weight(a), map.weight(b));
     let last = nodes.len() - 1;
+    // Phase 1: doubling, then bisection, from each node reached.
     let mut kept = vec![nodes[0]];
     let mut straight = Vec::new();
     let mut i = 0;
     while i < last {
-        let from = map.weight(nodes[i]);
-        // The farthest node whose segment is known; else the next node, by its edge.
-        let reached = (i + 1..=last)
-            .rev()
-            .find(|&j| known.segment_normalized(from, map.weight(nodes[j])));
-        let (j, is_straight) = match reached {
-            Some(j) => (j, true),
-            None => (i + 1, path.straight.get(i).copied().unwrap_or(false)),
-        };
-        kept.push(nodes[j]);
-        straight.push(is_straight);
-        i = j;
+        let (mut good, mut bad) = (i, None);
+        let mut ahead = 1;
+        while i + ahead <= last {
+            if segment(nodes[i], nodes[i + ahead]) {
+                good = i + ahead;
+                if good == last {
+                    break;
+                }
+                ahead = (2 * ahead).min(last - i);
+            } else {
+                bad = Some(i + ahead);
+                break;
+            }
+        }
+        if let Some(mut bad) = bad {
+            // Known at `good`, not at `bad`: bisect between them.
+            while bad - good > 1 && good > i {
+                let mid = good + (bad - good) / 2;
+                if segment(nodes[i], nodes[mid]) {
+                    good = mid;
+                } else {
+                    bad = mid;
+                }
+            }
+        }
+        if good > i {
+            kept.push(nodes[good]);
+            straight.push(true);
+            i = good;
+        } else {
+            kept.push(nodes[i + 1]);
+            straight.push(path.straight.get(i).copied().unwrap_or(false));
+            i += 1;
+        }
+    }
+    // Phase 2: merge two consecutive hops wherever one known segment replaces them.
+    let mut h = 0;
+    while h + 2 < kept.len() {
+        if segment(kept[h], kept[h + 2]) {
+            kept.remove(h + 1);
+            straight.remove(h + 1);
+            straight[h] = true;
+            h = h.saturating_sub(1);
+        } else {
+            h += 1;
+        }
     }
     let mut short = Path::with_segments(map, kept, straight, path.details.clone());
     short.planner = format!("{} + shortcut", path.planner);

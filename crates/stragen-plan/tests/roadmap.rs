@@ -250,3 +250,57 @@ fn a_far_query_is_a_warning_or_with_strict_an_error() {
             .is_ok()
     );
 }
+
+#[test]
+fn where_known_segments_do_not_join_the_ends_the_map_edges_fill_in_with_a_warning() {
+    use stragen_groups::Normalization;
+    use stragen_map::NodeId;
+    use stragen_plan::{Roadmap, roadmap_path};
+    // Two clusters on a line, one map edge across the gap (P = 2 %: threshold 0.028).
+    let layout = Layout::from_json(
+        r#"{"groups": [{"name": "pos", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": "m"}]}]}]}"#,
+    )
+    .unwrap();
+    let norm = Normalization::from_bounds(vec![0.0], vec![1.0]).unwrap();
+    let params = MapParams::default().with_p(0.02).check(&layout).unwrap();
+    let weights = [0.0, 0.02, 0.04, 0.9, 0.92, 0.94];
+    let edges = [(0, 1), (1, 2), (2, 3), (3, 4), (4, 5)];
+    let map = Map::from_parts(layout.clone(), norm, params, weights.to_vec(), &edges).unwrap();
+    let roadmap = Roadmap::build(&map, 2).unwrap();
+    assert_eq!(roadmap.component_count(), 2);
+    assert_eq!(roadmap.joined_component_count(), 1);
+    assert!(!roadmap.has_edge(NodeId(2), NodeId(3)));
+    let criterion = Criterion::group(&layout, GroupId(0)).unwrap();
+    let path = roadmap_path(&map, &roadmap, NodeId(0), NodeId(5), &criterion).unwrap();
+    // On a line every monotone path costs the same; whichever it is, it crosses the gap
+    // by the map's edge 2–3 and nowhere else.
+    assert_eq!((path.nodes[0], *path.nodes.last().unwrap()), (NodeId(0), NodeId(5)));
+    assert_eq!(path.map_edges(), 1);
+    for (w, &s) in path.nodes.windows(2).zip(&path.straight) {
+        assert_eq!(s, roadmap.has_edge(w[0], w[1]));
+        assert_eq!(!s, (w[0], w[1]) == (NodeId(2), NodeId(3)));
+    }
+    // Within one cluster, known segments only.
+    let inside = roadmap_path(&map, &roadmap, NodeId(3), NodeId(5), &criterion).unwrap();
+    assert_eq!(inside.map_edges(), 0);
+    // Through the planner: the same path, and a warning that says so.
+    let q = |x: f64| Query::group(&layout, "pos", &[x]).unwrap();
+    let planner = Planner::with_roadmap(&map, roadmap).unwrap();
+    let t = planner
+        .plan(&q(0.0), &q(0.94), &Method::roadmap(criterion, 2))
+        .unwrap();
+    assert_eq!(t.path.map_edges(), 1);
+    assert!(
+        t.warnings
+            .iter()
+            .any(|w| w.contains("takes 1 of the map's edges")),
+        "{:?}",
+        t.warnings
+    );
+    // The gap is not sampled; the known hops are.
+    assert!(
+        t.rows
+            .iter()
+            .all(|r| r[0] <= 0.04 + 1e-12 || r[0] >= 0.9 - 1e-12)
+    );
+}

@@ -30,8 +30,6 @@ pub(crate) struct Travel {
     pub(crate) tip: f64,
     /// ‖p_last − p_first‖, m.
     pub(crate) tip_displacement: f64,
-    /// The largest ‖Δq‖ of one step.
-    pub(crate) largest_step: f64,
 }
 
 /// Travel figures of the rows of a trajectory (or of any sequence of states).
@@ -63,25 +61,48 @@ pub(crate) fn travel(map: &Map, rows: &[Vec<f64>]) -> Travel {
             .map(|w| norm(&w[0][tip.clone()], &w[1][tip.clone()]))
             .sum(),
         tip_displacement: norm(&first[tip.clone()], &last[tip.clone()]),
-        largest_step: steps.iter().cloned().fold(0.0, f64::max),
     }
+}
+
+/// The steps between consecutive rows on `group`, normalized units (the planners'
+/// and the map's own measure).
+fn normalized_steps<'a>(
+    map: &'a Map,
+    rows: &'a [Vec<f64>],
+    group: GroupId,
+) -> impl Iterator<Item = f64> + 'a {
+    let r = map.layout().group(group).range();
+    let norm = map.normalization();
+    rows.windows(2).map(move |w| {
+        r.clone()
+            .map(|j| {
+                let d = norm.normalize(j, w[1][j]) - norm.normalize(j, w[0][j]);
+                d * d
+            })
+            .sum::<f64>()
+            .sqrt()
+    })
+}
+
+/// The length of a sequence of states on `group`, normalized units.
+pub(crate) fn normalized_travel(map: &Map, rows: &[Vec<f64>], group: GroupId) -> f64 {
+    normalized_steps(map, rows, group).sum()
+}
+
+/// The rows normalized by the map's normalization.
+pub(crate) fn normalized_rows(map: &Map, rows: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    rows.iter()
+        .map(|row| {
+            let mut out = vec![0.0; row.len()];
+            map.normalization().normalize_row(row, &mut out);
+            out
+        })
+        .collect()
 }
 
 /// The largest step between consecutive rows on `group`, normalized units.
 pub(crate) fn largest_normalized_step(map: &Map, rows: &[Vec<f64>], group: GroupId) -> f64 {
-    let r = map.layout().group(group).range();
-    let norm = map.normalization();
-    rows.windows(2)
-        .map(|w| {
-            r.clone()
-                .map(|j| {
-                    let d = norm.normalize(j, w[1][j]) - norm.normalize(j, w[0][j]);
-                    d * d
-                })
-                .sum::<f64>()
-                .sqrt()
-        })
-        .fold(0.0, f64::max)
+    normalized_steps(map, rows, group).fold(0.0, f64::max)
 }
 
 pub(crate) fn run(options: &Options) -> Result<String> {
@@ -128,8 +149,8 @@ pub(crate) fn run(options: &Options) -> Result<String> {
     let to = Query::full(&layout, &rows[rows.len() / 2])?;
     let planner = Planner::new(&map)?;
     let mut table = String::from(
-        "| planner | rows | hops | joint travel (rad) | tip travel (m) | tip displacement (m) | largest joint step (rad) |\n\
-         |---|---:|---:|---:|---:|---:|---:|\n",
+        "| planner | rows | hops | joint travel (normalized) | joint travel (rad, m) | tip travel (m) | tip displacement (m) | largest joint step (normalized) |\n\
+         |---|---:|---:|---:|---:|---:|---:|---:|\n",
     );
     let mut planned = Vec::new();
     let criterion = Criterion::named(&layout, ANGLES)?;
@@ -156,18 +177,19 @@ pub(crate) fn run(options: &Options) -> Result<String> {
             true,
         ),
     ];
-    let mut row = |name: &str, rows: &[Vec<f64>], hops: String| -> Result<Travel> {
+    let mut row = |name: &str, rows: &[Vec<f64>], hops: String| -> Result<f64> {
         let f = travel(&map, rows);
+        let normalized = normalized_travel(&map, rows, angles);
         writeln!(
             table,
-            "| {name} | {} | {hops} | {:.3} | {:.3} | {:.3} | {:.3} |",
+            "| {name} | {} | {hops} | {normalized:.3} | {:.3} | {:.3} | {:.3} | {:.4} |",
             rows.len(),
             f.angles,
             f.tip,
             f.tip_displacement,
-            f.largest_step
+            largest_normalized_step(&map, rows, angles)
         )?;
-        Ok(f)
+        Ok(normalized)
     };
     for (name, method, shortcut) in plans {
         let options = PlanOptions {
@@ -193,12 +215,17 @@ pub(crate) fn run(options: &Options) -> Result<String> {
         "–".to_owned(),
     )?;
     let angle_columns = layout.group(angles).range();
-    let (path, _) = crate::geodesic::SampleGraph::new(&rows, angle_columns, 10)
-        .path(0, rows.len() / 2)
-        .ok_or_else(|| anyhow::anyhow!("the samples' 10-NN graph does not join the queries"))?;
+    let (path, _) = crate::geodesic::SampleGraph::new(
+        &normalized_rows(&map, &rows),
+        angle_columns,
+        10,
+        map.threshold_distances()[0],
+    )
+    .path(0, rows.len() / 2)
+    .ok_or_else(|| anyhow::anyhow!("the samples' graph does not join the queries"))?;
     let through: Vec<Vec<f64>> = path.iter().map(|&i| rows[i].clone()).collect();
     let geodesic = row(
-        "the data's geodesic (Dijkstra on the samples' 10-NN graph)",
+        "the data's geodesic (Dijkstra on the samples' graph: 10 nearest and all within the threshold distance)",
         &through,
         "–".to_owned(),
     )?;
@@ -242,9 +269,9 @@ pub(crate) fn run(options: &Options) -> Result<String> {
          used: the plan retraces the babbled motion ({:.1} m of tip travel for a {:.2} m \
          displacement). The roadmap (spec section 13: each node joined to its {DEFAULT_K} \
          nearest on the angles where the straight segment is known to the map) with \
-         shortcutting travels {:.3} rad in the joints, {:.2}× the data's own geodesic ({:.3} rad), \
-         every row known to the map; its largest joint step is {:.4} in normalized units \
-         ({:.3} rad), within half the map's threshold distance {:.4}: rows on a segment are \
+         shortcutting travels {:.3} in the normalized joint angles the planners measure, {:.2}× \
+         the data's own geodesic ({:.3}), every row known to the map; its largest joint step \
+         is {:.4}, within half the map's threshold distance {:.4}: rows on a segment are \
          sampled that closely.\n\n{plots}\n",
         P * 100.0,
         report.after_isolated.nodes,
@@ -254,11 +281,10 @@ pub(crate) fn run(options: &Options) -> Result<String> {
         validation_angles,
         travel(&map, &planned[0].rows).tip,
         travel(&map, &planned[0].rows).tip_displacement,
-        travel(&map, &planned[4].rows).angles,
-        travel(&map, &planned[4].rows).angles / geodesic.angles,
-        geodesic.angles,
+        normalized_travel(&map, &planned[4].rows, angles),
+        normalized_travel(&map, &planned[4].rows, angles) / geodesic,
+        geodesic,
         largest_normalized_step(&map, &planned[4].rows, angles),
-        travel(&map, &planned[4].rows).largest_step,
         threshold,
     ))
 }
