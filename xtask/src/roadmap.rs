@@ -191,10 +191,10 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             times.push(t0.elapsed().as_secs_f64() * 1e3);
             lens.push(t.rows.len() as f64);
             let f = travel(&map, &t.rows);
-            if let Some(Some(g)) = references.get(q) {
-                if *g > 0.0 {
-                    ratios.push(normalized_travel(&map, &t.rows, angles) / g);
-                }
+            if let Some(&Some(g)) = references.get(q)
+                && g > 0.0
+            {
+                ratios.push(normalized_travel(&map, &t.rows, angles) / g);
             }
             if f.tip_displacement > 1e-3 {
                 tips.push(f.tip / f.tip_displacement);

@@ -274,7 +274,10 @@ fn where_known_segments_do_not_join_the_ends_the_map_edges_fill_in_with_a_warnin
     let path = roadmap_path(&map, &roadmap, NodeId(0), NodeId(5), &criterion).unwrap();
     // On a line every monotone path costs the same; whichever it is, it crosses the gap
     // by the map's edge 2–3 and nowhere else.
-    assert_eq!((path.nodes[0], *path.nodes.last().unwrap()), (NodeId(0), NodeId(5)));
+    assert_eq!(
+        (path.nodes[0], *path.nodes.last().unwrap()),
+        (NodeId(0), NodeId(5))
+    );
     assert_eq!(path.map_edges(), 1);
     for (w, &s) in path.nodes.windows(2).zip(&path.straight) {
         assert_eq!(s, roadmap.has_edge(w[0], w[1]));
