@@ -137,9 +137,9 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     let criterion = Criterion::named(&layout, ANGLES)?;
     println!();
     println!(
-        "| planner | build s | planned | no route | median rows | median ms | p90 ms | median joint travel / geodesic | worst | median tip travel / straight | largest step / threshold |"
+        "| planner | build s | planned | no route | with map edges | median rows | median ms | p90 ms | median joint travel / geodesic | worst | median tip travel / straight | largest step / threshold | same, plans on known hops only |"
     );
-    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     let mut runs: Vec<(String, Method, bool, f64)> = vec![
         ("diffusion".to_owned(), Method::diffusion(), false, 0.0),
         (
@@ -176,7 +176,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         };
         let (mut times, mut lens, mut ratios, mut tips, mut steps) =
             (Vec::new(), Vec::new(), Vec::new(), Vec::new(), 0.0f64);
-        let mut no_route = 0;
+        let (mut no_route, mut with_map_edges, mut known_steps) = (0, 0, 0.0f64);
         for (q, &(a, b)) in pairs.iter().enumerate() {
             let (from, to) = (query(a)?, query(b)?);
             let t0 = Instant::now();
@@ -199,13 +199,19 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             if f.tip_displacement > 1e-3 {
                 tips.push(f.tip / f.tip_displacement);
             }
-            steps = steps.max(largest_normalized_step(&map, &t.rows, angles) / threshold);
+            let largest = largest_normalized_step(&map, &t.rows, angles) / threshold;
+            steps = steps.max(largest);
+            if t.path.map_edges() > 0 {
+                with_map_edges += 1;
+            } else {
+                known_steps = known_steps.max(largest);
+            }
         }
         for v in [&mut times, &mut lens, &mut ratios, &mut tips] {
             v.sort_by(f64::total_cmp);
         }
         println!(
-            "| {name} | {} | {} | {no_route} | {:.0} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1} | {:.3} |",
+            "| {name} | {} | {} | {no_route} | {with_map_edges} | {:.0} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1} | {:.3} | {:.3} |",
             if *build > 0.0 {
                 format!("{build:.2}")
             } else {
@@ -218,7 +224,8 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             percentile(&ratios, 0.5),
             ratios.last().copied().unwrap_or(f64::NAN),
             percentile(&tips, 0.5),
-            steps
+            steps,
+            known_steps
         );
     }
     println!("peak memory {}", peak_rss_mib());
