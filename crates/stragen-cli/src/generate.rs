@@ -28,6 +28,7 @@ pub(crate) enum ModeName {
 
 /// Options of `stragen generate`.
 #[derive(clap::Args, Debug)]
+#[command(allow_negative_numbers = true)]
 pub(crate) struct Args {
     /// How the robot moves from row to row.
     #[arg(long, value_enum, default_value = "workspace")]

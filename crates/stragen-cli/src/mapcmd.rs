@@ -11,6 +11,7 @@ use stragen_map::{
 
 /// Options of `stragen train`.
 #[derive(clap::Args, Debug)]
+#[command(allow_negative_numbers = true)]
 pub(crate) struct TrainArgs {
     /// Training data: CSV with a header row naming the layout's columns.
     #[arg(long)]
@@ -111,6 +112,7 @@ pub(crate) fn train(args: TrainArgs, quiet: bool) -> Result<()> {
 
 /// Options of `stragen prune`.
 #[derive(clap::Args, Debug)]
+#[command(allow_negative_numbers = true)]
 pub(crate) struct PruneArgs {
     /// Map file to prune.
     #[arg(long)]
@@ -182,6 +184,7 @@ pub(crate) fn prune(args: PruneArgs, quiet: bool) -> Result<()> {
 
 /// Options of `stragen validate`.
 #[derive(clap::Args, Debug)]
+#[command(allow_negative_numbers = true)]
 pub(crate) struct ValidateArgs {
     /// Map file.
     #[arg(long)]
@@ -222,6 +225,7 @@ pub(crate) fn validate_cmd(args: ValidateArgs) -> Result<()> {
 
 /// Options of `stragen inspect`.
 #[derive(clap::Args, Debug)]
+#[command(allow_negative_numbers = true)]
 pub(crate) struct InspectArgs {
     /// Map file.
     #[arg(long)]

@@ -24,6 +24,9 @@ fn parse_query(layout: &Layout, given: &str, row: Option<RowName>) -> Result<Que
         };
         return Ok(Query::read_csv(layout, path, row)?);
     }
+    if path.exists() {
+        bail!("{given} is not a regular file: a query is a CSV file or `name=value,…`");
+    }
     if row.is_some() {
         bail!("`{given}` is not a file: a row can only be chosen in a query file");
     }
@@ -52,6 +55,7 @@ pub(crate) enum PlannerName {
 
 /// Options of `stragen plan`.
 #[derive(clap::Args, Debug)]
+#[command(allow_negative_numbers = true)]
 pub(crate) struct PlanArgs {
     /// Map file.
     #[arg(long)]
@@ -176,6 +180,7 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
 
 /// Options of `stragen complete`.
 #[derive(clap::Args, Debug)]
+#[command(allow_negative_numbers = true)]
 pub(crate) struct CompleteArgs {
     /// Map file.
     #[arg(long)]
@@ -238,6 +243,7 @@ pub(crate) enum Format {
 
 /// Options of `stragen export`.
 #[derive(clap::Args, Debug)]
+#[command(allow_negative_numbers = true)]
 pub(crate) struct ExportArgs {
     /// Map file.
     #[arg(long)]

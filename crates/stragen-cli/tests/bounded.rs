@@ -200,3 +200,56 @@ fn a_trajectory_is_read_back_as_a_query_by_its_first_or_last_row() {
         "a row can only be chosen in a query file",
     );
 }
+
+#[test]
+fn a_query_path_that_is_not_a_regular_file_is_refused_as_such() {
+    let tmp = trained();
+    let dir = tmp.path();
+    fails(
+        dir,
+        &["complete", "--map", "m.stragen", "--query", "/dev/zero"],
+        "/dev/zero is not a regular file",
+    );
+    fails(
+        dir,
+        &["complete", "--map", "m.stragen", "--query", "."],
+        ". is not a regular file",
+    );
+}
+
+#[test]
+fn negative_numbers_are_values_and_checked_as_such() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
+    // Not a usage error (exit 2): the value reaches its check.
+    fails(
+        dir,
+        &[
+            "generate",
+            "--mode",
+            "sequential",
+            "--variation",
+            "-1",
+            "-n",
+            "5",
+            "-o",
+            "v.csv",
+        ],
+        "variation = -1 is invalid",
+    );
+    // A count that cannot be negative is a usage error naming the value, not a flag.
+    let (code, stderr) = common::run(
+        dir,
+        &[
+            "generate",
+            "--mode",
+            "sequential",
+            "-n",
+            "-5",
+            "-o",
+            "v.csv",
+        ],
+    );
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(stderr.contains("invalid value '-5'"), "{stderr}");
+}

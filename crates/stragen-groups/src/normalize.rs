@@ -34,7 +34,7 @@ pub enum NormalizationError {
     },
     /// A column's range `max − min` is not a finite number (its values span more than
     /// f64 can hold).
-    #[error("column {column}: the range of its values, {min} to {max}, overflows")]
+    #[error("column {column}: the range of its values, {min:e} to {max:e}, overflows")]
     RangeOverflow {
         /// Column (0-based).
         column: usize,
@@ -52,7 +52,7 @@ pub enum NormalizationError {
         max: usize,
     },
     /// A column's bounds are not finite, or the minimum is above the maximum.
-    #[error("column {column}: bounds [{min}, {max}] are not finite and ordered")]
+    #[error("column {column}: bounds [{min:e}, {max:e}] are not finite and ordered")]
     Bounds {
         /// Column (0-based).
         column: usize,

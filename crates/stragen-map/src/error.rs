@@ -37,7 +37,7 @@ pub enum MapError {
     /// A row normalizes to a value that is not finite or beyond
     /// [`crate::MAX_NORMALIZED`]: far outside the range the normalization knows.
     #[error(
-        "row {row}, column `{column}`: normalized value {value} is outside every range the map can measure (|v| ≤ 1e100)"
+        "row {row}, column `{column}`: normalized value {value:e} is outside every range the map can measure (|v| ≤ 1e100)"
     )]
     OutOfRange {
         /// Row (0-based).
