@@ -94,9 +94,9 @@ pub(crate) struct PlanArgs {
     /// Time the rows so no column of --speed-group moves faster than this (units/s).
     #[arg(long)]
     max_speed: Option<f64>,
-    /// Group the speed limit applies to.
-    #[arg(long, default_value = "2")]
-    speed_group: String,
+    /// Group the speed limit applies to [default: the group named `angles`].
+    #[arg(long)]
+    speed_group: Option<String>,
     /// Trajectory CSV to write.
     #[arg(long, short = 'o')]
     out: Option<PathBuf>,
@@ -146,7 +146,16 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
         errln!("warning: {w}");
     }
     if let Some(speed) = args.max_speed {
-        t.time_by_max_speed(&map, parse_group(layout, &args.speed_group)?, speed)?;
+        let group = match &args.speed_group {
+            Some(g) => parse_group(layout, g)?,
+            None => layout.group_id("angles").with_context(|| {
+                "--max-speed: the layout has no group named `angles`; name the group the \
+                 speed applies to with --speed-group"
+            })?,
+        };
+        t.time_by_max_speed(&map, group, speed)?;
+    } else if args.speed_group.is_some() {
+        bail!("--speed-group applies to --max-speed only");
     }
     if let Some(out) = &args.out {
         t.write_csv(out)?;

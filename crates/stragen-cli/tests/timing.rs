@@ -1,0 +1,78 @@
+//! `stragen plan --max-speed`: the speed applies to the group named `angles` unless
+//! `--speed-group` names another; the times land in the CSV.
+
+mod common;
+use common::{fails, ok, trained};
+
+#[test]
+fn max_speed_times_the_angles_group_by_default() {
+    let tmp = trained();
+    let dir = tmp.path();
+    let plan = [
+        "plan",
+        "--map",
+        "m.stragen",
+        "--from",
+        "B.theta2=1.4",
+        "--to",
+        "B.theta2=0",
+    ];
+    let with = |extra: &[&'static str]| [&plan[..], extra].concat();
+    ok(dir, &with(&["--max-speed", "0.5", "-o", "a.csv"]));
+    ok(
+        dir,
+        &with(&[
+            "--max-speed",
+            "0.5",
+            "--speed-group",
+            "angles",
+            "-o",
+            "b.csv",
+        ]),
+    );
+    let a = std::fs::read_to_string(dir.join("a.csv")).unwrap();
+    let b = std::fs::read_to_string(dir.join("b.csv")).unwrap();
+    assert!(a.starts_with("step,node,time_s,"), "{}", &a[..40]);
+    assert_eq!(a, b, "the default is the group named angles");
+    // The largest angle step over its time is the speed, never more.
+    let rows: Vec<Vec<f64>> = a
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').skip(2).map(|v| v.parse().unwrap()).collect())
+        .collect();
+    let header: Vec<&str> = a.lines().next().unwrap().split(',').skip(2).collect();
+    let angles: Vec<usize> = header
+        .iter()
+        .enumerate()
+        .filter(|(_, h)| h.contains(".theta"))
+        .map(|(k, _)| k)
+        .collect();
+    for w in rows.windows(2) {
+        let dt = w[1][0] - w[0][0];
+        let step = angles
+            .iter()
+            .map(|&k| (w[1][k] - w[0][k]).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            step <= 0.5 * dt * (1.0 + 1e-9) + 1e-12,
+            "{step} rad in {dt} s"
+        );
+    }
+    // Another group by name, and --speed-group alone is an error, not ignored.
+    ok(
+        dir,
+        &with(&[
+            "--max-speed",
+            "0.1",
+            "--speed-group",
+            "positions",
+            "-o",
+            "c.csv",
+        ]),
+    );
+    fails(
+        dir,
+        &with(&["--speed-group", "angles"]),
+        "--speed-group applies to --max-speed only",
+    );
+}
