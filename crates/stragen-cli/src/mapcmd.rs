@@ -74,7 +74,7 @@ pub(crate) fn train(args: TrainArgs, quiet: bool) -> Result<()> {
             .map(|&j| layout.columns()[j].name.as_str())
             .collect();
         errln!(
-            "note: constant columns normalize to 0.5: {}",
+            "note: constant columns (or with a range below 1e-9 of their group's largest) are held at 0.5, without training noise: {}",
             names.join(", ")
         );
     }

@@ -36,5 +36,5 @@ pub use layout::{
     Column, Group, GroupError, GroupId, GroupSpec, Layout, LayoutBuilder, LayoutError, LayoutSpec,
     MAX_LAYOUT_BYTES, Subgroup, SubgroupSpec,
 };
-pub use normalize::{Normalization, NormalizationError};
+pub use normalize::{NEAR_CONSTANT, Normalization, NormalizationError};
 pub use table::{Table, TableError, read_csv};

@@ -64,7 +64,10 @@ pub enum NormalizationError {
 }
 
 /// Each column mapped to [0, 1] by its own minimum and maximum; a constant column
-/// (max = min) maps to 0.5 and is reported by [`Normalization::constant_columns`].
+/// (max = min) maps to 0.5 and is reported by [`Normalization::constant_columns`]. With
+/// the layout known ([`Normalization::with_layout`]), a near-constant column — range
+/// below [`NEAR_CONSTANT`] of the largest range in its group — counts as constant
+/// (spec section 1).
 ///
 /// # Example
 /// ```
@@ -80,7 +83,15 @@ pub enum NormalizationError {
 pub struct Normalization {
     min: Vec<f64>,
     max: Vec<f64>,
+    /// Columns held at 0.5: exactly constant, or near-constant in their group. Derived
+    /// from the bounds and the layout, never stored (a map file holds the bounds).
+    #[serde(skip)]
+    constant: Vec<bool>,
 }
+
+/// A column whose range is below this fraction of the largest range in its group is
+/// near-constant: numerical noise, treated as constant (spec section 1).
+pub const NEAR_CONSTANT: f64 = 1e-9;
 
 impl Normalization {
     /// Fits the per-column minima and maxima of row-major `rows` with `dim` columns.
@@ -119,7 +130,55 @@ impl Normalization {
                 max: max[column],
             });
         }
-        Ok(Normalization { min, max })
+        Ok(Normalization::exact(min, max))
+    }
+
+    /// Bounds with the exactly constant columns flagged.
+    fn exact(min: Vec<f64>, max: Vec<f64>) -> Normalization {
+        let constant = min.iter().zip(&max).map(|(a, b)| b - a == 0.0).collect();
+        Normalization { min, max, constant }
+    }
+
+    /// Flags the near-constant columns of each group of `layout` (range below
+    /// [`NEAR_CONSTANT`] of the largest range in the group) as constant, beside the
+    /// exactly constant ones. A layout of another dimension leaves the flags as they are.
+    ///
+    /// # Example
+    /// ```
+    /// use stragen_groups::{Layout, Normalization};
+    /// let layout = Layout::from_json(r#"{"groups": [{"name": "tau", "subgroups": [
+    ///   {"name": "a", "columns": [{"name": "t1", "unit": "N·m"}, {"name": "t2", "unit": "N·m"}]}]}]}"#).unwrap();
+    /// // t2 is zero up to round-off.
+    /// let rows = [0.0, 0.0, 2.0, 1e-17, 1.0, -1e-17];
+    /// let n = Normalization::fit(&rows, 2).unwrap();
+    /// assert_eq!(n.constant_columns(), Vec::<usize>::new());
+    /// let n = n.with_layout(&layout);
+    /// assert_eq!(n.constant_columns(), vec![1]);
+    /// assert_eq!(n.normalize(1, 1e-17), 0.5);
+    /// ```
+    pub fn with_layout(mut self, layout: &crate::Layout) -> Normalization {
+        if layout.dim() != self.dim() {
+            return self;
+        }
+        self.constant = (0..self.dim()).map(|j| self.range(j) == 0.0).collect();
+        for group in layout.groups() {
+            let r = group.range();
+            let largest = r.clone().map(|j| self.range(j)).fold(0.0, f64::max);
+            for j in r {
+                if self.range(j) < NEAR_CONSTANT * largest {
+                    self.constant[j] = true;
+                }
+            }
+        }
+        self
+    }
+
+    /// Whether column `j` is held at 0.5 (constant, or near-constant in its group).
+    pub fn is_constant(&self, j: usize) -> bool {
+        self.constant
+            .get(j)
+            .copied()
+            .unwrap_or(self.range(j) == 0.0)
     }
 
     /// Builds from known minima and maxima (e.g. a stored map).
@@ -147,7 +206,7 @@ impl Normalization {
                 max: max[column],
             });
         }
-        Ok(Normalization { min, max })
+        Ok(Normalization::exact(min, max))
     }
 
     /// Number of columns.
@@ -170,18 +229,18 @@ impl Normalization {
         self.max[j] - self.min[j]
     }
 
-    /// Columns whose minimum equals their maximum.
+    /// Columns held at 0.5: those whose minimum equals their maximum, and with
+    /// [`Normalization::with_layout`] the near-constant ones.
     pub fn constant_columns(&self) -> Vec<usize> {
-        (0..self.dim()).filter(|&j| self.range(j) == 0.0).collect()
+        (0..self.dim()).filter(|&j| self.is_constant(j)).collect()
     }
 
-    /// Physical value → normalized value of column `j`.
+    /// Physical value → normalized value of column `j` (0.5 for a constant column).
     pub fn normalize(&self, j: usize, value: f64) -> f64 {
-        let range = self.range(j);
-        if range == 0.0 {
+        if self.is_constant(j) {
             0.5
         } else {
-            (value - self.min[j]) / range
+            (value - self.min[j]) / self.range(j)
         }
     }
 

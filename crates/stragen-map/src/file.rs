@@ -293,6 +293,8 @@ impl Map {
                 dim,
             });
         }
+        // The near-constant columns follow from the bounds and the layout (spec section 1).
+        let normalization = normalization.with_layout(&layout);
         params.given().check(&layout)?;
         if !weights.len().is_multiple_of(dim) {
             return Err(Inconsistency::RaggedWeights {

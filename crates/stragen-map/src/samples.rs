@@ -17,9 +17,10 @@ pub struct TrainingSet {
 
 impl TrainingSet {
     /// Normalizes `rows` (row-major, physical units, `layout.dim()` per row) by their
-    /// own per-column minima and maxima.
+    /// own per-column minima and maxima; constant and near-constant columns (range below
+    /// [`stragen_groups::NEAR_CONSTANT`] of their group's largest) are held at 0.5.
     pub fn new(layout: Layout, rows: Vec<f64>) -> Result<TrainingSet, MapError> {
-        let normalization = Normalization::fit(&rows, layout.dim())?;
+        let normalization = Normalization::fit(&rows, layout.dim())?.with_layout(&layout);
         TrainingSet::with_normalization(layout, normalization, rows)
     }
 
@@ -39,6 +40,7 @@ impl TrainingSet {
         }
         // Checks shape and finiteness.
         Normalization::fit(&rows, layout.dim())?;
+        let normalization = normalization.with_layout(&layout);
         normalization.normalize_in_place(&mut rows);
         // Spec section 1: a normalized value that is not finite is an error, never a
         // silent infinity; nor one so large that a distance would overflow.

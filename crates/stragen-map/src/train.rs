@@ -59,8 +59,8 @@ struct Stimuli {
 }
 
 impl Stimuli {
-    /// Draws `n` stimuli: Motor Babbling, then the noise on every column, in the order
-    /// the generator has always been used in.
+    /// Draws `n` stimuli: Motor Babbling, then the noise on every column that is not
+    /// constant, in column order.
     fn draw(
         &mut self,
         n: u64,
@@ -73,6 +73,10 @@ impl Stimuli {
         self.dim = data.layout().dim();
         self.values.clear();
         self.epoch_begun.clear();
+        // Constant columns get no noise: they stay at 0.5 in every node (spec section 1).
+        let noisy: Vec<bool> = (0..self.dim)
+            .map(|j| !data.normalization().is_constant(j))
+            .collect();
         for _ in 0..n {
             let epochs_before = babbling.epochs();
             let i = babbling.next(rng, data, eta.clone());
@@ -82,7 +86,11 @@ impl Stimuli {
             let start = self.values.len();
             self.values.extend_from_slice(data.row(i));
             if noise > 0.0 {
-                for v in &mut self.values[start..] {
+                for (v, _) in self.values[start..]
+                    .iter_mut()
+                    .zip(&noisy)
+                    .filter(|(_, n)| **n)
+                {
                     let z: f64 = rng.sample(StandardNormal);
                     *v += noise * z;
                 }
@@ -98,9 +106,9 @@ impl Stimuli {
 /// Grows a map from `data` (spec section 5).
 ///
 /// Two nodes start at two random samples whose vectors differ, joined by an edge. Then
-/// for t = 1..t_max: draw ξ by Motor Babbling and add the noise to all D columns; find
-/// the best and second-best matching nodes s1, s2 on η (ties: lower id); σ_s1 += 1; add
-/// the edge s1–s2 if absent; if for some subgroup k of ζ the activity
+/// for t = 1..t_max: draw ξ by Motor Babbling and add the noise to every non-constant
+/// column; find the best and second-best matching nodes s1, s2 on η (ties: lower id);
+/// σ_s1 += 1; add the edge s1–s2 if absent; if for some subgroup k of ζ the activity
 /// exp(−‖ξ_ζk − w_ζk,s1‖) is below exp(−P·√D_ζk), insert a node r at ξ (whole vector),
 /// remove s1–s2 and add the two shortest (on η) of r–s1, r–s2, s1–s2 (ties in the
 /// order listed); otherwise move only the winner: w_s1 += ρ(σ_s1)·(ξ − w_s1).
