@@ -30,6 +30,7 @@ use std::ops::Range;
 ///     .collect();
 /// let data = TrainingSet::new(layout.clone(), rows).unwrap();
 /// let map = train(&data, &MapParams::default().with_p(0.02).check(&layout).unwrap()).unwrap();
+/// assert!(map.is_known(&[0.5, 0.0]).unwrap());
 /// let mut known = map.known();
 /// assert!(known.state(&[0.5, 0.0]).unwrap());
 /// assert!(!known.state(&[0.5, 0.5]).unwrap());
@@ -83,6 +84,25 @@ impl Map {
             a: vec![0.0; dim],
             b: vec![0.0; dim],
         }
+    }
+
+    /// Whether a state in physical units (`D` values) is known to the map: training on
+    /// it would insert no node. One call of [`Known::state`]; for many states keep a
+    /// [`Map::known`].
+    ///
+    /// # Errors
+    /// As [`Known::state`].
+    pub fn is_known(&self, state: &[f64]) -> Result<bool, MapError> {
+        self.known().state(state)
+    }
+
+    /// Whether the straight segment between two states in physical units is known
+    /// ([`Known::segment`]).
+    ///
+    /// # Errors
+    /// As [`Known::segment`].
+    pub fn is_segment_known(&self, from: &[f64], to: &[f64]) -> Result<bool, MapError> {
+        self.known().segment(from, to)
     }
 
     /// The threshold distance P·√D_ζk of each subgroup k of ζ, normalized units: a

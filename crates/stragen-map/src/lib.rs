@@ -11,8 +11,8 @@
 //!   [`Map::learn`] — one training step on a sample, for online learning.
 //! * [`Map`] — nodes ([`NodeId`]), edges, statistics; [`Map::save`] / [`Map::load`]
 //!   write and read map files.
-//! * [`Known`] ([`Map::known`]) — whether a state or a straight segment is known to the
-//!   map: training on it would insert no node (spec section 13).
+//! * [`Known`] ([`Map::known`], [`Map::is_known`]) — whether a state or a straight
+//!   segment is known to the map: training on it would insert no node (spec section 13).
 //!
 //! Everything random comes from one seeded generator: the same data, parameters and
 //! seed give the same map, bit for bit.
