@@ -7,18 +7,25 @@ use crate::ci::workspace_root;
 use anyhow::{Context, Result, bail};
 use std::process::Command;
 
-/// The fuzz targets, in `fuzz/fuzz_targets/`.
-pub(crate) const TARGETS: [&str; 5] = [
-    "csv_table",
-    "layout_json",
-    "map_file",
-    "normalization",
-    "query",
-];
+/// The fuzz targets: the files of `fuzz/fuzz_targets/`, sorted (the replay test checks
+/// each has its `[[bin]]` and its corpus).
+fn targets() -> Result<Vec<String>> {
+    let dir = workspace_root().join("fuzz").join("fuzz_targets");
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .with_context(|| format!("cannot list {}", dir.display()))?
+        .filter_map(|e| {
+            let path = e.ok()?.path();
+            (path.extension()? == "rs").then(|| path.file_stem()?.to_str().map(str::to_owned))?
+        })
+        .collect();
+    names.sort();
+    Ok(names)
+}
 
 pub(crate) fn run(args: &[String]) -> Result<()> {
     let mut seconds = 60u64;
-    let mut targets: Vec<String> = TARGETS.iter().map(|t| (*t).to_owned()).collect();
+    let all = targets()?;
+    let mut targets = all.clone();
     let mut it = args.iter();
     while let Some(arg) = it.next() {
         match arg.as_str() {
@@ -31,8 +38,8 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             }
             "--target" => {
                 let t = it.next().context("--target needs a name")?;
-                if !TARGETS.contains(&t.as_str()) {
-                    bail!("unknown fuzz target `{t}`; targets: {}", TARGETS.join(", "));
+                if !all.contains(t) {
+                    bail!("unknown fuzz target `{t}`; targets: {}", all.join(", "));
                 }
                 targets = vec![t.clone()];
             }

@@ -1,7 +1,7 @@
 //! `stragen plan --planner roadmap`, `--shortcut` and `--strict` through the binary.
 
 mod common;
-use common::{fails, ok, run, trained};
+use common::{fails, ok, plan_args, run, trained};
 
 fn rows(path: &std::path::Path) -> Vec<Vec<String>> {
     std::fs::read_to_string(path)
@@ -15,52 +15,32 @@ fn rows(path: &std::path::Path) -> Vec<Vec<String>> {
 fn roadmap_and_shortcut_plans_write_known_rows() {
     let tmp = trained();
     let dir = tmp.path();
-    let base = [
-        "plan",
-        "--map",
-        "m.stragen",
-        "--from",
-        "B.theta2=1.4",
-        "--to",
-        "B.theta2=0",
-    ];
-    fn with<'a>(base: &[&'a str], extra: &[&'a str]) -> Vec<&'a str> {
-        let mut args = base.to_vec();
-        args.extend_from_slice(extra);
-        args
-    }
     ok(
         dir,
-        &with(
-            &base,
-            &[
-                "--planner",
-                "roadmap",
-                "--criterion",
-                "angles",
-                "-o",
-                "r.csv",
-            ],
-        ),
+        &plan_args(&[
+            "--planner",
+            "roadmap",
+            "--criterion",
+            "angles",
+            "-o",
+            "r.csv",
+        ]),
     );
     ok(
         dir,
-        &with(&base, &["--shortcut", "-o", "s.csv", "--json", "s.json"]),
+        &plan_args(&["--shortcut", "-o", "s.csv", "--json", "s.json"]),
     );
     ok(
         dir,
-        &with(
-            &base,
-            &[
-                "--planner",
-                "roadmap",
-                "--k",
-                "4",
-                "--shortcut",
-                "-o",
-                "rs.csv",
-            ],
-        ),
+        &plan_args(&[
+            "--planner",
+            "roadmap",
+            "--k",
+            "4",
+            "--shortcut",
+            "-o",
+            "rs.csv",
+        ]),
     );
     for file in ["r.csv", "s.csv", "rs.csv"] {
         let table = rows(&dir.join(file));
@@ -74,12 +54,12 @@ fn roadmap_and_shortcut_plans_write_known_rows() {
     // --k belongs to the roadmap planner.
     fails(
         dir,
-        &with(&base, &["--k", "5"]),
+        &plan_args(&["--k", "5"]),
         "--k applies to --planner roadmap only",
     );
     fails(
         dir,
-        &with(&base, &["--planner", "roadmap", "--k", "0"]),
+        &plan_args(&["--planner", "roadmap", "--k", "0"]),
         "roadmap: k = 0",
     );
 }

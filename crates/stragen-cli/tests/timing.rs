@@ -2,26 +2,16 @@
 //! `--speed-group` names another; the times land in the CSV.
 
 mod common;
-use common::{fails, ok, trained};
+use common::{fails, ok, plan_args, trained};
 
 #[test]
 fn max_speed_times_the_angles_group_by_default() {
     let tmp = trained();
     let dir = tmp.path();
-    let plan = [
-        "plan",
-        "--map",
-        "m.stragen",
-        "--from",
-        "B.theta2=1.4",
-        "--to",
-        "B.theta2=0",
-    ];
-    let with = |extra: &[&'static str]| [&plan[..], extra].concat();
-    ok(dir, &with(&["--max-speed", "0.5", "-o", "a.csv"]));
+    ok(dir, &plan_args(&["--max-speed", "0.5", "-o", "a.csv"]));
     ok(
         dir,
-        &with(&[
+        &plan_args(&[
             "--max-speed",
             "0.5",
             "--speed-group",
@@ -61,7 +51,7 @@ fn max_speed_times_the_angles_group_by_default() {
     // Another group by name, and --speed-group alone is an error, not ignored.
     ok(
         dir,
-        &with(&[
+        &plan_args(&[
             "--max-speed",
             "0.1",
             "--speed-group",
@@ -72,7 +62,7 @@ fn max_speed_times_the_angles_group_by_default() {
     );
     fails(
         dir,
-        &with(&["--speed-group", "angles"]),
+        &plan_args(&["--speed-group", "angles"]),
         "--speed-group applies to --max-speed only",
     );
 }

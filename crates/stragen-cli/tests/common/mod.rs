@@ -68,3 +68,17 @@ pub fn trained() -> tempfile::TempDir {
     );
     tmp
 }
+
+/// `stragen plan` on the `trained()` map, from B.θ2 = 1.4 to 0, followed by `extra`.
+pub fn plan_args<'a>(extra: &[&'a str]) -> Vec<&'a str> {
+    let base = [
+        "plan",
+        "--map",
+        "m.stragen",
+        "--from",
+        "B.theta2=1.4",
+        "--to",
+        "B.theta2=0",
+    ];
+    [&base[..], extra].concat()
+}
