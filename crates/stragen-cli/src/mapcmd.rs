@@ -6,7 +6,7 @@ use anyhow::Result;
 use std::path::PathBuf;
 use std::time::Instant;
 use stragen_map::{
-    Map, MapParams, PruneOptions, prune_with_progress, train_with_progress, validate,
+    Map, MapParams, PruneOptions, PruneReport, prune_with_progress, train_with_progress, validate,
 };
 
 /// Options of `stragen train`.
@@ -147,39 +147,69 @@ pub(crate) fn prune(args: PruneArgs, quiet: bool) -> Result<()> {
     }
     let progress = bar(options.resolve(&map).iterations, "draws", quiet);
     let report = prune_with_progress(&mut map, &data, options, |d| progress.set_position(d))?;
-    let options = report.options;
     progress.finish_and_clear();
     let out = args.out.unwrap_or(args.map);
     map.save(&out)?;
-    let c = |g: &stragen_map::GraphCounts| {
-        format!(
-            "{} nodes, {} edges, {} components",
-            g.nodes, g.edges, g.components
-        )
-    };
-    outln!(
-        "used: {} nodes, {} edges in {} draws",
-        report.used_nodes,
-        report.used_edges,
-        options.iterations
-    )?;
-    outln!("before:               {}", c(&report.before))?;
-    outln!("unused edges deleted: {}", c(&report.after_edges))?;
-    outln!(
-        "unused nodes deleted: {}{}",
-        c(&report.after_unused_nodes),
-        if options.preserve_connectivity {
-            format!(" ({} kept as bridges)", report.preserved_nodes)
+    let lines = prune_lines(&report);
+    let last = lines.len() - 1;
+    for (k, line) in lines.iter().enumerate() {
+        if k == last {
+            outln!("{line} → {}", out.display())?;
         } else {
-            String::new()
+            outln!("{line}")?;
         }
-    )?;
-    outln!(
-        "isolated deleted:     {} → {}",
-        c(&report.after_isolated),
-        out.display()
-    )?;
+    }
     Ok(())
+}
+
+/// `n nodes, m edges, c components`.
+fn counts(g: &stragen_map::GraphCounts) -> String {
+    format!(
+        "{} nodes, {} edges, {} components",
+        g.nodes, g.edges, g.components
+    )
+}
+
+/// What a pruning did, line by line, as `stragen prune` and `stragen inspect` print it.
+fn prune_lines(report: &PruneReport) -> Vec<String> {
+    let options = report.options;
+    vec![
+        format!(
+            "used: {} nodes, {} edges in {} draws",
+            report.used_nodes, report.used_edges, options.iterations
+        ),
+        format!("before:               {}", counts(&report.before)),
+        format!("unused edges deleted: {}", counts(&report.after_edges)),
+        format!(
+            "unused nodes deleted: {}{}",
+            counts(&report.after_unused_nodes),
+            if options.preserve_connectivity {
+                format!(" ({} kept as bridges)", report.preserved_nodes)
+            } else {
+                String::new()
+            }
+        ),
+        format!("isolated deleted:     {}", counts(&report.after_isolated)),
+    ]
+}
+
+/// The pruning report as `stragen inspect --json` prints it.
+fn prune_json(report: &PruneReport) -> serde_json::Value {
+    let c = |g: &stragen_map::GraphCounts| serde_json::json!({"nodes": g.nodes, "edges": g.edges, "components": g.components});
+    let (before, after) = (&report.before, &report.after_isolated);
+    serde_json::json!({
+        "mode": if report.options.preserve_connectivity { "preserve_connectivity" } else { "paper" },
+        "iterations": report.options.iterations,
+        "used_nodes": report.used_nodes,
+        "used_edges": report.used_edges,
+        "preserved_nodes": report.preserved_nodes,
+        "nodes_removed": before.nodes - after.nodes,
+        "edges_removed": before.edges - after.edges,
+        "before": c(before),
+        "after_unused_edges": c(&report.after_edges),
+        "after_unused_nodes": c(&report.after_unused_nodes),
+        "after": c(after),
+    })
 }
 
 /// Options of `stragen validate`.
@@ -261,7 +291,7 @@ pub(crate) fn inspect(args: InspectArgs) -> Result<()> {
                 "insertions": map.stats().insertions,
                 "epochs": map.stats().epochs,
             },
-            "pruned": map.prune_report().is_some(),
+            "pruned": map.prune_report().map(prune_json),
         });
         outln!("{}", serde_json::to_string_pretty(&value)?)?;
         return Ok(());
@@ -311,14 +341,31 @@ pub(crate) fn inspect(args: InspectArgs) -> Result<()> {
             .join(", ")
     )?;
     outln!(
-        "training: {} iterations, {} insertions; pruned: {}",
+        "training: {} iterations, {} insertions",
         map.stats().iterations,
         map.stats().insertions,
-        if map.prune_report().is_some() {
-            "yes"
-        } else {
-            "no"
-        }
     )?;
+    match map.prune_report() {
+        None => outln!("pruned: no")?,
+        Some(report) => {
+            let a = &report.after_isolated;
+            outln!(
+                "pruned: yes, {} ({} draws): {} nodes and {} edges removed, {} → {} components",
+                if report.options.preserve_connectivity {
+                    "preserve_connectivity"
+                } else {
+                    "the paper's rule"
+                },
+                report.options.iterations,
+                report.before.nodes - a.nodes,
+                report.before.edges - a.edges,
+                report.before.components,
+                a.components
+            )?;
+            for line in prune_lines(report) {
+                outln!("  {line}")?;
+            }
+        }
+    }
     Ok(())
 }

@@ -80,6 +80,27 @@ fn generate_train_prune_plan_complete_export() {
     let json: serde_json::Value = serde_json::from_str(&inspected).unwrap();
     assert!(json["nodes"].as_u64().unwrap() > 10);
     assert_eq!(json["components"], 1);
+    // The pruning report, as the map file keeps it: the paper's rule, and the counts
+    // `stragen prune` printed.
+    let pruning = &json["pruned"];
+    assert_eq!(pruning["mode"], "paper", "{pruning}");
+    assert_eq!(pruning["after"]["nodes"], json["nodes"]);
+    assert_eq!(pruning["after"]["edges"], json["edges"]);
+    let before = pruning["before"]["nodes"].as_u64().unwrap();
+    assert_eq!(
+        pruning["nodes_removed"].as_u64().unwrap(),
+        before - json["nodes"].as_u64().unwrap()
+    );
+    assert!(
+        pruned.contains(&format!("before:               {before} nodes")),
+        "{pruned}"
+    );
+    let text = ok(dir, &["inspect", "--map", "p.stragen"]);
+    assert!(text.contains("pruned: yes, the paper's rule"), "{text}");
+    assert!(text.contains("  isolated deleted:"), "{text}");
+    let unpruned = ok(dir, &["inspect", "--map", "m.stragen", "--json"]);
+    let unpruned: serde_json::Value = serde_json::from_str(&unpruned).unwrap();
+    assert!(unpruned["pruned"].is_null(), "{unpruned}");
 
     // Start from a CSV row file of only two columns, target as name=value pairs.
     std::fs::write(dir.join("from.csv"), "B.theta2,C.theta2\n1.48,1.48\n").unwrap();
