@@ -7,6 +7,7 @@
 //! computes them. `xtask/oracles/test_pinocchio.py` (pytest, in the oracle venv)
 //! loads each URDF with Pinocchio, resolves the mimics itself, and compares.
 
+mod graphs;
 mod trees;
 
 use crate::ci::workspace_root;
@@ -37,6 +38,12 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         std::fs::remove_dir_all(&dir)?;
     }
     std::fs::create_dir_all(dir.join("trees"))?;
+    std::fs::create_dir_all(dir.join("graphs"))?;
+    let plans = graphs::write(&dir.join("graphs"))?;
+    println!(
+        "    {plans} plans on two maps written to {}",
+        dir.join("graphs").display()
+    );
     let mut robots: Vec<PathBuf> = vec![root.join("fixtures/kanguera.urdf")];
     for entry in std::fs::read_dir(root.join("fixtures/robots"))? {
         for file in std::fs::read_dir(entry?.path()).into_iter().flatten() {

@@ -265,13 +265,6 @@ pub(crate) struct ExportArgs {
     out: PathBuf,
 }
 
-fn xml_escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
 pub(crate) fn export(args: ExportArgs) -> Result<()> {
     refuse_overwrite(&[("-o", &args.out)], &[("--map", &args.map)])?;
     let map = Map::load(&args.map)?;
@@ -282,65 +275,9 @@ pub(crate) fn export(args: ExportArgs) -> Result<()> {
             map.node_count()
         );
     }
-    let layout = map.layout();
-    let mut row = vec![0.0; layout.dim()];
     let text = match args.format {
-        Format::Json => {
-            let nodes: Vec<serde_json::Value> = map
-                .node_ids()
-                .map(|n| {
-                    map.weight_physical(n, &mut row);
-                    serde_json::json!({"id": n.0, "firings": map.firings(n), "values": row})
-                })
-                .collect();
-            let edges: Vec<[u32; 2]> = map.edges().map(|(a, b)| [a.0, b.0]).collect();
-            let columns: Vec<_> = layout
-                .columns()
-                .iter()
-                .map(|c| serde_json::json!({"name": c.name, "unit": c.unit}))
-                .collect();
-            serde_json::to_string_pretty(&serde_json::json!({
-                "columns": columns,
-                "layout": layout.spec(),
-                "nodes": nodes,
-                "edges": edges,
-            }))?
-        }
-        Format::Graphml => {
-            let mut s = String::from(
-                "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<graphml xmlns=\"http://graphml.graphdrawing.org/xmlns\">\n",
-            );
-            writeln!(
-                s,
-                "  <key id=\"firings\" for=\"node\" attr.name=\"firings\" attr.type=\"long\"/>"
-            )?;
-            for (j, c) in layout.columns().iter().enumerate() {
-                writeln!(
-                    s,
-                    "  <key id=\"d{j}\" for=\"node\" attr.name=\"{}\" attr.type=\"double\"/>",
-                    xml_escape(&c.name)
-                )?;
-            }
-            writeln!(s, "  <graph id=\"stragen\" edgedefault=\"undirected\">")?;
-            for n in map.node_ids() {
-                map.weight_physical(n, &mut row);
-                writeln!(s, "    <node id=\"n{}\">", n.0)?;
-                writeln!(s, "      <data key=\"firings\">{}</data>", map.firings(n))?;
-                for (j, v) in row.iter().enumerate() {
-                    writeln!(s, "      <data key=\"d{j}\">{v}</data>")?;
-                }
-                writeln!(s, "    </node>")?;
-            }
-            for (k, (a, b)) in map.edges().enumerate() {
-                writeln!(
-                    s,
-                    "    <edge id=\"e{k}\" source=\"n{}\" target=\"n{}\"/>",
-                    a.0, b.0
-                )?;
-            }
-            s.push_str("  </graph>\n</graphml>\n");
-            s
-        }
+        Format::Json => serde_json::to_string_pretty(&stragen_map::export::to_json(&map))?,
+        Format::Graphml => stragen_map::export::to_graphml(&map),
     };
     stragen_groups::fsio::write_atomic(&args.out, |w| w.write_all(text.as_bytes()))?;
     outln!(

@@ -38,6 +38,7 @@
 mod activity;
 mod babbling;
 mod error;
+pub mod export;
 mod file;
 mod graph;
 mod known;

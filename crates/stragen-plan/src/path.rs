@@ -3,6 +3,7 @@
 
 use serde::Serialize;
 use stragen_groups::distance;
+use stragen_map::export::edge_costs;
 use stragen_map::{Map, NodeId};
 
 /// The cost of a path under one group's distance.
@@ -62,6 +63,9 @@ pub struct Path {
     pub shortcut: bool,
     /// The cost under every group's distance, in the layout's group order.
     pub costs: Vec<GroupCost>,
+    /// Per hop, its cost under every group (normalized units, the order of `costs`):
+    /// [`stragen_map::export::edge_costs`], whose sums in path order are `costs`.
+    pub hop_costs: Vec<Vec<f64>>,
     /// What the planner did.
     pub details: Details,
 }
@@ -94,15 +98,16 @@ impl Path {
                 physical: 0.0,
             })
             .collect();
+        let mut hop_costs = Vec::with_capacity(nodes.len().saturating_sub(1));
         for w in nodes.windows(2) {
             map.weight_physical(w[0], &mut a);
             map.weight_physical(w[1], &mut b);
-            for (cost, g) in costs.iter_mut().zip(layout.groups()) {
-                let r = g.range();
-                cost.normalized +=
-                    distance(&map.weight(w[0])[r.clone()], &map.weight(w[1])[r.clone()]);
-                cost.physical += distance(&a[r.clone()], &b[r]);
+            let hop = edge_costs(map, w[0], w[1]);
+            for ((cost, g), h) in costs.iter_mut().zip(layout.groups()).zip(&hop) {
+                cost.normalized += h;
+                cost.physical += distance(&a[g.range()], &b[g.range()]);
             }
+            hop_costs.push(hop);
         }
         let planner = match &details {
             Details::Diffusion { .. } => "diffusion".to_owned(),
@@ -116,6 +121,7 @@ impl Path {
             straight,
             shortcut: false,
             costs,
+            hop_costs,
             details,
         }
     }
