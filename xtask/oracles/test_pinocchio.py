@@ -12,11 +12,11 @@ import json
 import math
 import os
 import pathlib
-import xml.etree.ElementTree as ET
 
 import numpy as np
 import pinocchio as pin
 import pytest
+from urdf_xml import mimic_map
 
 CASES = pathlib.Path(os.environ.get("STRAGEN_ORACLE_CASES", "target/oracles"))
 POSITION_TOL = 1e-10  # m
@@ -27,36 +27,6 @@ TORQUE_REL_TOL = 1e-9  # relative to the largest torque of the configuration
 def case_files():
     files = sorted(CASES.glob("*.json"))
     return [f for f in files if f.name != "manifest.json"]
-
-
-def mimic_map(urdf_path):
-    """joint name -> (actuated name, multiplier, offset), from the XML alone."""
-    root = ET.parse(urdf_path).getroot()
-    direct = {}
-    movable = set()
-    for joint in root.findall("joint"):
-        name, kind = joint.get("name"), joint.get("type")
-        if kind == "fixed":
-            continue
-        movable.add(name)
-        m = joint.find("mimic")
-        if m is not None:
-            direct[name] = (m.get("joint"), float(m.get("multiplier", 1.0)), float(m.get("offset", 0.0)))
-    resolved = {}
-
-    def resolve(name, seen=()):
-        if name in resolved:
-            return resolved[name]
-        if name not in direct:
-            resolved[name] = (name, 1.0, 0.0)
-            return resolved[name]
-        assert name not in seen, f"mimic cycle through {name}"
-        source, m, o = direct[name]
-        a, m2, o2 = resolve(source, seen + (name,))
-        resolved[name] = (a, m * m2, m * o2 + o)
-        return resolved[name]
-
-    return {name: resolve(name) for name in movable}
 
 
 def test_every_case_was_written():

@@ -4,6 +4,7 @@ mod ci;
 mod fuzz;
 mod generate;
 mod geodesic;
+mod mujoco;
 mod oracles;
 mod output;
 mod pipeline;

@@ -1,4 +1,5 @@
-//! `cargo xtask oracles`: the URDF model checked against Pinocchio.
+//! `cargo xtask oracles`: the URDF model checked against Pinocchio and MuJoCo, the hand's
+//! URDF loaded by every common loader, the map exports against networkx.
 //!
 //! Our side writes cases into `target/oracles/`: for each URDF (the Kanguera fixture,
 //! the real robots under `fixtures/robots/`, and seeded random trees written here),
@@ -8,6 +9,7 @@
 //! loads each URDF with Pinocchio, resolves the mimics itself, and compares.
 
 mod graphs;
+mod hand;
 mod trees;
 
 use crate::ci::workspace_root;
@@ -39,6 +41,12 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     }
     std::fs::create_dir_all(dir.join("trees"))?;
     std::fs::create_dir_all(dir.join("graphs"))?;
+    std::fs::create_dir_all(dir.join("mujoco"))?;
+    let replays = hand::write(&root.join("fixtures/kanguera.urdf"), &dir.join("mujoco"))?;
+    println!(
+        "    {replays} simulation-1 trajectories for MuJoCo written to {}",
+        dir.join("mujoco").display()
+    );
     let plans = graphs::write(&dir.join("graphs"))?;
     println!(
         "    {plans} plans on two maps written to {}",

@@ -2,7 +2,8 @@
 //! output folder and writes `report.md`.
 //!
 //! Stages: the hand (URDF, cam profiles, cam-versus-pulley linearity) → the two
-//! training sets → maps (train, prune, validate) → trajectories → plots → a second
+//! training sets → maps (train, prune, validate) → trajectories → the hand in MuJoCo
+//! (trajectories replayed, self-collisions) → plots → a second
 //! robot from its URDF (the Panda: babble, train, prune, plan, plots) → report.
 
 mod data;
@@ -11,6 +12,7 @@ mod maps;
 mod plans;
 mod plots;
 pub(crate) mod robot;
+mod simulator;
 
 use crate::ci::workspace_root;
 use crate::output::write_atomic;
@@ -88,6 +90,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         timed("Trajectories", || {
             plans::run(&options, &built, &mut planned)
         })?,
+        timed("The hand in MuJoCo", || simulator::run(&options, &planned))?,
         timed("Plots", || plots::run(&options, &planned))?,
         timed(
             "A second robot: the Franka Emika Panda, from its URDF",

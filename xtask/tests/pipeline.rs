@@ -71,7 +71,19 @@ fn small_pipeline_writes_every_file() {
     }
     assert!(trajectories >= 8, "{trajectories} trajectories");
 
-    // 5. Plots: PNG and SVG of each.
+    // 5. The hand in MuJoCo: every fist → open trajectory replayed, its fingertips MuJoCo's.
+    let replay: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(out.join("hand/mujoco-replay.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(replay["bodies"], 42, "the tips are kept");
+    let cases = replay["cases"].as_array().unwrap();
+    assert!(!cases.is_empty());
+    for case in cases {
+        assert!(case["tip_deviation"].as_f64().unwrap() < 1e-9, "{case}");
+    }
+
+    // 6. Plots: PNG and SVG of each.
     let plots: Vec<_> = std::fs::read_dir(out.join("plots"))
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -96,12 +108,13 @@ fn small_pipeline_writes_every_file() {
         "temporary files left"
     );
 
-    // 6. The report.
+    // 7. The report.
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(report.contains("The paper's table beside ours"));
     for row in ["| sim1 | 425 |", "| sim2 (preserve_connectivity) | 600 |"] {
         assert!(report.contains(row), "report lacks `{row}`");
     }
     assert!(report.contains("## Run times"));
+    assert!(report.contains("## The hand in MuJoCo"));
     assert!(report.contains("(plots/map-sim1.png)"));
 }

@@ -8,14 +8,27 @@
 //! independent and carries `weight·θ` (for a rolling joint's proximal revolute,
 //! θ·r2/(r1+r2)); every other revolute driven by the same angle — the distal centre,
 //! and both centres of a finger's coupled distal joint — is a `<mimic>` of it.
-//! Links without a body have a zero-mass `<inertial>`.
+//! Links without a body have a zero-mass `<inertial>`. Every visual primitive (the
+//! palm's box, each phalanx's cylinder) is also the link's `<collision>` geometry.
+//!
+//! **MuJoCo.** The rolling contacts' intermediate links are massless, which MuJoCo
+//! refuses for moving bodies, and MuJoCo's URDF import fuses links on fixed joints, which
+//! would remove the `<digit>_tip` frames. The export therefore carries MuJoCo's own
+//! extension element, `<mujoco><compiler …/></mujoco>` ([`MUJOCO_COMPILER`]), which
+//! every other loader ignores (urdfdom/Pinocchio, pybullet, yourdfpy, urdf-rs):
+//! `fusestatic="false"` keeps the tips; `boundmass`/`boundinertia` give each massless
+//! body [`MUJOCO_BOUND_MASS`] kg and [`MUJOCO_BOUND_INERTIA`] kg·m² *in MuJoCo only*, so
+//! the masses every other tool reads stay exactly the model's. The bound changes
+//! MuJoCo's gravity torques by at most m·g·(lever) ≈ 1e-12 · 9.81 · 0.2 ≈ 2e-12 N·m
+//! (measured in CI: `xtask/oracles/test_mujoco.py`); writing the same minimal mass into
+//! `<inertial>` instead would change every loader's statics by as much.
 
 use crate::kinematics::{Link, NUM_LINKS, NUM_REVOLUTES, Revolute};
-use crate::{Digit, Hand, Joint, JointId, ModelError};
+use crate::{Digit, Hand, Joint, JointId, ModelError, NUM_ACTUATED};
 use nalgebra::Isometry3;
 use urdf_rs::{
-    Axis, Geometry, Inertia, Inertial, Joint as UrdfJoint, JointLimit, JointType, Link as UrdfLink,
-    LinkName, Mass, Material, Mimic, Pose, Robot, Vec3, Visual,
+    Axis, Collision, Geometry, Inertia, Inertial, Joint as UrdfJoint, JointLimit, JointType,
+    Link as UrdfLink, LinkName, Mass, Material, Mimic, Pose, Robot, Vec3, Visual,
 };
 
 /// Name of the exported robot.
@@ -26,6 +39,15 @@ pub const ROOT_LINK: &str = "palm";
 pub const JOINT_EFFORT_LIMIT: f64 = 2.0;
 /// Velocity limit written on every joint, rad/s.
 pub const JOINT_VELOCITY_LIMIT: f64 = 6.0;
+
+/// Mass MuJoCo gives each massless body of the export, kg (its `boundmass`).
+pub const MUJOCO_BOUND_MASS: f64 = 1e-12;
+/// Principal inertia MuJoCo gives each body below it, kg·m² (its `boundinertia`).
+pub const MUJOCO_BOUND_INERTIA: f64 = 1e-14;
+
+/// The `<compiler>` element of the export's `<mujoco>` extension.
+pub const MUJOCO_COMPILER: &str = "<compiler fusestatic=\"false\" discardvisual=\"false\" \
+     boundmass=\"1e-12\" boundinertia=\"1e-14\" angle=\"radian\"/>";
 
 /// URDF name of a link of a digit, e.g. `B_phalanx2`.
 pub fn link_name(digit: Digit, link: Link) -> String {
@@ -86,6 +108,18 @@ fn cylinder_inertial(mass: f64, radius: f64, length: f64, com_x: f64) -> Inertia
     }
 }
 
+/// The collision geometry of a link: its visuals' primitives, at their origins.
+fn collisions(visuals: &[Visual]) -> Vec<Collision> {
+    visuals
+        .iter()
+        .map(|v| Collision {
+            name: None,
+            origin: v.origin.clone(),
+            geometry: v.geometry.clone(),
+        })
+        .collect()
+}
+
 fn material() -> Material {
     Material {
         name: "polyurethane".to_owned(),
@@ -131,6 +165,7 @@ impl Hand {
             }],
             collision: vec![],
         }];
+        links[0].collision = collisions(&links[0].visual);
         let mut joints = Vec::new();
         for digit in Digit::ALL {
             let chain = self.chain(digit);
@@ -162,8 +197,8 @@ impl Hand {
                 links.push(UrdfLink {
                     name: link_name(digit, link),
                     inertial,
+                    collision: collisions(&visual),
                     visual,
-                    collision: vec![],
                 });
             }
             let mut parent = ROOT_LINK.to_owned();
@@ -235,6 +270,28 @@ impl Hand {
         }
     }
 
+    /// The URDF coordinates of a hand pose: for each of the 16 actuated angles (in
+    /// [`JointId::actuated`] order), the name of its independent URDF joint and that
+    /// joint's position, `weight·θ` (θ·r2/(r1 + r2) for a rolling contact's proximal
+    /// centre, θ for abduction). The mimic joints follow from the URDF's `<mimic>`s.
+    pub fn urdf_coordinates(&self, actuated: &[f64; NUM_ACTUATED]) -> Vec<(String, f64)> {
+        JointId::actuated()
+            .zip(actuated)
+            .map(|(joint, &theta)| {
+                let name = independent_joint_name(joint).expect("actuated joints are independent");
+                let weight = self
+                    .chain(joint.digit)
+                    .revolutes
+                    .iter()
+                    .map(|rev| self.actuated_source(joint.digit, rev))
+                    .find(|(source, _)| *source == joint.joint)
+                    .map(|(_, w)| w)
+                    .expect("every actuated angle drives a revolute");
+                (name, weight * theta)
+            })
+            .collect()
+    }
+
     /// The actuated angle driving a revolute and its weight per unit of that angle.
     fn actuated_source(&self, digit: Digit, rev: &Revolute) -> (Joint, f64) {
         if JointId::new(digit, rev.source).is_coupled() {
@@ -244,8 +301,20 @@ impl Hand {
         }
     }
 
-    /// The hand as URDF text.
+    /// The hand as URDF text, with MuJoCo's `<mujoco>` extension element first (see
+    /// the module documentation).
     pub fn urdf_string(&self) -> Result<String, ModelError> {
-        urdf_rs::write_to_string(&self.to_urdf()).map_err(|e| ModelError::Urdf(e.to_string()))
+        let text = urdf_rs::write_to_string(&self.to_urdf())
+            .map_err(|e| ModelError::Urdf(e.to_string()))?;
+        let open = format!("<robot name=\"{ROBOT_NAME}\">");
+        let at = text
+            .find(&open)
+            .ok_or_else(|| ModelError::Urdf(format!("no `{open}` in the written URDF")))?
+            + open.len();
+        Ok(format!(
+            "{}\n  <mujoco>\n    {MUJOCO_COMPILER}\n  </mujoco>{}",
+            &text[..at],
+            &text[at..]
+        ))
     }
 }

@@ -61,6 +61,15 @@ fn fingertips_and_gravity_torques_match_the_hand_model() {
         for (k, joint) in JointId::actuated().enumerate() {
             q[slots[k]] = share(&hand, joint) * theta[k];
         }
+        // The hand's own map to URDF coordinates agrees.
+        for (name, value) in hand.urdf_coordinates(&theta.clone().try_into().unwrap()) {
+            let id = model.joint_id(&name).unwrap();
+            assert_eq!(
+                q[model.joint(id).coordinate.unwrap().actuated],
+                value,
+                "{name}"
+            );
+        }
         model.forward(&mut data, &q).unwrap();
         let ours = hand.fingertips(&angles);
         for (d, &tip) in tips.iter().enumerate() {
