@@ -1,6 +1,7 @@
-//! The hand in MuJoCo: trajectories written as cases for `xtask/oracles/mujoco_replay.py`,
-//! which loads the exported URDF in MuJoCo, plays each trajectory's joint angles and
-//! reports MuJoCo's fingertips against the hand model's and any self-collision.
+//! Hand trajectories in URDF terms: as cases for `xtask/oracles/mujoco_replay.py`, which
+//! loads the exported URDF in MuJoCo, plays each trajectory's joint angles and reports
+//! MuJoCo's fingertips against the hand model's and any self-collision; and timed on the
+//! URDF's joints as ROS `JointTrajectory` messages.
 
 use anyhow::{Context, Result, bail};
 use kanguera_data::ANGLES;
@@ -8,22 +9,30 @@ use kanguera_model::{Digit, Hand, JointId, Link, NUM_ACTUATED};
 use serde_json::{Value, json};
 use std::path::Path;
 use std::process::Command;
-use stragen_plan::Trajectory;
+use stragen_plan::{JointLimit, Trajectory, time_parameterize};
 
-/// One trajectory as a replay case: per row the independent URDF joints' positions and
-/// the hand model's fingertips (palm frame = the URDF's root frame). The 16 actuated
-/// angles of a row are clamped to their limits first (a node is an average of noisy
-/// samples); a finger's θ4 follows θ3 through the URDF's mimic, as in the hand.
-pub(crate) fn case(name: &str, t: &Trajectory) -> Result<Value> {
+/// A hand trajectory in URDF terms: the 16 independent URDF joints' names, each row's
+/// positions of them, and each row's 16 actuated angles. The angles of a row are clamped
+/// to their limits first (a node is an average of noisy samples); a finger's θ4 follows
+/// θ3 through the URDF's mimic, as in the hand.
+pub(crate) struct UrdfRows {
+    pub(crate) joints: Vec<String>,
+    pub(crate) q: Vec<Vec<f64>>,
+    pub(crate) theta: Vec<[f64; NUM_ACTUATED]>,
+}
+
+pub(crate) fn urdf_rows(name: &str, t: &Trajectory) -> Result<UrdfRows> {
     let hand = Hand::kanguera();
     let start = t
         .columns
         .iter()
         .position(|c| c == "A.theta1")
         .with_context(|| format!("{name}: no {ANGLES} columns"))?;
-    let mut joints = Vec::new();
-    let mut q = Vec::new();
-    let mut tips = Vec::new();
+    let mut rows = UrdfRows {
+        joints: Vec::new(),
+        q: Vec::new(),
+        theta: Vec::new(),
+    };
     for row in &t.rows {
         let mut theta = [0.0; NUM_ACTUATED];
         for (k, joint) in JointId::actuated().enumerate() {
@@ -31,11 +40,23 @@ pub(crate) fn case(name: &str, t: &Trajectory) -> Result<Value> {
             theta[k] = row[start + joint.index()].clamp(limits.lower, limits.upper);
         }
         let coordinates = hand.urdf_coordinates(&theta);
-        if joints.is_empty() {
-            joints = coordinates.iter().map(|(n, _)| n.clone()).collect();
+        if rows.joints.is_empty() {
+            rows.joints = coordinates.iter().map(|(n, _)| n.clone()).collect();
         }
-        q.push(coordinates.iter().map(|(_, v)| *v).collect::<Vec<f64>>());
-        let angles = hand.expand(&theta)?;
+        rows.q.push(coordinates.iter().map(|(_, v)| *v).collect());
+        rows.theta.push(theta);
+    }
+    Ok(rows)
+}
+
+/// One trajectory as a replay case: per row the independent URDF joints' positions and
+/// the hand model's fingertips (palm frame = the URDF's root frame).
+pub(crate) fn case(name: &str, t: &Trajectory) -> Result<Value> {
+    let hand = Hand::kanguera();
+    let rows = urdf_rows(name, t)?;
+    let mut tips = Vec::with_capacity(rows.theta.len());
+    for theta in &rows.theta {
+        let angles = hand.expand(theta)?;
         tips.push(
             hand.fingertips(&angles)
                 .iter()
@@ -45,11 +66,37 @@ pub(crate) fn case(name: &str, t: &Trajectory) -> Result<Value> {
     }
     Ok(json!({
         "name": name,
-        "joints": joints,
+        "joints": rows.joints,
         "tips": Digit::ALL.map(|d| kanguera_model::urdf::link_name(d, Link::Tip)),
-        "q": q,
+        "q": rows.q,
         "tip_positions": tips,
     }))
+}
+
+/// Acceleration limit of the hand's URDF joints for timed trajectories, rad/s² (the URDF
+/// has no acceleration limits; its velocity limit is
+/// [`kanguera_model::urdf::JOINT_VELOCITY_LIMIT`]).
+pub(crate) const HAND_ACCELERATION: f64 = 20.0;
+
+/// Times a hand trajectory on its URDF joints under the URDF's velocity limit and
+/// [`HAND_ACCELERATION`] (setting the trajectory's row times), and returns it as a ROS
+/// `JointTrajectory` on those joints.
+pub(crate) fn hand_joint_trajectory(name: &str, t: &mut Trajectory) -> Result<Value> {
+    let rows = urdf_rows(name, t)?;
+    let limits = rows
+        .joints
+        .iter()
+        .map(|j| {
+            JointLimit::new(
+                j,
+                kanguera_model::urdf::JOINT_VELOCITY_LIMIT,
+                HAND_ACCELERATION,
+            )
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let timing = time_parameterize(&rows.q, &limits)?;
+    t.times = Some(timing.row_times.clone());
+    Ok(stragen_plan::ros::joint_trajectory(&rows.joints, &timing)?)
 }
 
 /// Runs the replay of `cases` on the URDF at `urdf` and returns its report (see

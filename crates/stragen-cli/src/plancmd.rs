@@ -9,7 +9,8 @@ use std::path::{Path, PathBuf};
 use stragen_groups::Layout;
 use stragen_map::Map;
 use stragen_plan::{
-    Criterion, DiffusionOptions, Method, PlanOptions, Planner, Query, QueryRow, complete,
+    Criterion, DiffusionOptions, JointLimit, Method, PlanOptions, Planner, Query, QueryRow,
+    complete,
 };
 
 /// A query given as a CSV file (header + the row `row` chooses, any subset of the
@@ -97,6 +98,26 @@ pub(crate) struct PlanArgs {
     /// Group the speed limit applies to [default: the group named `angles`].
     #[arg(long)]
     speed_group: Option<String>,
+    /// Time the rows under joint limits: the largest acceleration of every column of
+    /// --joint-group (units/s²). The rows are followed exactly, each straight run from
+    /// rest to rest by the time-optimal trapezoid.
+    #[arg(long)]
+    max_acceleration: Option<f64>,
+    /// The velocity limit (units/s) of every --joint-group column that --urdf gives none.
+    #[arg(long)]
+    max_velocity: Option<f64>,
+    /// Velocity limits from this URDF: the `<limit velocity>` of the joint named as
+    /// each column.
+    #[arg(long)]
+    urdf: Option<PathBuf>,
+    /// The joints' group, timed under the limits and written to --ros [default: the
+    /// group named `angles`].
+    #[arg(long)]
+    joint_group: Option<String>,
+    /// Write the timed trajectory as a ROS `trajectory_msgs/JointTrajectory` (.yaml,
+    /// .yml or .json), the --joint-group columns as joints.
+    #[arg(long)]
+    ros: Option<PathBuf>,
     /// Trajectory CSV to write.
     #[arg(long, short = 'o')]
     out: Option<PathBuf>,
@@ -105,11 +126,97 @@ pub(crate) struct PlanArgs {
     json: Option<PathBuf>,
 }
 
+/// The format of a --ros file, from its extension.
+#[derive(Clone, Copy)]
+enum RosFormat {
+    Yaml,
+    Json,
+}
+
+fn ros_format(path: &Path) -> Result<RosFormat> {
+    match path.extension().and_then(|e| e.to_str()) {
+        Some("yaml" | "yml") => Ok(RosFormat::Yaml),
+        Some("json") => Ok(RosFormat::Json),
+        _ => bail!(
+            "--ros {}: the file name must end in .yaml, .yml or .json",
+            path.display()
+        ),
+    }
+}
+
+/// The per-column limits of --joint-group: velocity from --urdf where it has the joint
+/// with a velocity limit, else --max-velocity; acceleration --max-acceleration.
+fn joint_limits(
+    args: &PlanArgs,
+    map: &Map,
+    acceleration: f64,
+) -> Result<(Vec<usize>, Vec<JointLimit>)> {
+    let layout = map.layout();
+    let group = match &args.joint_group {
+        Some(g) => parse_group(layout, g)?,
+        None => layout.group_id("angles").with_context(|| {
+            "--max-acceleration: the layout has no group named `angles`; name the joints' \
+             group with --joint-group"
+        })?,
+    };
+    let urdf = args
+        .urdf
+        .as_ref()
+        .map(|path| {
+            urdf_model::Model::from_urdf_file(path)
+                .with_context(|| format!("--urdf {}", path.display()))
+        })
+        .transpose()?;
+    let columns: Vec<usize> = layout.group(group).range().collect();
+    let mut limits = Vec::with_capacity(columns.len());
+    for &c in &columns {
+        let name = &layout.columns()[c].name;
+        let from_urdf = urdf.as_ref().and_then(|m| {
+            let joint = m.joint(m.joint_id(name).ok()?);
+            joint.limits.map(|l| l.velocity).filter(|v| *v > 0.0)
+        });
+        let velocity = from_urdf.or(args.max_velocity).with_context(|| {
+            format!(
+                "column `{name}`: no velocity limit ({}); give --max-velocity",
+                match (&args.urdf, &urdf) {
+                    (Some(path), Some(m)) if m.joint_id(name).is_ok() => format!(
+                        "joint `{name}` of {} has no <limit velocity>",
+                        path.display()
+                    ),
+                    (Some(path), _) => format!("{} has no joint `{name}`", path.display()),
+                    _ => "no --urdf".to_owned(),
+                }
+            )
+        })?;
+        limits.push(JointLimit::new(name, velocity, acceleration)?);
+    }
+    Ok((columns, limits))
+}
+
 pub(crate) fn plan(args: PlanArgs) -> Result<()> {
-    let outputs: Vec<(&str, &Path)> = [("-o", &args.out), ("--json", &args.json)]
-        .into_iter()
-        .filter_map(|(n, p)| p.as_deref().map(|p| (n, p)))
-        .collect();
+    let ros = args.ros.as_deref().map(ros_format).transpose()?;
+    if args.max_acceleration.is_none() {
+        for (flag, given) in [
+            ("--ros", args.ros.is_some()),
+            ("--max-velocity", args.max_velocity.is_some()),
+            ("--urdf", args.urdf.is_some()),
+            ("--joint-group", args.joint_group.is_some()),
+        ] {
+            if given {
+                bail!("{flag} needs --max-acceleration (the joints' acceleration limit)");
+            }
+        }
+    } else if args.max_speed.is_some() {
+        bail!("--max-speed and --max-acceleration time the trajectory two ways: give one");
+    }
+    let outputs: Vec<(&str, &Path)> = [
+        ("-o", &args.out),
+        ("--json", &args.json),
+        ("--ros", &args.ros),
+    ]
+    .into_iter()
+    .filter_map(|(n, p)| p.as_deref().map(|p| (n, p)))
+    .collect();
     let query_files: Vec<(&str, &Path)> = [("--from", &args.from), ("--to", &args.to)]
         .into_iter()
         .map(|(n, q)| (n, Path::new(q.as_str())))
@@ -117,6 +224,9 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
         .collect();
     let mut inputs = vec![("--map", args.map.as_path())];
     inputs.extend(query_files);
+    if let Some(urdf) = &args.urdf {
+        inputs.push(("--urdf", urdf));
+    }
     refuse_overwrite(&outputs, &inputs)?;
     let map = Map::load(&args.map)?;
     let layout = map.layout();
@@ -157,6 +267,18 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
     } else if args.speed_group.is_some() {
         bail!("--speed-group applies to --max-speed only");
     }
+    if let Some(acceleration) = args.max_acceleration {
+        let (columns, limits) = joint_limits(&args, &map, acceleration)?;
+        let timed = t.time_by_limits(&columns, &limits)?;
+        if let (Some(path), Some(format)) = (&args.ros, ros) {
+            let msg = stragen_plan::ros::joint_trajectory(&timed.columns, &timed.timing)?;
+            let text = match format {
+                RosFormat::Yaml => stragen_plan::ros::to_yaml(&msg),
+                RosFormat::Json => serde_json::to_string_pretty(&msg)?,
+            };
+            stragen_groups::fsio::write_atomic(path, |w| w.write_all(text.as_bytes()))?;
+        }
+    }
     if let Some(out) = &args.out {
         t.write_csv(out)?;
     }
@@ -180,8 +302,12 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
         t.start_distance,
         t.target_distance,
         t.times.as_ref().map_or(String::new(), |ts| format!(
-            "; duration {:.3} s",
-            ts[ts.len() - 1]
+            "; duration {:.3} s{}",
+            ts[ts.len() - 1],
+            t.timing.as_ref().map_or(String::new(), |c| format!(
+                " ({} straight runs, at rest between)",
+                c.timing.runs
+            ))
         ))
     )?;
     Ok(())

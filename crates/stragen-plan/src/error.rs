@@ -127,6 +127,16 @@ pub enum PlanError {
     /// A criterion with no positive weight, or a negative or non-finite one.
     #[error("invalid criterion: {0}")]
     InvalidCriterion(String),
+    /// A joint limit that is not positive and finite.
+    #[error("column `{column}`: the {what} limit must be positive and finite, got {value}")]
+    InvalidLimit {
+        /// The column (joint).
+        column: String,
+        /// `velocity` or `acceleration`.
+        what: &'static str,
+        /// The value given.
+        value: f64,
+    },
     /// A maximum speed that is not positive.
     #[error("the maximum speed must be positive and finite, got {0}")]
     InvalidSpeed(f64),

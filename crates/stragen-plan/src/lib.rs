@@ -47,7 +47,9 @@ mod path;
 mod planner;
 mod query;
 mod roadmap;
+pub mod ros;
 mod shortcut;
+mod timing;
 mod trajectory;
 
 pub use criterion::Criterion;
@@ -62,7 +64,8 @@ pub use query::{
 };
 pub use roadmap::{DEFAULT_K, MAX_K, Roadmap, roadmap_path};
 pub use shortcut::{is_known_path, shortcut};
-pub use trajectory::Trajectory;
+pub use timing::{COLLINEAR, JointLimit, REPEAT, TimedPoint, Timing, time_parameterize};
+pub use trajectory::{ColumnTiming, Trajectory};
 
 // The common path in one crate: layouts, training, pruning and validation re-exported.
 pub use stragen_groups::{GroupId, Layout, LayoutBuilder, LayoutError};

@@ -1,12 +1,24 @@
 //! Trajectories: node chains as rows in physical units, with costs and times.
 
-use crate::{Path, PlanError};
+use crate::{JointLimit, Path, PlanError, Timing, time_parameterize};
 use serde::Serialize;
 use std::io::Write;
 
 use stragen_groups::GroupId;
 use stragen_groups::fsio::write_atomic;
 use stragen_map::{Known, Map, NodeId};
+
+/// A trajectory's profile under joint limits: which columns, their limits, the timing.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ColumnTiming {
+    /// The timed columns (the joints), by name.
+    pub columns: Vec<String>,
+    /// Their limits.
+    pub limits: Vec<JointLimit>,
+    /// The profile.
+    #[serde(flatten)]
+    pub timing: Timing,
+}
 
 /// A planned trajectory: a [`Path`] with its rows in physical units.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -28,8 +40,12 @@ pub struct Trajectory {
     pub start_distance: f64,
     /// Distance of the target query to its node.
     pub target_distance: f64,
-    /// Time of each row (s), after [`Trajectory::time_by_max_speed`].
+    /// Time of each row (s), after [`Trajectory::time_by_max_speed`] or
+    /// [`Trajectory::time_by_limits`].
     pub times: Option<Vec<f64>>,
+    /// The velocity- and acceleration-limited profile, after
+    /// [`Trajectory::time_by_limits`].
+    pub timing: Option<ColumnTiming>,
     /// What a user should know about the plan: a query that matched far from every
     /// node (see [`Match::is_far`](crate::Match::is_far)).
     pub warnings: Vec<String>,
@@ -75,6 +91,7 @@ impl Trajectory {
             start_distance: 0.0,
             target_distance: 0.0,
             times: None,
+            timing: None,
             warnings: Vec::new(),
         }
     }
@@ -114,7 +131,46 @@ impl Trajectory {
             times.push(t);
         }
         self.times = Some(times);
+        self.timing = None;
         Ok(())
+    }
+
+    /// Times the trajectory under per-column velocity and acceleration limits
+    /// ([`time_parameterize`] on the columns `columns`, following the rows exactly,
+    /// resting at every corner): sets [`Trajectory::times`] and [`Trajectory::timing`].
+    ///
+    /// # Errors
+    /// [`PlanError::UnknownColumn`] for a column index beyond the rows,
+    /// [`PlanError::WrongWidth`] if `limits` is not one per column.
+    pub fn time_by_limits(
+        &mut self,
+        columns: &[usize],
+        limits: &[JointLimit],
+    ) -> Result<&ColumnTiming, PlanError> {
+        if let Some(&c) = columns.iter().find(|&&c| c >= self.columns.len()) {
+            return Err(PlanError::UnknownColumn {
+                name: format!("column {c}"),
+            });
+        }
+        if limits.len() != columns.len() {
+            return Err(PlanError::WrongWidth {
+                what: "the joint limits".into(),
+                expected: columns.len(),
+                got: limits.len(),
+            });
+        }
+        let rows: Vec<Vec<f64>> = self
+            .rows
+            .iter()
+            .map(|row| columns.iter().map(|&c| row[c]).collect())
+            .collect();
+        let timing = time_parameterize(&rows, limits)?;
+        self.times = Some(timing.row_times.clone());
+        Ok(self.timing.insert(ColumnTiming {
+            columns: columns.iter().map(|&c| self.columns[c].clone()).collect(),
+            limits: limits.to_vec(),
+            timing,
+        }))
     }
 
     /// Writes the rows as CSV: `step,node[,time_s],<columns>` (`node` empty for a

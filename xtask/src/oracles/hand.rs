@@ -1,6 +1,7 @@
 //! Cases for `xtask/oracles/test_mujoco.py`: the paper's simulation 1 trained and pruned
 //! (`preserve_connectivity`), closed fist ↔ open hand planned by diffusion and by the
-//! positions-optimal planner, each trajectory a replay case for MuJoCo.
+//! positions-optimal planner, each trajectory a replay case for MuJoCo and a ROS
+//! `JointTrajectory` (YAML and JSON) timed on the URDF's joints.
 
 use anyhow::Result;
 use kanguera_data::{DatasetParams, Mode, POSITIONS};
@@ -44,16 +45,27 @@ pub(super) fn write(urdf: &Path, dir: &Path) -> Result<usize> {
                 Method::Optimal(Criterion::named(&layout, POSITIONS)?),
             ),
         ] {
-            let t = planner.plan(from, to, &method)?;
-            cases.push(crate::mujoco::case(
-                &format!("sim1-{direction}-{name}"),
-                &t,
-            )?);
+            let mut t = planner.plan(from, to, &method)?;
+            let stem = format!("sim1-{direction}-{name}");
+            cases.push(crate::mujoco::case(&stem, &t)?);
+            let ros = crate::mujoco::hand_joint_trajectory(&stem, &mut t)?;
+            std::fs::write(
+                dir.join(format!("{stem}-ros.json")),
+                serde_json::to_string(&ros)?,
+            )?;
+            std::fs::write(
+                dir.join(format!("{stem}-ros.yaml")),
+                stragen_plan::ros::to_yaml(&ros),
+            )?;
         }
     }
     std::fs::write(
         dir.join("cases.json"),
-        serde_json::to_string(&json!({"urdf": urdf, "cases": cases}))?,
+        serde_json::to_string(&json!({
+            "urdf": urdf,
+            "cases": cases,
+            "acceleration_limit": crate::mujoco::HAND_ACCELERATION,
+        }))?,
     )?;
     Ok(cases.len())
 }

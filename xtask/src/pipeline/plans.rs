@@ -4,6 +4,7 @@
 use super::Options;
 use super::data::simulations;
 use super::maps::{Built, PAPER};
+use crate::output::write_atomic;
 use anyhow::Result;
 use kanguera_data::{ANGLES, POSITIONS};
 use kanguera_model::{Cable, Cam, CamParams, Hand, JointId, Transmission};
@@ -25,8 +26,9 @@ fn drives(hand: &Hand) -> Result<Vec<(JointId, Transmission<Cam>)>> {
         .collect()
 }
 
-/// Motor angles (rad) for every row of a trajectory; angles outside a joint's range
-/// (a node is an average of noisy samples) are clamped to it first.
+/// Motor angles (rad) for every row of a trajectory, with its `time_s` when it is
+/// timed; angles outside a joint's range (a node is an average of noisy samples) are
+/// clamped to it first.
 fn write_motor_angles(
     path: &Path,
     t: &Trajectory,
@@ -38,12 +40,18 @@ fn write_motor_angles(
         .group(map.layout().group_id(ANGLES).expect("angles group"))
         .range();
     let mut out = String::from("step");
+    if t.times.is_some() {
+        out.push_str(",time_s");
+    }
     for (joint, _) in drives {
         write!(out, ",{joint}.motor_rad")?;
     }
     out.push('\n');
     for (k, row) in t.rows.iter().enumerate() {
         write!(out, "{k}")?;
+        if let Some(times) = &t.times {
+            write!(out, ",{}", times[k])?;
+        }
         for (joint, drive) in drives {
             let limits = drive.limits();
             let theta = row[angles.start + joint.index()].clamp(limits.lower, limits.upper);
@@ -51,7 +59,7 @@ fn write_motor_angles(
         }
         out.push('\n');
     }
-    crate::output::write_atomic(path, out.as_bytes())
+    write_atomic(path, out.as_bytes())
 }
 
 /// One row of the summary table.
@@ -99,8 +107,13 @@ pub(crate) fn run(
                 let stem = format!("{label}-{direction}-{planner_name}");
                 match planner.plan(from, to, method) {
                     Ok(mut t) => {
-                        let angles = layout.group_id(ANGLES).expect("angles group");
-                        t.time_by_max_speed(&map, angles, 2.0)?;
+                        // Timed on the URDF's joints (velocity and acceleration limits),
+                        // written for ROS as well.
+                        let ros = crate::mujoco::hand_joint_trajectory(&stem, &mut t)?;
+                        write_atomic(
+                            &dir.join(format!("{stem}-ros.yaml")),
+                            stragen_plan::ros::to_yaml(&ros).as_bytes(),
+                        )?;
                         t.write_csv(dir.join(format!("{stem}.csv")))?;
                         t.write_json(dir.join(format!("{stem}.json")))?;
                         write_motor_angles(
