@@ -18,13 +18,17 @@ use anyhow::{Result, bail};
 const HELP: &str = "\
 cargo xtask <command>
 
+`cargo xtask` runs this crate from a release build: the first build compiles every
+dependency optimized (cargo shows its progress; see the README for how long it takes).
+
 Commands:
   pipeline   the paper's experiments end to end, into target/pipeline (--out DIR)
   generate   `stragen generate` in release, printing rows/s and peak memory (--help)
   fuzz       each fuzz target for --seconds N (cargo-fuzz, nightly)
   roadmap    roadmap planning and shortcutting measured on a babbled Panda (--help)
   scale      the thousand-fold run: 10^6 samples, train, prune, plan (--help)
-  oracles    urdf-model against Pinocchio (Python venv with pinned wheels in target/)
+  oracles    urdf-model against Pinocchio and MuJoCo, the hand's URDF in pybullet, yourdfpy
+             and urdfdom, map exports against networkx (a venv of pinned wheels in target/)
   ci         fmt check, clippy (warnings denied), all tests, the oracles, docs
   help       this text
 ";
