@@ -78,6 +78,8 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     {
         return done;
     }
+    // The venv MuJoCo runs in (made once, about a minute), before the stages are timed.
+    crate::venv::python()?;
     let started = Instant::now();
     std::fs::create_dir_all(&options.out)
         .with_context(|| format!("cannot create {}", options.out.display()))?;
