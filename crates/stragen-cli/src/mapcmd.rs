@@ -193,25 +193,6 @@ fn prune_lines(report: &PruneReport) -> Vec<String> {
     ]
 }
 
-/// The pruning report as `stragen inspect --json` prints it.
-fn prune_json(report: &PruneReport) -> serde_json::Value {
-    let c = |g: &stragen_map::GraphCounts| serde_json::json!({"nodes": g.nodes, "edges": g.edges, "components": g.components});
-    let (before, after) = (&report.before, &report.after_isolated);
-    serde_json::json!({
-        "mode": if report.options.preserve_connectivity { "preserve_connectivity" } else { "paper" },
-        "iterations": report.options.iterations,
-        "used_nodes": report.used_nodes,
-        "used_edges": report.used_edges,
-        "preserved_nodes": report.preserved_nodes,
-        "nodes_removed": before.nodes - after.nodes,
-        "edges_removed": before.edges - after.edges,
-        "before": c(before),
-        "after_unused_edges": c(&report.after_edges),
-        "after_unused_nodes": c(&report.after_unused_nodes),
-        "after": c(after),
-    })
-}
-
 /// Options of `stragen validate`.
 #[derive(clap::Args, Debug)]
 #[command(allow_negative_numbers = true)]
@@ -276,23 +257,7 @@ pub(crate) fn inspect(args: InspectArgs) -> Result<()> {
     let hist = map.degree_histogram();
     let params = map.params();
     if args.json {
-        let value = serde_json::json!({
-            "nodes": map.node_count(),
-            "edges": map.edge_count(),
-            "components": count,
-            "component_sizes": sizes,
-            "degree_histogram": hist,
-            "params": params.given(),
-            "t_max": map.schedule().t_max(),
-            "sigma_f": map.schedule().sigma_f(),
-            "layout": map.layout().spec(),
-            "stats": {
-                "iterations": map.stats().iterations,
-                "insertions": map.stats().insertions,
-                "epochs": map.stats().epochs,
-            },
-            "pruned": map.prune_report().map(prune_json),
-        });
+        let value = stragen_map::export::summary(&map);
         outln!("{}", serde_json::to_string_pretty(&value)?)?;
         return Ok(());
     }

@@ -28,6 +28,12 @@ pub enum MapError {
     /// The data's layout is not the map's.
     #[error("the data's layout differs from the map's")]
     LayoutMismatch,
+    /// The caller stopped training ([`crate::train_with_control`]).
+    #[error("training interrupted after {iterations} iterations")]
+    Interrupted {
+        /// Iterations done.
+        iterations: u64,
+    },
     /// A sample holds a NaN or an infinity.
     #[error("the sample's column {column} is not a finite number")]
     SampleNotFinite {

@@ -10,7 +10,7 @@
 //! edges' `cost.<criterion>` in path order, so
 //! `networkx.dijkstra_path_length(g, s, t, weight="cost.angles")` equals it to the bit.
 
-use crate::{Map, NodeId};
+use crate::{Map, NodeId, PruneReport};
 use serde_json::{Value, json};
 use std::fmt::Write as _;
 use stragen_groups::distance;
@@ -191,4 +191,51 @@ pub fn to_graphml(map: &Map) -> String {
     }
     s.push_str("  </graph>\n</graphml>\n");
     s
+}
+
+/// What `stragen inspect --json` prints: sizes, components, the degree histogram, the
+/// parameters, the training statistics and the pruning report (`null` if unpruned).
+pub fn summary(map: &Map) -> Value {
+    let (labels, count) = map.components();
+    let mut sizes = vec![0usize; count];
+    for l in labels {
+        sizes[l as usize] += 1;
+    }
+    sizes.sort_unstable_by(|a, b| b.cmp(a));
+    json!({
+        "nodes": map.node_count(),
+        "edges": map.edge_count(),
+        "components": count,
+        "component_sizes": sizes,
+        "degree_histogram": map.degree_histogram(),
+        "params": map.params().given(),
+        "t_max": map.schedule().t_max(),
+        "sigma_f": map.schedule().sigma_f(),
+        "layout": map.layout().spec(),
+        "stats": {
+            "iterations": map.stats().iterations,
+            "insertions": map.stats().insertions,
+            "epochs": map.stats().epochs,
+        },
+        "pruned": map.prune_report().map(prune_json),
+    })
+}
+
+/// The pruning report as `stragen inspect --json` prints it.
+fn prune_json(report: &PruneReport) -> Value {
+    let c = |g: &crate::GraphCounts| json!({"nodes": g.nodes, "edges": g.edges, "components": g.components});
+    let (before, after) = (&report.before, &report.after_isolated);
+    json!({
+        "mode": if report.options.preserve_connectivity { "preserve_connectivity" } else { "paper" },
+        "iterations": report.options.iterations,
+        "used_nodes": report.used_nodes,
+        "used_edges": report.used_edges,
+        "preserved_nodes": report.preserved_nodes,
+        "nodes_removed": before.nodes - after.nodes,
+        "edges_removed": before.edges - after.edges,
+        "before": c(before),
+        "after_unused_edges": c(&report.after_edges),
+        "after_unused_nodes": c(&report.after_unused_nodes),
+        "after": c(after),
+    })
 }

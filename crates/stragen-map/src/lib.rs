@@ -65,7 +65,7 @@ pub use prune::{
 pub use samples::{MAX_NORMALIZED, TrainingSet};
 pub use stats::{EpochStats, HistoryPoint, TrainStats};
 pub use store::INDEX_MIN_NODES;
-pub use train::{Learned, train, train_with_progress};
+pub use train::{Learned, train, train_with_control, train_with_progress};
 pub use validate::{GroupValidation, Validation, validate};
 
 pub use search::BestTwo;

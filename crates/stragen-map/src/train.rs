@@ -9,6 +9,7 @@ use crate::{Map, MapError, MapParams, MotorBabbling, NodeId, Params, Schedule, T
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
+use std::ops::ControlFlow;
 use stragen_groups::squared_distance;
 
 /// Number of history points kept, about.
@@ -148,16 +149,31 @@ pub fn train(data: &TrainingSet, params: &Params) -> Result<Map, MapError> {
 pub fn train_with_progress(
     data: &TrainingSet,
     params: &Params,
-    progress: impl FnMut(u64),
+    mut progress: impl FnMut(u64),
 ) -> Result<Map, MapError> {
-    train_inner(data, params, progress, LOOKAHEAD_NODES)
+    train_with_control(data, params, |t| {
+        progress(t);
+        ControlFlow::Continue(())
+    })
+}
+
+/// [`train`], calling `control(t)` every 1024 iterations and at the end; training stops
+/// with [`MapError::Interrupted`] when it returns [`ControlFlow::Break`] (a caller's
+/// Ctrl-C, a deadline). Nothing outside the function is touched, so an interrupted
+/// training leaves no partial map anywhere.
+pub fn train_with_control(
+    data: &TrainingSet,
+    params: &Params,
+    control: impl FnMut(u64) -> ControlFlow<()>,
+) -> Result<Map, MapError> {
+    train_inner(data, params, control, LOOKAHEAD_NODES)
 }
 
 /// Training, searching ahead on maps of `lookahead_nodes` nodes and more.
 fn train_inner(
     data: &TrainingSet,
     params: &Params,
-    mut progress: impl FnMut(u64),
+    mut progress: impl FnMut(u64) -> ControlFlow<()>,
     lookahead_nodes: usize,
 ) -> Result<Map, MapError> {
     // The groups checked against this data set's layout; t_max and σ_f resolved for it.
@@ -220,13 +236,15 @@ fn train_inner(
             }
         });
         std::mem::swap(&mut current, &mut upcoming);
-        if to.is_multiple_of(BATCH) {
-            progress(to);
+        if to.is_multiple_of(BATCH) && progress(to).is_break() {
+            return Err(MapError::Interrupted { iterations: to });
         }
         from = to + 1;
     }
     map.stats = recorder.finish(babbling.epochs(), &map);
-    progress(t_max);
+    if progress(t_max).is_break() {
+        return Err(MapError::Interrupted { iterations: t_max });
+    }
     map.rng = RngState::of(&rng);
     Ok(map)
 }
@@ -615,8 +633,8 @@ mod tests {
             .with_seed(3)
             .check(data.layout())
             .unwrap();
-        let ahead = train_inner(&data, &params, |_| {}, 64).unwrap();
-        let plain = train_inner(&data, &params, |_| {}, usize::MAX).unwrap();
+        let ahead = train_inner(&data, &params, |_| ControlFlow::Continue(()), 64).unwrap();
+        let plain = train_inner(&data, &params, |_| ControlFlow::Continue(()), usize::MAX).unwrap();
         assert!(ahead.node_count() > 1024, "{} nodes", ahead.node_count());
         assert!(ahead.store.index().is_none());
         assert_eq!(ahead.store.graph(), plain.store.graph());
