@@ -93,6 +93,15 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         oracles.elapsed().as_secs_f64()
     );
 
+    // The Python package, installed as a user installs it, and its tests.
+    println!("==> cargo xtask python");
+    let python = Instant::now();
+    crate::python::run_python(&[])?;
+    println!(
+        "    cargo xtask python: {:.1} s",
+        python.elapsed().as_secs_f64()
+    );
+
     // The property tests again, optimized and with many more cases.
     let mut props = cargo();
     props

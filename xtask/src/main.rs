@@ -8,6 +8,7 @@ mod mujoco;
 mod oracles;
 mod output;
 mod pipeline;
+mod python;
 mod release;
 mod roadmap;
 mod scale;
@@ -29,6 +30,8 @@ Commands:
   scale      the thousand-fold run: 10^6 samples, train, prune, plan (--help)
   oracles    urdf-model against Pinocchio and MuJoCo, the hand's URDF in pybullet, yourdfpy
              and urdfdom, map exports against networkx (a venv of pinned wheels in target/)
+  python     the Python package: pip install ./crates/stragen-py in a venv, pytest (--bench:
+             figures against the Rust calls)
   ci         fmt check, clippy (warnings denied), all tests, the oracles, docs
   help       this text
 ";
@@ -43,6 +46,7 @@ fn main() -> Result<()> {
         Some("scale") => scale::run(&args[1..]),
         Some("roadmap") => roadmap::run(&args[1..]),
         Some("oracles") => oracles::run(&args[1..]),
+        Some("python") => python::run_python(&args[1..]),
         Some("help" | "--help" | "-h") | None => {
             print!("{HELP}");
             Ok(())

@@ -1,17 +1,25 @@
-//! The Python venv of the outside oracles (Pinocchio, …): made in `target/oracle-venv`
-//! from `xtask/oracles/requirements.txt` (every version pinned), and made again when
-//! that file changes. Needs only `python3` with `venv` and the package index.
+//! Python venvs, each from a file of pinned requirements and made again when that file
+//! changes: the outside oracles' (Pinocchio, MuJoCo, …) in `target/oracle-venv` from
+//! `xtask/oracles/requirements.txt`, the Python package's tests' in `target/py-venv` from
+//! `crates/stragen-py/requirements-test.txt`. Needs only `python3` with `venv` and the
+//! package index.
 
 use crate::ci::workspace_root;
 use anyhow::{Context, Result, bail};
 use std::path::PathBuf;
 use std::process::Command;
 
-/// The venv's Python, made or brought up to date first.
+/// The oracle venv's Python, made or brought up to date first.
 pub(crate) fn python() -> Result<PathBuf> {
+    python_for("target/oracle-venv", "xtask/oracles/requirements.txt")
+}
+
+/// The Python of the venv in `dir` (relative to the workspace root) made from the pinned
+/// `requirements` file, made or brought up to date first.
+pub(crate) fn python_for(dir: &str, requirements: &str) -> Result<PathBuf> {
     let root = workspace_root();
-    let venv = root.join("target/oracle-venv");
-    let requirements = root.join("xtask/oracles/requirements.txt");
+    let venv = root.join(dir);
+    let requirements = root.join(requirements);
     let wanted = std::fs::read_to_string(&requirements)
         .with_context(|| format!("cannot read {}", requirements.display()))?;
     let stamp = venv.join("requirements.installed");
@@ -20,8 +28,9 @@ pub(crate) fn python() -> Result<PathBuf> {
         return Ok(python);
     }
     println!(
-        "==> making the oracle venv in {} (pinned wheels; a minute)",
-        venv.display()
+        "==> making the venv {} from {} (pinned wheels; a minute)",
+        venv.display(),
+        requirements.display()
     );
     if venv.exists() {
         std::fs::remove_dir_all(&venv)?;
@@ -42,7 +51,7 @@ pub(crate) fn python() -> Result<PathBuf> {
                 "-r",
             ])
             .arg(&requirements),
-        "pip install -r xtask/oracles/requirements.txt",
+        "pip install -r <requirements>",
     )?;
     std::fs::write(&stamp, wanted)?;
     Ok(python)

@@ -1,0 +1,759 @@
+//! The Python package `stragen`: a thin pyo3 layer over the Rust crates.
+//!
+//! Everything the package does is done by `stragen-map`, `stragen-plan`,
+//! `kanguera-data` and `urdf-model`; this crate converts numpy arrays, dicts and
+//! exceptions, and releases the GIL around every call that can take long (training,
+//! pruning, validation, planning, batch planning on all cores). Training checks for
+//! signals between batches of 1024 iterations, so Ctrl-C interrupts it with
+//! `KeyboardInterrupt` and leaves nothing half-built.
+
+mod convert;
+mod errors;
+
+use convert::{Rows, array2, json_to_py, query, rows_from};
+use errors::{data_error, map_error, param_error, plan_error};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods};
+use pyo3::prelude::*;
+use pyo3::types::{PyBytes, PyDict, PyTuple};
+use std::ops::ControlFlow;
+use std::path::PathBuf;
+use stragen_groups::{Column, GroupId, Layout};
+use stragen_map::{Map, MapParams, PruneOptions, TrainingSet};
+use stragen_plan::{Criterion, DiffusionOptions, Method, PlanOptions, Planner, Query, Trajectory};
+
+/// A column layout: groups of subgroups of named columns with units.
+#[pyclass(module = "stragen", name = "Layout", frozen, eq)]
+#[derive(Clone, PartialEq)]
+pub(crate) struct PyLayout {
+    pub(crate) inner: Layout,
+}
+
+#[pymethods]
+impl PyLayout {
+    /// `Layout({"positions": {"tip": [("x", "m"), ("y", "m")]}, ...})`: groups in
+    /// order, each a dict of subgroups, each a list of column names or (name, unit).
+    #[new]
+    fn new(groups: &Bound<'_, PyDict>) -> PyResult<PyLayout> {
+        let mut builder = Layout::builder();
+        for (group, subgroups) in groups.iter() {
+            builder = builder.group(group.extract::<String>()?);
+            let subgroups = subgroups.cast_into::<PyDict>().map_err(|_| {
+                data_error(
+                    format!("group `{group}`: expected a dict of subgroups"),
+                    None,
+                    None,
+                    None,
+                )
+            })?;
+            for (subgroup, columns) in subgroups.iter() {
+                let mut spec = Vec::new();
+                for column in columns.try_iter()? {
+                    let column = column?;
+                    if let Ok(name) = column.extract::<String>() {
+                        spec.push(Column {
+                            name,
+                            unit: String::new(),
+                        });
+                    } else {
+                        let (name, unit): (String, String) = column.extract().map_err(|_| {
+                            data_error(
+                                format!(
+                                    "subgroup `{subgroup}`: a column is a name or (name, unit), got {column}"
+                                ),
+                                None,
+                                None,
+                                None,
+                            )
+                        })?;
+                        spec.push(Column { name, unit });
+                    }
+                }
+                builder = builder.subgroup_of(subgroup.extract::<String>()?, spec);
+            }
+        }
+        let inner = builder
+            .build()
+            .map_err(|e| data_error(e.to_string(), None, None, None))?;
+        Ok(PyLayout { inner })
+    }
+
+    /// The layout in a JSON file (`stragen generate` writes `<data>.layout.json`).
+    #[staticmethod]
+    fn from_json(path: PathBuf) -> PyResult<PyLayout> {
+        let text = std::fs::read_to_string(&path).map_err(|e| {
+            data_error(
+                format!("cannot read {}: {e}", path.display()),
+                Some(&path),
+                None,
+                None,
+            )
+        })?;
+        let inner = Layout::from_json(&text)
+            .map_err(|e| data_error(format!("{}: {e}", path.display()), Some(&path), None, None))?;
+        Ok(PyLayout { inner })
+    }
+
+    /// The layout as JSON text.
+    fn to_json(&self) -> String {
+        self.inner.to_json()
+    }
+
+    /// Column names, in order.
+    #[getter]
+    fn columns(&self) -> Vec<String> {
+        self.inner
+            .columns()
+            .iter()
+            .map(|c| c.name.clone())
+            .collect()
+    }
+
+    /// Column units, in order.
+    #[getter]
+    fn units(&self) -> Vec<String> {
+        self.inner
+            .columns()
+            .iter()
+            .map(|c| c.unit.clone())
+            .collect()
+    }
+
+    /// Group names, in order.
+    #[getter]
+    fn groups(&self) -> Vec<String> {
+        self.inner
+            .groups()
+            .iter()
+            .map(|g| g.name().to_owned())
+            .collect()
+    }
+
+    /// The columns of group `name`.
+    fn group_columns(&self, name: &str) -> PyResult<Vec<String>> {
+        let id = group_id(&self.inner, name, "group")?;
+        Ok(self.inner.columns()[self.inner.group(id).range()]
+            .iter()
+            .map(|c| c.name.clone())
+            .collect())
+    }
+
+    fn __len__(&self) -> usize {
+        self.inner.dim()
+    }
+
+    fn __repr__(&self) -> String {
+        let groups: Vec<String> = self
+            .inner
+            .groups()
+            .iter()
+            .map(|g| format!("{}: {}", g.name(), g.dim()))
+            .collect();
+        format!(
+            "Layout({} columns; {})",
+            self.inner.dim(),
+            groups.join(", ")
+        )
+    }
+}
+
+/// A group by name, or by 1-based number as an int.
+fn group_of(layout: &Layout, group: &Bound<'_, PyAny>, parameter: &str) -> PyResult<GroupId> {
+    if let Ok(n) = group.extract::<usize>() {
+        return layout
+            .check_group(GroupId(
+                u16::try_from(n.wrapping_sub(1)).unwrap_or(u16::MAX),
+            ))
+            .ok_or_else(|| {
+                param_error(
+                    format!(
+                        "{parameter} = {n}: the layout has groups 1..={}",
+                        layout.groups().len()
+                    ),
+                    parameter,
+                )
+            });
+    }
+    let name: String = group.extract().map_err(|_| {
+        param_error(
+            format!("{parameter}: a group name or 1-based number, got {group}"),
+            parameter,
+        )
+    })?;
+    group_id(layout, &name, parameter)
+}
+
+fn group_id(layout: &Layout, name: &str, parameter: &str) -> PyResult<GroupId> {
+    layout.group_id(name).ok_or_else(|| {
+        let names: Vec<&str> = layout.groups().iter().map(|g| g.name()).collect();
+        param_error(
+            format!(
+                "{parameter}: no group named `{name}` (the layout has {})",
+                names.join(", ")
+            ),
+            parameter,
+        )
+    })
+}
+
+/// A trained map: nodes with grouped state vectors, edges, its parameters.
+#[pyclass(module = "stragen", name = "Map")]
+pub(crate) struct PyMap {
+    inner: Map,
+}
+
+/// A planned trajectory.
+#[pyclass(module = "stragen", name = "Trajectory", frozen)]
+pub(crate) struct PyTrajectory {
+    inner: Trajectory,
+}
+
+fn method(
+    layout: &Layout,
+    planner: &str,
+    criterion: &Bound<'_, PyAny>,
+    k: Option<usize>,
+) -> PyResult<Method> {
+    let criterion = || -> PyResult<Criterion> {
+        Criterion::group(layout, group_of(layout, criterion, "criterion")?).map_err(plan_error)
+    };
+    if k.is_some() && planner != "roadmap" {
+        return Err(param_error(
+            "k applies to planner=\"roadmap\" only".into(),
+            "k",
+        ));
+    }
+    match planner {
+        "diffusion" => Ok(Method::Diffusion(DiffusionOptions::default())),
+        "optimal" => Ok(Method::Optimal(criterion()?)),
+        "roadmap" => Ok(Method::roadmap(
+            criterion()?,
+            k.unwrap_or(stragen_plan::DEFAULT_K),
+        )),
+        other => Err(param_error(
+            format!("planner = {other:?}: expected \"diffusion\", \"optimal\" or \"roadmap\""),
+            "planner",
+        )),
+    }
+}
+
+#[pymethods]
+impl PyMap {
+    /// Nodes.
+    fn __len__(&self) -> usize {
+        self.inner.node_count()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Map({} nodes, {} edges, {} columns{})",
+            self.inner.node_count(),
+            self.inner.edge_count(),
+            self.inner.layout().dim(),
+            if self.inner.prune_report().is_some() {
+                ", pruned"
+            } else {
+                ""
+            }
+        )
+    }
+
+    /// The map's layout.
+    #[getter]
+    fn layout(&self) -> PyLayout {
+        PyLayout {
+            inner: self.inner.layout().clone(),
+        }
+    }
+
+    /// Node vectors in physical units, N × D.
+    #[getter]
+    fn nodes<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let d = self.inner.layout().dim();
+        let mut out = vec![0.0; self.inner.node_count() * d];
+        for (n, row) in self.inner.node_ids().zip(out.chunks_exact_mut(d)) {
+            self.inner.weight_physical(n, row);
+        }
+        array2(py, out, d)
+    }
+
+    /// Node vectors normalized ([0, 1] per column over the training data), N × D.
+    #[getter]
+    fn normalized_nodes<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let d = self.inner.layout().dim();
+        let out: Vec<f64> = self
+            .inner
+            .node_ids()
+            .flat_map(|n| self.inner.weight(n).to_vec())
+            .collect();
+        array2(py, out, d)
+    }
+
+    /// Edges as node pairs, E × 2 (uint32).
+    #[getter]
+    fn edges<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<u32>>> {
+        let out: Vec<u32> = self.inner.edges().flat_map(|(a, b)| [a.0, b.0]).collect();
+        PyArray1::from_vec(py, out).reshape([self.inner.edge_count(), 2])
+    }
+
+    /// Connected components: (label of each node, number of components).
+    fn components<'py>(&self, py: Python<'py>) -> (Bound<'py, PyArray1<u32>>, usize) {
+        let (labels, count) = self.inner.components();
+        (labels.into_pyarray(py), count)
+    }
+
+    /// What `stragen inspect --json` prints, as a dict.
+    fn inspect<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        json_to_py(py, &stragen_map::export::summary(&self.inner))
+    }
+
+    /// Prunes in place (spec section 6) on the training data; returns the report.
+    #[pyo3(signature = (data, *, preserve_connectivity = None, iterations = None))]
+    fn prune<'py>(
+        &mut self,
+        py: Python<'py>,
+        data: &Bound<'py, PyAny>,
+        preserve_connectivity: Option<bool>,
+        iterations: Option<u64>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let set = training_set(py, data, self.inner.layout())?;
+        let mut options = PruneOptions::default();
+        if let Some(i) = iterations {
+            options = options.with_iterations(i);
+        }
+        if let Some(p) = preserve_connectivity {
+            options = options.with_preserve_connectivity(p);
+        }
+        let map = &mut self.inner;
+        py.detach(|| stragen_map::prune(map, &set, options))
+            .map_err(map_error)?;
+        let summary = stragen_map::export::summary(&self.inner);
+        json_to_py(py, &summary["pruned"])
+    }
+
+    /// Validation error e (spec section 9) and per-group figures, as a dict.
+    #[pyo3(signature = (data, *, iterations = None))]
+    fn validate<'py>(
+        &self,
+        py: Python<'py>,
+        data: &Bound<'py, PyAny>,
+        iterations: Option<u64>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let set = training_set(py, data, self.inner.layout())?;
+        let map = &self.inner;
+        let i = iterations.unwrap_or(map.params().given().iterations);
+        let v = py
+            .detach(|| stragen_map::validate(map, &set, i))
+            .map_err(map_error)?;
+        let value = serde_json::to_value(&v).expect("a validation serializes");
+        json_to_py(py, &value)
+    }
+
+    /// Writes the map file (atomically).
+    fn save(&self, path: PathBuf) -> PyResult<()> {
+        self.inner.save(&path).map_err(map_error)
+    }
+
+    /// The map file's bytes.
+    fn to_bytes<'py>(&self, py: Python<'py>) -> Bound<'py, PyBytes> {
+        PyBytes::new(py, &self.inner.to_bytes())
+    }
+
+    /// A map from map-file bytes.
+    #[staticmethod]
+    fn from_bytes(bytes: &[u8]) -> PyResult<PyMap> {
+        map_from_bytes(bytes)
+    }
+
+    /// Pickling goes through the map file's bytes.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        let from_bytes = py.import("stragen._stragen")?.getattr("_map_from_bytes")?;
+        let args = PyTuple::new(py, [self.to_bytes(py)])?;
+        PyTuple::new(py, [from_bytes.into_any(), args.into_any()])
+    }
+
+    /// Plans from `start` to `target` (each a dict column → value, any subset, or a
+    /// full row).
+    #[pyo3(signature = (start, target, *, planner = "diffusion", criterion = None, k = None, shortcut = false, strict = false))]
+    #[allow(clippy::too_many_arguments)]
+    fn plan(
+        &self,
+        py: Python<'_>,
+        start: &Bound<'_, PyAny>,
+        target: &Bound<'_, PyAny>,
+        planner: &str,
+        criterion: Option<&Bound<'_, PyAny>>,
+        k: Option<usize>,
+        shortcut: bool,
+        strict: bool,
+    ) -> PyResult<PyTrajectory> {
+        let layout = self.inner.layout();
+        let method = self.method(py, planner, criterion, k)?;
+        let (from, to) = (query(layout, start)?, query(layout, target)?);
+        let map = &self.inner;
+        let options = PlanOptions { shortcut, strict };
+        let t = py
+            .detach(|| Planner::new(map)?.plan_with(&from, &to, &method, options))
+            .map_err(plan_error)?;
+        Ok(PyTrajectory { inner: t })
+    }
+
+    /// Plans every (start, target) pair on all cores; raises the first pair's error.
+    #[pyo3(signature = (pairs, *, planner = "diffusion", criterion = None, k = None, shortcut = false, strict = false))]
+    #[allow(clippy::too_many_arguments)]
+    fn plan_batch(
+        &self,
+        py: Python<'_>,
+        pairs: &Bound<'_, PyAny>,
+        planner: &str,
+        criterion: Option<&Bound<'_, PyAny>>,
+        k: Option<usize>,
+        shortcut: bool,
+        strict: bool,
+    ) -> PyResult<Vec<PyTrajectory>> {
+        let layout = self.inner.layout();
+        let method = self.method(py, planner, criterion, k)?;
+        let mut queries: Vec<(Query, Query)> = Vec::new();
+        for pair in pairs.try_iter()? {
+            let (a, b): (Bound<'_, PyAny>, Bound<'_, PyAny>) = pair?.extract()?;
+            queries.push((query(layout, &a)?, query(layout, &b)?));
+        }
+        let map = &self.inner;
+        let options = PlanOptions { shortcut, strict };
+        let results = py
+            .detach(|| Planner::new(map).map(|p| p.plan_batch_with(&queries, &method, options)))
+            .map_err(plan_error)?;
+        results
+            .into_iter()
+            .map(|r| r.map(|t| PyTrajectory { inner: t }).map_err(plan_error))
+            .collect()
+    }
+
+    /// Completes a partial state with its best-matching node's whole vector: a dict
+    /// column → value (physical units).
+    fn complete<'py>(
+        &self,
+        py: Python<'py>,
+        partial: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let q = query(self.inner.layout(), partial)?;
+        let c = stragen_plan::complete(&self.inner, &q).map_err(plan_error)?;
+        let out = PyDict::new(py);
+        for (column, value) in self.inner.layout().columns().iter().zip(c.values) {
+            out.set_item(&column.name, value)?;
+        }
+        Ok(out)
+    }
+}
+
+impl PyMap {
+    fn method(
+        &self,
+        py: Python<'_>,
+        planner: &str,
+        criterion: Option<&Bound<'_, PyAny>>,
+        k: Option<usize>,
+    ) -> PyResult<Method> {
+        let first = 1usize.into_pyobject(py)?.into_any();
+        method(self.inner.layout(), planner, criterion.unwrap_or(&first), k)
+    }
+}
+
+#[pymethods]
+impl PyTrajectory {
+    /// The rows, physical units, K × D (a straight hop's samples included).
+    #[getter]
+    fn rows<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let d = self.inner.columns.len();
+        array2(py, self.inner.rows.iter().flatten().copied().collect(), d)
+    }
+
+    /// The node chain (start and target included).
+    #[getter]
+    fn nodes<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<u32>> {
+        let ids: Vec<u32> = self.inner.path.nodes.iter().map(|n| n.0).collect();
+        ids.into_pyarray(py)
+    }
+
+    /// Hops (nodes − 1).
+    #[getter]
+    fn hops(&self) -> usize {
+        self.inner.path.hops
+    }
+
+    /// The path's cost under every group, normalized units: {group: cost}.
+    #[getter]
+    fn costs<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let out = PyDict::new(py);
+        for c in &self.inner.path.costs {
+            out.set_item(&c.group, c.normalized)?;
+        }
+        Ok(out)
+    }
+
+    /// `diffusion`, `optimal (<criterion>)` or `roadmap (<criterion>, k = …)`.
+    #[getter]
+    fn planner(&self) -> String {
+        self.inner.path.planner.clone()
+    }
+
+    /// Column names of the rows.
+    #[getter]
+    fn columns(&self) -> Vec<String> {
+        self.inner.columns.clone()
+    }
+
+    /// What to know about the plan (far queries).
+    #[getter]
+    fn warnings(&self) -> Vec<String> {
+        self.inner.warnings.clone()
+    }
+
+    fn __len__(&self) -> usize {
+        self.inner.rows.len()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Trajectory({}: {} rows, {} hops)",
+            self.inner.path.planner,
+            self.inner.rows.len(),
+            self.inner.path.hops
+        )
+    }
+
+    /// Writes the rows as CSV (`stragen plan -o` writes the same).
+    fn to_csv(&self, path: PathBuf) -> PyResult<()> {
+        self.inner.write_csv(&path).map_err(plan_error)
+    }
+
+    /// Writes the trajectory as JSON (`stragen plan --json` writes the same).
+    fn to_json(&self, path: PathBuf) -> PyResult<()> {
+        self.inner.write_json(&path).map_err(plan_error)
+    }
+}
+
+/// The training set of `data` (array or DataFrame) in `layout`: its one copy is the
+/// normalized set itself.
+fn training_set(py: Python<'_>, data: &Bound<'_, PyAny>, layout: &Layout) -> PyResult<TrainingSet> {
+    let rows = rows_from(py, data, layout)?;
+    let values = match rows {
+        Rows::Borrowed(array) => array.as_slice().expect("checked contiguous").to_vec(),
+        Rows::Owned(values) => values,
+    };
+    TrainingSet::new(layout.clone(), values).map_err(map_error)
+}
+
+/// Trains a map on `data` (L × D float64, C-contiguous, or a pandas DataFrame whose
+/// columns are the layout's), spec sections 2–5.
+#[pyfunction]
+#[pyo3(signature = (data, layout, *, p = 0.01, zeta = None, eta = None, epsilon_b = 0.2, alpha_f = 0.1, sigma_f = None, q = 10, t_max = None, noise = 0.001, iterations = 3000, seed = 0, preserve_connectivity = false))]
+#[allow(clippy::too_many_arguments)]
+fn train(
+    py: Python<'_>,
+    data: &Bound<'_, PyAny>,
+    layout: &PyLayout,
+    p: f64,
+    zeta: Option<&Bound<'_, PyAny>>,
+    eta: Option<&Bound<'_, PyAny>>,
+    epsilon_b: f64,
+    alpha_f: f64,
+    sigma_f: Option<f64>,
+    q: usize,
+    t_max: Option<u64>,
+    noise: f64,
+    iterations: u64,
+    seed: u64,
+    preserve_connectivity: bool,
+) -> PyResult<PyMap> {
+    let layout = &layout.inner;
+    let group = |g: Option<&Bound<'_, PyAny>>, name: &str| match g {
+        Some(g) => group_of(layout, g, name),
+        None => Ok(GroupId(0)),
+    };
+    // The parameters first, independently of the data.
+    let params = MapParams {
+        zeta: group(zeta, "zeta")?,
+        eta: group(eta, "eta")?,
+        p,
+        epsilon_b,
+        alpha_f,
+        sigma_f,
+        q,
+        t_max,
+        noise,
+        iterations,
+        seed,
+        preserve_connectivity,
+    }
+    .check(layout)
+    .map_err(param_error_of)?;
+    let set = training_set(py, data, layout)?;
+    let mut interrupt: Option<PyErr> = None;
+    let trained = py.detach(|| {
+        stragen_map::train_with_control(&set, &params, |_| {
+            match Python::attach(|py| py.check_signals()) {
+                Ok(()) => ControlFlow::Continue(()),
+                Err(e) => {
+                    interrupt = Some(e);
+                    ControlFlow::Break(())
+                }
+            }
+        })
+    });
+    match (trained, interrupt) {
+        (_, Some(e)) => Err(e),
+        (Ok(map), None) => Ok(PyMap { inner: map }),
+        (Err(e), None) => Err(map_error(e)),
+    }
+}
+
+fn param_error_of(e: stragen_map::ParamError) -> PyErr {
+    map_error(stragen_map::MapError::Params(e))
+}
+
+/// Loads a map file.
+#[pyfunction]
+fn load(path: PathBuf) -> PyResult<PyMap> {
+    Map::load(&path)
+        .map(|inner| PyMap { inner })
+        .map_err(map_error)
+}
+
+/// A map from map-file bytes (what pickling uses).
+#[pyfunction]
+fn _map_from_bytes(bytes: &[u8]) -> PyResult<PyMap> {
+    map_from_bytes(bytes)
+}
+
+fn map_from_bytes(bytes: &[u8]) -> PyResult<PyMap> {
+    Map::from_bytes(bytes, std::path::Path::new("<bytes>"))
+        .map(|inner| PyMap { inner })
+        .map_err(|e| map_error(stragen_map::MapError::File(e)))
+}
+
+/// Reads a CSV data file whose header names the layout's columns: L × D float64.
+#[pyfunction]
+fn read_csv<'py>(
+    py: Python<'py>,
+    path: PathBuf,
+    layout: &PyLayout,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let table = py
+        .detach(|| stragen_groups::table::read_csv(&path, &layout.inner, 1))
+        .map_err(errors::table_error)?;
+    array2(py, table.into_values(), layout.inner.dim())
+}
+
+/// The Kanguera hand's data sets (`stragen generate --mode …`): (rows, layout).
+/// Options: `order` (sequential, e.g. "BCDEA"), `variation` (parallel),
+/// `palm_rpy` (3 floats, rad), `grip_force` (N).
+#[pyfunction]
+#[pyo3(signature = (mode = "sequential", n = 1000, seed = 0, **options))]
+fn generate<'py>(
+    py: Python<'py>,
+    mode: &str,
+    n: u64,
+    seed: u64,
+    options: Option<&Bound<'py, PyDict>>,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, PyLayout)> {
+    use kanguera_data::{DatasetParams, Mode};
+    let mut mode: Mode = mode
+        .parse()
+        .map_err(|e: kanguera_data::DataError| param_error(e.to_string(), "mode"))?;
+    let mut params = DatasetParams::new(mode, n);
+    params.seed = seed;
+    for (key, value) in options.into_iter().flatten() {
+        let key: String = key.extract()?;
+        match (key.as_str(), &mut mode) {
+            ("order", Mode::Sequential { order }) => {
+                *order = kanguera_data::parse_order(&value.extract::<String>()?)
+                    .map_err(|e| param_error(e.to_string(), "order"))?;
+            }
+            ("variation", Mode::Parallel { variation }) => *variation = value.extract()?,
+            ("palm_rpy", _) => params.palm_rpy = value.extract()?,
+            ("grip_force", _) => params.grip_force = value.extract()?,
+            (other, _) => {
+                return Err(param_error(
+                    format!("generate(mode=\"{mode}\"): unknown option `{other}`"),
+                    other,
+                ));
+            }
+        }
+    }
+    params.mode = mode;
+    let hand = kanguera_model::Hand::kanguera();
+    let data = params
+        .check(&hand)
+        .map_err(|e| param_error(e.to_string(), "generate"))?;
+    let values: Vec<f64> = py.detach(|| data.rows().flatten().collect());
+    let layout = kanguera_data::layout();
+    Ok((
+        array2(py, values, layout.dim())?,
+        PyLayout { inner: layout },
+    ))
+}
+
+/// Data from any robot's URDF (`stragen generate --urdf`): (rows, layout).
+#[pyfunction]
+#[pyo3(signature = (path, tips = None, mode = "babble", n = 1000, seed = 0, gravity = None, period = None))]
+#[allow(clippy::too_many_arguments)]
+fn generate_urdf<'py>(
+    py: Python<'py>,
+    path: PathBuf,
+    tips: Option<Vec<String>>,
+    mode: &str,
+    n: u64,
+    seed: u64,
+    gravity: Option<[f64; 3]>,
+    period: Option<f64>,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, PyLayout)> {
+    use urdf_model::{DatasetParams, Mode, Model};
+    let model = Model::from_urdf_file(&path)
+        .map_err(|e| data_error(format!("{}: {e}", path.display()), Some(&path), None, None))?;
+    let mut mode: Mode = mode
+        .parse()
+        .map_err(|e: urdf_model::UrdfError| param_error(e.to_string(), "mode"))?;
+    if let Some(p) = period {
+        match &mut mode {
+            Mode::Babble { period } => *period = p,
+            _ => {
+                return Err(param_error(
+                    "period applies to mode=\"babble\" only".into(),
+                    "period",
+                ));
+            }
+        }
+    }
+    let mut params = DatasetParams::new(mode, n).with_seed(seed);
+    if let Some(g) = gravity {
+        params = params.with_gravity(g);
+    }
+    if let Some(tips) = tips {
+        params = params.with_tips(tips);
+    }
+    let data = params
+        .check(&model)
+        .map_err(|e| param_error(e.to_string(), "generate_urdf"))?;
+    let layout = data.layout().clone();
+    let values: Vec<f64> = py.detach(|| data.rows().into_iter().flatten().collect());
+    Ok((
+        array2(py, values, layout.dim())?,
+        PyLayout { inner: layout },
+    ))
+}
+
+/// The extension module: `import stragen` re-exports it.
+#[pymodule]
+fn _stragen(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyLayout>()?;
+    m.add_class::<PyMap>()?;
+    m.add_class::<PyTrajectory>()?;
+    m.add_function(wrap_pyfunction!(train, m)?)?;
+    m.add_function(wrap_pyfunction!(load, m)?)?;
+    m.add_function(wrap_pyfunction!(_map_from_bytes, m)?)?;
+    m.add_function(wrap_pyfunction!(read_csv, m)?)?;
+    m.add_function(wrap_pyfunction!(generate, m)?)?;
+    m.add_function(wrap_pyfunction!(generate_urdf, m)?)?;
+    errors::register(m)?;
+    Ok(())
+}

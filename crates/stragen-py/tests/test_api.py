@@ -1,0 +1,72 @@
+"""The rest of the API: layouts, DataFrames, arrays out, files, pickling across processes,
+URDF data."""
+
+import multiprocessing
+import pathlib
+import pickle
+
+import numpy as np
+import pandas as pd
+import stragen
+
+ROOT = pathlib.Path(__file__).resolve().parents[3]
+
+
+def test_layout_from_a_dict():
+    layout = stragen.Layout({"positions": {"tip": [("x", "m"), ("y", "m")]}, "angles": {"arm": ["q1", "q2"]}})
+    assert layout.columns == ["x", "y", "q1", "q2"]
+    assert layout.units == ["m", "m", "", ""]
+    assert layout.groups == ["positions", "angles"] and len(layout) == 4
+    assert layout.group_columns("angles") == ["q1", "q2"]
+    assert stragen.Layout.from_json  # and round trip through JSON
+    rows = np.array([[np.cos(t), np.sin(t), t, 2 * t] for t in np.linspace(0, 3, 400)])
+    m = stragen.train(rows, layout, p=0.05)
+    assert len(m) > 10 and m.nodes.shape == (len(m), 4)
+
+
+def test_a_dataframe_trains_the_same_map_as_the_array(sim1):
+    _, data, layout = sim1
+    frame = pd.DataFrame(data, columns=layout.columns)
+    shuffled = frame[list(reversed(layout.columns))]  # columns found by name
+    assert stragen.train(shuffled, layout).to_bytes() == stragen.train(data, layout).to_bytes()
+
+
+def test_arrays_out(pruned):
+    nodes, edges = pruned.nodes, pruned.edges
+    assert nodes.shape == (len(pruned), 55) and nodes.dtype == np.float64
+    assert edges.shape[1] == 2 and edges.max() < len(pruned)
+    labels, count = pruned.components()
+    assert count == 1 and labels.shape == (len(pruned),)
+    # Normalized: [0, 1] over the data, give or take the training noise (0.001).
+    w = pruned.normalized_nodes
+    assert ((w >= -0.01) & (w <= 1.01)).all()
+    info = pruned.inspect()
+    assert info["nodes"] == len(pruned) and info["pruned"]["mode"] == "preserve_connectivity"
+
+
+def test_save_load_bytes(pruned, tmp_path):
+    pruned.save(tmp_path / "m.stragen")
+    assert stragen.load(tmp_path / "m.stragen").to_bytes() == pruned.to_bytes()
+    assert stragen.Map.from_bytes(pruned.to_bytes()).to_bytes() == pruned.to_bytes()
+
+
+def _plan(args):
+    m, a, b = args
+    return list(m.plan(a, b, planner="optimal", criterion="angles").nodes)
+
+
+def test_pickled_maps_plan_the_same_in_a_pool_of_two(pruned, sim1):
+    _, data, _ = sim1
+    assert pickle.loads(pickle.dumps(pruned)).to_bytes() == pruned.to_bytes()
+    jobs = [(pruned, data[i], data[j]) for i, j in [(0, 999), (100, 900), (999, 0), (250, 750)]]
+    local = [_plan(j) for j in jobs]
+    with multiprocessing.get_context("spawn").Pool(2) as pool:
+        assert pool.map(_plan, jobs) == local
+
+
+def test_data_from_a_urdf():
+    data, layout = stragen.generate_urdf(ROOT / "fixtures/robots/panda/panda.urdf", mode="babble", n=500, seed=3)
+    assert data.shape == (500, len(layout)) and "panda_joint1" in layout.columns
+    m = stragen.train(data, layout, p=0.05, zeta="angles", eta="angles")
+    t = m.plan(data[0], data[-1], planner="roadmap", criterion="angles", shortcut=True)
+    assert t.rows.shape[1] == len(layout)

@@ -1,0 +1,77 @@
+//! `cargo xtask python`: the Python package built and tested as a user installs it.
+//!
+//! Makes `target/py-venv` (pinned: `crates/stragen-py/requirements-test.txt`), runs
+//! `pip install ./crates/stragen-py` there (maturin, pinned in the package's
+//! `pyproject.toml`, comes from the package index into pip's isolated build), builds the
+//! `stragen` binary the tests compare with, and runs the package's pytest suite.
+//! `--bench` runs `crates/stragen-py/bench.py` instead, which prints figures.
+
+use crate::ci::workspace_root;
+use anyhow::{Context, Result, bail};
+use std::process::Command;
+
+fn run(cmd: &mut Command, what: &str) -> Result<()> {
+    println!("==> {what}");
+    let status = cmd
+        .status()
+        .with_context(|| format!("could not start `{what}`"))?;
+    if !status.success() {
+        bail!("`{what}` failed ({status})");
+    }
+    Ok(())
+}
+
+pub(crate) fn run_python(args: &[String]) -> Result<()> {
+    let bench = match args {
+        [] => false,
+        [flag] if flag == "--bench" => true,
+        _ => bail!("`cargo xtask python` takes only --bench, got {args:?}"),
+    };
+    let root = workspace_root();
+    let python =
+        crate::venv::python_for("target/py-venv", "crates/stragen-py/requirements-test.txt")?;
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    run(
+        Command::new(&python).current_dir(&root).args([
+            "-m",
+            "pip",
+            "install",
+            "--quiet",
+            "--disable-pip-version-check",
+            "--force-reinstall",
+            "--no-deps",
+            "./crates/stragen-py",
+        ]),
+        "pip install ./crates/stragen-py (maturin, a release build of the extension)",
+    )?;
+    let profile = if bench { "release" } else { "debug" };
+    let mut build = Command::new(&cargo);
+    build
+        .current_dir(&root)
+        .args(["build", "-p", "stragen-cli"]);
+    if bench {
+        build.arg("--release");
+    }
+    run(
+        &mut build,
+        &format!("cargo build -p stragen-cli ({profile})"),
+    )?;
+    let bin = root.join("target").join(profile).join("stragen");
+    let pkg = root.join("crates/stragen-py");
+    if bench {
+        return run(
+            Command::new(&python)
+                .current_dir(&pkg)
+                .arg("bench.py")
+                .env("STRAGEN_BIN", &bin),
+            "python bench.py",
+        );
+    }
+    run(
+        Command::new(&python)
+            .current_dir(&pkg)
+            .args(["-m", "pytest", "-q", "-p", "no:cacheprovider", "tests"])
+            .env("STRAGEN_BIN", &bin),
+        "pytest crates/stragen-py/tests",
+    )
+}
