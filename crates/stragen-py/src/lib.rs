@@ -742,6 +742,79 @@ fn generate_urdf<'py>(
     ))
 }
 
+/// Benchmark reference: seconds of each of `repeats` pure-Rust trainings of `data` —
+/// `TrainingSet::new` on the caller's rows, then `stragen_map::train` — with P as given
+/// (no Python in the timed region).
+#[pyfunction]
+fn _rust_train_seconds(
+    py: Python<'_>,
+    data: &Bound<'_, PyAny>,
+    layout: &PyLayout,
+    p: f64,
+    repeats: usize,
+) -> PyResult<Vec<f64>> {
+    let layout = &layout.inner;
+    let params = MapParams::default()
+        .with_p(p)
+        .check(layout)
+        .map_err(param_error_of)?;
+    let rows = training_set(py, data, layout)?.len();
+    let values: Vec<f64> = match rows_from(py, data, layout)? {
+        Rows::Borrowed(array) => array.as_slice().expect("checked contiguous").to_vec(),
+        Rows::Owned(values) => values,
+    };
+    debug_assert_eq!(values.len(), rows * layout.dim());
+    py.detach(|| {
+        (0..repeats)
+            .map(|_| {
+                // A Rust caller's own rows (made outside the timed region), then what
+                // it calls: the training set and the training.
+                let own = values.clone();
+                let t = std::time::Instant::now();
+                let map = TrainingSet::new(layout.clone(), own)
+                    .and_then(|set| stragen_map::train(&set, &params));
+                let s = t.elapsed().as_secs_f64();
+                map.map(|_| s)
+            })
+            .collect::<Result<Vec<f64>, _>>()
+    })
+    .map_err(map_error)
+}
+
+/// Benchmark reference: seconds of each pure-Rust plan of `pairs` on `map` (one
+/// planner made beforehand, as a Rust caller would), one thread.
+#[pyfunction]
+#[pyo3(signature = (map, pairs, planner = "diffusion", criterion = None))]
+fn _rust_plan_seconds(
+    py: Python<'_>,
+    map: &PyMap,
+    pairs: &Bound<'_, PyAny>,
+    planner: &str,
+    criterion: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Vec<f64>> {
+    let layout = map.inner.layout();
+    let method = map.method(py, planner, criterion, None)?;
+    let mut queries: Vec<(Query, Query)> = Vec::new();
+    for pair in pairs.try_iter()? {
+        let (a, b): (Bound<'_, PyAny>, Bound<'_, PyAny>) = pair?.extract()?;
+        queries.push((query(layout, &a)?, query(layout, &b)?));
+    }
+    let inner = &map.inner;
+    py.detach(|| {
+        let planner = Planner::new(inner)?;
+        queries
+            .iter()
+            .map(|(a, b)| {
+                let t = std::time::Instant::now();
+                planner
+                    .plan(a, b, &method)
+                    .map(|_| t.elapsed().as_secs_f64())
+            })
+            .collect::<Result<Vec<f64>, _>>()
+    })
+    .map_err(plan_error)
+}
+
 /// The extension module: `import stragen` re-exports it.
 #[pymodule]
 fn _stragen(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -754,6 +827,8 @@ fn _stragen(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(read_csv, m)?)?;
     m.add_function(wrap_pyfunction!(generate, m)?)?;
     m.add_function(wrap_pyfunction!(generate_urdf, m)?)?;
+    m.add_function(wrap_pyfunction!(_rust_train_seconds, m)?)?;
+    m.add_function(wrap_pyfunction!(_rust_plan_seconds, m)?)?;
     errors::register(m)?;
     Ok(())
 }

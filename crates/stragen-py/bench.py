@@ -1,0 +1,63 @@
+"""Figures of the Python package against the Rust calls beside it, in one process and run.
+
+Run with `cargo xtask python --bench`. Prints medians and ratios, asserts nothing:
+* `train` on the paper's simulation 1 (L = 1000, P = 1 %): `stragen.train` as a user calls
+  it against what a Rust caller runs on its own rows, `TrainingSet::new` then
+  `stragen_map::train` (timed inside the extension, no Python in the timed region);
+  interleaved, one of each at a time;
+* `plan` per query on the pruned simulation-1 map: `Map.plan` (a full-row query each way)
+  against the pure-Rust `Planner::plan` with a planner made once;
+* `plan_batch` of 1000 queries on all cores against the same 1000 planned one by one.
+"""
+
+import os
+import statistics
+import time
+
+import stragen
+from stragen import _stragen
+
+
+def median_seconds(fn, repeats):
+    times = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t)
+    return statistics.median(times)
+
+
+def main():
+    data, layout = stragen.generate("sequential", n=1000)
+    stragen.train(data, layout, p=0.01)  # warm up
+    # Interleaved, one of each at a time, so that both see the same machine.
+    rust_times, py_times = [], []
+    for _ in range(41):
+        rust_times += _stragen._rust_train_seconds(data, layout, 0.01, 1)
+        py_times.append(median_seconds(lambda: stragen.train(data, layout, p=0.01), 1))
+    rust_train, py_train = statistics.median(rust_times), statistics.median(py_times)
+    print(f"train, simulation 1: Python {py_train * 1e3:.3f} ms, Rust {rust_train * 1e3:.3f} ms "
+          f"(median of 41): {py_train / rust_train:.3f}×")
+
+    m = stragen.train(data, layout, p=0.01)
+    m.prune(data, preserve_connectivity=True)
+    pairs = [(data[(37 * i) % 1000], data[(101 * i + 500) % 1000]) for i in range(1000)]
+    for planner, criterion in [("diffusion", None), ("optimal", "positions")]:
+        rust = statistics.median(_stragen._rust_plan_seconds(m, pairs[:200], planner, criterion))
+        ours = []
+        for a, b in pairs[:200]:
+            t = time.perf_counter()
+            m.plan(a, b, planner=planner, criterion=criterion)
+            ours.append(time.perf_counter() - t)
+        py = statistics.median(ours)
+        print(f"plan per query ({planner}): Python {py * 1e6:.1f} µs, Rust {rust * 1e6:.1f} µs "
+              f"(median of 200): {py / rust:.3f}×")
+
+    one = median_seconds(lambda: [m.plan(a, b) for a, b in pairs], 5)
+    batch = median_seconds(lambda: m.plan_batch(pairs), 5)
+    print(f"1000 queries (diffusion): one by one {one * 1e3:.1f} ms, plan_batch {batch * 1e3:.1f} ms "
+          f"on {os.cpu_count()} cores (median of 5): {one / batch:.2f}× faster")
+
+
+if __name__ == "__main__":
+    main()
