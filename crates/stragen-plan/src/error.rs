@@ -137,6 +137,22 @@ pub enum PlanError {
         /// The value given.
         value: f64,
     },
+    /// The limits make a trajectory last longer than can be represented (a duration
+    /// beyond f64, or beyond ROS's `time_from_start`, about 292 years).
+    #[error("the limits make the trajectory last {seconds:e} s, longer than can be represented")]
+    DurationOverflow {
+        /// The duration, s (possibly infinite).
+        seconds: f64,
+    },
+    /// The limits make two different points less than a nanosecond apart, below
+    /// `time_from_start`'s resolution.
+    #[error(
+        "the limits make the motion around t = {time:e} s take under a nanosecond (ROS's time resolution); lower them"
+    )]
+    TooFast {
+        /// Time of the point, s.
+        time: f64,
+    },
     /// A maximum speed that is not positive.
     #[error("the maximum speed must be positive and finite, got {0}")]
     InvalidSpeed(f64),

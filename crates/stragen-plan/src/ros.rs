@@ -14,7 +14,9 @@
 //! The points are [`Timing::points`]: between two of them every joint moves at constant
 //! acceleration, which the cubic interpolation of ROS controllers (positions and
 //! velocities) reproduces exactly. Times are rounded to the nanosecond; a point that
-//! rounds to the time of the one before replaces it, so times increase strictly.
+//! rounds to the time of the one before replaces it (when it is at the same place to
+//! round-off: limits so high that the robot would move within a nanosecond are an error),
+//! so times increase strictly.
 
 use crate::{PlanError, Timing};
 use serde_json::{Value, json};
@@ -33,7 +35,9 @@ pub fn ros_duration(seconds: f64) -> (i64, u32) {
 /// the timed rows), as JSON.
 ///
 /// # Errors
-/// [`PlanError::WrongWidth`] if the names are not one per joint of the timing.
+/// [`PlanError::WrongWidth`] if the names are not one per joint of the timing,
+/// [`PlanError::DurationOverflow`] beyond `time_from_start`'s range (about 292 years),
+/// [`PlanError::TooFast`] if two points apart rounded to the same nanosecond.
 pub fn joint_trajectory(joint_names: &[String], timing: &Timing) -> Result<Value, PlanError> {
     let width = timing.points.first().map_or(0, |p| p.positions.len());
     if joint_names.len() != width {
@@ -42,6 +46,10 @@ pub fn joint_trajectory(joint_names: &[String], timing: &Timing) -> Result<Value
             expected: width,
             got: joint_names.len(),
         });
+    }
+    let duration = timing.duration();
+    if !(duration * 1e9 < 9.2e18) {
+        return Err(PlanError::DurationOverflow { seconds: duration });
     }
     let mut points: Vec<(i64, Value)> = Vec::with_capacity(timing.points.len());
     for p in &timing.points {
@@ -54,7 +62,22 @@ pub fn joint_trajectory(joint_names: &[String], timing: &Timing) -> Result<Value
             "time_from_start": {"sec": sec, "nanosec": nanosec},
         });
         match points.last_mut() {
-            Some(last) if last.0 == key => last.1 = point,
+            Some(last) if last.0 == key => {
+                // Only round-off may be merged: a point that moved is an error.
+                let moved = last.1["positions"]
+                    .as_array()
+                    .into_iter()
+                    .flatten()
+                    .zip(&p.positions)
+                    .any(|(a, b)| {
+                        let a = a.as_f64().unwrap_or(f64::NAN);
+                        !((a - b).abs() <= 1e-9 * (1.0 + b.abs()))
+                    });
+                if moved {
+                    return Err(PlanError::TooFast { time: p.time });
+                }
+                last.1 = point;
+            }
             _ => points.push((key, point)),
         }
     }
@@ -128,5 +151,15 @@ mod tests {
             "{yaml}"
         );
         assert!(joint_trajectory(&names[..1], &timing).is_err());
+        // Limits so high that the motion takes under a nanosecond.
+        let fast = [
+            JointLimit::new("a", 1e300, 1e300).unwrap(),
+            JointLimit::new("b", 1e300, 1e300).unwrap(),
+        ];
+        let timing = time_parameterize(&[vec![0.0, 0.0], vec![2.0, 1.0]], &fast).unwrap();
+        assert!(matches!(
+            joint_trajectory(&names, &timing),
+            Err(PlanError::TooFast { .. })
+        ));
     }
 }

@@ -193,7 +193,8 @@ impl Profile {
 ///
 /// # Errors
 /// [`PlanError::WrongWidth`] for a row of another width than `limits`,
-/// [`PlanError::NotFinite`] for a value that is not finite.
+/// [`PlanError::NotFinite`] for a value that is not finite,
+/// [`PlanError::DurationOverflow`] if the limits make the duration infinite.
 ///
 /// # Complexity
 /// O(K·J) for K rows of J joints.
@@ -275,6 +276,11 @@ pub fn time_parameterize(rows: &[Vec<f64>], limits: &[JointLimit]) -> Result<Tim
             }
         }
         let profile = Profile::new(length, speed, accel);
+        if !(t0 + profile.total).is_finite() {
+            return Err(PlanError::DurationOverflow {
+                seconds: t0 + profile.total,
+            });
+        }
         let state = |s: f64, sd: f64, sdd: f64| {
             (
                 rows[start]
@@ -413,6 +419,15 @@ mod tests {
             .find(|p| p.positions == [2.0, 0.0])
             .unwrap();
         assert_eq!(at_corner.velocities, [0.0, 0.0]);
+    }
+
+    #[test]
+    fn a_duration_beyond_f64_is_an_error() {
+        let l = [JointLimit::new("q", 1e-320, 1.0).unwrap()];
+        assert!(matches!(
+            time_parameterize(&[vec![0.0], vec![1.0]], &l),
+            Err(PlanError::DurationOverflow { .. })
+        ));
     }
 
     #[test]

@@ -70,3 +70,27 @@ def test_data_from_a_urdf():
     m = stragen.train(data, layout, p=0.05, zeta="angles", eta="angles")
     t = m.plan(data[0], data[-1], planner="roadmap", criterion="angles", shortcut=True)
     assert t.rows.shape[1] == len(layout)
+
+
+def test_long_calls_release_the_gil(sim1, pruned):
+    # A Python thread keeps counting while training and batch planning run.
+    import threading
+
+    _, data, layout = sim1
+    counter = {"n": 0, "stop": False}
+
+    def count():
+        while not counter["stop"]:
+            counter["n"] += 1
+
+    thread = threading.Thread(target=count)
+    thread.start()
+    try:
+        for call in (lambda: stragen.train(data, layout, p=0.005),
+                     lambda: pruned.plan_batch([(data[0], data[-1])] * 200)):
+            before = counter["n"]
+            call()
+            assert counter["n"] > before + 1000, "the thread ran during the call"
+    finally:
+        counter["stop"] = True
+        thread.join()
