@@ -48,7 +48,7 @@ pub fn joint_trajectory(joint_names: &[String], timing: &Timing) -> Result<Value
         });
     }
     let duration = timing.duration();
-    if !(duration * 1e9 < 9.2e18) {
+    if !(duration * 1e9).is_finite() || duration * 1e9 >= 9.2e18 {
         return Err(PlanError::DurationOverflow { seconds: duration });
     }
     let mut points: Vec<(i64, Value)> = Vec::with_capacity(timing.points.len());
@@ -71,7 +71,7 @@ pub fn joint_trajectory(joint_names: &[String], timing: &Timing) -> Result<Value
                     .zip(&p.positions)
                     .any(|(a, b)| {
                         let a = a.as_f64().unwrap_or(f64::NAN);
-                        !((a - b).abs() <= 1e-9 * (1.0 + b.abs()))
+                        (a - b).abs() > 1e-9 * (1.0 + b.abs()) || a.is_nan()
                     });
                 if moved {
                     return Err(PlanError::TooFast { time: p.time });
