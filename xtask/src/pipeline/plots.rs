@@ -69,8 +69,20 @@ fn chart<'a, DB: DrawingBackend>(
         .configure_mesh()
         .x_desc(x_desc)
         .y_desc(y_desc)
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .draw()?;
     Ok(chart)
+}
+
+/// An axis label: as few decimals as the value needs (at most 4), never `-0`, and no
+/// `.0` on whole numbers (`6000`, not `6000.0`).
+fn tick(v: &f64) -> String {
+    let mut s = format!("{v:.4}");
+    if s.contains('.') {
+        s = s.trim_end_matches('0').trim_end_matches('.').to_owned();
+    }
+    if s == "-0" { "0".to_owned() } else { s }
 }
 
 /// Draws the legend box of a chart.
@@ -89,8 +101,16 @@ fn line_key<S: Into<ShapeStyle> + Clone>(
     move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style.clone())
 }
 
+/// Five colours that read on white and apart from each other (no yellow).
 fn digit_color(d: usize) -> RGBAColor {
-    Palette99::pick(d).to_rgba()
+    const COLORS: [RGBColor; 5] = [
+        RGBColor(31, 119, 180),
+        RGBColor(214, 39, 40),
+        RGBColor(44, 160, 44),
+        RGBColor(148, 103, 189),
+        RGBColor(255, 127, 14),
+    ];
+    COLORS[d % COLORS.len()].to_rgba()
 }
 
 fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
@@ -101,44 +121,83 @@ fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
+/// The line of θ1..θ4 in the joint-angle plots: a colour and a dash pattern each, so the
+/// four tell apart in colour and in black and white.
+fn theta_style(k: usize) -> (RGBColor, u32, Option<(u32, u32)>) {
+    match k {
+        0 => (RGBColor(31, 119, 180), 2, None),
+        1 => (RGBColor(214, 39, 40), 2, None),
+        2 => (RGBColor(44, 160, 44), 2, Some((10, 5))),
+        _ => (RGBColor(148, 103, 189), 2, Some((3, 4))),
+    }
+}
+
 fn angles_chart<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     t: &Trajectory,
     title: &str,
 ) -> DrawResult<DB> {
     root.fill(&WHITE)?;
+    let root = root.titled(title, ("sans-serif", 22))?;
     let start = t.columns.iter().position(|c| c == "A.theta1").unwrap_or(15);
-    let degrees = |v: f64| v.to_degrees();
-    let (lo, hi) = bounds(
-        t.rows
-            .iter()
-            .flat_map(|r| r[start..start + 20].iter().map(|&v| degrees(v))),
-    );
-    let mut chart = chart(
-        &root,
-        title,
-        (0f64..t.path.hops.max(1) as f64, lo..hi),
-        ("trajectory step", "joint angle (°)"),
-    )?;
-    for d in 0..5 {
-        let color = digit_color(d);
+    let cells = root.split_evenly((3, 2));
+    let steps = t.rows.len().saturating_sub(1).max(1) as f64;
+    for (d, cell) in cells.iter().take(5).enumerate() {
+        let column = |k: usize| start + 4 * d + k;
+        let (lo, hi) = bounds(
+            t.rows
+                .iter()
+                .flat_map(|r| (0..4).map(move |k| r[column(k)].to_degrees())),
+        );
+        let mut chart = chart(
+            cell,
+            &format!("digit {}", Digit::ALL[d]),
+            (0f64..steps, lo..hi),
+            ("trajectory row", "angle (°)"),
+        )?;
         for k in 0..4 {
-            let j = start + 4 * d + k;
-            let series = chart.draw_series(LineSeries::new(
-                t.rows
-                    .iter()
-                    .enumerate()
-                    .map(|(i, r)| (i as f64, degrees(r[j]))),
-                color.stroke_width(if k == 1 { 2 } else { 1 }),
-            ))?;
-            if k == 1 {
-                series
-                    .label(format!("{} θ1..θ4", Digit::ALL[d]))
-                    .legend(line_key(color));
+            let (color, width, dash) = theta_style(k);
+            let points: Vec<(f64, f64)> = t
+                .rows
+                .iter()
+                .enumerate()
+                .map(|(i, r)| (i as f64, r[column(k)].to_degrees()))
+                .collect();
+            let style = color.stroke_width(width);
+            match dash {
+                None => {
+                    chart.draw_series(LineSeries::new(points, style))?;
+                }
+                Some((on, off)) => {
+                    chart.draw_series(DashedLineSeries::new(points, on, off, style))?;
+                }
             }
         }
     }
-    legend(&mut chart)?;
+    // The sixth cell: the legend, off the data.
+    let key = &cells[5];
+    for k in 0..4 {
+        let (color, width, dash) = theta_style(k);
+        let y = 40 + 34 * k as i32;
+        let style = color.stroke_width(width);
+        let line = vec![(40, y), (110, y)];
+        match dash {
+            None => key.draw(&PathElement::new(line, style))?,
+            Some((on, off)) => key.draw(&plotters::element::DashedPathElement::new(
+                line, on, off, style,
+            ))?,
+        }
+        key.draw(&Text::new(
+            format!("θ{}", k + 1),
+            (122, y - 9),
+            ("sans-serif", 18),
+        ))?;
+    }
+    key.draw(&Text::new(
+        "θ1 abduction; θ4 = c·θ3 on the fingers",
+        (40, 40 + 34 * 4),
+        ("sans-serif", 14),
+    ))?;
     root.present()
 }
 
@@ -188,7 +247,12 @@ fn fingertip_chart<DB: DrawingBackend>(
 }
 
 /// Nodes projected on the first two principal components of their η columns (faer SVD).
-fn pca(map: &Map) -> Result<Vec<(f64, f64)>> {
+/// Each node's first two principal coordinates, and each component's share of the variance.
+type Projection = (Vec<(f64, f64)>, [f64; 2]);
+
+/// The nodes' η vectors projected on their first two principal components, and the
+/// share of the variance each component explains.
+fn pca(map: &Map) -> Result<Projection> {
     let eta = map.layout().group(map.params().given().eta).range();
     let n = map.node_count();
     let d = eta.len();
@@ -207,52 +271,81 @@ fn pca(map: &Map) -> Result<Vec<(f64, f64)>> {
         .thin_svd()
         .map_err(|e| anyhow::anyhow!("SVD failed: {e:?}"))?;
     let v = svd.V();
-    Ok((0..n)
+    let s = svd.S().column_vector();
+    let total: f64 = (0..s.nrows()).map(|k| s[k] * s[k]).sum();
+    let share = |k: usize| {
+        if k < s.nrows() && total > 0.0 {
+            s[k] * s[k] / total
+        } else {
+            0.0
+        }
+    };
+    let coords = (0..n)
         .map(|i| {
             let c = |k: usize| (0..d).map(|j| x[(i, j)] * v[(j, k)]).sum::<f64>();
             (c(0), if d > 1 { c(1) } else { 0.0 })
         })
-        .collect())
+        .collect();
+    Ok((coords, [share(0), share(1)]))
 }
 
 fn map_chart<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     map: &Map,
-    coords: &[(f64, f64)],
+    (coords, share): &Projection,
     t: &Trajectory,
     title: &str,
 ) -> DrawResult<DB> {
     root.fill(&WHITE)?;
     let (xa, xb) = bounds(coords.iter().map(|c| c.0));
     let (ya, yb) = bounds(coords.iter().map(|c| c.1));
+    // Room above the data for the legend.
+    let yb = yb + 0.18 * (yb - ya);
     let mut chart = chart(
         &root,
         title,
         (xa..xb, ya..yb),
-        ("principal component 1", "principal component 2"),
+        (
+            &format!(
+                "principal component 1 ({:.1} % of the variance)",
+                100.0 * share[0]
+            ),
+            &format!("principal component 2 ({:.1} %)", 100.0 * share[1]),
+        ),
     )?;
-    chart.draw_series(map.edges().map(|(a, b)| {
-        PathElement::new(
-            vec![coords[a.index()], coords[b.index()]],
-            RGBColor(150, 150, 150).stroke_width(1),
-        )
-    }))?;
+    let gray = RGBColor(150, 150, 150);
     chart
-        .draw_series(coords.iter().map(|&c| Circle::new(c, 2, BLUE.filled())))?
-        .label(format!("{} nodes", map.node_count()))
-        .legend(|(x, y)| Circle::new((x + 10, y), 3, BLUE.filled()));
+        .draw_series(map.edges().map(|(a, b)| {
+            PathElement::new(
+                vec![coords[a.index()], coords[b.index()]],
+                gray.stroke_width(1),
+            )
+        }))?
+        .label(format!("{} edges", map.edge_count()))
+        .legend(line_key(gray.stroke_width(1)));
+    // The path under the nodes, so that both show.
+    let path = RED.mix(0.45);
     chart
         .draw_series(LineSeries::new(
             t.path.nodes.iter().map(|n| coords[n.index()]),
-            RED.stroke_width(3),
+            path.stroke_width(5),
         ))?
         .label(format!(
             "{} ({} points)",
             t.path.planner,
             t.path.nodes.len()
         ))
-        .legend(line_key(RED.stroke_width(3)));
-    legend(&mut chart)?;
+        .legend(line_key(path.stroke_width(5)));
+    chart
+        .draw_series(coords.iter().map(|&c| Circle::new(c, 2, BLUE.filled())))?
+        .label(format!("{} nodes", map.node_count()))
+        .legend(|(x, y)| Circle::new((x + 10, y), 3, BLUE.filled()));
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperMiddle)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
     root.present()
 }
 
@@ -320,43 +413,79 @@ fn cam_chart<DB: DrawingBackend>(
     root.present()
 }
 
+/// Cam deviations below this (% of range) are drawn at it on the log scale.
+const LOG_FLOOR: f64 = 1e-14;
+
 fn linearity_chart<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     curves: &[LinearityCurves],
 ) -> DrawResult<DB> {
     root.fill(&WHITE)?;
-    let (lo, hi) = bounds(
-        curves
-            .iter()
-            .flat_map(|(_, c, p)| c.iter().chain(p).map(|v| v.1)),
-    );
+    let root = root.titled(
+        "Joint angle minus linear in the motor angle: pulley (left) and cam (right, log scale)",
+        ("sans-serif", 20),
+    )?;
+    let (left, right) = root.split_horizontally(root.dim_in_pixel().0 / 2);
     let phi_max = curves
         .iter()
         .flat_map(|(_, c, _)| c.iter().map(|v| v.0))
         .fold(0.0, f64::max);
-    let mut chart = chart(
-        &root,
-        "Joint angle minus linear, cam versus pulley",
+    let (lo, hi) = bounds(curves.iter().flat_map(|(_, _, p)| p.iter().map(|v| v.1)));
+    let mut pulley = chart(
+        &left,
+        "constant-radius pulley",
         (0f64..phi_max, lo..hi),
         ("motor angle φ (°)", "θ(φ) − (θ_min + kφ), % of range"),
     )?;
-    for (k, (name, cam, pulley)) in curves.iter().enumerate() {
+    for (k, (name, _, p)) in curves.iter().enumerate() {
         let color = digit_color(k);
-        chart
-            .draw_series(LineSeries::new(
-                pulley.iter().copied(),
-                color.stroke_width(2),
-            ))?
-            .label(format!("{name} pulley"))
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-            });
-        chart
-            .draw_series(LineSeries::new(cam.iter().copied(), color.stroke_width(1)))?
-            .label(format!("{name} cam"))
-            .legend(line_key(color));
+        pulley
+            .draw_series(LineSeries::new(p.iter().copied(), color.stroke_width(2)))?
+            .label(name.clone())
+            .legend(line_key(color.stroke_width(2)));
     }
-    legend(&mut chart)?;
+    pulley
+        .configure_series_labels()
+        .position(SeriesLabelPosition::LowerLeft)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
+    let top = curves
+        .iter()
+        .flat_map(|(_, c, _)| c.iter().map(|v| v.1.abs()))
+        .fold(LOG_FLOOR, f64::max)
+        * 1e3;
+    let mut cam = ChartBuilder::on(&right)
+        .caption("designed cam, |deviation|", ("sans-serif", 22))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(70)
+        .build_cartesian_2d(0f64..phi_max, (LOG_FLOOR..top).log_scale())?;
+    cam.configure_mesh()
+        .x_desc("motor angle φ (°)")
+        .y_desc("|θ(φ) − (θ_min + kφ)|, % of range")
+        .x_label_formatter(&tick)
+        .y_label_formatter(&|v| format!("{v:.0e}"))
+        .draw()?;
+    for (k, (name, c, _)) in curves.iter().enumerate() {
+        let color = digit_color(k);
+        cam.draw_series(LineSeries::new(
+            c.iter().map(|&(phi, d)| (phi, d.abs().max(LOG_FLOOR))),
+            color.stroke_width(2),
+        ))?
+        .label(name.clone())
+        .legend(line_key(color.stroke_width(2)));
+    }
+    cam.configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
+    right.draw(&Text::new(
+        format!("values below {LOG_FLOOR:.0e} % drawn at it"),
+        (90, 60),
+        ("sans-serif", 13),
+    ))?;
     root.present()
 }
 
@@ -372,21 +501,37 @@ pub(crate) fn run(options: &Options, planned: &[Planned]) -> Result<String> {
     let dir = options.out.join("plots");
     std::fs::create_dir_all(&dir)?;
     let mut links = Vec::new();
+    // A plot's line in the report; with no file name, a note instead.
     let mut link = |name: &str, what: String| {
-        links.push(format!(
-            "- {what}: [PNG](plots/{name}.png), [SVG](plots/{name}.svg)"
-        ))
+        links.push(if name.is_empty() {
+            format!("- {what}")
+        } else {
+            format!("- {what}: [PNG](plots/{name}.png), [SVG](plots/{name}.svg)")
+        })
     };
     let mut maps = Vec::new();
+    let mut drawn: Vec<(String, Vec<u8>)> = Vec::new(); // (label, the map's export)
     for p in planned {
         let map = Map::load(&p.map)?;
         let t = &p.trajectory;
+        // Two maps that are one — the same nodes, vectors and edges (pruning removed
+        // nothing either way; only the recorded options differ): plotted once.
+        let bytes = stragen_map::export::to_json(&map).to_string().into_bytes();
+        if let Some((first, _)) = drawn.iter().find(|(_, b)| *b == bytes) {
+            let note = format!(
+                "{}: the same nodes and edges as {first} (pruning removed nothing either way), so the same trajectory: see its plots",
+                p.label
+            );
+            link("", note.clone());
+            continue;
+        }
+        drawn.push((p.label.clone(), bytes));
         let name = format!("angles-{}", p.label);
         let title = format!(
             "{}: joint angles, closed fist → open hand ({})",
             p.label, t.path.planner
         );
-        render!(dir, name, (1000, 560), |root| angles_chart(root, t, &title));
+        render!(dir, name, (1100, 900), |root| angles_chart(root, t, &title));
         link(&name, format!("joint angles along {}", p.label));
         let name = format!("fingertips-{}", p.label);
         let title = format!("{}: fingertip paths, closed fist → open hand", p.label);
@@ -442,7 +587,7 @@ pub(crate) fn run(options: &Options, planned: &[Planned]) -> Result<String> {
         let p = curve(&|phi| pulley.joint_angle_for_displacement(pulley.spool().displacement(phi)));
         curves.push((joint.to_string(), c, p));
     }
-    render!(dir, "cam-vs-pulley", (900, 560), |root| linearity_chart(
+    render!(dir, "cam-vs-pulley", (1300, 560), |root| linearity_chart(
         root, &curves
     ));
     link("cam-vs-pulley", "cam versus pulley linearity".to_owned());
