@@ -349,6 +349,75 @@ fn map_chart<DB: DrawingBackend>(
     root.present()
 }
 
+/// A map's nodes coloured by connected component (sizes in the legend), its edges grey.
+fn components_chart<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    map: &Map,
+    (coords, share): &Projection,
+    title: &str,
+) -> DrawResult<DB> {
+    const TAB10: [RGBColor; 10] = [
+        RGBColor(31, 119, 180),
+        RGBColor(255, 127, 14),
+        RGBColor(44, 160, 44),
+        RGBColor(214, 39, 40),
+        RGBColor(148, 103, 189),
+        RGBColor(140, 86, 75),
+        RGBColor(227, 119, 194),
+        RGBColor(127, 127, 127),
+        RGBColor(188, 189, 34),
+        RGBColor(23, 190, 207),
+    ];
+    root.fill(&WHITE)?;
+    let (labels, count) = map.components();
+    let (xa, xb) = bounds(coords.iter().map(|c| c.0));
+    let (ya, yb) = bounds(coords.iter().map(|c| c.1));
+    let yb = yb + 0.45 * (yb - ya);
+    let mut chart = chart(
+        &root,
+        title,
+        (xa..xb, ya..yb),
+        (
+            &format!(
+                "principal component 1 ({:.1} % of the variance)",
+                100.0 * share[0]
+            ),
+            &format!("principal component 2 ({:.1} %)", 100.0 * share[1]),
+        ),
+    )?;
+    let gray = RGBColor(170, 170, 170);
+    chart.draw_series(map.edges().map(|(a, b)| {
+        PathElement::new(
+            vec![coords[a.index()], coords[b.index()]],
+            gray.stroke_width(1),
+        )
+    }))?;
+    let mut sizes = vec![0usize; count];
+    for &l in &labels {
+        sizes[l as usize] += 1;
+    }
+    for c in 0..count {
+        let color = TAB10[c % TAB10.len()];
+        chart
+            .draw_series(
+                labels
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, l)| **l as usize == c)
+                    .map(|(i, _)| Circle::new(coords[i], 3, color.filled())),
+            )?
+            .label(format!("component {c}: {} nodes", sizes[c]))
+            .legend(move |(x, y)| Circle::new((x + 10, y), 4, color.filled()));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperMiddle)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
+    root.present()
+}
+
 fn training_chart<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     maps: &[(String, Map)],
@@ -547,6 +616,21 @@ pub(crate) fn run(options: &Options, planned: &[Planned]) -> Result<String> {
         ));
         link(&name, format!("map and trajectory (PCA), {}", p.label));
         maps.push((p.label.clone(), map));
+    }
+    // The headline finding: the paper's pruning cuts the parallel set's map apart.
+    let paper_sim2 = options.out.join("maps/sim2.stragen");
+    if paper_sim2.exists() {
+        let map = Map::load(&paper_sim2)?;
+        let (_, count) = map.components();
+        let coords = pca(&map)?;
+        let title = format!("sim2, the paper's pruning: {count} components (PCA of {POSITIONS})");
+        render!(dir, "map-sim2-components", (900, 750), |root| {
+            components_chart(root, &map, &coords, &title)
+        });
+        link(
+            "map-sim2-components",
+            format!("sim2 pruned by the paper's rule, coloured by component ({count})"),
+        );
     }
     render!(dir, "training", (900, 520), |root| training_chart(
         root, &maps
