@@ -203,9 +203,26 @@ pub(crate) fn run(
          Trajectory points are the nodes on the path, both ends included. Errors are those of \
          validation (I = 3000 Motor Babbling draws of clean samples): e is the mean whole-vector \
          distance in normalized units; the largest per-column errors are in % of the column's range.\n\n\
+         **Why our e and largest errors differ from the paper's.** Ours measure the map against \
+         fresh samples: each of I clean Motor Babbling draws is matched on η (the fingertip \
+         positions) and compared, column by column, with its best-matching node. That error \
+         cannot fall below the map's resolution: with P = 1 % a sample becomes a node only when it \
+         lies more than P·√3 ≈ 0.017 (normalized) from its match, so a sample may sit about half \
+         that far from its node, and on the angles, which η does not match, the node's angles \
+         differ from the sample's by about as much as a node's share of a joint's travel — 1.10 % \
+         and 0.38 % here. The paper's < 0.0002 % is far below any node spacing; it cannot be a \
+         sample-to-node distance and would need another quantity — for example each node's angles \
+         against the angles the hand model gives for that node's own fingertip positions (how \
+         consistent a node is, not how close it is to the data), which the paper does not define. \
+         Its e (0.046, 3.6× ours on simulation 1) is larger than a nearest-node distance at its \
+         node count, which suggests a different normalization or distance (for example over the \
+         unnormalized vector, or to the node found on another group); the text does not say, so \
+         we report ours as the spec defines them (section 9).\n\n\
          ### Every trajectory\n\nCosts are sums of edge distances per group, normalized units; \
          match distances are those of the start and target queries (full vectors) to their nodes. \
          Files: `trajectories/<map>-<direction>-<planner>.csv|json`, motor angles through the cams in \
-         `…-motors.csv`, times from a 2 rad/s joint-speed limit.\n\n{detail}"
+         `…-motors.csv` (with `time_s`), and the same trajectory for ROS in `…-ros.yaml` \
+         (`trajectory_msgs/JointTrajectory` on the URDF's 16 joints); times from the URDF's \
+         velocity limit (6 rad/s) and 20 rad/s², resting at every corner (`stragen_plan::timing`).\n\n{detail}"
     ))
 }
