@@ -14,7 +14,7 @@ use stragen_map::Map;
 use stragen_plan::{Criterion, DiffusionOptions, Method, PlanError, Planner, Query, Trajectory};
 
 /// The flexor cam drive of every actuated joint.
-fn drives(hand: &Hand) -> Result<Vec<(JointId, Transmission<Cam>)>> {
+pub(crate) fn drives(hand: &Hand) -> Result<Vec<(JointId, Transmission<Cam>)>> {
     JointId::actuated()
         .map(|joint| {
             Ok((
@@ -26,19 +26,39 @@ fn drives(hand: &Hand) -> Result<Vec<(JointId, Transmission<Cam>)>> {
         .collect()
 }
 
-/// Motor angles (rad) for every row of a trajectory, with its `time_s` when it is
-/// timed; angles outside a joint's range (a node is an average of noisy samples) are
-/// clamped to it first.
+/// The motor angle (rad) of every drive at every row of a trajectory; angles outside a
+/// joint's range (a node is an average of noisy samples) are clamped to it first.
+pub(crate) fn motor_angles(
+    t: &Trajectory,
+    drives: &[(JointId, Transmission<Cam>)],
+) -> Result<Vec<Vec<f64>>> {
+    let start = t
+        .columns
+        .iter()
+        .position(|c| c == "A.theta1")
+        .expect("the hand's angle columns");
+    t.rows
+        .iter()
+        .map(|row| {
+            drives
+                .iter()
+                .map(|(joint, drive)| {
+                    let limits = drive.limits();
+                    let theta = row[start + joint.index()].clamp(limits.lower, limits.upper);
+                    Ok(drive.motor_angle(theta)?)
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// Motor angles (rad) for every row of a trajectory ([`motor_angles`]), with its
+/// `time_s` when it is timed.
 fn write_motor_angles(
     path: &Path,
     t: &Trajectory,
-    map: &Map,
     drives: &[(JointId, Transmission<Cam>)],
 ) -> Result<()> {
-    let angles = map
-        .layout()
-        .group(map.layout().group_id(ANGLES).expect("angles group"))
-        .range();
     let mut out = String::from("step");
     if t.times.is_some() {
         out.push_str(",time_s");
@@ -47,15 +67,13 @@ fn write_motor_angles(
         write!(out, ",{joint}.motor_rad")?;
     }
     out.push('\n');
-    for (k, row) in t.rows.iter().enumerate() {
+    for (k, motors) in motor_angles(t, drives)?.iter().enumerate() {
         write!(out, "{k}")?;
         if let Some(times) = &t.times {
             write!(out, ",{}", times[k])?;
         }
-        for (joint, drive) in drives {
-            let limits = drive.limits();
-            let theta = row[angles.start + joint.index()].clamp(limits.lower, limits.upper);
-            write!(out, ",{}", drive.motor_angle(theta)?)?;
+        for m in motors {
+            write!(out, ",{m}")?;
         }
         out.push('\n');
     }
@@ -116,12 +134,7 @@ pub(crate) fn run(
                         )?;
                         t.write_csv(dir.join(format!("{stem}.csv")))?;
                         t.write_json(dir.join(format!("{stem}.json")))?;
-                        write_motor_angles(
-                            &dir.join(format!("{stem}-motors.csv")),
-                            &t,
-                            &map,
-                            &drives,
-                        )?;
+                        write_motor_angles(&dir.join(format!("{stem}-motors.csv")), &t, &drives)?;
                         writeln!(
                             detail,
                             "| {label} | {direction} | {planner_name} | {} | {} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} |",

@@ -201,6 +201,87 @@ fn angles_chart<DB: DrawingBackend>(
     root.present()
 }
 
+/// The motors along a trajectory against its time: one panel per digit, a line per
+/// actuated joint's motor (the styles of [`theta_style`]).
+fn motors_chart<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    t: &Trajectory,
+    motors: &[Vec<f64>],
+    joints: &[JointId],
+    title: &str,
+) -> DrawResult<DB> {
+    root.fill(&WHITE)?;
+    let root = root.titled(title, ("sans-serif", 22))?;
+    let times: Vec<f64> = match &t.times {
+        Some(ts) => ts.clone(),
+        None => (0..t.rows.len()).map(|i| i as f64).collect(),
+    };
+    let x_desc = if t.times.is_some() {
+        "time (s)"
+    } else {
+        "trajectory row"
+    };
+    let end = times.last().copied().unwrap_or(1.0).max(1e-9);
+    let cells = root.split_evenly((3, 2));
+    for (d, cell) in cells.iter().take(5).enumerate() {
+        let mine: Vec<usize> = (0..joints.len())
+            .filter(|&m| joints[m].digit == Digit::ALL[d])
+            .collect();
+        let (lo, hi) = bounds(
+            motors
+                .iter()
+                .flat_map(|row| mine.iter().map(move |&m| row[m].to_degrees())),
+        );
+        let mut chart = chart(
+            cell,
+            &format!("digit {}: motors", Digit::ALL[d]),
+            (0f64..end, lo..hi),
+            (x_desc, "motor angle (°)"),
+        )?;
+        for &m in &mine {
+            let (color, width, dash) = theta_style(joints[m].joint.index());
+            let points: Vec<(f64, f64)> = times
+                .iter()
+                .zip(motors)
+                .map(|(&x, row)| (x, row[m].to_degrees()))
+                .collect();
+            let style = color.stroke_width(width);
+            match dash {
+                None => {
+                    chart.draw_series(LineSeries::new(points, style))?;
+                }
+                Some((on, off)) => {
+                    chart.draw_series(DashedLineSeries::new(points, on, off, style))?;
+                }
+            }
+        }
+    }
+    let key = &cells[5];
+    for k in 0..4 {
+        let (color, width, dash) = theta_style(k);
+        let y = 40 + 34 * k as i32;
+        let style = color.stroke_width(width);
+        let line = vec![(40, y), (110, y)];
+        match dash {
+            None => key.draw(&PathElement::new(line, style))?,
+            Some((on, off)) => key.draw(&plotters::element::DashedPathElement::new(
+                line, on, off, style,
+            ))?,
+        }
+        key.draw(&Text::new(
+            format!("motor of θ{}", k + 1),
+            (122, y - 9),
+            ("sans-serif", 18),
+        ))?;
+    }
+    key.draw(&Text::new(
+        "flexor cams; a finger's θ4 follows θ3 (no motor)",
+        (40, 40 + 34 * 4),
+        ("sans-serif", 14),
+    ))?;
+    root.present()
+}
+
 fn fingertip_chart<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     t: &Trajectory,
@@ -602,6 +683,21 @@ pub(crate) fn run(options: &Options, planned: &[Planned]) -> Result<String> {
         );
         render!(dir, name, (1100, 900), |root| angles_chart(root, t, &title));
         link(&name, format!("joint angles along {}", p.label));
+        let drives = super::plans::drives(&Hand::kanguera())?;
+        let motors = super::plans::motor_angles(t, &drives)?;
+        let joints: Vec<JointId> = drives.iter().map(|(j, _)| *j).collect();
+        let name = format!("motors-{}", p.label);
+        let title = format!(
+            "{}: motor angles against time, closed fist → open hand",
+            p.label
+        );
+        render!(dir, name, (1100, 900), |root| motors_chart(
+            root, t, &motors, &joints, &title
+        ));
+        link(
+            &name,
+            format!("motor angles against time along {}", p.label),
+        );
         let name = format!("fingertips-{}", p.label);
         let title = format!("{}: fingertip paths, closed fist → open hand", p.label);
         render!(dir, name, (1500, 520), |root| fingertip_chart(
