@@ -282,6 +282,73 @@ fn motors_chart<DB: DrawingBackend>(
     root.present()
 }
 
+/// Blue at the first step to red at the last, through violet.
+fn step_color(f: f64) -> RGBColor {
+    let f = f.clamp(0.0, 1.0);
+    let lerp = |a: f64, b: f64| (a + (b - a) * f).round() as u8;
+    RGBColor(lerp(31.0, 214.0), lerp(119.0, 39.0), lerp(180.0, 40.0))
+}
+
+/// Every fingertip's path from the side (x–z), each point coloured by its step, so that
+/// digits opening one after another (sim 1) and together (sim 2) look different.
+fn tips_by_step_chart<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    t: &Trajectory,
+    title: &str,
+) -> DrawResult<DB> {
+    root.fill(&WHITE)?;
+    let mm = |v: f64| v * 1e3;
+    let (xa, xb) = bounds(
+        t.rows
+            .iter()
+            .flat_map(|r| (0..5).map(move |d| mm(r[3 * d]))),
+    );
+    let (ya, yb) = bounds(
+        t.rows
+            .iter()
+            .flat_map(|r| (0..5).map(move |d| mm(r[3 * d + 2]))),
+    );
+    let yb = yb + 0.12 * (yb - ya);
+    let mut chart = chart(&root, title, (xa..xb, ya..yb), ("x (mm)", "z (mm)"))?;
+    let last = t.rows.len().saturating_sub(1).max(1) as f64;
+    for d in 0..5 {
+        chart.draw_series(t.rows.iter().enumerate().map(|(i, r)| {
+            Circle::new(
+                (mm(r[3 * d]), mm(r[3 * d + 2])),
+                2,
+                step_color(i as f64 / last).filled(),
+            )
+        }))?;
+        let r0 = &t.rows[0];
+        chart.draw_series(std::iter::once(Text::new(
+            Digit::ALL[d].to_string(),
+            (mm(r0[3 * d]), mm(r0[3 * d + 2])),
+            ("sans-serif", 16),
+        )))?;
+    }
+    // The colour key, along the top.
+    for k in 0..=20 {
+        let f = f64::from(k) / 20.0;
+        let x = xa + (xb - xa) * (0.30 + 0.4 * f);
+        chart.draw_series(std::iter::once(Circle::new(
+            (x, yb - 0.04 * (yb - ya)),
+            4,
+            step_color(f).filled(),
+        )))?;
+    }
+    chart.draw_series(std::iter::once(Text::new(
+        "first step",
+        (xa + (xb - xa) * 0.16, yb - 0.03 * (yb - ya)),
+        ("sans-serif", 14),
+    )))?;
+    chart.draw_series(std::iter::once(Text::new(
+        "last step",
+        (xa + (xb - xa) * 0.72, yb - 0.03 * (yb - ya)),
+        ("sans-serif", 14),
+    )))?;
+    root.present()
+}
+
 fn fingertip_chart<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     t: &Trajectory,
@@ -704,6 +771,15 @@ pub(crate) fn run(options: &Options, planned: &[Planned]) -> Result<String> {
             root, t, &title
         ));
         link(&name, format!("fingertip paths (three views), {}", p.label));
+        let name = format!("tips-by-step-{}", p.label);
+        let title = format!("{}: fingertips from the side, coloured by step", p.label);
+        render!(dir, name, (900, 650), |root| tips_by_step_chart(
+            root, t, &title
+        ));
+        link(
+            &name,
+            format!("fingertip paths coloured by step, {}", p.label),
+        );
         let coords = pca(&map)?;
         let name = format!("map-{}", p.label);
         let title = format!("{}: map nodes and edges, PCA of {}", p.label, POSITIONS);
