@@ -132,14 +132,38 @@ fn theta_style(k: usize) -> (RGBColor, u32, Option<(u32, u32)>) {
     }
 }
 
+/// One of the per-digit quantities of the hand's rows: where its 20 columns start, the
+/// unit conversion, the axis label and the legend's names.
+struct DigitColumns {
+    first: &'static str,
+    convert: fn(f64) -> f64,
+    unit: &'static str,
+    name: &'static str,
+}
+
+const ANGLE_COLUMNS: DigitColumns = DigitColumns {
+    first: "A.theta1",
+    convert: f64::to_degrees,
+    unit: "angle (°)",
+    name: "θ",
+};
+
+const TORQUE_COLUMNS: DigitColumns = DigitColumns {
+    first: "A.tau1",
+    convert: |v| v * 1e3,
+    unit: "torque (mN·m)",
+    name: "τ",
+};
+
 fn angles_chart<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     t: &Trajectory,
     title: &str,
+    what: &DigitColumns,
 ) -> DrawResult<DB> {
     root.fill(&WHITE)?;
     let root = root.titled(title, ("sans-serif", 22))?;
-    let start = t.columns.iter().position(|c| c == "A.theta1").unwrap_or(15);
+    let start = t.columns.iter().position(|c| c == what.first).unwrap_or(15);
     let cells = root.split_evenly((3, 2));
     let steps = t.rows.len().saturating_sub(1).max(1) as f64;
     for (d, cell) in cells.iter().take(5).enumerate() {
@@ -147,13 +171,13 @@ fn angles_chart<DB: DrawingBackend>(
         let (lo, hi) = bounds(
             t.rows
                 .iter()
-                .flat_map(|r| (0..4).map(move |k| r[column(k)].to_degrees())),
+                .flat_map(|r| (0..4).map(move |k| (what.convert)(r[column(k)]))),
         );
         let mut chart = chart(
             cell,
             &format!("digit {}", Digit::ALL[d]),
             (0f64..steps, lo..hi),
-            ("trajectory row", "angle (°)"),
+            ("trajectory row", what.unit),
         )?;
         for k in 0..4 {
             let (color, width, dash) = theta_style(k);
@@ -161,7 +185,7 @@ fn angles_chart<DB: DrawingBackend>(
                 .rows
                 .iter()
                 .enumerate()
-                .map(|(i, r)| (i as f64, r[column(k)].to_degrees()))
+                .map(|(i, r)| (i as f64, (what.convert)(r[column(k)])))
                 .collect();
             let style = color.stroke_width(width);
             match dash {
@@ -188,13 +212,13 @@ fn angles_chart<DB: DrawingBackend>(
             ))?,
         }
         key.draw(&Text::new(
-            format!("θ{}", k + 1),
+            format!("{}{}", what.name, k + 1),
             (122, y - 9),
             ("sans-serif", 18),
         ))?;
     }
     key.draw(&Text::new(
-        "θ1 abduction; θ4 = c·θ3 on the fingers",
+        "joint 1 abduction; joint 4 coupled to joint 3 on the fingers",
         (40, 40 + 34 * 4),
         ("sans-serif", 14),
     ))?;
@@ -748,8 +772,25 @@ pub(crate) fn run(options: &Options, planned: &[Planned]) -> Result<String> {
             "{}: joint angles, closed fist → open hand ({})",
             p.label, t.path.planner
         );
-        render!(dir, name, (1100, 900), |root| angles_chart(root, t, &title));
+        render!(dir, name, (1100, 900), |root| angles_chart(
+            root,
+            t,
+            &title,
+            &ANGLE_COLUMNS
+        ));
         link(&name, format!("joint angles along {}", p.label));
+        let name = format!("torques-{}", p.label);
+        let title = format!(
+            "{}: static joint torques, closed fist → open hand ({})",
+            p.label, t.path.planner
+        );
+        render!(dir, name, (1100, 900), |root| angles_chart(
+            root,
+            t,
+            &title,
+            &TORQUE_COLUMNS
+        ));
+        link(&name, format!("joint torques along {}", p.label));
         let drives = super::plans::drives(&Hand::kanguera())?;
         let motors = super::plans::motor_angles(t, &drives)?;
         let joints: Vec<JointId> = drives.iter().map(|(j, _)| *j).collect();
