@@ -110,7 +110,10 @@ def test_ctrl_c_interrupts_a_long_training(tmp_path):
     # and KeyboardInterrupt comes out promptly, with no map.
     script = textwrap.dedent(
         """
-        import sys, time, stragen
+        import signal, sys, time, stragen
+        # Python's own Ctrl-C handler, as in a terminal (a process started in the
+        # background of a script inherits SIGINT ignored).
+        signal.signal(signal.SIGINT, signal.default_int_handler)
         data, layout = stragen.generate("workspace", n=200_000)
         print("training", flush=True)
         t0 = time.perf_counter()
