@@ -7,18 +7,13 @@
 //! `--bench` runs `crates/stragen-py/bench.py` instead, which prints figures.
 
 use crate::ci::workspace_root;
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, bail};
 use std::process::Command;
 
+/// Prints `what`, then runs it ([`crate::venv::run`]).
 fn run(cmd: &mut Command, what: &str) -> Result<()> {
     println!("==> {what}");
-    let status = cmd
-        .status()
-        .with_context(|| format!("could not start `{what}`"))?;
-    if !status.success() {
-        bail!("`{what}` failed ({status})");
-    }
-    Ok(())
+    crate::venv::run(cmd, what)
 }
 
 pub(crate) fn run_python(args: &[String]) -> Result<()> {

@@ -57,7 +57,8 @@ pub(crate) fn python_for(dir: &str, requirements: &str) -> Result<PathBuf> {
     Ok(python)
 }
 
-fn run(cmd: &mut Command, what: &str) -> Result<()> {
+/// Runs `cmd` (named `what` in errors) and fails unless it succeeds.
+pub(crate) fn run(cmd: &mut Command, what: &str) -> Result<()> {
     let status = cmd
         .status()
         .with_context(|| format!("could not start `{what}`"))?;

@@ -132,6 +132,47 @@ fn theta_style(k: usize) -> (RGBColor, u32, Option<(u32, u32)>) {
     }
 }
 
+/// Draws `points` in the style of joint `k` ([`theta_style`]).
+fn theta_series<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    points: Vec<(f64, f64)>,
+    k: usize,
+) -> DrawResult<DB> {
+    let (color, width, dash) = theta_style(k);
+    let style = color.stroke_width(width);
+    match dash {
+        None => chart
+            .draw_series(LineSeries::new(points, style))
+            .map(|_| ()),
+        Some((on, off)) => chart
+            .draw_series(DashedLineSeries::new(points, on, off, style))
+            .map(|_| ()),
+    }
+}
+
+/// The legend of the four joint styles in a cell of its own: `label(k)` beside each
+/// line, `note` below.
+fn theta_key<DB: DrawingBackend>(
+    key: &DrawingArea<DB, Shift>,
+    label: impl Fn(usize) -> String,
+    note: &str,
+) -> DrawResult<DB> {
+    for k in 0..4 {
+        let (color, width, dash) = theta_style(k);
+        let y = 40 + 34 * k as i32;
+        let style = color.stroke_width(width);
+        let line = vec![(40, y), (110, y)];
+        match dash {
+            None => key.draw(&PathElement::new(line, style))?,
+            Some((on, off)) => key.draw(&plotters::element::DashedPathElement::new(
+                line, on, off, style,
+            ))?,
+        }
+        key.draw(&Text::new(label(k), (122, y - 9), ("sans-serif", 18)))?;
+    }
+    key.draw(&Text::new(note, (40, 40 + 34 * 4), ("sans-serif", 14)))
+}
+
 /// One of the per-digit quantities of the hand's rows: where its 20 columns start, the
 /// unit conversion, the axis label and the legend's names.
 struct DigitColumns {
@@ -180,48 +221,21 @@ fn angles_chart<DB: DrawingBackend>(
             ("trajectory row", what.unit),
         )?;
         for k in 0..4 {
-            let (color, width, dash) = theta_style(k);
             let points: Vec<(f64, f64)> = t
                 .rows
                 .iter()
                 .enumerate()
                 .map(|(i, r)| (i as f64, (what.convert)(r[column(k)])))
                 .collect();
-            let style = color.stroke_width(width);
-            match dash {
-                None => {
-                    chart.draw_series(LineSeries::new(points, style))?;
-                }
-                Some((on, off)) => {
-                    chart.draw_series(DashedLineSeries::new(points, on, off, style))?;
-                }
-            }
+            theta_series(&mut chart, points, k)?;
         }
     }
     // The sixth cell: the legend, off the data.
-    let key = &cells[5];
-    for k in 0..4 {
-        let (color, width, dash) = theta_style(k);
-        let y = 40 + 34 * k as i32;
-        let style = color.stroke_width(width);
-        let line = vec![(40, y), (110, y)];
-        match dash {
-            None => key.draw(&PathElement::new(line, style))?,
-            Some((on, off)) => key.draw(&plotters::element::DashedPathElement::new(
-                line, on, off, style,
-            ))?,
-        }
-        key.draw(&Text::new(
-            format!("{}{}", what.name, k + 1),
-            (122, y - 9),
-            ("sans-serif", 18),
-        ))?;
-    }
-    key.draw(&Text::new(
+    theta_key(
+        &cells[5],
+        |k| format!("{}{}", what.name, k + 1),
         "joint 1 abduction; joint 4 coupled to joint 3 on the fingers",
-        (40, 40 + 34 * 4),
-        ("sans-serif", 14),
-    ))?;
+    )?;
     root.present()
 }
 
@@ -263,46 +277,19 @@ fn motors_chart<DB: DrawingBackend>(
             (x_desc, "motor angle (°)"),
         )?;
         for &m in &mine {
-            let (color, width, dash) = theta_style(joints[m].joint.index());
             let points: Vec<(f64, f64)> = times
                 .iter()
                 .zip(motors)
                 .map(|(&x, row)| (x, row[m].to_degrees()))
                 .collect();
-            let style = color.stroke_width(width);
-            match dash {
-                None => {
-                    chart.draw_series(LineSeries::new(points, style))?;
-                }
-                Some((on, off)) => {
-                    chart.draw_series(DashedLineSeries::new(points, on, off, style))?;
-                }
-            }
+            theta_series(&mut chart, points, joints[m].joint.index())?;
         }
     }
-    let key = &cells[5];
-    for k in 0..4 {
-        let (color, width, dash) = theta_style(k);
-        let y = 40 + 34 * k as i32;
-        let style = color.stroke_width(width);
-        let line = vec![(40, y), (110, y)];
-        match dash {
-            None => key.draw(&PathElement::new(line, style))?,
-            Some((on, off)) => key.draw(&plotters::element::DashedPathElement::new(
-                line, on, off, style,
-            ))?,
-        }
-        key.draw(&Text::new(
-            format!("motor of θ{}", k + 1),
-            (122, y - 9),
-            ("sans-serif", 18),
-        ))?;
-    }
-    key.draw(&Text::new(
+    theta_key(
+        &cells[5],
+        |k| format!("motor of θ{}", k + 1),
         "flexor cams; a finger's θ4 follows θ3 (no motor)",
-        (40, 40 + 34 * 4),
-        ("sans-serif", 14),
-    ))?;
+    )?;
     root.present()
 }
 
