@@ -448,22 +448,20 @@ fn pca(map: &Map) -> Result<Projection> {
     Ok((coords, [share(0), share(1)]))
 }
 
-fn map_chart<DB: DrawingBackend>(
-    root: DrawingArea<DB, Shift>,
-    map: &Map,
-    (coords, share): &Projection,
-    t: &Trajectory,
+/// A chart over a [`Projection`]'s coordinates, the axes saying each component's share
+/// of the variance, with `headroom` (a fraction of the height) above the data for a legend.
+fn pca_chart<'a, DB: DrawingBackend>(
+    root: &'a DrawingArea<DB, Shift>,
     title: &str,
-) -> DrawResult<DB> {
-    root.fill(&WHITE)?;
+    (coords, share): &Projection,
+    headroom: f64,
+) -> Result<Chart<'a, DB>, DrawingAreaErrorKind<DB::ErrorType>> {
     let (xa, xb) = bounds(coords.iter().map(|c| c.0));
     let (ya, yb) = bounds(coords.iter().map(|c| c.1));
-    // Room above the data for the legend.
-    let yb = yb + 0.18 * (yb - ya);
-    let mut chart = chart(
-        &root,
+    chart(
+        root,
         title,
-        (xa..xb, ya..yb),
+        (xa..xb, ya..yb + headroom * (yb - ya)),
         (
             &format!(
                 "principal component 1 ({:.1} % of the variance)",
@@ -471,7 +469,20 @@ fn map_chart<DB: DrawingBackend>(
             ),
             &format!("principal component 2 ({:.1} %)", 100.0 * share[1]),
         ),
-    )?;
+    )
+}
+
+fn map_chart<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    map: &Map,
+    projection: &Projection,
+    t: &Trajectory,
+    title: &str,
+) -> DrawResult<DB> {
+    root.fill(&WHITE)?;
+    let coords = &projection.0;
+    // Room above the data for the legend.
+    let mut chart = pca_chart(&root, title, projection, 0.18)?;
     let gray = RGBColor(150, 150, 150);
     chart
         .draw_series(map.edges().map(|(a, b)| {
@@ -512,9 +523,10 @@ fn map_chart<DB: DrawingBackend>(
 fn components_chart<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     map: &Map,
-    (coords, share): &Projection,
+    projection: &Projection,
     title: &str,
 ) -> DrawResult<DB> {
+    let coords = &projection.0;
     const TAB10: [RGBColor; 10] = [
         RGBColor(31, 119, 180),
         RGBColor(255, 127, 14),
@@ -529,21 +541,7 @@ fn components_chart<DB: DrawingBackend>(
     ];
     root.fill(&WHITE)?;
     let (labels, count) = map.components();
-    let (xa, xb) = bounds(coords.iter().map(|c| c.0));
-    let (ya, yb) = bounds(coords.iter().map(|c| c.1));
-    let yb = yb + 0.45 * (yb - ya);
-    let mut chart = chart(
-        &root,
-        title,
-        (xa..xb, ya..yb),
-        (
-            &format!(
-                "principal component 1 ({:.1} % of the variance)",
-                100.0 * share[0]
-            ),
-            &format!("principal component 2 ({:.1} %)", 100.0 * share[1]),
-        ),
-    )?;
+    let mut chart = pca_chart(&root, title, projection, 0.45)?;
     let gray = RGBColor(170, 170, 170);
     chart.draw_series(map.edges().map(|(a, b)| {
         PathElement::new(
