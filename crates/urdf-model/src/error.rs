@@ -150,6 +150,18 @@ pub enum Problem {
         /// Line of the link.
         line: usize,
     },
+    /// A `<visual>`'s geometry has a negative size.
+    #[error("line {line}: link `{link}`: {field} {value} is negative")]
+    NegativeSize {
+        /// The link.
+        link: String,
+        /// The attribute (`<box size>`, `<cylinder radius>`, …).
+        field: &'static str,
+        /// The value.
+        value: f64,
+        /// Line of the link.
+        line: usize,
+    },
     /// No joint can move on its own.
     #[error("the robot has no actuated joint (a movable joint that is not a mimic)")]
     NoActuatedJoint,

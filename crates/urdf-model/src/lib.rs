@@ -48,7 +48,8 @@ pub use dataset::{ANGLES, Dataset, DatasetParams, Mode, POSITIONS, RowWorkspace,
 pub use error::{Problem, UrdfError};
 pub use kinematics::Data;
 pub use model::{
-    Coordinate, Inertial, Joint, JointId, JointKind, Limits, Link, LinkId, Mimic, Model,
+    Coordinate, Geometry, Inertial, Joint, JointId, JointKind, Limits, Link, LinkId, Mimic, Model,
+    Visual,
 };
 pub use parse::MAX_URDF_BYTES;
 pub use statics::{STANDARD_GRAVITY, TipForce};

@@ -156,6 +156,59 @@ pub struct Link {
     pub inertial: Inertial,
     /// The joints whose parent this link is, in document order.
     pub children: Vec<JointId>,
+    /// Its `<visual>` shapes, in document order (drawn by viewers; no effect on
+    /// kinematics or statics).
+    pub visuals: Vec<Visual>,
+}
+
+/// A shape drawn for a link: a `<visual>` element.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Visual {
+    /// The shape's frame in the link's frame (`<origin>`).
+    pub origin: Isometry3<f64>,
+    /// The shape, in its own frame.
+    pub geometry: Geometry,
+    /// Its colour, red, green, blue, alpha in [0, 1]: the `<material>`'s `<color>`, or
+    /// that of the robot-level `<material>` of that name; `None` without either.
+    pub rgba: Option<[f64; 4]>,
+}
+
+/// A `<visual>`'s `<geometry>`, in metres (URDF conventions: a box centred on its
+/// frame; a cylinder or capsule along its frame's z axis, centred; a sphere centred).
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum Geometry {
+    /// A box of edge lengths x, y, z.
+    Box {
+        /// Edge lengths, m.
+        size: Vector3<f64>,
+    },
+    /// A cylinder.
+    Cylinder {
+        /// Radius, m.
+        radius: f64,
+        /// Length along z, m.
+        length: f64,
+    },
+    /// A capsule: a cylinder with hemispherical ends.
+    Capsule {
+        /// Radius, m.
+        radius: f64,
+        /// Length of the cylindrical part along z, m.
+        length: f64,
+    },
+    /// A sphere.
+    Sphere {
+        /// Radius, m.
+        radius: f64,
+    },
+    /// A mesh file, not read here.
+    Mesh {
+        /// The file as written (`package://…`, `file://…` or a path).
+        filename: String,
+        /// Scale per axis (1, 1, 1 when not given).
+        scale: Vector3<f64>,
+    },
 }
 
 /// A joint between two links.

@@ -4,7 +4,8 @@
 
 use crate::error::{Problem, UrdfError};
 use crate::model::{
-    Coordinate, Inertial, Joint, JointId, JointKind, Limits, Link, LinkId, Mimic, Model,
+    Coordinate, Geometry, Inertial, Joint, JointId, JointKind, Limits, Link, LinkId, Mimic, Model,
+    Visual,
 };
 use nalgebra::{Isometry3, Matrix3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
 use std::collections::HashMap;
@@ -358,8 +359,101 @@ impl<'a> Document<'a> {
                 "<inertia>",
                 line,
             )?;
+            for visual in &link.visual {
+                self.check_visual(&link.name, visual)?;
+            }
         }
         Ok(())
+    }
+
+    /// A `<visual>`: finite origin, finite non-negative sizes.
+    fn check_visual(&self, link: &str, visual: &urdf_rs::Visual) -> Result<(), Problem> {
+        let line = || line_of(self.text, "link", link);
+        let element = || format!("link `{link}`");
+        finite(&visual.origin.xyz.0, element, "<visual><origin xyz>", line)?;
+        finite(&visual.origin.rpy.0, element, "<visual><origin rpy>", line)?;
+        let sizes: Vec<(&'static str, f64)> = match &visual.geometry {
+            urdf_rs::Geometry::Box { size } => size.0.iter().map(|&v| ("<box size>", v)).collect(),
+            urdf_rs::Geometry::Cylinder { radius, length } => {
+                vec![
+                    ("<cylinder radius>", *radius),
+                    ("<cylinder length>", *length),
+                ]
+            }
+            urdf_rs::Geometry::Capsule { radius, length } => {
+                vec![("<capsule radius>", *radius), ("<capsule length>", *length)]
+            }
+            urdf_rs::Geometry::Sphere { radius } => vec![("<sphere radius>", *radius)],
+            urdf_rs::Geometry::Mesh { scale, .. } => scale
+                .iter()
+                .flat_map(|s| s.0)
+                .map(|v| ("<mesh scale>", v))
+                .collect(),
+        };
+        for (field, value) in sizes {
+            finite(&[value], element, field, line)?;
+            // A mesh may be mirrored by a negative scale; a size may not be negative.
+            if value < 0.0 && field != "<mesh scale>" {
+                return Err(Problem::NegativeSize {
+                    link: link.to_owned(),
+                    field,
+                    value,
+                    line: line(),
+                });
+            }
+        }
+        if let Some(rgba) = visual
+            .material
+            .as_ref()
+            .and_then(|m| m.color.as_ref())
+            .map(|c| c.rgba.0)
+        {
+            finite(&rgba, element, "<visual><material><color rgba>", line)?;
+        }
+        Ok(())
+    }
+
+    /// A link's `<visual>`s, the colours of named materials resolved.
+    fn visuals(&self, link: &urdf_rs::Link) -> Vec<Visual> {
+        let named = |name: &str| {
+            self.robot
+                .materials
+                .iter()
+                .find(|m| m.name == name)
+                .and_then(|m| m.color.as_ref())
+                .map(|c| c.rgba.0)
+        };
+        link.visual
+            .iter()
+            .map(|v| Visual {
+                origin: isometry(&v.origin),
+                geometry: match &v.geometry {
+                    urdf_rs::Geometry::Box { size } => Geometry::Box {
+                        size: Vector3::from(size.0),
+                    },
+                    urdf_rs::Geometry::Cylinder { radius, length } => Geometry::Cylinder {
+                        radius: *radius,
+                        length: *length,
+                    },
+                    urdf_rs::Geometry::Capsule { radius, length } => Geometry::Capsule {
+                        radius: *radius,
+                        length: *length,
+                    },
+                    urdf_rs::Geometry::Sphere { radius } => Geometry::Sphere { radius: *radius },
+                    urdf_rs::Geometry::Mesh { filename, scale } => Geometry::Mesh {
+                        filename: filename.clone(),
+                        scale: scale.map_or(Vector3::new(1.0, 1.0, 1.0), |s| Vector3::from(s.0)),
+                    },
+                },
+                rgba: v.material.as_ref().and_then(|m| {
+                    m.color
+                        .as_ref()
+                        .map(|c| c.rgba.0)
+                        .or_else(|| named(&m.name))
+                        .map(|c| c.map(|x| x.clamp(0.0, 1.0)))
+                }),
+            })
+            .collect()
     }
 
     /// One root, every link reached from it; the tree order.
@@ -479,6 +573,7 @@ impl<'a> Document<'a> {
                         .iter()
                         .map(|&j| JointId(tree.new_joint[j]))
                         .collect(),
+                    visuals: self.visuals(link),
                 }
             })
             .collect()
