@@ -4,49 +4,17 @@
 //! URDF's joints as ROS `JointTrajectory` messages.
 
 use anyhow::{Context, Result, bail};
-use kanguera_data::ANGLES;
-use kanguera_model::{Digit, Hand, JointId, Link, NUM_ACTUATED};
+use kanguera_data::UrdfRows;
+use kanguera_model::{Digit, Hand, Link};
 use serde_json::{Value, json};
 use std::path::Path;
 use std::process::Command;
 use stragen_plan::{JointLimit, Trajectory, time_parameterize};
 
-/// A hand trajectory in URDF terms: the 16 independent URDF joints' names, each row's
-/// positions of them, and each row's 16 actuated angles. The angles of a row are clamped
-/// to their limits first (a node is an average of noisy samples); a finger's θ4 follows
-/// θ3 through the URDF's mimic, as in the hand.
-pub(crate) struct UrdfRows {
-    pub(crate) joints: Vec<String>,
-    pub(crate) q: Vec<Vec<f64>>,
-    pub(crate) theta: Vec<[f64; NUM_ACTUATED]>,
-}
-
+/// A hand trajectory in URDF terms (see [`kanguera_data::urdf_rows`]).
 pub(crate) fn urdf_rows(name: &str, t: &Trajectory) -> Result<UrdfRows> {
-    let hand = Hand::kanguera();
-    let start = t
-        .columns
-        .iter()
-        .position(|c| c == "A.theta1")
-        .with_context(|| format!("{name}: no {ANGLES} columns"))?;
-    let mut rows = UrdfRows {
-        joints: Vec::new(),
-        q: Vec::new(),
-        theta: Vec::new(),
-    };
-    for row in &t.rows {
-        let mut theta = [0.0; NUM_ACTUATED];
-        for (k, joint) in JointId::actuated().enumerate() {
-            let limits = hand.limits(joint);
-            theta[k] = row[start + joint.index()].clamp(limits.lower, limits.upper);
-        }
-        let coordinates = hand.urdf_coordinates(&theta);
-        if rows.joints.is_empty() {
-            rows.joints = coordinates.iter().map(|(n, _)| n.clone()).collect();
-        }
-        rows.q.push(coordinates.iter().map(|(_, v)| *v).collect());
-        rows.theta.push(theta);
-    }
-    Ok(rows)
+    kanguera_data::urdf_rows(&Hand::kanguera(), &t.columns, &t.rows)
+        .with_context(|| name.to_owned())
 }
 
 /// One trajectory as a replay case: per row the independent URDF joints' positions and

@@ -61,6 +61,22 @@ pub enum DataError {
         #[source]
         source: ModelError,
     },
+    /// Rows that lack one of the hand's joint-angle columns.
+    #[error("no column `{name}` (the hand's joint angles are `A.theta1` … `E.theta4`)")]
+    MissingColumn {
+        /// The column looked for.
+        name: String,
+    },
+    /// A row of another width than its column names.
+    #[error("row {row} has {got} values for {expected} columns")]
+    RowWidth {
+        /// The row (0-based).
+        row: usize,
+        /// Columns named.
+        expected: usize,
+        /// Values in the row.
+        got: usize,
+    },
     /// An output file could not be written (no partial file is left).
     #[error(transparent)]
     Write(#[from] WriteError),

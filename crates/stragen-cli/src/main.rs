@@ -36,6 +36,7 @@ mod generate;
 mod mapcmd;
 mod plancmd;
 mod progress;
+mod viewcmd;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -69,6 +70,8 @@ enum Command {
     Complete(plancmd::CompleteArgs),
     /// Export a map's nodes and edges as JSON or GraphML.
     Export(plancmd::ExportArgs),
+    /// Write a self-contained HTML page of the robot playing trajectories.
+    View(viewcmd::ViewArgs),
 }
 
 fn main() -> ExitCode {
@@ -88,6 +91,7 @@ fn main() -> ExitCode {
         Command::Plan(args) => plancmd::plan(args),
         Command::Complete(args) => plancmd::complete_cmd(args),
         Command::Export(args) => plancmd::export(args),
+        Command::View(args) => viewcmd::view(args),
     };
     // What is still buffered must reach standard output too (a full disk shows here).
     let result = result.and_then(|()| {
