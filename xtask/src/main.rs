@@ -1,5 +1,6 @@
 //! Project automation. Run `cargo xtask help`.
 
+mod browser;
 mod ci;
 mod fuzz;
 mod generate;
@@ -32,6 +33,8 @@ Commands:
              and urdfdom, map exports against networkx (a venv of pinned wheels in target/)
   python     the Python package: pip install ./crates/stragen-py in a venv, pytest (--bench:
              figures against the Rust calls)
+  browser    the viewer in headless Chromium (installed with apt-get when missing): the
+             pipeline's report.html and `stragen view` pages against Pinocchio's tips
   ci         fmt check, clippy (warnings denied), all tests, the oracles, docs
   help       this text
 ";
@@ -47,6 +50,7 @@ fn main() -> Result<()> {
         Some("roadmap") => roadmap::run(&args[1..]),
         Some("oracles") => oracles::run(&args[1..]),
         Some("python") => python::run_python(&args[1..]),
+        Some("browser") => browser::run(&args[1..]),
         Some("help" | "--help" | "-h") | None => {
             print!("{HELP}");
             Ok(())

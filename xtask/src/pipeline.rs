@@ -4,7 +4,8 @@
 //! Stages: the hand (URDF, cam profiles, cam-versus-pulley linearity) → the two
 //! training sets → maps (train, prune, validate) → trajectories → the hand in MuJoCo
 //! (trajectories replayed, self-collisions) → plots → a second
-//! robot from its URDF (the Panda: babble, train, prune, plan, plots) → report.
+//! robot from its URDF (the Panda: babble, train, prune, plan, plots) → the viewer
+//! (every trajectory in self-contained HTML pages) → `report.md` and `report.html`.
 
 mod data;
 mod hand;
@@ -13,6 +14,7 @@ mod plans;
 mod plots;
 pub(crate) mod robot;
 mod simulator;
+pub(crate) mod viewer;
 
 use crate::ci::workspace_root;
 use crate::output::write_atomic;
@@ -85,24 +87,31 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         .with_context(|| format!("cannot create {}", options.out.display()))?;
     let mut built = Vec::new();
     let mut planned = Vec::new();
+    let mut viewed = Vec::new();
+    let mut fragments = Vec::new();
     let sections = vec![
         timed("The hand", || hand::run(&options))?,
         timed("Training sets", || data::run(&options))?,
         timed("Maps", || maps::run(&options, &mut built))?,
         timed("Trajectories", || {
-            plans::run(&options, &built, &mut planned)
+            plans::run(&options, &built, &mut planned, &mut viewed)
         })?,
         timed("The hand in MuJoCo", || simulator::run(&options, &planned))?,
         timed("Plots", || plots::run(&options, &planned))?,
         timed(
             "A second robot: the Franka Emika Panda, from its URDF",
-            || robot::run(&options),
+            || robot::run(&options, &mut viewed),
         )?,
+        timed("The viewer", || {
+            viewer::run(&options, &viewed, &mut fragments)
+        })?,
     ];
     let report = render(&sections, started.elapsed().as_secs_f64());
     let path = options.out.join("report.md");
     write_atomic(&path, report.as_bytes())?;
-    println!("report: {}", path.display());
+    let html = options.out.join("report.html");
+    write_atomic(&html, viewer::report_html(&report, &fragments).as_bytes())?;
+    println!("report: {} and {}", path.display(), html.display());
     Ok(())
 }
 

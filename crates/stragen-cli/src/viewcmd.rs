@@ -157,20 +157,7 @@ fn coordinates(
     } else {
         (t.columns.clone(), t.rows.clone())
     };
-    let index = model
-        .actuated()
-        .iter()
-        .map(|&j| {
-            let joint = &model.joint(j).name;
-            names.iter().position(|c| c == joint).with_context(|| {
-                format!(
-                    "{}: no column named as the URDF's actuated joint `{joint}` (columns: {})",
-                    context(),
-                    names.join(", ")
-                )
-            })
-        })
-        .collect::<Result<Vec<_>>>()?;
+    let index = model.actuated_columns(&names).with_context(context)?;
     Ok(rows
         .iter()
         .map(|row| index.iter().map(|&c| row[c]).collect())
@@ -179,37 +166,13 @@ fn coordinates(
 
 /// The map's nodes at each 3-column subgroup of `group`, and its edges.
 fn map_graph(map: &Map, path: &Path, group: &str) -> Result<Graph> {
-    let layout = map.layout();
-    let gid = crate::common::parse_group(layout, group)?;
-    let group = layout.group(gid);
-    let mut nodes = vec![0.0; layout.dim()];
-    let mut layers: Vec<Layer> = group
-        .subgroups()
-        .iter()
-        .filter(|s| s.range().len() == 3)
-        .map(|s| Layer {
-            name: s.name().to_owned(),
-            points: Vec::with_capacity(map.node_count()),
-        })
+    let gid = crate::common::parse_group(map.layout(), group)?;
+    let layers: Vec<Layer> = stragen_map::export::subgroup_points(map, gid)
+        .into_iter()
+        .map(|(name, points)| Layer { name, points })
         .collect();
     if layers.is_empty() {
-        bail!(
-            "--graph-group {}: no subgroup of three columns (x, y, z) to draw the nodes at",
-            group.name()
-        );
-    }
-    let ranges: Vec<_> = group
-        .subgroups()
-        .iter()
-        .filter(|s| s.range().len() == 3)
-        .map(|s| s.range())
-        .collect();
-    for n in map.node_ids() {
-        map.weight_physical(n, &mut nodes);
-        for (layer, range) in layers.iter_mut().zip(&ranges) {
-            let v = &nodes[range.clone()];
-            layer.points.push([v[0], v[1], v[2]]);
-        }
+        bail!("--graph-group {group}: no subgroup of three columns (x, y, z) to draw the nodes at");
     }
     Ok(Graph {
         name: path.display().to_string(),

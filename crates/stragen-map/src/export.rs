@@ -239,3 +239,46 @@ fn prune_json(report: &PruneReport) -> Value {
         "after": c(after),
     })
 }
+
+/// Every node's position in each three-column subgroup of `group` (a tip's `x y z`, in
+/// physical units), as `(subgroup name, one point per node in id order)`; subgroups of
+/// another width are left out. What a viewer draws a map's nodes at.
+///
+/// # Complexity
+/// O(nodes × D).
+///
+/// # Example
+/// ```
+/// use stragen_groups::Layout;
+/// use stragen_map::{Params, TrainingSet, train};
+/// let layout = Layout::from_json(r#"{"groups": [{"name": "positions", "subgroups": [
+///   {"name": "tip", "columns": [{"name": "x", "unit": "m"}, {"name": "y", "unit": "m"},
+///                               {"name": "z", "unit": "m"}]}]}]}"#).unwrap();
+/// let rows: Vec<f64> = (0..300).flat_map(|k| [k as f64, 0.0, 1.0]).collect();
+/// let map = train(&TrainingSet::new(layout, rows).unwrap(), &Params::default()).unwrap();
+/// let points = stragen_map::export::subgroup_points(&map, stragen_groups::GroupId(0));
+/// assert_eq!(points[0].0, "tip");
+/// assert_eq!(points[0].1.len(), map.node_count());
+/// ```
+pub fn subgroup_points(map: &Map, group: stragen_groups::GroupId) -> Vec<(String, Vec<[f64; 3]>)> {
+    let layout = map.layout();
+    let subgroups: Vec<_> = layout
+        .group(group)
+        .subgroups()
+        .iter()
+        .filter(|s| s.range().len() == 3)
+        .collect();
+    let mut out: Vec<(String, Vec<[f64; 3]>)> = subgroups
+        .iter()
+        .map(|s| (s.name().to_owned(), Vec::with_capacity(map.node_count())))
+        .collect();
+    let mut node = vec![0.0; layout.dim()];
+    for n in map.node_ids() {
+        map.weight_physical(n, &mut node);
+        for (s, (_, points)) in subgroups.iter().zip(&mut out) {
+            let v = &node[s.range()];
+            points.push([v[0], v[1], v[2]]);
+        }
+    }
+    out
+}

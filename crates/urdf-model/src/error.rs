@@ -209,6 +209,14 @@ pub enum UrdfError {
         /// The name asked for.
         name: String,
     },
+    /// Named columns without one for an actuated joint.
+    #[error("no column named as the actuated joint `{joint}` (columns: {})", columns.join(", "))]
+    MissingColumn {
+        /// The actuated joint.
+        joint: String,
+        /// The columns there are.
+        columns: Vec<String>,
+    },
     /// A vector of the wrong length.
     #[error("{what} has {got} values, the robot needs {expected}")]
     WrongLength {

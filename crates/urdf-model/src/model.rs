@@ -356,6 +356,32 @@ impl Model {
         path
     }
 
+    /// Where each actuated coordinate is among named columns (a data set's or a
+    /// trajectory's, whose joint columns are named as the joints): `index[k]` is the
+    /// column of `actuated()[k]`.
+    ///
+    /// # Errors
+    /// [`crate::UrdfError::MissingColumn`] naming the first actuated joint without a
+    /// column.
+    pub fn actuated_columns<S: AsRef<str>>(
+        &self,
+        columns: &[S],
+    ) -> Result<Vec<usize>, crate::UrdfError> {
+        self.actuated
+            .iter()
+            .map(|&j| {
+                let name = &self.joint(j).name;
+                columns
+                    .iter()
+                    .position(|c| c.as_ref() == name)
+                    .ok_or_else(|| crate::UrdfError::MissingColumn {
+                        joint: name.clone(),
+                        columns: columns.iter().map(|c| c.as_ref().to_owned()).collect(),
+                    })
+            })
+            .collect()
+    }
+
     /// The total mass, kg.
     pub fn mass(&self) -> f64 {
         self.links.iter().map(|l| l.inertial.mass).sum()

@@ -90,6 +90,7 @@ pub(crate) fn run(
     options: &Options,
     built: &[Built],
     planned: &mut Vec<super::plots::Planned>,
+    viewed: &mut Vec<super::viewer::Viewed>,
 ) -> Result<String> {
     let hand = Hand::kanguera();
     let drives = drives(&hand)?;
@@ -135,6 +136,12 @@ pub(crate) fn run(
                         t.write_csv(dir.join(format!("{stem}.csv")))?;
                         t.write_json(dir.join(format!("{stem}.json")))?;
                         write_motor_angles(&dir.join(format!("{stem}-motors.csv")), &t, &drives)?;
+                        viewed.push(super::viewer::Viewed {
+                            robot: super::viewer::Robot::Hand,
+                            name: stem.clone(),
+                            map: b.path.clone(),
+                            trajectory: t.clone(),
+                        });
                         writeln!(
                             detail,
                             "| {label} | {direction} | {planner_name} | {} | {} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} |",

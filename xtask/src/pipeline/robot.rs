@@ -105,7 +105,7 @@ pub(crate) fn largest_normalized_step(map: &Map, rows: &[Vec<f64>], group: Group
     normalized_steps(map, rows, group).fold(0.0, f64::max)
 }
 
-pub(crate) fn run(options: &Options) -> Result<String> {
+pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) -> Result<String> {
     let urdf = workspace_root().join(URDF);
     let model = Model::from_urdf_file(&urdf)?;
     let samples = if options.small { 600 } else { 4000 };
@@ -201,6 +201,12 @@ pub(crate) fn run(options: &Options) -> Result<String> {
         t.write_csv(dir.join(format!("panda-{name}.csv")))?;
         t.write_json(dir.join(format!("panda-{name}.json")))?;
         row(&t.path.planner, &t.rows, t.path.hops.to_string())?;
+        viewed.push(super::viewer::Viewed {
+            robot: super::viewer::Robot::Urdf(urdf.clone()),
+            name: format!("panda-{name}"),
+            map: map_path.clone(),
+            trajectory: t.clone(),
+        });
         planned.push(t);
     }
     // The references: the straight line between the plan's ends, and the data's own

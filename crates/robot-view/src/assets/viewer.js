@@ -499,7 +499,11 @@
     }
     ui.trajectory.addEventListener("change", () => select(ui.trajectory.value));
     ui.play.addEventListener("click", () => (playing ? pause() : play()));
-    ui.slider.addEventListener("input", () => { pause(); seek(ui.slider.value); });
+    ui.slider.addEventListener("input", () => {
+      const k = ui.slider.value; // (pausing redraws the labels, the slider among them)
+      pause();
+      seek(k);
+    });
     ui.speed.addEventListener("change", () => { speed = Number(ui.speed.value); });
     ui.traces.addEventListener("change", draw);
     ui.graph.addEventListener("change", draw);

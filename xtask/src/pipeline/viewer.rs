@@ -1,0 +1,269 @@
+//! The viewer stage: every trajectory of the hand and of the Panda in self-contained
+//! pages (`view/hand.html`, `view/panda.html`, [`robot_view`]), the same viewers in
+//! `report.html`, and the report itself as HTML.
+
+use anyhow::{Context, Result};
+use robot_view::{Graph, GraphId, Layer, Playback, View};
+
+use std::collections::HashMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use stragen_map::Map;
+use stragen_plan::Trajectory;
+use urdf_model::Model;
+
+use super::Options;
+use crate::output::write_atomic;
+
+/// The robot a trajectory was planned for.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) enum Robot {
+    /// The Kanguera hand, played through its exported URDF.
+    Hand,
+    /// A robot from its URDF file, its joint columns named as the URDF's joints.
+    Urdf(PathBuf),
+}
+
+/// A trajectory to show.
+pub(crate) struct Viewed {
+    pub(crate) robot: Robot,
+    pub(crate) name: String,
+    /// The map it was planned on.
+    pub(crate) map: PathBuf,
+    pub(crate) trajectory: Trajectory,
+}
+
+/// A viewer of the report: the placeholder its fragment replaces in `report.html`.
+pub(crate) struct Fragment {
+    pub(crate) placeholder: String,
+    pub(crate) html: String,
+}
+
+/// The map's nodes at its tips' learned positions (the `positions` group), and edges.
+fn graph(map: &Map, name: &str) -> Result<Graph> {
+    let positions = map
+        .layout()
+        .group_id("positions")
+        .context("the map has no `positions` group")?;
+    Ok(Graph {
+        name: name.to_owned(),
+        layers: stragen_map::export::subgroup_points(map, positions)
+            .into_iter()
+            .map(|(name, points)| Layer { name, points })
+            .collect(),
+        edges: map.edges().map(|(a, b)| [a.0, b.0]).collect(),
+    })
+}
+
+/// A trajectory's playback: its coordinates on `model`, its times, and per frame the
+/// node last passed.
+fn playback(model: &Model, v: &Viewed, graph: GraphId) -> Result<Playback> {
+    let t = &v.trajectory;
+    let q = match &v.robot {
+        Robot::Hand => {
+            kanguera_data::urdf_rows(&kanguera_model::Hand::kanguera(), &t.columns, &t.rows)
+                .with_context(|| v.name.clone())?
+                .q
+        }
+        Robot::Urdf(_) => {
+            let index = model.actuated_columns(&t.columns)?;
+            t.rows
+                .iter()
+                .map(|row| index.iter().map(|&c| row[c]).collect())
+                .collect()
+        }
+    };
+    let nodes = t
+        .row_nodes
+        .iter()
+        .scan(None, |last, n| {
+            *last = n.map(|n| n.0).or(*last);
+            Some(*last)
+        })
+        .collect();
+    let mut p = Playback::new(v.name.clone(), q).on_graph(graph, nodes);
+    if let Some(times) = &t.times {
+        p = p.timed(times.clone());
+    }
+    Ok(p)
+}
+
+/// A robot's page as written, its fragment for the report, and its notes.
+struct Page {
+    html: String,
+    fragment: String,
+    notes: Vec<String>,
+}
+
+/// One robot's page: every trajectory of `viewed` for it, each on its map's graph.
+fn page(model: &Model, title: &str, viewed: &[&Viewed], path: &Path, out: &Path) -> Result<Page> {
+    let mut view = View::new(model).titled(title);
+    let mut graphs: HashMap<&Path, GraphId> = HashMap::new();
+    for v in viewed {
+        let id = match graphs.get(v.map.as_path()) {
+            Some(&id) => id,
+            None => {
+                let map = Map::load(&v.map)?;
+                let name = v
+                    .map
+                    .strip_prefix(out)
+                    .unwrap_or(&v.map)
+                    .display()
+                    .to_string();
+                let id = view.add_graph(graph(&map, &name)?)?;
+                graphs.insert(&v.map, id);
+                id
+            }
+        };
+        view.add_playback(playback(model, v, id)?)
+            .with_context(|| v.name.clone())?;
+    }
+    let html = view.to_html();
+    write_atomic(path, html.as_bytes())?;
+    Ok(Page {
+        html,
+        fragment: view.to_fragment(),
+        notes: view.notes(),
+    })
+}
+
+pub(crate) fn run(
+    options: &Options,
+    viewed: &[Viewed],
+    fragments: &mut Vec<Fragment>,
+) -> Result<String> {
+    let dir = options.out.join("view");
+    std::fs::create_dir_all(&dir)?;
+    // A map identical to one before it (sim 1 and sim 1 with preserve) gives identical
+    // trajectories: shown once.
+    let mut seen: Vec<(PathBuf, Vec<u8>)> = Vec::new();
+    let mut skipped = Vec::new();
+    for v in viewed {
+        if seen.iter().any(|(p, _)| *p == v.map) {
+            continue;
+        }
+        let bytes = std::fs::read(&v.map)?;
+        if let Some((first, _)) = seen.iter().find(|(_, b)| *b == bytes) {
+            skipped.push((v.map.clone(), first.clone()));
+        }
+        seen.push((v.map.clone(), bytes));
+    }
+    let viewed: Vec<&Viewed> = viewed
+        .iter()
+        .filter(|v| !skipped.iter().any(|(s, _)| *s == v.map))
+        .collect();
+    let hand_urdf = kanguera_model::Hand::kanguera().urdf_string()?;
+    let mut robots: Vec<(String, &str, Model, Vec<&Viewed>)> = vec![(
+        "hand".into(),
+        "The Kanguera hand: every planned trajectory (sim 1 and sim 2)",
+        Model::from_urdf_str(&hand_urdf)?,
+        viewed.iter().copied().filter(|v| v.robot == Robot::Hand).collect(),
+    )];
+    let mut urdfs: Vec<&PathBuf> = viewed
+        .iter()
+        .filter_map(|v| match &v.robot {
+            Robot::Urdf(p) => Some(p),
+            Robot::Hand => None,
+        })
+        .collect();
+    urdfs.dedup();
+    for urdf in urdfs {
+        let name = urdf
+            .file_stem()
+            .map_or("robot".into(), |s| s.to_string_lossy().into_owned());
+        robots.push((
+            name,
+            "The Panda: its trajectories on its map",
+            Model::from_urdf_file(urdf)?,
+            viewed
+                .iter()
+                .copied()
+                .filter(|v| v.robot == Robot::Urdf(urdf.clone()))
+                .collect(),
+        ));
+    }
+    let mut body = String::from(
+        "Each robot's trajectories in a page of its own that opens from `file://` with no \
+         network (`stragen view` writes the same for any URDF): every link pose of every frame \
+         computed in Rust and embedded, drawn by a script of ~600 lines embedded too. The \
+         map's nodes are drawn at each tip's learned position, the node each frame has last \
+         passed highlighted; trajectories play in real time on their ROS timing. Drag to orbit, \
+         shift-drag to pan, wheel to zoom; space, ←/→, Home/End.\n",
+    );
+    for (map, first) in &skipped {
+        let rel = |p: &Path| p.strip_prefix(&options.out).unwrap_or(p).display().to_string();
+        writeln!(
+            body,
+            "\n{}'s trajectories are not shown: the map is identical to {} (so are its plans).\n",
+            rel(map),
+            rel(first)
+        )?;
+    }
+    body.push_str("\n| page | trajectories | frames | size |\n|---|---:|---:|---:|\n");
+    let mut viewers = String::new();
+    for (name, title, model, list) in &robots {
+        if list.is_empty() {
+            continue;
+        }
+        let path = dir.join(format!("{name}.html"));
+        let Page {
+            html,
+            fragment,
+            notes,
+        } = page(model, title, list, &path, &options.out)?;
+        let frames: usize = list.iter().map(|v| v.trajectory.rows.len()).sum();
+        writeln!(
+            body,
+            "| [view/{name}.html](view/{name}.html) | {} | {frames} | {:.2} MB |",
+            list.len(),
+            html.len() as f64 / 1e6
+        )?;
+        let placeholder = format!("<!-- viewer:{name} -->");
+        fragments.push(Fragment {
+            placeholder: placeholder.clone(),
+            html: fragment,
+        });
+        viewers.push_str(&format!("\n### {title}\n\n"));
+        if !notes.is_empty() {
+            viewers.push_str(&format!(
+                "{} mesh shapes are drawn as their frames (the viewer draws boxes, \
+                 cylinders, capsules and spheres), the links joined by a skeleton.\n\n",
+                notes.len()
+            ));
+        }
+        viewers.push_str(&format!("{placeholder}\n"));
+        println!(
+            "    {}: {} trajectories, {frames} frames, {:.2} MB",
+            path.display(),
+            list.len(),
+            html.len() as f64 / 1e6
+        );
+    }
+    body.push_str(&viewers);
+    Ok(body)
+}
+
+/// `report.md` as HTML, beside it: tables and plots, and the viewers in place of their
+/// placeholders.
+pub(crate) fn report_html(markdown: &str, fragments: &[Fragment]) -> String {
+    use pulldown_cmark::{Options as Md, Parser, html};
+    let mut body = String::new();
+    html::push_html(&mut body, Parser::new_ext(markdown, Md::ENABLE_TABLES));
+    for f in fragments {
+        body = body.replace(&f.placeholder, &f.html);
+    }
+    format!(
+        "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
+         <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n\
+         <link rel=\"icon\" href=\"data:,\">\n<title>STRAGEN pipeline report</title>\n<style>\n\
+         body {{ font: 15px/1.5 system-ui, sans-serif; max-width: 1150px; margin: 2em auto; padding: 0 1em; color: #222; }}\n\
+         table {{ border-collapse: collapse; margin: 1em 0; font-size: 13px; }}\n\
+         th, td {{ border: 1px solid #ccc; padding: 2px 6px; }}\n\
+         th {{ background: #f3f3f0; }}\n\
+         img {{ max-width: 100%; }}\n\
+         code {{ background: #f3f3f0; padding: 0 3px; }}\n\
+         {}</style>\n</head>\n<body>\n{body}<script>\n{}</script>\n</body>\n</html>\n",
+        robot_view::STYLE,
+        robot_view::SCRIPT
+    )
+}
