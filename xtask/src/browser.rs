@@ -44,7 +44,13 @@ fn ensure_chromium() -> Result<()> {
     )?;
     crate::venv::run(
         Command::new("apt-get")
-            .args(["install", "-y", "-qq", "--no-install-recommends", "chromium"])
+            .args([
+                "install",
+                "-y",
+                "-qq",
+                "--no-install-recommends",
+                "chromium",
+            ])
             .env("DEBIAN_FRONTEND", "noninteractive"),
         "apt-get install chromium",
     )
@@ -121,7 +127,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     let out_arg = out.display().to_string();
     crate::pipeline::run(&["--out".into(), out_arg, "--no-release".into()])?;
     crate::venv::run(
-        Command::new(env!("CARGO"))
+        Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned()))
             .current_dir(&root)
             .args(["build", "--quiet", "-p", "stragen-cli"]),
         "cargo build -p stragen-cli",
@@ -176,9 +182,27 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         case(&sim2_page, 0, &hand_urdf, &sim2, true)?,
         case(&panda_page, 0, &panda_urdf, &panda_files[0], false)?,
         case(&panda_page, 0, &panda_urdf, &panda_files[1], false)?,
-        case(&report, 0, &hand_urdf, &traj.join("sim1-fist-to-open-diffusion.json"), true)?,
-        case(&report, 0, &hand_urdf, &traj.join("sim2-preserve-open-to-fist-optimal.json"), true)?,
-        case(&report, 1, &panda_urdf, &panda_dir.join("panda-roadmap.json"), false)?,
+        case(
+            &report,
+            0,
+            &hand_urdf,
+            &traj.join("sim1-fist-to-open-diffusion.json"),
+            true,
+        )?,
+        case(
+            &report,
+            0,
+            &hand_urdf,
+            &traj.join("sim2-preserve-open-to-fist-optimal.json"),
+            true,
+        )?,
+        case(
+            &report,
+            1,
+            &panda_urdf,
+            &panda_dir.join("panda-roadmap.json"),
+            false,
+        )?,
     ];
     let manifest = dir.join("manifest.json");
     std::fs::write(

@@ -102,6 +102,15 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         python.elapsed().as_secs_f64()
     );
 
+    // The viewer in a real browser (headless Chromium, installed when missing).
+    println!("==> cargo xtask browser");
+    let browser = Instant::now();
+    crate::browser::run(&[])?;
+    println!(
+        "    cargo xtask browser: {:.1} s",
+        browser.elapsed().as_secs_f64()
+    );
+
     // The property tests again, optimized and with many more cases.
     let mut props = cargo();
     props

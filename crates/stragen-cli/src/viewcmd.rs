@@ -133,7 +133,7 @@ fn read_trajectory(path: &Path) -> Result<TrajectoryFile> {
     parse().with_context(|| format!("trajectory {}", path.display()))
 }
 
-/// The name a trajectory file is shown by: its file name without `.json`.
+/// The name a file is shown by: its file name without its extension.
 fn display_name(path: &Path) -> String {
     path.file_stem().map_or_else(
         || path.display().to_string(),
@@ -175,7 +175,7 @@ fn map_graph(map: &Map, path: &Path, group: &str) -> Result<Graph> {
         bail!("--graph-group {group}: no subgroup of three columns (x, y, z) to draw the nodes at");
     }
     Ok(Graph {
-        name: path.display().to_string(),
+        name: display_name(path),
         layers,
         edges: map.edges().map(|(a, b)| [a.0, b.0]).collect(),
     })

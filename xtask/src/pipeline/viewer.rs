@@ -157,7 +157,11 @@ pub(crate) fn run(
         "hand".into(),
         "The Kanguera hand: every planned trajectory (sim 1 and sim 2)",
         Model::from_urdf_str(&hand_urdf)?,
-        viewed.iter().copied().filter(|v| v.robot == Robot::Hand).collect(),
+        viewed
+            .iter()
+            .copied()
+            .filter(|v| v.robot == Robot::Hand)
+            .collect(),
     )];
     let mut urdfs: Vec<&PathBuf> = viewed
         .iter()
@@ -191,7 +195,12 @@ pub(crate) fn run(
          shift-drag to pan, wheel to zoom; space, ←/→, Home/End.\n",
     );
     for (map, first) in &skipped {
-        let rel = |p: &Path| p.strip_prefix(&options.out).unwrap_or(p).display().to_string();
+        let rel = |p: &Path| {
+            p.strip_prefix(&options.out)
+                .unwrap_or(p)
+                .display()
+                .to_string()
+        };
         writeln!(
             body,
             "\n{}'s trajectories are not shown: the map is identical to {} (so are its plans).\n",

@@ -307,7 +307,10 @@
         if (links[l].bone && parent !== null) {
           const a = project([t.poses[pose(t, frame, parent)], t.poses[pose(t, frame, parent) + 1], t.poses[pose(t, frame, parent) + 2]]);
           const b = project([t.poses[k], t.poses[k + 1], t.poses[k + 2]]);
-          if (a[2] > near && b[2] > near) items.push({ depth: (a[2] + b[2]) / 2, line: [a, b], stroke: "#555", width: 3 * lw });
+          if (a[2] > near && b[2] > near) {
+            items.push({ depth: (a[2] + b[2]) / 2, line: [a, b], stroke: "#4a4a4a", width: 6 * lw });
+            items.push({ depth: b[2] - 1e-9, dot: b, fill: "#222", radius: 4 * lw });
+          }
         }
         for (const origin of meshFrames[l]) {
           const o = apply(t.poses, k, apply(origin, 0, [0, 0, 0]));
@@ -332,8 +335,14 @@
           ctx.lineWidth = 0.6;
           ctx.fill();
           ctx.stroke();
+        } else if (it.dot) {
+          ctx.beginPath();
+          ctx.arc(it.dot[0], it.dot[1], it.radius, 0, 2 * Math.PI);
+          ctx.fillStyle = it.fill;
+          ctx.fill();
         } else {
           ctx.beginPath();
+          ctx.lineCap = "round";
           ctx.moveTo(it.line[0][0], it.line[0][1]);
           ctx.lineTo(it.line[1][0], it.line[1][1]);
           ctx.strokeStyle = it.stroke;
