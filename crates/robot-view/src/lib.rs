@@ -501,22 +501,40 @@ impl<'m> View<'m> {
         self.playbacks.is_empty()
     }
 
-    /// The notes the page shows: one per mesh shape, drawn as its frame.
+    /// The notes the page shows: which shapes are meshes, drawn as their frames.
     pub fn notes(&self) -> Vec<String> {
-        let mut notes = Vec::new();
-        for &l in &self.carried {
-            let link = self.model.link(l);
-            for v in &link.visuals {
-                if let Geometry::Mesh { filename, .. } = &v.geometry {
-                    notes.push(format!(
-                        "link `{}`: mesh `{filename}` is drawn as its frame's axes (the viewer \
-                         draws boxes, cylinders, capsules and spheres)",
-                        link.name
-                    ));
-                }
-            }
+        let meshes: Vec<String> = self
+            .carried
+            .iter()
+            .flat_map(|&l| {
+                let link = self.model.link(l);
+                link.visuals.iter().filter_map(move |v| match &v.geometry {
+                    Geometry::Mesh { filename, .. } => {
+                        let file = filename.rsplit('/').next().unwrap_or(filename);
+                        Some(format!("{} ({file})", link.name))
+                    }
+                    _ => None,
+                })
+            })
+            .collect();
+        if meshes.is_empty() {
+            return Vec::new();
         }
-        notes
+        vec![format!(
+            "{} drawn as {} axes (the viewer draws boxes, cylinders, capsules and spheres, \
+             not mesh files): {}",
+            if meshes.len() == 1 {
+                "one mesh shape is"
+            } else {
+                "mesh shapes are"
+            },
+            if meshes.len() == 1 {
+                "its frame's"
+            } else {
+                "their frames'"
+            },
+            meshes.join(", ")
+        )]
     }
 
     /// The view's data, as the page's script reads it.

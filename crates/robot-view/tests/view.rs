@@ -103,7 +103,7 @@ fn the_page_is_self_contained_and_escapes_names() {
     assert_eq!(
         view.notes(),
         [
-            "link `fore`: mesh `package://arm/fore.dae` is drawn as its frame's axes (the viewer draws boxes, cylinders, capsules and spheres)"
+            "one mesh shape is drawn as its frame's axes (the viewer draws boxes, cylinders, capsules and spheres, not mesh files): fore (fore.dae)"
         ]
     );
 }

@@ -61,7 +61,7 @@ fn the_hand_plays_its_trajectories_on_its_map() {
         .as_array()
         .unwrap()
         .iter()
-        .map(|&ref t| {
+        .map(|t| {
             page["links"][t.as_u64().unwrap() as usize]["name"]
                 .as_str()
                 .unwrap()

@@ -250,12 +250,13 @@ fn prune_json(report: &PruneReport) -> Value {
 /// # Example
 /// ```
 /// use stragen_groups::Layout;
-/// use stragen_map::{Params, TrainingSet, train};
+/// use stragen_map::{MapParams, TrainingSet, train};
 /// let layout = Layout::from_json(r#"{"groups": [{"name": "positions", "subgroups": [
 ///   {"name": "tip", "columns": [{"name": "x", "unit": "m"}, {"name": "y", "unit": "m"},
 ///                               {"name": "z", "unit": "m"}]}]}]}"#).unwrap();
 /// let rows: Vec<f64> = (0..300).flat_map(|k| [k as f64, 0.0, 1.0]).collect();
-/// let map = train(&TrainingSet::new(layout, rows).unwrap(), &Params::default()).unwrap();
+/// let params = MapParams::default().check(&layout).unwrap();
+/// let map = train(&TrainingSet::new(layout, rows).unwrap(), &params).unwrap();
 /// let points = stragen_map::export::subgroup_points(&map, stragen_groups::GroupId(0));
 /// assert_eq!(points[0].0, "tip");
 /// assert_eq!(points[0].1.len(), map.node_count());

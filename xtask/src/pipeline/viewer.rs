@@ -233,12 +233,8 @@ pub(crate) fn run(
             html: fragment,
         });
         viewers.push_str(&format!("\n### {title}\n\n"));
-        if !notes.is_empty() {
-            viewers.push_str(&format!(
-                "{} mesh shapes are drawn as their frames (the viewer draws boxes, \
-                 cylinders, capsules and spheres), the links joined by a skeleton.\n\n",
-                notes.len()
-            ));
+        for note in &notes {
+            viewers.push_str(&format!("{note}; a skeleton joins the links.\n\n"));
         }
         viewers.push_str(&format!("{placeholder}\n"));
         println!(
