@@ -97,7 +97,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             plans::run(&options, &built, &mut planned, &mut viewed)
         })?,
         timed("The hand in MuJoCo", || simulator::run(&options, &planned))?,
-        timed("Plots", || plots::run(&options, &planned))?,
+        timed("Plots", || plots::run(&options, &planned, &built))?,
         timed(
             "A second robot: the Franka Emika Panda, from its URDF",
             || robot::run(&options, &mut viewed),

@@ -95,6 +95,9 @@ fn small_pipeline_writes_every_file() {
         "angles-sim1",
         "fingertips-sim1",
         "map-sim1",
+        "pruning-sim1",
+        "pruning-sim2",
+        "validation-sim1",
     ] {
         let png = std::fs::read(out.join(format!("plots/{name}.png"))).unwrap();
         assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "{name}.png");
@@ -117,4 +120,24 @@ fn small_pipeline_writes_every_file() {
     assert!(report.contains("## Run times"));
     assert!(report.contains("## The hand in MuJoCo"));
     assert!(report.contains("(plots/map-sim1.png)"));
+
+    // 8. The viewer pages and report.html: the report's text, and a viewer per robot
+    // whose data is in place of its placeholder (the browser test opens them).
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    assert!(
+        html.contains("The paper&rsquo;s table beside ours")
+            || html.contains("The paper's table beside ours")
+    );
+    assert_eq!(html.matches(r#"<div class="sv-title">"#).count(), 2);
+    assert!(!html.contains("<!-- viewer:"), "every placeholder replaced");
+    assert!(html.contains("window.stragenViewer"));
+    for page in ["view/hand.html", "view/panda.html"] {
+        let text = std::fs::read_to_string(out.join(page)).unwrap();
+        assert_eq!(
+            text.matches(r#"<script type="application/json" class="sv-data">"#)
+                .count(),
+            1,
+            "{page}"
+        );
+    }
 }

@@ -206,6 +206,9 @@ pub(crate) struct ValidateArgs {
     /// I, Motor Babbling draws [default: the map's].
     #[arg(long)]
     iterations: Option<u64>,
+    /// Also each column's mean and largest error.
+    #[arg(long)]
+    columns: bool,
 }
 
 pub(crate) fn validate_cmd(args: ValidateArgs) -> Result<()> {
@@ -231,6 +234,17 @@ pub(crate) fn validate_cmd(args: ValidateArgs) -> Result<()> {
         v.max_column_percent,
         v.max_column
     )?;
+    if args.columns {
+        outln!("  column        mean % of range   largest %")?;
+        for c in &v.columns {
+            outln!(
+                "  {:<12}  {:>15.4}   {:>9.4}",
+                c.name,
+                c.mean_percent,
+                c.max_percent
+            )?;
+        }
+    }
     Ok(())
 }
 

@@ -218,3 +218,60 @@ fn usage_and_input_errors() {
     assert!(err.contains("bad.csv, line 3"), "{err}");
     assert!(!dir.join("m.stragen").exists());
 }
+
+#[test]
+fn validate_lists_every_column_on_request() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
+    ok(
+        dir,
+        &[
+            "generate",
+            "--mode",
+            "sequential",
+            "-n",
+            "200",
+            "-o",
+            "d.csv",
+        ],
+    );
+    ok(
+        dir,
+        &[
+            "train",
+            "--data",
+            "d.csv",
+            "--layout",
+            "d.layout.json",
+            "-o",
+            "m.stragen",
+            "--p",
+            "0.02",
+        ],
+    );
+    let plain = ok(dir, &["validate", "--map", "m.stragen", "--data", "d.csv"]);
+    assert!(!plain.contains("B.theta2"), "{plain}");
+    let out = ok(
+        dir,
+        &[
+            "validate",
+            "--map",
+            "m.stragen",
+            "--data",
+            "d.csv",
+            "--columns",
+        ],
+    );
+    assert!(out.starts_with(&plain), "the same figures first");
+    let rows: Vec<&str> = out[plain.len()..].lines().skip(1).collect();
+    assert_eq!(rows.len(), 55, "{out}");
+    assert!(rows[0].trim_start().starts_with("A.x "), "{}", rows[0]);
+    for row in rows {
+        let v: Vec<f64> = row
+            .split_whitespace()
+            .skip(1)
+            .map(|x| x.parse().unwrap())
+            .collect();
+        assert!(v[0] <= v[1] && v[0] >= 0.0, "mean ≤ largest: {row}");
+    }
+}

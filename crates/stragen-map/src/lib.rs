@@ -66,7 +66,7 @@ pub use samples::{MAX_NORMALIZED, TrainingSet};
 pub use stats::{EpochStats, HistoryPoint, TrainStats};
 pub use store::INDEX_MIN_NODES;
 pub use train::{Learned, train, train_with_control, train_with_progress};
-pub use validate::{GroupValidation, Validation, validate};
+pub use validate::{ColumnValidation, GroupValidation, Validation, validate};
 
 pub use search::BestTwo;
 #[cfg(feature = "bench-internals")]

@@ -19,6 +19,20 @@ pub struct Validation {
     pub max_column_percent: f64,
     /// The column where it occurs.
     pub max_column: String,
+    /// Per column (in layout order): its name, its mean and its largest error, % of the
+    /// column's range.
+    pub columns: Vec<ColumnValidation>,
+}
+
+/// Validation figures of one column.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ColumnValidation {
+    /// The column's name.
+    pub name: String,
+    /// Mean of |sample − node| over the draws, % of the column's range.
+    pub mean_percent: f64,
+    /// Largest |sample − node| over the draws, % of the column's range.
+    pub max_percent: f64,
 }
 
 /// Validation figures of one group.
@@ -42,7 +56,7 @@ pub struct GroupValidation {
 /// * `iterations` — I.
 ///
 /// # Returns
-/// e, per-group errors and the largest per-column error.
+/// e, per-group errors, each column's mean and largest error, and the largest of all.
 ///
 /// # Complexity
 /// O(I·(N·D_η + D)).
@@ -73,6 +87,7 @@ pub fn validate(map: &Map, data: &TrainingSet, iterations: u64) -> Result<Valida
     let mut total = 0.0;
     let mut group_sums = vec![0.0; groups.len()];
     let mut column_max = vec![0.0_f64; layout.dim()];
+    let mut column_sum = vec![0.0_f64; layout.dim()];
     crate::babbling::clean_winners(map, data, &mut rng, iterations, |_, i, best, _| {
         let x = data.row(i);
         let w = map.store.graph().weight(best);
@@ -80,8 +95,13 @@ pub fn validate(map: &Map, data: &TrainingSet, iterations: u64) -> Result<Valida
         for (sum, g) in group_sums.iter_mut().zip(groups) {
             *sum += distance(&x[g.range()], &w[g.range()]);
         }
-        for (m, (a, b)) in column_max.iter_mut().zip(x.iter().zip(w)) {
+        for ((m, sum), (a, b)) in column_max
+            .iter_mut()
+            .zip(&mut column_sum)
+            .zip(x.iter().zip(w))
+        {
             *m = m.max((a - b).abs());
+            *sum += (a - b).abs();
         }
     });
     let n = iterations as f64;
@@ -105,5 +125,15 @@ pub fn validate(map: &Map, data: &TrainingSet, iterations: u64) -> Result<Valida
             .collect(),
         max_column_percent: 100.0 * max,
         max_column: layout.columns()[max_at].name.clone(),
+        columns: layout
+            .columns()
+            .iter()
+            .zip(column_sum.iter().zip(&column_max))
+            .map(|(c, (sum, max))| ColumnValidation {
+                name: c.name.clone(),
+                mean_percent: 100.0 * sum / n,
+                max_percent: 100.0 * max,
+            })
+            .collect(),
     })
 }

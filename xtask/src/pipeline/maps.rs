@@ -46,11 +46,15 @@ pub(crate) struct Built {
     pub(crate) path: std::path::PathBuf,
     /// Its validation.
     pub(crate) validation: Validation,
+    /// The map as trained, before pruning (`maps/<sim>-trained.stragen`).
+    pub(crate) trained: std::path::PathBuf,
 }
 
 /// A trained, pruned and validated map.
 pub(crate) struct Trained {
     pub(crate) map: Map,
+    /// The map before pruning.
+    pub(crate) trained: Map,
     pub(crate) trained_nodes: usize,
     pub(crate) trained_edges: usize,
     pub(crate) validation: Validation,
@@ -80,11 +84,13 @@ pub(crate) fn build(
     let mut map = train(data, &params)?;
     let train_ms = started.elapsed().as_secs_f64() * 1e3;
     let (trained_nodes, trained_edges) = (map.node_count(), map.edge_count());
+    let trained = map.clone();
     let options = PruneOptions::default();
     prune(&mut map, data, options)?;
     let validation = validate(&map, data, params.given().iterations)?;
     Ok(Trained {
         map,
+        trained,
         trained_nodes,
         trained_edges,
         validation,
@@ -129,12 +135,21 @@ pub(crate) fn run(options: &Options, built: &mut Vec<Built>) -> Result<String> {
                 .join(format!("{}{suffix}.stragen", sim.name));
             std::fs::create_dir_all(path.parent().expect("has a parent"))?;
             t.map.save(&path)?;
+            // Training does not depend on the pruning rule: one trained map per set.
+            let trained = options
+                .out
+                .join("maps")
+                .join(format!("{}-trained.stragen", sim.name));
+            if !preserve {
+                t.trained.save(&trained)?;
+            }
             built.push(Built {
                 sim: index,
                 name: sim.name,
                 preserve,
                 path: path.clone(),
                 validation: t.validation.clone(),
+                trained,
             });
             writeln!(
                 body,

@@ -575,6 +575,242 @@ fn components_chart<DB: DrawingBackend>(
     root.present()
 }
 
+/// The trained map and each pruning of it, on the trained map's projection: nodes and
+/// edges kept in blue and grey, those a pruning removed in red.
+fn pruning_chart<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    trained: &Map,
+    pruned: &[(String, Map)],
+    projection: &Projection,
+) -> DrawResult<DB> {
+    root.fill(&WHITE)?;
+    let coords = &projection.0;
+    let panels = root.split_evenly((1, 1 + pruned.len()));
+    let gray = RGBColor(160, 160, 160);
+    let removed = RGBColor(214, 39, 40);
+    let blue = RGBColor(31, 119, 180);
+    // Each pruned node's index in the trained map (pruning keeps vectors as they are and
+    // renumbers the survivors in order).
+    let mut by_vector: std::collections::HashMap<Vec<u64>, usize> =
+        std::collections::HashMap::new();
+    for n in trained.node_ids() {
+        let key = trained.weight(n).iter().map(|v| v.to_bits()).collect();
+        by_vector.insert(key, n.index());
+    }
+    for (k, panel) in panels.iter().enumerate() {
+        let (title, kept_nodes, kept_edges): (
+            String,
+            Vec<bool>,
+            std::collections::HashSet<(usize, usize)>,
+        ) = if k == 0 {
+            (
+                format!(
+                    "as trained: {} nodes, {} edges",
+                    trained.node_count(),
+                    trained.edge_count()
+                ),
+                vec![true; trained.node_count()],
+                trained
+                    .edges()
+                    .map(|(a, b)| (a.index(), b.index()))
+                    .collect(),
+            )
+        } else {
+            let (label, map) = &pruned[k - 1];
+            let index: Vec<usize> = map
+                .node_ids()
+                .map(|n| {
+                    let key: Vec<u64> = map.weight(n).iter().map(|v| v.to_bits()).collect();
+                    by_vector
+                        .get(&key)
+                        .copied()
+                        .ok_or_else(|| DrawingAreaErrorKind::LayoutError)
+                })
+                .collect::<Result<_, _>>()?;
+            let mut kept = vec![false; trained.node_count()];
+            for &i in &index {
+                kept[i] = true;
+            }
+            let edges = map
+                .edges()
+                .map(|(a, b)| {
+                    let (a, b) = (index[a.index()], index[b.index()]);
+                    (a.min(b), a.max(b))
+                })
+                .collect();
+            let (_, components) = map.components();
+            (
+                format!(
+                    "{label}: −{} nodes, −{} edges, {components} component{}",
+                    trained.node_count() - map.node_count(),
+                    trained.edge_count() - map.edge_count(),
+                    if components == 1 { "" } else { "s" }
+                ),
+                kept,
+                edges,
+            )
+        };
+        let mut chart = pca_chart(panel, &title, projection, 0.3)?;
+        let (mut kept_edge_count, mut removed_edge_count) = (0, 0);
+        let mut kept_lines = Vec::new();
+        let mut removed_lines = Vec::new();
+        for (a, b) in trained.edges() {
+            let (a, b) = (a.index(), b.index());
+            let line = vec![coords[a], coords[b]];
+            if kept_edges.contains(&(a.min(b), a.max(b))) {
+                kept_edge_count += 1;
+                kept_lines.push(line);
+            } else {
+                removed_edge_count += 1;
+                removed_lines.push(line);
+            }
+        }
+        chart
+            .draw_series(
+                kept_lines
+                    .into_iter()
+                    .map(|l| PathElement::new(l, gray.stroke_width(1))),
+            )?
+            .label(format!("{kept_edge_count} edges kept"))
+            .legend(line_key(gray.stroke_width(1)));
+        chart
+            .draw_series(
+                kept_nodes
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, k)| **k)
+                    .map(|(i, _)| Circle::new(coords[i], 2, blue.filled())),
+            )?
+            .label(format!(
+                "{} nodes kept",
+                kept_nodes.iter().filter(|k| **k).count()
+            ))
+            .legend(move |(x, y)| Circle::new((x + 10, y), 3, blue.filled()));
+        if k > 0 {
+            chart
+                .draw_series(
+                    removed_lines
+                        .into_iter()
+                        .map(|l| PathElement::new(l, removed.stroke_width(3))),
+                )?
+                .label(format!("{removed_edge_count} edges removed"))
+                .legend(line_key(removed.stroke_width(3)));
+            chart
+                .draw_series(
+                    kept_nodes
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, k)| !**k)
+                        .map(|(i, _)| Cross::new(coords[i], 5, removed.stroke_width(2))),
+                )?
+                .label(format!(
+                    "{} nodes removed",
+                    kept_nodes.iter().filter(|k| !**k).count()
+                ))
+                .legend(move |(x, y)| Cross::new((x + 10, y), 5, removed.stroke_width(2)));
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperMiddle)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()?;
+    }
+    root.present()
+}
+
+/// Each column's validation error, one panel per group: the mean and the largest over
+/// the draws, % of the column's range.
+fn validation_chart<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    map: &Map,
+    v: &stragen_map::Validation,
+    title: &str,
+) -> DrawResult<DB> {
+    root.fill(&WHITE)?;
+    let (top, rest) = root.split_vertically(40);
+    top.draw(&Text::new(
+        title.to_owned(),
+        (20, 10),
+        ("sans-serif", 22).into_font(),
+    ))?;
+    let groups = map.layout().groups();
+    let panels = rest.split_evenly((groups.len(), 1));
+    let top_value = v
+        .columns
+        .iter()
+        .map(|c| c.max_percent)
+        .fold(0.0_f64, f64::max)
+        .max(1e-6)
+        * 1.3;
+    for (g, panel) in groups.iter().zip(&panels) {
+        let columns = &v.columns[g.range()];
+        let n = columns.len();
+        let mut chart = ChartBuilder::on(panel)
+            .margin(8)
+            .x_label_area_size(30)
+            .y_label_area_size(60)
+            .caption(
+                format!(
+                    "{} (e on the group: {:.4})",
+                    g.name(),
+                    v.groups
+                        .iter()
+                        .find(|x| x.name == g.name())
+                        .map_or(f64::NAN, |x| x.mean_error)
+                ),
+                ("sans-serif", 17),
+            )
+            .build_cartesian_2d(-0.5..(n as f64 - 0.5), 0.0..top_value)?;
+        let names: Vec<String> = columns.iter().map(|c| c.name.clone()).collect();
+        chart
+            .configure_mesh()
+            .disable_x_mesh()
+            .x_labels(n)
+            .x_label_formatter(&|x: &f64| {
+                let k = x.round();
+                if (x - k).abs() < 1e-6 && k >= 0.0 && (k as usize) < names.len() {
+                    names[k as usize].clone()
+                } else {
+                    String::new()
+                }
+            })
+            .x_label_style(("sans-serif", 11))
+            .y_desc("% of the column's range")
+            .y_label_formatter(&tick)
+            .label_style(("sans-serif", 13))
+            .draw()?;
+        let largest = RGBColor(214, 39, 40).mix(0.35);
+        let mean = RGBColor(31, 119, 180);
+        chart
+            .draw_series(columns.iter().enumerate().map(|(k, c)| {
+                Rectangle::new(
+                    [(k as f64 - 0.4, 0.0), (k as f64 + 0.4, c.max_percent)],
+                    largest.filled(),
+                )
+            }))?
+            .label("largest over the draws")
+            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], largest.filled()));
+        chart
+            .draw_series(columns.iter().enumerate().map(|(k, c)| {
+                Rectangle::new(
+                    [(k as f64 - 0.2, 0.0), (k as f64 + 0.2, c.mean_percent)],
+                    mean.filled(),
+                )
+            }))?
+            .label("mean")
+            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], mean.filled()));
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 13))
+            .draw()?;
+    }
+    root.present()
+}
+
 fn training_chart<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     maps: &[(String, Map)],
@@ -722,7 +958,11 @@ fn register_font() -> Result<()> {
         .map_err(|_| anyhow::anyhow!("the committed font cannot be loaded"))
 }
 
-pub(crate) fn run(options: &Options, planned: &[Planned]) -> Result<String> {
+pub(crate) fn run(
+    options: &Options,
+    planned: &[Planned],
+    built: &[super::maps::Built],
+) -> Result<String> {
     register_font()?;
     let dir = options.out.join("plots");
     std::fs::create_dir_all(&dir)?;
@@ -829,6 +1069,57 @@ pub(crate) fn run(options: &Options, planned: &[Planned]) -> Result<String> {
             "map-sim2-components",
             format!("sim2 pruned by the paper's rule, coloured by component ({count})"),
         );
+    }
+    // Each set's map before and after each pruning, on the trained map's projection.
+    for name in ["sim1", "sim2"] {
+        let Some(first) = built.iter().find(|b| b.name == name) else {
+            continue;
+        };
+        let trained = Map::load(&first.trained)?;
+        let pruned = built
+            .iter()
+            .filter(|b| b.name == name)
+            .map(|b| {
+                let label = if b.preserve {
+                    "preserve"
+                } else {
+                    "paper's rule"
+                };
+                Ok((label.to_owned(), Map::load(&b.path)?))
+            })
+            .collect::<Result<Vec<_>>>()?;
+        let projection = pca(&trained)?;
+        let file = format!("pruning-{name}");
+        render!(dir, file, (1950, 650), |root| pruning_chart(
+            root,
+            &trained,
+            &pruned,
+            &projection
+        ));
+        link(
+            &file,
+            format!("{name} before and after pruning, both rules (PCA of {POSITIONS})"),
+        );
+    }
+    // Validation error per column, for each map plotted above.
+    for b in built {
+        let label = format!("{}{}", b.name, if b.preserve { "-preserve" } else { "" });
+        if !maps.iter().any(|(l, _)| *l == label) && b.name != "sim2" {
+            continue;
+        }
+        let map = Map::load(&b.path)?;
+        let file = format!("validation-{label}");
+        let title = format!(
+            "{label}: validation error per column ({} draws; e = {:.6})",
+            b.validation.iterations, b.validation.error
+        );
+        render!(dir, file, (1300, 1000), |root| validation_chart(
+            root,
+            &map,
+            &b.validation,
+            &title
+        ));
+        link(&file, format!("validation error per column, {label}"));
     }
     render!(dir, "training", (900, 520), |root| training_chart(
         root, &maps

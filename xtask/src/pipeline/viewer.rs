@@ -134,15 +134,18 @@ pub(crate) fn run(
 ) -> Result<String> {
     let dir = options.out.join("view");
     std::fs::create_dir_all(&dir)?;
-    // A map identical to one before it (sim 1 and sim 1 with preserve) gives identical
-    // trajectories: shown once.
+    // A map with the same nodes and edges as one before it (sim 1 and sim 1 with
+    // preserve: pruning removed nothing either way) gives the same trajectories: shown
+    // once.
     let mut seen: Vec<(PathBuf, Vec<u8>)> = Vec::new();
     let mut skipped = Vec::new();
     for v in viewed {
         if seen.iter().any(|(p, _)| *p == v.map) {
             continue;
         }
-        let bytes = std::fs::read(&v.map)?;
+        let bytes = stragen_map::export::to_json(&Map::load(&v.map)?)
+            .to_string()
+            .into_bytes();
         if let Some((first, _)) = seen.iter().find(|(_, b)| *b == bytes) {
             skipped.push((v.map.clone(), first.clone()));
         }
@@ -203,7 +206,7 @@ pub(crate) fn run(
         };
         writeln!(
             body,
-            "\n{}'s trajectories are not shown: the map is identical to {} (so are its plans).\n",
+            "\n{}'s trajectories are not shown: the map has the same nodes and edges as {} (so its plans are the same).\n",
             rel(map),
             rel(first)
         )?;
