@@ -6,8 +6,9 @@ use serde_json::Value;
 use std::path::{Path, PathBuf};
 use stragen_map::Map;
 
-/// Largest trajectory JSON read, bytes (1 GiB).
-const MAX_TRAJECTORY_BYTES: u64 = 1 << 30;
+/// Largest trajectory JSON read, bytes (256 MiB, about 13 million numbers: parsed, about
+/// 1 GiB; the view embeds at most [`robot_view::MAX_EMBEDDED_BYTES`] besides).
+const MAX_TRAJECTORY_BYTES: u64 = 256 << 20;
 
 #[derive(clap::Args, Debug)]
 pub(crate) struct ViewArgs {

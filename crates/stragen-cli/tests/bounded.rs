@@ -253,3 +253,23 @@ fn negative_numbers_are_values_and_checked_as_such() {
     assert_eq!(code, Some(2), "{stderr}");
     assert!(stderr.contains("invalid value '-5'"), "{stderr}");
 }
+
+#[test]
+fn a_huge_or_endless_trajectory_for_view_fails_at_its_limit() {
+    let tmp = trained();
+    let dir = tmp.path();
+    let sparse = dir.join("huge.json");
+    std::fs::File::create(&sparse)
+        .unwrap()
+        .set_len(3 << 30)
+        .unwrap();
+    for path in [sparse.to_str().unwrap(), "/dev/zero"] {
+        let (code, stderr) = common::run(dir, &["view", "--trajectory", path, "-o", "v.html"]);
+        assert_eq!(code, Some(1), "{stderr}");
+        assert!(
+            stderr.contains("larger than the limit") || stderr.contains("not a regular file"),
+            "{stderr}"
+        );
+        assert!(!dir.join("v.html").exists());
+    }
+}
