@@ -50,6 +50,7 @@ impl Graph {
         self.firings.len()
     }
 
+    #[inline]
     pub(crate) fn weight(&self, n: u32) -> &[f64] {
         let i = n as usize * self.dim;
         &self.weights[i..i + self.dim]

@@ -158,6 +158,7 @@ impl Map {
     }
 
     /// A node's whole vector, normalized.
+    #[inline]
     pub fn weight(&self, n: NodeId) -> &[f64] {
         self.store.graph().weight(n.0)
     }
@@ -180,6 +181,7 @@ impl Map {
     }
 
     /// A node's neighbours as raw indices, by increasing id (for graph algorithms).
+    #[inline]
     pub fn neighbor_indices(&self, n: NodeId) -> &[u32] {
         &self.store.graph().adjacency[n.index()]
     }

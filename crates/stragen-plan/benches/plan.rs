@@ -72,7 +72,7 @@ fn planners(c: &mut Criterion) {
             b.iter(|| {
                 black_box(petgraph::algo::dijkstra(
                     &g,
-                    ids[0],
+                    ids[start.index()],
                     Some(ids[target.index()]),
                     |e| *e.weight(),
                 ))

@@ -1,24 +1,39 @@
 //! Criterion-optimal planning: Dijkstra over the map's own adjacency.
 
-use crate::{Criterion, Details, Path, PlanError, check_route};
+use crate::{Criterion, Details, Path, PlanError, no_route, unknown_node};
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use stragen_map::{Map, NodeId};
 
-#[derive(Clone, Copy, PartialEq)]
+/// A heap entry: a cost as its bits, and a node. Costs are sums of non-negative finite
+/// edge costs, so they are `+0.0` or positive, where the bits' order is `f64::total_cmp`'s:
+/// the heap orders exactly as by cost, one integer compare each.
+#[derive(Clone, Copy, PartialEq, Eq)]
 struct Entry {
-    cost: f64,
+    cost_bits: u64,
     node: u32,
 }
 
-impl Eq for Entry {}
+impl Entry {
+    fn new(cost: f64, node: u32) -> Entry {
+        debug_assert!(cost.is_sign_positive() && cost.is_finite(), "{cost}");
+        Entry {
+            cost_bits: cost.to_bits(),
+            node,
+        }
+    }
+
+    fn cost(self) -> f64 {
+        f64::from_bits(self.cost_bits)
+    }
+}
 
 impl Ord for Entry {
     fn cmp(&self, other: &Self) -> Ordering {
         // Min-heap on cost, then on id.
         other
-            .cost
-            .total_cmp(&self.cost)
+            .cost_bits
+            .cmp(&self.cost_bits)
             .then(other.node.cmp(&self.node))
     }
 }
@@ -67,14 +82,18 @@ pub fn optimal_path(
     target: NodeId,
     criterion: &Criterion,
 ) -> Result<Path, PlanError> {
-    check_route(map, start, target, None)?;
-    Ok(found(map, start, target, criterion))
+    if let Some(e) = unknown_node(map, &[start, target]) {
+        return Err(e);
+    }
+    // The search itself finds whether the two are connected: the components are only
+    // labelled (O(N + E)) for the error when they are not.
+    match dijkstra(map, start, target, criterion, |n| map.neighbor_indices(n)) {
+        Some((nodes, cost)) => Ok(optimal(map, nodes, criterion, cost)),
+        None => Err(no_route(start, target, &map.components().0)),
+    }
 }
 
-/// The optimal path between two nodes known to be connected.
-pub(crate) fn found(map: &Map, start: NodeId, target: NodeId, criterion: &Criterion) -> Path {
-    let (nodes, cost) = dijkstra(map, start, target, criterion, |n| map.neighbor_indices(n))
-        .expect("start and target are connected");
+fn optimal(map: &Map, nodes: Vec<NodeId>, criterion: &Criterion, cost: f64) -> Path {
     Path::new(
         map,
         nodes,
@@ -83,6 +102,13 @@ pub(crate) fn found(map: &Map, start: NodeId, target: NodeId, criterion: &Criter
             cost,
         },
     )
+}
+
+/// The optimal path between two nodes known to be connected.
+pub(crate) fn found(map: &Map, start: NodeId, target: NodeId, criterion: &Criterion) -> Path {
+    let (nodes, cost) = dijkstra(map, start, target, criterion, |n| map.neighbor_indices(n))
+        .expect("start and target are connected");
+    optimal(map, nodes, criterion, cost)
 }
 
 /// Dijkstra proper over the adjacency `neighbors` (the map's own, or a roadmap's), an
@@ -100,11 +126,9 @@ pub(crate) fn dijkstra<'a>(
     let mut prev = vec![u32::MAX; n];
     let mut heap = BinaryHeap::new();
     dist[start.index()] = 0.0;
-    heap.push(Entry {
-        cost: 0.0,
-        node: start.0,
-    });
-    while let Some(Entry { cost, node }) = heap.pop() {
+    heap.push(Entry::new(0.0, start.0));
+    while let Some(entry) = heap.pop() {
+        let (cost, node) = (entry.cost(), entry.node);
         if node == target.0 {
             break;
         }
@@ -116,7 +140,7 @@ pub(crate) fn dijkstra<'a>(
             if c < dist[m as usize] {
                 dist[m as usize] = c;
                 prev[m as usize] = node;
-                heap.push(Entry { cost: c, node: m });
+                heap.push(Entry::new(c, m));
             }
         }
     }
