@@ -1,6 +1,8 @@
 //! The whole workflow through the binary: generate → train → prune → validate →
 //! inspect → plan → complete → export, and the exit codes.
 
+mod common;
+
 use std::path::Path;
 use std::process::{Command, Output};
 
@@ -221,34 +223,8 @@ fn usage_and_input_errors() {
 
 #[test]
 fn validate_lists_every_column_on_request() {
-    let tmp = tempfile::tempdir().unwrap();
+    let tmp = common::trained();
     let dir = tmp.path();
-    ok(
-        dir,
-        &[
-            "generate",
-            "--mode",
-            "sequential",
-            "-n",
-            "200",
-            "-o",
-            "d.csv",
-        ],
-    );
-    ok(
-        dir,
-        &[
-            "train",
-            "--data",
-            "d.csv",
-            "--layout",
-            "d.layout.json",
-            "-o",
-            "m.stragen",
-            "--p",
-            "0.02",
-        ],
-    );
     let plain = ok(dir, &["validate", "--map", "m.stragen", "--data", "d.csv"]);
     assert!(!plain.contains("B.theta2"), "{plain}");
     let out = ok(

@@ -94,6 +94,19 @@ fn legend<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>) -> DrawResult<
         .draw()
 }
 
+/// Draws the legend box of a chart at `position`.
+fn legend_at<'a, DB: DrawingBackend + 'a>(
+    chart: &mut Chart<'a, DB>,
+    position: SeriesLabelPosition,
+) -> DrawResult<DB> {
+    chart
+        .configure_series_labels()
+        .position(position)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()
+}
+
 /// A legend entry: a short line in `style`.
 fn line_key<S: Into<ShapeStyle> + Clone>(
     style: S,
@@ -510,12 +523,7 @@ fn map_chart<DB: DrawingBackend>(
         .draw_series(coords.iter().map(|&c| Circle::new(c, 2, BLUE.filled())))?
         .label(format!("{} nodes", map.node_count()))
         .legend(|(x, y)| Circle::new((x + 10, y), 3, BLUE.filled()));
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperMiddle)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()?;
+    legend_at(&mut chart, SeriesLabelPosition::UpperMiddle)?;
     root.present()
 }
 
@@ -566,12 +574,7 @@ fn components_chart<DB: DrawingBackend>(
             .label(format!("component {c}: {} nodes", sizes[c]))
             .legend(move |(x, y)| Circle::new((x + 10, y), 4, color.filled()));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperMiddle)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()?;
+    legend_at(&mut chart, SeriesLabelPosition::UpperMiddle)?;
     root.present()
 }
 
@@ -709,12 +712,7 @@ fn pruning_chart<DB: DrawingBackend>(
                 ))
                 .legend(move |(x, y)| Cross::new((x + 10, y), 5, removed.stroke_width(2)));
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperMiddle)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()?;
+        legend_at(&mut chart, SeriesLabelPosition::UpperMiddle)?;
     }
     root.present()
 }
