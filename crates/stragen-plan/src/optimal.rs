@@ -136,6 +136,12 @@ pub(crate) fn dijkstra<'a>(
             continue;
         }
         for &m in neighbors(NodeId(node)) {
+            // Edge costs are non-negative, so `cost + w ≥ cost` even rounded: a neighbour
+            // already at `cost` or less (settled, or its parent) cannot improve, and its
+            // edge cost — two vectors' distance and a square root — is not computed.
+            if dist[m as usize] <= cost {
+                continue;
+            }
             let c = cost + criterion.edge_cost(map, NodeId(node), NodeId(m));
             if c < dist[m as usize] {
                 dist[m as usize] = c;
