@@ -23,7 +23,6 @@ pub(super) struct Layers<'m> {
     pub(super) entries: Vec<u32>,
     /// Per layer with slots: has it an edge between two of its own nodes?
     pub(super) intra: Vec<bool>,
-    pub(super) mu: Vec<f64>,
     /// Scratch: the layer being discovered, in map ids.
     pub(super) fresh: Vec<u32>,
 }
@@ -45,7 +44,6 @@ impl<'m> Layers<'m> {
             slot_start: vec![0],
             entries: Vec::new(),
             intra: Vec::new(),
-            mu: vec![mu(map, target.0)],
             fresh: Vec::new(),
         }
     }
@@ -85,7 +83,6 @@ impl<'m> Layers<'m> {
             self.local_of[m as usize] = self.node_of.len() as u32;
             self.node_of.push(m);
             self.layer_of.push(d as u32 + 1);
-            self.mu.push(mu(self.map, m));
         }
         self.fresh = fresh;
         self.layer_start.push(self.node_of.len() as u32);
@@ -111,8 +108,4 @@ impl<'m> Layers<'m> {
         self.intra.push(intra);
         self.node_of.len() - before
     }
-}
-
-pub(super) fn mu(map: &Map, n: u32) -> f64 {
-    1.0 / (map.degree(NodeId(n)) + 1) as f64
 }

@@ -3,6 +3,7 @@
 
 use super::layers::{Layers, UNSEEN};
 use super::{Field, Overflow};
+use multiversion::multiversion;
 use stragen_map::{Map, NodeId};
 
 /// 2^k as an f64 (0 or ∞ beyond the range).
@@ -21,7 +22,10 @@ pub(super) fn exponent(x: f64) -> i64 {
     ((x.to_bits() >> 52) & 0x7ff) as i64 - 1023
 }
 
-/// Each layer's maximum is kept within 2^±64 of its exponent.
+/// Each layer's maximum is kept within 2^±64 of its exponent, and every exponent is a
+/// multiple of 64: a rescaled layer moves by whole multiples (its maximum lands in
+/// [1, 2^64) of its scale), so adjacent layers — whose energies differ by a few bits —
+/// mostly share one scale and their steps need no factor at all.
 pub(super) const RESCALE: i64 = 64;
 /// Below 2^-900 of its layer's scale, a positive energy would lose precision.
 pub(super) const FLOOR: f64 = 1.0e-271;
@@ -103,23 +107,136 @@ impl<'m> Scaled<'m> {
     }
 }
 
-/// Smallest and largest of a non-empty run of energies, four lanes at a time.
-pub(super) fn min_max(xs: &[f64]) -> (f64, f64) {
-    let (mut lo, mut hi) = ([f64::INFINITY; 4], [0.0f64; 4]);
-    let mut chunks = xs.chunks_exact(4);
-    for c in &mut chunks {
+/// The smallest and largest of a layer's new energies, and whether any differs (in
+/// its bits) from `old`: one pass, four lanes at a time.
+#[inline(always)]
+pub(super) fn finish(new: &[f64], old: &[f64]) -> (f64, f64, bool) {
+    let (mut lo, mut hi, mut differs) = ([f64::INFINITY; 4], [0.0f64; 4], [0u64; 4]);
+    let mut n4 = new.chunks_exact(4);
+    let mut o4 = old.chunks_exact(4);
+    for (c, o) in (&mut n4).zip(&mut o4) {
         for i in 0..4 {
-            lo[i] = if c[i] < lo[i] { c[i] } else { lo[i] };
-            hi[i] = if c[i] > hi[i] { c[i] } else { hi[i] };
+            let v = c[i];
+            lo[i] = if v < lo[i] { v } else { lo[i] };
+            hi[i] = if v > hi[i] { v } else { hi[i] };
+            differs[i] |= v.to_bits() ^ o[i].to_bits();
         }
     }
-    for &v in chunks.remainder() {
+    for (&v, &o) in n4.remainder().iter().zip(o4.remainder()) {
         lo[0] = if v < lo[0] { v } else { lo[0] };
         hi[0] = if v > hi[0] { v } else { hi[0] };
+        differs[0] |= v.to_bits() ^ o.to_bits();
     }
     let lo = lo.into_iter().fold(f64::INFINITY, f64::min);
     let hi = hi.into_iter().fold(0.0, f64::max);
-    (lo, hi)
+    (lo, hi, differs != [0; 4])
+}
+
+/// Energies to read: `g`, whose length is a power of two, and its length less one.
+///
+/// Every entry's local number is below `g.len()` by construction (a layer's rows are
+/// built once its neighbours are numbered, and `g` grows with the numbering), so
+/// masking an index with `mask` never changes it; it only lets the compiler see that
+/// the read is in bounds, which takes the bounds check out of the inner loop.
+#[derive(Clone, Copy)]
+struct Energies<'a> {
+    g: &'a [f64],
+    mask: usize,
+}
+
+impl<'a> Energies<'a> {
+    fn new(g: &'a [f64]) -> Energies<'a> {
+        assert!(
+            g.len().is_power_of_two(),
+            "energy buffers grow by powers of two"
+        );
+        Energies {
+            g,
+            mask: g.len() - 1,
+        }
+    }
+
+    /// The term of one entry: its neighbour's energy at this layer's scale. With
+    /// `SCALED` false the three adjacent layers share one scale (every factor is 1,
+    /// and multiplying by 1 is exact): the factor is not applied.
+    #[inline(always)]
+    fn term<const SCALED: bool>(self, x: u32, fac: &[f64; 4]) -> f64 {
+        let j = (x >> 2) as usize;
+        debug_assert!(j < self.g.len());
+        let v = self.g[j & self.mask];
+        if SCALED { v * fac[(x & 3) as usize] } else { v }
+    }
+}
+
+/// `dst[p] = (t0 + t1 + t2 + t3) · m` over a run of nodes with four terms each.
+#[inline(always)]
+fn four_terms<const SCALED: bool>(
+    [s0, s1, s2, s3]: [&[u32]; 4],
+    g: Energies<'_>,
+    fac: &[f64; 4],
+    dst: &mut [f64],
+    m: f64,
+) {
+    let t = |x: u32| g.term::<SCALED>(x, fac);
+    for (((v, &x0), &x1), (&x2, &x3)) in dst.iter_mut().zip(s0).zip(s1).zip(s2.iter().zip(s3)) {
+        *v = (t(x0) + t(x1) + t(x2) + t(x3)) * m;
+    }
+}
+
+/// μ of a node of `degree` neighbours, as the spec writes it: 1 / (|N_n| + 1).
+#[inline(always)]
+fn mu(degree: usize) -> f64 {
+    1.0 / (degree + 1) as f64
+}
+
+/// Layer d's new energies into `dst` (the layer's nodes): per node, the sum of its
+/// terms slot by slot in the map's neighbour order, times its μ.
+///
+/// The first four slots are added node by node in a register (`((t0 + t1) + t2) + t3`,
+/// the order of a running sum from 0, which adds 0 exactly), further slots onto the
+/// stored sums. A layer's nodes are sorted by decreasing degree, so node p has more
+/// than j neighbours exactly when p < `len(j)` (slot j's length): the nodes of one
+/// degree are a run, and μ is one constant per run (no per-node array to read).
+#[inline(always)]
+fn sums<const SCALED: bool>(slots: &[&[u32]], g: Energies<'_>, fac: &[f64; 4], dst: &mut [f64]) {
+    let len = |j: usize| slots.get(j).map_or(0, |s| s.len());
+    // Nodes with no neighbour (none in a connected layer past the target) have 0.
+    dst[len(0)..].fill(0.0);
+    let t = |x: u32| g.term::<SCALED>(x, fac);
+    let (a, b, c, d, e) = (len(0), len(1), len(2), len(3), len(4));
+    let slot = |j: usize| slots.get(j).copied().unwrap_or(&[]);
+    let (s0, s1, s2, s3) = (slot(0), slot(1), slot(2), slot(3));
+    // More than four neighbours: μ once the last is added, below (× 1 is exact).
+    let four = [s0, s1, s2, s3];
+    four_terms::<SCALED>(four.map(|s| &s[..e]), g, fac, &mut dst[..e], 1.0);
+    four_terms::<SCALED>(four.map(|s| &s[e..d]), g, fac, &mut dst[e..d], mu(4));
+    let m = mu(3);
+    for (((v, &x0), &x1), &x2) in dst[d..c]
+        .iter_mut()
+        .zip(&s0[d..c])
+        .zip(&s1[d..c])
+        .zip(&s2[d..c])
+    {
+        *v = (t(x0) + t(x1) + t(x2)) * m;
+    }
+    let m = mu(2);
+    for ((v, &x0), &x1) in dst[c..b].iter_mut().zip(&s0[c..b]).zip(&s1[c..b]) {
+        *v = (t(x0) + t(x1)) * m;
+    }
+    let m = mu(1);
+    for (v, &x0) in dst[b..a].iter_mut().zip(&s0[b..a]) {
+        *v = t(x0) * m;
+    }
+    for (j, slot) in slots.iter().enumerate().skip(4) {
+        for (v, &x) in dst.iter_mut().zip(*slot) {
+            *v += t(x);
+        }
+        // The nodes whose last neighbour this was.
+        let m = mu(j + 1);
+        for v in &mut dst[len(j + 1)..slot.len()] {
+            *v *= m;
+        }
+    }
 }
 
 /// Read-only per-layer state of the step being computed.
@@ -136,6 +253,7 @@ pub(super) struct Previous<'a> {
 ///
 /// Reads the previous energies and scales; writes new energies into `next` and one
 /// [`Outcome`] per layer into `out`.
+#[multiversion(targets("x86_64+avx2+fma", "aarch64+neon"))]
 pub(super) fn update_layers(
     l: &Layers<'_>,
     prev: Previous<'_>,
@@ -145,6 +263,9 @@ pub(super) fn update_layers(
 ) -> Result<(), Overflow> {
     let Previous { g, e, stale, need } = prev;
     let base = l.layer_start[first] as usize;
+    let energies = Energies::new(g);
+    // The current layer's slots (a few; reused across layers).
+    let mut slots: Vec<&[u32]> = Vec::with_capacity(16);
     for (i, outcome) in out.iter_mut().enumerate() {
         let d = first + i;
         let range = l.range(d);
@@ -161,26 +282,21 @@ pub(super) fn update_layers(
         if fac.iter().any(|f| f.is_infinite()) {
             return Err(Overflow);
         }
-        dst.fill(0.0);
-        for slot in l.slots(d) {
-            for (v, &x) in dst.iter_mut().zip(slot) {
-                *v += g[(x >> 2) as usize] * fac[(x & 3) as usize];
-            }
+        slots.clear();
+        slots.extend(l.slots(d));
+        if fac[0] == 1.0 && fac[2] == 1.0 {
+            sums::<false>(&slots, energies, &fac, dst);
+        } else {
+            sums::<true>(&slots, energies, &fac, dst);
         }
-        for (v, &mu) in dst.iter_mut().zip(&l.mu[range.clone()]) {
-            *v *= mu;
-        }
-        let (mut lo, hi) = min_max(dst);
+        let (mut lo, hi, differs) = finish(dst, old);
         // Finite factors and energies give finite or infinite sums, never NaN.
         if !(hi > 0.0 && hi < f64::INFINITY) {
             return Err(Overflow);
         }
-        let differs = dst
-            .iter()
-            .zip(old)
-            .fold(false, |acc, (a, b)| acc | (a.to_bits() != b.to_bits()));
         let mut shift = exponent(hi);
         if shift.abs() > RESCALE {
+            shift = shift.div_euclid(RESCALE) * RESCALE;
             let f = pow2(-shift);
             for v in dst.iter_mut() {
                 *v *= f;
