@@ -7,7 +7,9 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::collections::HashSet;
 use std::hint::black_box;
-use stragen_groups::{Column, GroupSpec, Layout, LayoutSpec, Normalization, SubgroupSpec};
+use stragen_groups::{
+    Column, GroupSpec, Layout, LayoutSpec, Normalization, SubgroupSpec, squared_distance,
+};
 use stragen_map::{Map, MapParams, NodeId, TrainingSet, prune_used, train};
 
 #[path = "../tests/common/naive_prune.rs"]
@@ -56,7 +58,24 @@ fn map_of_edges(weights: Vec<f64>, edges: &[(u32, u32)]) -> Map {
     Map::from_parts(layout, norm, params, weights, edges).unwrap()
 }
 
-/// Best-matching search: the plain scan (the reference) and the index, on random
+/// The reference for the scan: every node's exact squared distance in turn, the best
+/// two kept (ties to the lower id), as the spec states the search.
+fn plain_best_two(map: &Map, q: &[f64]) -> (NodeId, NodeId) {
+    let (mut best, mut second) = ((f64::INFINITY, NodeId(0)), (f64::INFINITY, NodeId(0)));
+    for n in map.node_ids() {
+        let d = squared_distance(q, map.weight(n));
+        if d < best.0 {
+            second = best;
+            best = (d, n);
+        } else if d < second.0 {
+            second = (d, n);
+        }
+    }
+    (best.1, second.1)
+}
+
+/// Best-matching search: the plain scan (the reference: every exact distance), the
+/// blocked single-precision scan (`bmu/brute`) and the index, on random
 /// points of the 15-D unit cube (a worst case: no low-dimensional structure) and on
 /// nodes along a curve (like the paper's maps).
 fn bmu(c: &mut Criterion) {
@@ -81,16 +100,16 @@ fn bmu(c: &mut Criterion) {
             ("cube", &cube, &cube_queries),
             ("curve", &on_curve, &curve_queries),
         ] {
-            for (name, indexed) in [("bmu/brute", false), ("bmu/indexed", true)] {
+            for name in ["bmu/plain", "bmu/brute", "bmu/indexed"] {
                 let mut group = c.benchmark_group(format!("{name}/{shape}"));
                 group.throughput(Throughput::Elements(queries.len() as u64));
                 group.bench_with_input(BenchmarkId::from_parameter(nodes), map, |b, map| {
                     b.iter(|| {
                         for q in queries.iter() {
-                            black_box(if indexed {
-                                map.best_two(q)
-                            } else {
-                                map.best_two_scan(q)
+                            black_box(match name {
+                                "bmu/plain" => plain_best_two(map, q),
+                                "bmu/brute" => map.best_two_scan(q),
+                                _ => map.best_two(q),
                             });
                         }
                     })

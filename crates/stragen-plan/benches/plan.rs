@@ -1,5 +1,6 @@
 //! Planning on square grids (`cargo bench -p stragen-plan`): diffusion and
-//! criterion-optimal paths, petgraph's Dijkstra on the same graph, batches.
+//! criterion-optimal paths, and their references in the same run: the log-domain
+//! diffusion, petgraph's Dijkstra on the same graph; batches on one thread and two.
 
 #![allow(missing_docs)]
 
@@ -8,7 +9,9 @@ use petgraph::graph::UnGraph;
 use std::hint::black_box;
 use stragen_groups::{Layout, Normalization};
 use stragen_map::{Map, MapParams, NodeId};
-use stragen_plan::{Criterion as Cost, DiffusionOptions, diffusion_path, optimal_path};
+use stragen_plan::{
+    Criterion as Cost, DiffusionEngine, DiffusionOptions, diffusion_path, optimal_path,
+};
 
 fn grid(side: u32) -> Map {
     strip(side, side)
@@ -59,6 +62,14 @@ fn planners(c: &mut Criterion) {
             b.iter(|| {
                 black_box(diffusion_path(&map, start, target, DiffusionOptions::default()).unwrap())
             })
+        });
+        // The reference: the same recurrence with every energy as its logarithm.
+        let log_domain = DiffusionOptions {
+            engine: DiffusionEngine::LogDomain,
+            ..DiffusionOptions::default()
+        };
+        group.bench_function(BenchmarkId::new("diffusion-log-domain", &label), |b| {
+            b.iter(|| black_box(diffusion_path(&map, start, target, log_domain).unwrap()))
         });
         group.bench_function(BenchmarkId::new("optimal", &label), |b| {
             b.iter(|| black_box(optimal_path(&map, start, target, &cost).unwrap()))

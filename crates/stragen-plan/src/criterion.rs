@@ -72,7 +72,13 @@ impl Criterion {
     /// The cost of the edge between two nodes.
     #[inline]
     pub fn edge_cost(&self, map: &Map, a: NodeId, b: NodeId) -> f64 {
-        let (wa, wb) = (map.weight(a), map.weight(b));
+        self.cost_between(map.weight(a), map.weight(b))
+    }
+
+    /// The cost between two whole vectors (what [`Criterion::edge_cost`] computes for
+    /// two nodes' vectors).
+    #[inline]
+    pub(crate) fn cost_between(&self, wa: &[f64], wb: &[f64]) -> f64 {
         self.terms
             .iter()
             .map(|(_, r, w)| w * distance(&wa[r.clone()], &wb[r.clone()]))

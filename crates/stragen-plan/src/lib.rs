@@ -53,7 +53,7 @@ mod timing;
 mod trajectory;
 
 pub use criterion::Criterion;
-pub use diffusion::{DiffusionOptions, diffusion_path};
+pub use diffusion::{DiffusionEngine, DiffusionOptions, diffusion_path};
 pub use error::PlanError;
 pub use optimal::optimal_path;
 pub use path::{Details, GroupCost, Path};

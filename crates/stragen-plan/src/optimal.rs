@@ -1,46 +1,28 @@
 //! Criterion-optimal planning: Dijkstra over the map's own adjacency.
 
 use crate::{Criterion, Details, Path, PlanError, no_route, unknown_node};
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use stragen_map::{Map, NodeId};
 
-/// A heap entry: a cost as its bits, and a node. Costs are sums of non-negative finite
-/// edge costs, so they are `+0.0` or positive, where the bits' order is `f64::total_cmp`'s:
-/// the heap orders exactly as by cost, one integer compare each.
-#[derive(Clone, Copy, PartialEq, Eq)]
-struct Entry {
-    cost_bits: u64,
-    node: u32,
-}
+/// A heap entry: a cost and a node as one integer, `!(cost bits << 32 | node)`. Costs
+/// are sums of non-negative finite edge costs, so they are `+0.0` or positive, where the
+/// bits' order is `f64::total_cmp`'s; complemented, the max-heap pops the least cost
+/// first, ties to the lower id — one branch-free 128-bit compare per sift step.
+#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+struct Entry(u128);
 
 impl Entry {
     fn new(cost: f64, node: u32) -> Entry {
         debug_assert!(cost.is_sign_positive() && cost.is_finite(), "{cost}");
-        Entry {
-            cost_bits: cost.to_bits(),
-            node,
-        }
+        Entry(!((u128::from(cost.to_bits()) << 32) | u128::from(node)))
     }
 
     fn cost(self) -> f64 {
-        f64::from_bits(self.cost_bits)
+        f64::from_bits((!self.0 >> 32) as u64)
     }
-}
 
-impl Ord for Entry {
-    fn cmp(&self, other: &Self) -> Ordering {
-        // Min-heap on cost, then on id.
-        other
-            .cost_bits
-            .cmp(&self.cost_bits)
-            .then(other.node.cmp(&self.node))
-    }
-}
-
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
+    fn node(self) -> u32 {
+        !self.0 as u32
     }
 }
 
@@ -121,44 +103,46 @@ pub(crate) fn dijkstra<'a>(
     criterion: &Criterion,
     neighbors: impl Fn(NodeId) -> &'a [u32],
 ) -> Option<(Vec<NodeId>, f64)> {
-    let n = map.node_count();
-    let mut dist = vec![f64::INFINITY; n];
-    let mut prev = vec![u32::MAX; n];
+    // Per node: the best cost found and the node it came from, side by side (one
+    // cache line per relaxation).
+    let mut best = vec![(f64::INFINITY, u32::MAX); map.node_count()];
     let mut heap = BinaryHeap::new();
-    dist[start.index()] = 0.0;
+    best[start.index()].0 = 0.0;
     heap.push(Entry::new(0.0, start.0));
     while let Some(entry) = heap.pop() {
-        let (cost, node) = (entry.cost(), entry.node);
+        let (cost, node) = (entry.cost(), entry.node());
         if node == target.0 {
             break;
         }
-        if cost > dist[node as usize] {
+        if cost > best[node as usize].0 {
             continue;
         }
+        let here = map.weight(NodeId(node));
         for &m in neighbors(NodeId(node)) {
             // Edge costs are non-negative, so `cost + w ≥ cost` even rounded: a neighbour
             // already at `cost` or less (settled, or its parent) cannot improve, and its
             // edge cost — two vectors' distance and a square root — is not computed.
-            if dist[m as usize] <= cost {
+            let slot = &mut best[m as usize];
+            if slot.0 <= cost {
                 continue;
             }
-            let c = cost + criterion.edge_cost(map, NodeId(node), NodeId(m));
-            if c < dist[m as usize] {
-                dist[m as usize] = c;
-                prev[m as usize] = node;
+            let c = cost + criterion.cost_between(here, map.weight(NodeId(m)));
+            if c < slot.0 {
+                *slot = (c, node);
                 heap.push(Entry::new(c, m));
             }
         }
     }
-    if !dist[target.index()].is_finite() {
+    let cost = best[target.index()].0;
+    if !cost.is_finite() {
         return None;
     }
     let mut path = vec![target];
     let mut at = target.0;
     while at != start.0 {
-        at = prev[at as usize];
+        at = best[at as usize].1;
         path.push(NodeId(at));
     }
     path.reverse();
-    Some((path, dist[target.index()]))
+    Some((path, cost))
 }

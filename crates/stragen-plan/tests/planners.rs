@@ -4,7 +4,9 @@ use petgraph::graph::UnGraph;
 use proptest::prelude::*;
 use stragen_groups::{Layout, Normalization};
 use stragen_map::{Map, MapParams, NodeId};
-use stragen_plan::{Criterion, Details, DiffusionOptions, PlanError, diffusion_path, optimal_path};
+use stragen_plan::{
+    Criterion, Details, DiffusionEngine, DiffusionOptions, PlanError, diffusion_path, optimal_path,
+};
 
 /// The nodes and the criterion's cost of an optimal path.
 fn optimal(map: &Map, start: NodeId, target: NodeId, c: &Criterion) -> (Vec<NodeId>, f64) {
@@ -60,6 +62,13 @@ fn chain_of_ten_thousand_nodes() {
     assert_eq!(path.nodes.len() - 1, 9_999);
     assert_walk(&map, &path.nodes, NodeId(0), NodeId(n - 1));
     assert_eq!(path.details, Details::Diffusion { iterations: 9_999 });
+    // The log-domain engine, asked for, walks the same chain after as many steps.
+    let options = DiffusionOptions {
+        engine: DiffusionEngine::LogDomain,
+        ..DiffusionOptions::default()
+    };
+    let log = diffusion_path(&map, NodeId(0), NodeId(n - 1), options).unwrap();
+    assert_eq!(log, path);
 }
 
 #[test]
@@ -125,6 +134,7 @@ fn iteration_bound_gives_a_typed_error() {
         NodeId(49),
         DiffusionOptions {
             max_iterations: Some(10),
+            ..DiffusionOptions::default()
         },
     )
     .unwrap_err();

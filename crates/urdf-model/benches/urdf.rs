@@ -17,29 +17,38 @@ fn fixture(path: &str) -> PathBuf {
         .join(path)
 }
 
+const ROBOT_NAMES: [&str; 3] = ["panda-7-arm-joints", "ur5", "kanguera-16"];
+const ROBOT_FILES: [&str; 3] = [
+    "robots/panda/panda.urdf",
+    "robots/ur5/ur5_robot.urdf",
+    "kanguera.urdf",
+];
+
 fn robots() -> Vec<(&'static str, Model)> {
-    [
-        ("panda-7-arm-joints", "robots/panda/panda.urdf"),
-        ("ur5", "robots/ur5/ur5_robot.urdf"),
-        ("kanguera-16", "kanguera.urdf"),
-    ]
-    .into_iter()
-    .map(|(name, path)| (name, Model::from_urdf_file(fixture(path)).unwrap()))
-    .collect()
+    ROBOT_NAMES
+        .into_iter()
+        .zip(ROBOT_FILES)
+        .map(|(name, path)| (name, Model::from_urdf_file(fixture(path)).unwrap()))
+        .collect()
+}
+
+/// 64 seeded configurations within the sampling ranges.
+fn configurations(model: &Model) -> Vec<Vec<f64>> {
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    (0..64)
+        .map(|_| {
+            (0..model.dof())
+                .map(|k| model.sampling_range(k).lerp(rng.random::<f64>()))
+                .collect()
+        })
+        .collect()
 }
 
 fn forward_and_gravity(c: &mut Criterion) {
     let mut group = c.benchmark_group("fk_gravity");
     let g = Vector3::from(STANDARD_GRAVITY);
     for (name, model) in robots() {
-        let mut rng = ChaCha8Rng::seed_from_u64(7);
-        let configs: Vec<Vec<f64>> = (0..64)
-            .map(|_| {
-                (0..model.dof())
-                    .map(|k| model.sampling_range(k).lerp(rng.random::<f64>()))
-                    .collect()
-            })
-            .collect();
+        let configs = configurations(&model);
         let mut data = model.data();
         let mut tau = vec![0.0; model.dof()];
         group.throughput(Throughput::Elements(configs.len() as u64));
@@ -49,6 +58,43 @@ fn forward_and_gravity(c: &mut Criterion) {
                     model.forward(&mut data, q).unwrap();
                     model.gravity_torques(&mut data, &g, &mut tau).unwrap();
                     black_box(&tau);
+                }
+            })
+        });
+    }
+    group.finish();
+}
+
+/// Forward kinematics alone, ours beside the `k` crate's (`Chain::update_transforms`
+/// after setting each actuated joint by name) on the same URDF and configurations.
+fn forward_against_k(c: &mut Criterion) {
+    let mut group = c.benchmark_group("fk");
+    for ((name, model), path) in robots().into_iter().zip(ROBOT_FILES) {
+        let configs = configurations(&model);
+        let mut data = model.data();
+        group.throughput(Throughput::Elements(configs.len() as u64));
+        group.bench_function(BenchmarkId::new(format!("ours/{name}"), model.dof()), |b| {
+            b.iter(|| {
+                for q in &configs {
+                    model.forward(&mut data, q).unwrap();
+                    black_box(&data);
+                }
+            })
+        });
+        let chain = k::Chain::<f64>::from_urdf_file(fixture(path)).unwrap();
+        let nodes: Vec<k::Node<f64>> = model
+            .actuated()
+            .iter()
+            .map(|&j| chain.find(&model.joint(j).name).unwrap().clone())
+            .collect();
+        group.bench_function(BenchmarkId::new(format!("k/{name}"), model.dof()), |b| {
+            b.iter(|| {
+                for q in &configs {
+                    for (node, &v) in nodes.iter().zip(q) {
+                        node.set_joint_position_clamped(v);
+                    }
+                    chain.update_transforms();
+                    black_box(&chain);
                 }
             })
         });
@@ -78,5 +124,5 @@ fn rows(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, forward_and_gravity, rows);
+criterion_group!(benches, forward_and_gravity, forward_against_k, rows);
 criterion_main!(benches);

@@ -17,11 +17,28 @@ use log_domain::LogDomain;
 use scaled::{PARALLEL_NODES, Scaled};
 use stragen_map::{Map, NodeId};
 
-/// Limits of the diffusion planner.
+/// Limits of the diffusion planner, and its engine.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct DiffusionOptions {
     /// Most diffusion iterations before giving up; `None` = 2·N + 1000.
     pub max_iterations: Option<u64>,
+    /// How the energies are held (the default is right for every use but comparison).
+    pub engine: DiffusionEngine,
+}
+
+/// How the diffusion planner holds its energies.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum DiffusionEngine {
+    /// Plain f64 in BFS layers, each with its own power-of-two scale: the spec's
+    /// recurrence bit for bit; a query whose layer spreads over more than 2⁹⁰⁰ is rerun
+    /// in the log domain.
+    #[default]
+    Scaled,
+    /// Every energy as its own logarithm (log-sum-exp per node): holds any spread but
+    /// rounds differently, so ties between near-equal energies may break otherwise, and
+    /// is several times slower. The reference the scaled engine is measured against.
+    LogDomain,
 }
 
 /// The walk an engine found: the node chain and the diffusion steps it took.
@@ -117,9 +134,15 @@ pub fn diffusion_path(
         return Err(e);
     }
     let plan = || {
-        let walk = match run(Scaled::new(map, target), map, start, target, options) {
-            Err(Stop::Overflow) => run(LogDomain::new(map, target), map, start, target, options),
-            done => done,
+        let log_domain = || run(LogDomain::new(map, target), map, start, target, options);
+        let walk = match options.engine {
+            DiffusionEngine::Scaled => {
+                match run(Scaled::new(map, target), map, start, target, options) {
+                    Err(Stop::Overflow) => log_domain(),
+                    done => done,
+                }
+            }
+            DiffusionEngine::LogDomain => log_domain(),
         };
         match walk {
             Ok(w) => Ok(Path::new(
