@@ -2,9 +2,9 @@
 //!
 //! Two engines compute the same recurrence. [`Scaled`] (the default) keeps plain
 //! f64 energies in BFS layers around the target, each layer with its own power-of-two
-//! exponent: a step is multiply-adds only, and the values are bit for bit those of the
-//! plain recurrence rescaled (powers of two scale exactly), so no path length
-//! underflows. Should one layer ever hold energies more than 2⁹⁰⁰ apart (a layer of
+//! exponent: a step is additions and multiplications only, and the values are bit for
+//! bit those of the plain recurrence rescaled (powers of two scale exactly), so no path
+//! length underflows. Should one layer ever hold energies more than 2⁹⁰⁰ apart (a layer of
 //! very unequal path counts, far beyond the paper's maps), the query is rerun with
 //! [`LogDomain`], which keeps every energy as its own logarithm.
 
@@ -91,8 +91,8 @@ struct Overflow;
 /// neighbour, diffusion runs on and the walk resumes.
 ///
 /// Energies are plain f64 in BFS layers around the target, each layer with its own
-/// power-of-two scale, so paths of any length work and a step costs one multiply-add
-/// per edge end; layers whose energies spread over more than 2⁹⁰⁰ fall back to
+/// power-of-two scale, so paths of any length work and a step costs one addition per
+/// edge end (and a multiplication where adjacent layers' scales differ); layers whose energies spread over more than 2⁹⁰⁰ fall back to
 /// log-domain energies (see the module documentation).
 ///
 /// # Arguments
