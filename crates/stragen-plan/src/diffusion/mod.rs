@@ -37,7 +37,8 @@ pub enum DiffusionEngine {
     Scaled,
     /// Every energy as its own logarithm (log-sum-exp per node): holds any spread but
     /// rounds differently, so ties between near-equal energies may break otherwise, and
-    /// is several times slower. The reference the scaled engine is measured against.
+    /// is 10–130× slower (an exponential per term, a logarithm per node). The reference
+    /// the scaled engine is measured against (`docs/BENCHMARKS.md`).
     LogDomain,
 }
 
@@ -92,13 +93,14 @@ struct Overflow;
 ///
 /// Energies are plain f64 in BFS layers around the target, each layer with its own
 /// power-of-two scale, so paths of any length work and a step costs one addition per
-/// edge end (and a multiplication where adjacent layers' scales differ); layers whose energies spread over more than 2⁹⁰⁰ fall back to
-/// log-domain energies (see the module documentation).
+/// edge end (and a multiplication where adjacent layers' scales differ); layers whose
+/// energies spread over more than 2⁹⁰⁰ fall back to log-domain energies (see the module
+/// documentation).
 ///
 /// # Arguments
 /// * `map` — the map, read only.
 /// * `start`, `target` — nodes of the map.
-/// * `options` — the iteration bound.
+/// * `options` — the iteration bound and the engine.
 ///
 /// # Returns
 /// The [`Path`] (its [`Details::Diffusion`] gives the steps run), or
