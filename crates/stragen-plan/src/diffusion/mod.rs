@@ -392,6 +392,50 @@ mod tests {
         assert_eq!(fast.iterations, iterations);
     }
 
+    /// Layers whose window (the layer and its two neighbours) holds more than 2¹⁶ nodes
+    /// store `u32` entries, the others `u16` offsets from a window that starts past 0
+    /// once the map has more than 2¹⁶ nodes numbered: a fan of 40 000 leaves, 30 000 of
+    /// them continued by one more node, then a chain, walked from the chain's end.
+    #[test]
+    fn wide_and_windowed_layers_are_the_plain_recurrence() {
+        let (fan, second, chain) = (40_000u32, 30_000u32, 60u32);
+        let mut edges = Vec::new();
+        for i in 0..fan {
+            edges.push((0, 1 + i));
+        }
+        let layer2 = 1 + fan;
+        for i in 0..second {
+            edges.push((1 + i, layer2 + i));
+        }
+        let chain0 = layer2 + second;
+        // The chain hangs off the last node of layer 2 (its second-last few too, so
+        // that layer 3 has more than one node).
+        edges.push((chain0 - 1, chain0));
+        edges.push((chain0 - 2, chain0));
+        for i in 0..chain - 1 {
+            edges.push((chain0 + i, chain0 + i + 1));
+        }
+        let n = chain0 + chain;
+        let map = map(n, &edges);
+        let (start, target) = (NodeId(n - 1), NodeId(0));
+        let field = Scaled::new(&map, target);
+        let fast = with(field, &map, start, target).expect("no fallback");
+        let (nodes, iterations) = plain(&map, start, target);
+        assert_eq!(fast.nodes, nodes);
+        assert_eq!(fast.iterations, iterations);
+        // Both kinds of layer were used.
+        let mut field = Scaled::new(&map, target);
+        while field.layers.discovered() < 8 {
+            field.discover();
+        }
+        let l = &field.layers;
+        assert!(l.is_wide[1] && l.is_wide[2], "layers 1 and 2 are wide");
+        assert!(
+            !l.is_wide[4] && l.window[4] > 0,
+            "layer 4's window starts past 0"
+        );
+    }
+
     #[test]
     fn rescaling_keeps_ten_thousand_hop_chains_exact() {
         let n = 10_000;

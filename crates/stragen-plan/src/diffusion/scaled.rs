@@ -1,9 +1,10 @@
 //! The scaled engine: plain f64 energies per BFS layer, each layer with its own
 //! power-of-two exponent (bit for bit the plain recurrence).
 
-use super::layers::{Layers, UNSEEN};
+use super::layers::{Layers, UNSEEN, WINDOW};
 use super::{Field, Overflow};
 use multiversion::multiversion;
+use std::marker::PhantomData;
 use stragen_map::{Map, NodeId};
 
 /// 2^k as an f64 (0 or ∞ beyond the range).
@@ -132,52 +133,129 @@ pub(super) fn finish(new: &[f64], old: &[f64]) -> (f64, f64, bool) {
     (lo, hi, differs != [0; 4])
 }
 
-/// Energies to read: `g`, whose length is a power of two, and its length less one.
-///
-/// Every entry's local number is below `g.len()` by construction (a layer's rows are
-/// built once its neighbours are numbered, and `g` grows with the numbering), so
-/// masking an index with `mask` never changes it; it only lets the compiler see that
-/// the read is in bounds, which takes the bounds check out of the inner loop.
-#[derive(Clone, Copy)]
-struct Energies<'a> {
-    g: &'a [f64],
-    mask: usize,
-}
-
-impl<'a> Energies<'a> {
-    fn new(g: &'a [f64]) -> Energies<'a> {
-        assert!(
-            g.len().is_power_of_two(),
-            "energy buffers grow by powers of two"
-        );
-        Energies {
-            g,
-            mask: g.len() - 1,
-        }
-    }
+/// Where a layer's terms come from: an entry (`Ix`) gives its neighbour's energy, and
+/// whether that neighbour lies in the previous layer, this one or the next.
+trait Gather: Copy {
+    type Ix: Copy;
+    fn energy(self, x: Self::Ix) -> f64;
+    /// 0, 1 or 2: the entry's layer less this layer's, plus one.
+    fn side(self, x: Self::Ix) -> usize;
 
     /// The term of one entry: its neighbour's energy at this layer's scale. With
     /// `SCALED` false the three adjacent layers share one scale (every factor is 1,
     /// and multiplying by 1 is exact): the factor is not applied.
     #[inline(always)]
-    fn term<const SCALED: bool>(self, x: u32, fac: &[f64; 4]) -> f64 {
-        let j = (x >> 2) as usize;
-        debug_assert!(j < self.g.len());
-        let v = self.g[j & self.mask];
-        if SCALED { v * fac[(x & 3) as usize] } else { v }
+    fn term<const SCALED: bool>(self, x: Self::Ix, fac: &[f64; 4]) -> f64 {
+        let v = self.energy(x);
+        if SCALED { v * fac[self.side(x) & 3] } else { v }
+    }
+}
+
+/// A narrow layer's window: [`WINDOW`] energies from the window's start, read by `u16`
+/// offsets — in bounds by their type, so the gather has no check. `a` and `b` are the
+/// offsets of the layer's first node and of the next layer's.
+#[derive(Clone, Copy)]
+struct Window<'a> {
+    w: &'a [f64; WINDOW],
+    a: u32,
+    b: u32,
+}
+
+impl Gather for Window<'_> {
+    type Ix = u16;
+    #[inline(always)]
+    fn energy(self, x: u16) -> f64 {
+        self.w[usize::from(x)]
+    }
+    #[inline(always)]
+    fn side(self, x: u16) -> usize {
+        usize::from(u32::from(x) >= self.a) + usize::from(u32::from(x) >= self.b)
+    }
+}
+
+/// Energies read by local number: `g`, whose length is a power of two, and its length
+/// less one. For wide layers, and for narrow ones while fewer than [`WINDOW`] energies
+/// exist (the window then starts at 0, so offsets are local numbers).
+///
+/// Every entry's local number is below `g.len()` by construction (a layer's rows are
+/// built once its neighbours are numbered, and `g` grows with the numbering), so
+/// masking an index with `mask` never changes it; it only lets the compiler see that
+/// the read is in bounds, which takes the bounds check out of the inner loop.
+struct Masked<'a, L> {
+    g: &'a [f64],
+    mask: usize,
+    a: usize,
+    b: usize,
+    entries: PhantomData<L>,
+}
+
+// Copy whatever L is (derive would ask L: Copy).
+impl<L> Clone for Masked<'_, L> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<L> Copy for Masked<'_, L> {}
+
+impl<'a, L> Masked<'a, L> {
+    fn new(g: &'a [f64], range: std::ops::Range<usize>) -> Masked<'a, L> {
+        assert!(
+            g.len().is_power_of_two(),
+            "energy buffers grow by powers of two"
+        );
+        Masked {
+            g,
+            mask: g.len() - 1,
+            a: range.start,
+            b: range.end,
+            entries: PhantomData,
+        }
+    }
+}
+
+/// A local number (`u16` or `u32` entries).
+trait Local: Copy {
+    fn at(self) -> usize;
+}
+
+impl Local for u16 {
+    #[inline(always)]
+    fn at(self) -> usize {
+        usize::from(self)
+    }
+}
+
+impl Local for u32 {
+    #[inline(always)]
+    fn at(self) -> usize {
+        self as usize
+    }
+}
+
+impl<L: Local> Gather for Masked<'_, L> {
+    type Ix = L;
+    #[inline(always)]
+    fn energy(self, x: L) -> f64 {
+        debug_assert!(x.at() < self.g.len());
+        self.g[x.at() & self.mask]
+    }
+    #[inline(always)]
+    fn side(self, x: L) -> usize {
+        usize::from(x.at() >= self.a) + usize::from(x.at() >= self.b)
     }
 }
 
 /// `dst[p] = (t0 + t1 + t2 + t3) · m` over a run of nodes with four terms each.
 #[inline(always)]
-fn four_terms<const SCALED: bool>(
-    [s0, s1, s2, s3]: [&[u32]; 4],
-    g: Energies<'_>,
+fn four_terms<const SCALED: bool, G: Gather>(
+    [s0, s1, s2, s3]: [&[G::Ix]; 4],
+    g: G,
     fac: &[f64; 4],
     dst: &mut [f64],
     m: f64,
 ) {
-    let t = |x: u32| g.term::<SCALED>(x, fac);
+    let t = |x: G::Ix| g.term::<SCALED>(x, fac);
     for (((v, &x0), &x1), (&x2, &x3)) in dst.iter_mut().zip(s0).zip(s1).zip(s2.iter().zip(s3)) {
         *v = (t(x0) + t(x1) + t(x2) + t(x3)) * m;
     }
@@ -198,18 +276,18 @@ fn mu(degree: usize) -> f64 {
 /// than j neighbours exactly when p < `len(j)` (slot j's length): the nodes of one
 /// degree are a run, and μ is one constant per run (no per-node array to read).
 #[inline(always)]
-fn sums<const SCALED: bool>(slots: &[&[u32]], g: Energies<'_>, fac: &[f64; 4], dst: &mut [f64]) {
+fn sums<const SCALED: bool, G: Gather>(slots: &[&[G::Ix]], g: G, fac: &[f64; 4], dst: &mut [f64]) {
     let len = |j: usize| slots.get(j).map_or(0, |s| s.len());
     // Nodes with no neighbour (none in a connected layer past the target) have 0.
     dst[len(0)..].fill(0.0);
-    let t = |x: u32| g.term::<SCALED>(x, fac);
+    let t = |x: G::Ix| g.term::<SCALED>(x, fac);
     let (a, b, c, d, e) = (len(0), len(1), len(2), len(3), len(4));
-    let slot = |j: usize| slots.get(j).copied().unwrap_or(&[]);
+    let slot = |j: usize| slots.get(j).copied().unwrap_or_default();
     let (s0, s1, s2, s3) = (slot(0), slot(1), slot(2), slot(3));
     // More than four neighbours: μ once the last is added, below (× 1 is exact).
     let four = [s0, s1, s2, s3];
-    four_terms::<SCALED>(four.map(|s| &s[..e]), g, fac, &mut dst[..e], 1.0);
-    four_terms::<SCALED>(four.map(|s| &s[e..d]), g, fac, &mut dst[e..d], mu(4));
+    four_terms::<SCALED, G>(four.map(|s| &s[..e]), g, fac, &mut dst[..e], 1.0);
+    four_terms::<SCALED, G>(four.map(|s| &s[e..d]), g, fac, &mut dst[e..d], mu(4));
     let m = mu(3);
     for (((v, &x0), &x1), &x2) in dst[d..c]
         .iter_mut()
@@ -239,6 +317,16 @@ fn sums<const SCALED: bool>(slots: &[&[u32]], g: Energies<'_>, fac: &[f64; 4], d
     }
 }
 
+/// One layer's sums, with or without factors.
+#[inline(always)]
+fn layer_sums<G: Gather>(scaled: bool, slots: &[&[G::Ix]], g: G, fac: &[f64; 4], dst: &mut [f64]) {
+    if scaled {
+        sums::<true, G>(slots, g, fac, dst);
+    } else {
+        sums::<false, G>(slots, g, fac, dst);
+    }
+}
+
 /// Read-only per-layer state of the step being computed.
 #[derive(Clone, Copy)]
 pub(super) struct Previous<'a> {
@@ -263,9 +351,9 @@ pub(super) fn update_layers(
 ) -> Result<(), Overflow> {
     let Previous { g, e, stale, need } = prev;
     let base = l.layer_start[first] as usize;
-    let energies = Energies::new(g);
     // The current layer's slots (a few; reused across layers).
-    let mut slots: Vec<&[u32]> = Vec::with_capacity(16);
+    let mut narrow: Vec<&[u16]> = Vec::with_capacity(16);
+    let mut wide: Vec<&[u32]> = Vec::with_capacity(16);
     for (i, outcome) in out.iter_mut().enumerate() {
         let d = first + i;
         let range = l.range(d);
@@ -282,12 +370,26 @@ pub(super) fn update_layers(
         if fac.iter().any(|f| f.is_infinite()) {
             return Err(Overflow);
         }
-        slots.clear();
-        slots.extend(l.slots(d));
-        if fac[0] == 1.0 && fac[2] == 1.0 {
-            sums::<false>(&slots, energies, &fac, dst);
+        let scaled = fac[0] != 1.0 || fac[2] != 1.0;
+        if l.is_wide[d] {
+            wide.clear();
+            wide.extend(l.wide_slots(d));
+            layer_sums(scaled, &wide, Masked::new(g, range.clone()), &fac, dst);
         } else {
-            sums::<true>(&slots, energies, &fac, dst);
+            narrow.clear();
+            narrow.extend(l.narrow_slots(d));
+            let start = l.window[d] as usize;
+            match g.get(start..).and_then(|w| w.first_chunk::<WINDOW>()) {
+                Some(w) => {
+                    let (a, b) = ((range.start - start) as u32, (range.end - start) as u32);
+                    layer_sums(scaled, &narrow, Window { w, a, b }, &fac, dst);
+                }
+                None => {
+                    // Fewer than WINDOW energies: the window starts at 0.
+                    assert_eq!(start, 0, "a window past 0 ends at a numbered node");
+                    layer_sums(scaled, &narrow, Masked::new(g, range.clone()), &fac, dst);
+                }
+            }
         }
         let (mut lo, hi, differs) = finish(dst, old);
         // Finite factors and energies give finite or infinite sums, never NaN.
@@ -411,10 +513,7 @@ impl Field for Scaled<'_> {
         let l = &self.layers;
         let d = l.layer_of[local as usize] as usize;
         let p = local as usize - l.layer_start[d] as usize;
-        for slot in l.slots(d) {
-            let Some(&x) = slot.get(p) else { break };
-            f(x >> 2);
-        }
+        l.neighbours(d, p, f);
     }
 
     fn key(&self, local: u32) -> (i64, u64) {
