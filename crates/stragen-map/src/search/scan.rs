@@ -188,12 +188,11 @@ impl BlockedPoints {
             return self.exact(x, &mut (first..end));
         };
         let dim4 = self.dim4();
-        let mut found = Candidates::new(2, end - first);
+        let mut found = Candidates::new(2, end - first, slack);
         filter(
             &self.coarse[lo * dim4 * LANES..hi * dim4 * LANES],
             first,
             &xf[..dim4],
-            slack,
             &mut found,
         );
         self.refine(x, &found, slack, first..end)
@@ -311,13 +310,12 @@ impl BlockedPoints {
         }
         let dim4 = self.dim4();
         let mut found: [Candidates; GROUP] =
-            std::array::from_fn(|_| Candidates::new(k, end - first));
+            std::array::from_fn(|_| Candidates::new(k, end - first, slack));
         filter_group(
             &self.coarse[lo * dim4 * LANES..hi * dim4 * LANES],
             first,
             dim4,
             &xs32,
-            slack,
             &mut found,
         );
         group
@@ -392,6 +390,16 @@ fn sort_nearest(near: &mut Vec<(u32, f64)>, k: usize) {
     near.truncate(k);
 }
 
+/// The smallest of a block's filter distances (none is NaN), as a tree of lane-wise
+/// minima, which the compiler vectorizes (a running minimum would be one long chain).
+#[inline(always)]
+fn lowest(sq: &[f32; LANES]) -> f32 {
+    let min = |a: f32, b: f32| if a < b { a } else { b };
+    let m8: [f32; 8] = std::array::from_fn(|l| min(sq[l], sq[l + 8]));
+    let m4: [f32; 4] = std::array::from_fn(|l| min(m8[l], m8[l + 4]));
+    min(min(m4[0], m4[2]), min(m4[1], m4[3]))
+}
+
 /// The filter's candidates: points whose single-precision distance was within the
 /// slack of the running second best when they were seen, in increasing id order.
 struct Candidates {
@@ -402,6 +410,11 @@ struct Candidates {
     k: usize,
     /// The running k smallest filter distances, ascending (∞ where fewer seen).
     best: [f64; MAX_K],
+    /// The scan's slack (see [`BlockedPoints::slack`]).
+    slack: f64,
+    /// The k-th best plus the slack, rounded up to f32: no lane at or below the f64
+    /// bound is above it. Kept with `best`.
+    bound32: f32,
     /// Where candidates go once the inline list is full of live ones (rare: many
     /// points within the slack of the k-th best); allocated only then.
     spill: Vec<(u32, f32)>,
@@ -418,7 +431,7 @@ const SPILL_MIN: usize = 2048;
 pub(crate) const MAX_K: usize = 8;
 
 impl Candidates {
-    fn new(k: usize, points: usize) -> Candidates {
+    fn new(k: usize, points: usize, slack: f64) -> Candidates {
         assert!(
             (1..=MAX_K).contains(&k),
             "between 1 and {MAX_K} nearest points"
@@ -429,6 +442,8 @@ impl Candidates {
             len: 0,
             k,
             best: [f64::INFINITY; MAX_K],
+            slack,
+            bound32: f32::INFINITY,
             spill: Vec::new(),
             small: points < SPILL_MIN,
             overflowed: false,
@@ -441,16 +456,23 @@ impl Candidates {
         self.best[self.k - 1]
     }
 
+    /// `kth + slack` rounded up to f32.
+    fn bound32(kth: f64, slack: f64) -> f32 {
+        let bound = kth + slack;
+        let b32 = bound as f32;
+        if f64::from(b32) < bound { b32.next_up() } else { b32 }
+    }
+
     /// Offers one block's filter distances, lanes from id `id0` on.
     #[inline(always)]
-    fn consider(&mut self, sq: &[f32; LANES], id0: usize, slack: f64) {
-        // One vector compare against the bound, rounded up to f32 so that no lane
-        // within the f64 bound is missed.
-        let bound = self.kth() + slack;
-        let mut b32 = bound as f32;
-        if f64::from(b32) < bound {
-            b32 = b32.next_up();
+    fn consider(&mut self, sq: &[f32; LANES], id0: usize) {
+        // Most blocks hold no candidate: their minimum against the bound, rounded up to
+        // f32 so that no lane within the f64 bound is missed, settles them.
+        let b32 = self.bound32;
+        if lowest(sq) > b32 {
+            return;
         }
+        let slack = self.slack;
         let mut mask = 0u32;
         for (l, &a) in sq.iter().enumerate() {
             mask |= u32::from(a <= b32) << l;
@@ -459,13 +481,14 @@ impl Candidates {
             let l = mask.trailing_zeros() as usize;
             mask &= mask - 1;
             if f64::from(sq[l]) <= self.kth() + slack {
-                self.push((id0 + l) as u32, sq[l], slack);
+                self.push((id0 + l) as u32, sq[l]);
             }
         }
     }
 
     #[inline]
-    fn push(&mut self, id: u32, a: f32, slack: f64) {
+    fn push(&mut self, id: u32, a: f32) {
+        let slack = self.slack;
         let a64 = f64::from(a);
         if a64 < self.kth() {
             // Insert into the k smallest, keeping them sorted.
@@ -475,6 +498,7 @@ impl Candidates {
                 i -= 1;
             }
             self.best[i] = a64;
+            self.bound32 = Candidates::bound32(self.kth(), slack);
         }
         if self.overflowed {
             return;
@@ -528,7 +552,7 @@ impl Candidates {
 /// Written over fixed-width rows so that LLVM vectorizes across the sixteen lanes
 /// (AVX-512 measured no faster than AVX2 here).
 #[multiversion(targets("x86_64+avx2+fma", "aarch64+neon"))]
-fn filter(data: &[f32], first: usize, x: &[f32], slack: f64, found: &mut Candidates) {
+fn filter(data: &[f32], first: usize, x: &[f32], found: &mut Candidates) {
     // `x` and the blocks have the padded dimension, a multiple of four.
     // Fused multiply-adds where the clone has them (a software fma elsewhere would be
     // slow); the filter's error bound holds either way.
@@ -567,7 +591,7 @@ fn filter(data: &[f32], first: usize, x: &[f32], slack: f64, found: &mut Candida
         for l in 0..LANES {
             sq[l] = (a0[l] + a1[l]) + (a2[l] + a3[l]);
         }
-        found.consider(&sq, first + b * LANES, slack);
+        found.consider(&sq, first + b * LANES);
     }
 }
 
@@ -583,7 +607,6 @@ fn filter_group(
     first: usize,
     dim4: usize,
     xs: &[[f32; MAX_FILTER_DIM]; GROUP],
-    slack: f64,
     found: &mut [Candidates; GROUP],
 ) {
     let fma = multiversion::target::target_cfg_f!(target_feature = "fma");
@@ -604,7 +627,7 @@ fn filter_group(
             }
         }
         for (f, sq) in found.iter_mut().zip(&acc) {
-            f.consider(sq, first + b * LANES, slack);
+            f.consider(sq, first + b * LANES);
         }
     }
 }
