@@ -460,7 +460,11 @@ impl Candidates {
     fn bound32(kth: f64, slack: f64) -> f32 {
         let bound = kth + slack;
         let b32 = bound as f32;
-        if f64::from(b32) < bound { b32.next_up() } else { b32 }
+        if f64::from(b32) < bound {
+            b32.next_up()
+        } else {
+            b32
+        }
     }
 
     /// Offers one block's filter distances, lanes from id `id0` on.

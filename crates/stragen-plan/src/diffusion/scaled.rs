@@ -69,8 +69,10 @@ pub(super) struct Outcome {
     pub(super) shift: i64,
 }
 
-/// Steps updating fewer nodes than this run on the calling thread.
-pub(super) const PARALLEL_NODES: usize = 16_384;
+/// Steps updating fewer nodes than this run on the calling thread. (16 384 before the
+/// per-step bookkeeping between the parallel parts was made vector code; 2 048 measured
+/// fastest since, on the 100 × 1000 strip and the 10⁴ and 10⁵ grids alike.)
+pub(super) const PARALLEL_NODES: usize = 2_048;
 
 impl<'m> Scaled<'m> {
     pub(super) fn new(map: &'m Map, target: NodeId) -> Scaled<'m> {
@@ -453,15 +455,27 @@ impl Field for Scaled<'_> {
         let l = &self.layers;
         // A layer is computed only if its inputs changed: the adjacent layers, and
         // itself when it has inner edges.
-        let mut work = 0;
+        // (Slices zipped, no short circuit: these run over every layer at every step,
+        // serially between the parallel parts, so they are kept to vector code.)
         self.need.resize(last + 1, false);
-        for d in 1..=last {
-            let c = &self.changed;
-            self.need[d] = c[d - 1] || c[d + 1] || (c[d] && l.intra[d]);
-            if self.need[d] {
-                work += l.range(d).len();
-            }
+        let c = &self.changed;
+        for (((n, &below), &above), (&here, &inner)) in self.need[1..=last]
+            .iter_mut()
+            .zip(&c[..last])
+            .zip(&c[2..last + 2])
+            .zip(c[1..=last].iter().zip(&l.intra[1..=last]))
+        {
+            *n = below | above | (here & inner);
         }
+        let work: usize = self.need[1..=last]
+            .iter()
+            .zip(
+                l.layer_start[1..=last]
+                    .iter()
+                    .zip(&l.layer_start[2..=last + 1]),
+            )
+            .map(|(&n, (&a, &b))| if n { (b - a) as usize } else { 0 })
+            .sum();
         let prev = Previous {
             g: &self.g,
             e: &self.e,
@@ -498,11 +512,16 @@ impl Field for Scaled<'_> {
                 .into_par_iter()
                 .try_for_each(|(first, next, out)| update_layers(l, prev, first, next, out))?;
         }
-        for d in 1..=last {
-            let o = std::mem::take(&mut self.outcome[d]);
-            self.e[d] += o.shift;
-            self.changed[d] = o.changed;
-            self.stale[d] = o.stale;
+        for (((o, e), changed), stale) in self.outcome[1..=last]
+            .iter_mut()
+            .zip(&mut self.e[1..=last])
+            .zip(&mut self.changed[1..=last])
+            .zip(&mut self.stale[1..=last])
+        {
+            let o = std::mem::take(o);
+            *e += o.shift;
+            *changed = o.changed;
+            *stale = o.stale;
         }
         std::mem::swap(&mut self.g, &mut self.next);
         self.t += 1;
