@@ -50,6 +50,8 @@ pub(super) struct Scaled<'m> {
     pub(super) stale: Vec<bool>,
     /// Scratch: the layers the current step computes.
     pub(super) need: Vec<bool>,
+    /// Scratch: per layer, the nodes the current step computes there (0 if skipped).
+    pub(super) load: Vec<u32>,
     /// Per-layer outcome of the current step.
     pub(super) outcome: Vec<Outcome>,
     /// Steps run: nodes of layers `0..=t` have energy.
@@ -84,6 +86,7 @@ impl<'m> Scaled<'m> {
             changed: vec![false],
             stale: vec![false],
             need: Vec::new(),
+            load: Vec::new(),
             outcome: vec![Outcome::default()],
             t: 0,
             parallel_nodes: PARALLEL_NODES,
@@ -467,15 +470,18 @@ impl Field for Scaled<'_> {
         {
             *n = below | above | (here & inner);
         }
-        let work: usize = self.need[1..=last]
+        self.load.resize(last + 1, 0);
+        let starts = l.layer_start[1..=last]
             .iter()
-            .zip(
-                l.layer_start[1..=last]
-                    .iter()
-                    .zip(&l.layer_start[2..=last + 1]),
-            )
-            .map(|(&n, (&a, &b))| if n { (b - a) as usize } else { 0 })
-            .sum();
+            .zip(&l.layer_start[2..=last + 1]);
+        for ((w, &n), (&a, &b)) in self.load[1..=last]
+            .iter_mut()
+            .zip(&self.need[1..])
+            .zip(starts)
+        {
+            *w = if n { b - a } else { 0 };
+        }
+        let work: usize = self.load[1..=last].iter().map(|&w| w as usize).sum();
         let prev = Previous {
             g: &self.g,
             e: &self.e,
@@ -495,10 +501,11 @@ impl Field for Scaled<'_> {
             let (mut next, mut out, mut first) = (next, out, 1);
             while !out.is_empty() {
                 let (mut layers, mut share) = (0, 0);
-                while layers < out.len() && share < per_task {
-                    if self.need[first + layers] {
-                        share += l.range(first + layers).len();
+                for &w in &self.load[first..first + out.len()] {
+                    if share >= per_task {
+                        break;
                     }
+                    share += w as usize;
                     layers += 1;
                 }
                 let nodes = (l.layer_start[first + layers] - l.layer_start[first]) as usize;
