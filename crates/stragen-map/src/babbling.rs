@@ -91,12 +91,11 @@ impl MotorBabbling {
 const BATCH: u64 = 1024;
 
 /// Runs `iterations` Motor Babbling draws of clean samples (a fresh run on `rng`) and
-/// finds each draw's best and second-best nodes on η. The draws are made in order on
-/// the calling thread; the searches, which only read the map, run [`BATCH`] at a time
-/// over the rayon pool, sixteen to a task and four to a pass over the map's blocks.
-/// `visit(draw, row, s1, s2)` is called in draw order (draws
-/// numbered from 1), so results do not depend on the number of threads. A one-node
-/// map gives (0, 0).
+/// finds each draw's best and second-best nodes on η. The draws are made in order, a
+/// batch ahead: while the rayon pool searches one [`BATCH`] of draws (sixteen to a
+/// task, four to a pass over the map's blocks), the calling thread draws the next.
+/// `visit(draw, row, s1, s2)` is called in draw order (draws numbered from 1), so
+/// results do not depend on the number of threads. A one-node map gives (0, 0).
 pub(crate) fn clean_winners(
     map: &crate::Map,
     data: &TrainingSet,
@@ -107,35 +106,39 @@ pub(crate) fn clean_winners(
     use rayon::prelude::*;
     let eta = map.store.eta_range();
     let mut babbling = MotorBabbling::new(data.len(), map.params().given().q);
+    let mut draw = |n: u64, rows: &mut Vec<usize>| {
+        rows.clear();
+        rows.extend((0..n).map(|_| babbling.next(rng, data, eta.clone())));
+    };
+    let search = |rows: &[usize]| -> Vec<(u32, u32)> {
+        if map.node_count() < 2 {
+            return vec![(0, 0); rows.len()];
+        }
+        let found: Vec<Vec<(u32, u32)>> = rows
+            .par_chunks(16)
+            .map(|chunk| {
+                let xs: Vec<&[f64]> = chunk.iter().map(|&i| &data.row(i)[eta.clone()]).collect();
+                map.store
+                    .best_two_batch(&xs)
+                    .iter()
+                    .map(BestTwo::ids)
+                    .collect::<Vec<_>>()
+            })
+            .collect();
+        found.into_iter().flatten().collect()
+    };
     let mut rows = Vec::with_capacity(BATCH as usize);
-    let mut winners = Vec::with_capacity(BATCH as usize);
+    let mut ahead = Vec::with_capacity(BATCH as usize);
+    draw(BATCH.min(iterations), &mut rows);
     let mut done = 0;
     while done < iterations {
-        rows.clear();
-        let batch = BATCH.min(iterations - done);
-        rows.extend((0..batch).map(|_| babbling.next(rng, data, eta.clone())));
-        if map.node_count() < 2 {
-            winners.clear();
-            winners.resize(rows.len(), (0, 0));
-        } else {
-            let found: Vec<Vec<(u32, u32)>> = rows
-                .par_chunks(16)
-                .map(|chunk| {
-                    let xs: Vec<&[f64]> =
-                        chunk.iter().map(|&i| &data.row(i)[eta.clone()]).collect();
-                    map.store
-                        .best_two_batch(&xs)
-                        .iter()
-                        .map(BestTwo::ids)
-                        .collect::<Vec<_>>()
-                })
-                .collect();
-            winners.clear();
-            winners.extend(found.into_iter().flatten());
-        }
+        let batch = rows.len() as u64;
+        let following = BATCH.min(iterations - done - batch);
+        let ((), winners) = rayon::join(|| draw(following, &mut ahead), || search(&rows));
         for (k, (&row, &(s1, s2))) in rows.iter().zip(&winners).enumerate() {
             visit(done + k as u64 + 1, row, s1, s2);
         }
         done += batch;
+        std::mem::swap(&mut rows, &mut ahead);
     }
 }
