@@ -7,6 +7,7 @@ use kanguera_data::{DatasetParams, Mode, POSITIONS, layout};
 use kanguera_model::Hand;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
 use std::time::Instant;
 use stragen_map::{MapParams, PruneOptions, TrainingSet, prune_with_progress, train_with_progress};
 use stragen_plan::{Criterion, DiffusionOptions, Method, PlanError, Planner, Query};
@@ -70,10 +71,12 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     let data = DatasetParams::new(Mode::Workspace, samples)
         .with_seed(seed)
         .check(&hand)?;
-    let mut rows = Vec::with_capacity(samples as usize * kanguera_data::DIM);
-    for row in data.rows() {
-        rows.extend_from_slice(&row);
-    }
+    // Every row is a pure function of the parameters and its index: made on all cores,
+    // the same bytes as `data.rows()` in order.
+    let mut rows = vec![0.0; samples as usize * kanguera_data::DIM];
+    rows.par_chunks_mut(kanguera_data::DIM)
+        .enumerate()
+        .for_each(|(i, row)| data.row_into(i as u64, row));
     let generate_s = started.elapsed().as_secs_f64();
     let set = TrainingSet::new(layout(), rows)?;
     let params = MapParams::default()
