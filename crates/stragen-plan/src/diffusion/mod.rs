@@ -257,6 +257,30 @@ mod tests {
     /// The spec's recurrence word for word in plain f64 over every node, and the walk.
     /// Valid while no energy underflows (asserted).
     fn plain(map: &Map, start: NodeId, target: NodeId) -> (Vec<NodeId>, u64) {
+        let (f, t) = plain_field(map, start, target);
+        let mut path = vec![start];
+        let mut visited = vec![false; map.node_count()];
+        visited[start.index()] = true;
+        let mut at = start;
+        while at != target {
+            let mut best: Option<(f64, u32)> = None;
+            for &m in map.neighbor_indices(at) {
+                let e = f[m as usize];
+                if !visited[m as usize] && e > f[at.index()] && best.is_none_or(|(b, _)| e > b) {
+                    best = Some((e, m));
+                }
+            }
+            let (_, m) = best.expect("the plain walk never stalls on these graphs");
+            visited[m as usize] = true;
+            path.push(NodeId(m));
+            at = NodeId(m);
+        }
+        (path, t)
+    }
+
+    /// The spec's recurrence in plain f64 until `start` has energy: the energies and
+    /// the steps taken.
+    fn plain_field(map: &Map, start: NodeId, target: NodeId) -> (Vec<f64>, u64) {
         let n = map.node_count();
         let mut f = vec![0.0f64; n];
         f[target.index()] = 1.0;
@@ -279,24 +303,50 @@ mod tests {
             f.iter().all(|&v| v == 0.0 || v > 1e-290),
             "plain energies underflow"
         );
-        let mut path = vec![start];
-        let mut visited = vec![false; n];
-        visited[start.index()] = true;
-        let mut at = start;
-        while at != target {
-            let mut best: Option<(f64, u32)> = None;
-            for &m in map.neighbor_indices(at) {
-                let e = f[m as usize];
-                if !visited[m as usize] && e > f[at.index()] && best.is_none_or(|(b, _)| e > b) {
-                    best = Some((e, m));
-                }
-            }
-            let (_, m) = best.expect("the plain walk never stalls on these graphs");
-            visited[m as usize] = true;
-            path.push(NodeId(m));
-            at = NodeId(m);
+        (f, t)
+    }
+
+    /// The log-domain engine's walk against the plain one: a simple path from `start`
+    /// to `target` along the map's edges, the same as the plain walk up to where the two
+    /// first differ, and there a choice between energies equal up to rounding (the
+    /// engine rounds otherwise, so an exact tie may break the other way: two neighbours
+    /// of 1/60 each in a 112-node graph found by CI). Returns a message on failure.
+    fn check_log_walk(map: &Map, start: NodeId, target: NodeId, slow: &Walk) -> Result<(), String> {
+        let (nodes, _) = plain(map, start, target);
+        let (f, _) = plain_field(map, start, target);
+        let walk = &slow.nodes;
+        if walk.first() != Some(&start) || walk.last() != Some(&target) {
+            return Err(format!(
+                "the walk {walk:?} does not go from {start:?} to {target:?}"
+            ));
         }
-        (path, t)
+        let mut seen = std::collections::HashSet::new();
+        if !walk.iter().all(|n| seen.insert(*n)) {
+            return Err(format!("the walk {walk:?} revisits a node"));
+        }
+        if let Some(w) = walk
+            .windows(2)
+            .find(|w| !map.neighbor_indices(w[0]).contains(&w[1].0))
+        {
+            return Err(format!(
+                "the walk steps from {:?} to {:?}, not an edge",
+                w[0], w[1]
+            ));
+        }
+        if let Some(i) = (0..walk.len().min(nodes.len())).find(|&i| walk[i] != nodes[i]) {
+            let (a, b) = (f[nodes[i].index()], f[walk[i].index()]);
+            if (a - b).abs() > 1e-12 * a.max(b) {
+                return Err(format!(
+                    "after {:?} the plain walk takes {:?} ({a:e}), the log-domain one {:?} ({b:e})",
+                    nodes[i - 1],
+                    nodes[i],
+                    walk[i]
+                ));
+            }
+        } else if walk.len() != nodes.len() {
+            return Err(format!("the walk {walk:?} stops otherwise than {nodes:?}"));
+        }
+        Ok(())
     }
 
     /// One engine's walk; `Err` if the engine gave up (overflow).
@@ -343,7 +393,8 @@ mod tests {
 
     proptest! {
         /// The scaled engine computes the plain recurrence bit for bit (powers of two
-        /// scale exactly), so it walks the same path after the same number of steps.
+        /// scale exactly), so it walks the same path after the same number of steps; the
+        /// log-domain engine walks it too but for ties it may break otherwise.
         #[test]
         fn scaled_engine_is_the_plain_recurrence((n, edges) in arb_graph(), s in any::<u32>(), t in any::<u32>()) {
             let map = map(n, &edges);
@@ -353,7 +404,9 @@ mod tests {
             prop_assert_eq!(&fast.nodes, &nodes);
             prop_assert_eq!(fast.iterations, iterations);
             let slow = log_domain(&map, start, target);
-            prop_assert_eq!(slow.nodes.len(), nodes.len());
+            if let Err(e) = check_log_walk(&map, start, target, &slow) {
+                prop_assert!(false, "{}", e);
+            }
         }
     }
 
