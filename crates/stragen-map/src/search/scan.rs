@@ -3,7 +3,9 @@
 //! A scan is a filter and a check. The filter runs over a single-precision copy kept
 //! in blocks of sixteen points, dimension-major, so one pass computes sixteen
 //! distances with vector instructions (AVX2 + FMA on x86-64, NEON on aarch64, chosen
-//! at run time) and reads half the memory of doubles. Its distances are off by at
+//! at run time) and reads half the memory of doubles. It computes each distance as
+//! |y|² + |x|² − 2·x·y from the point's stored squared norm: one fused multiply-add
+//! per coordinate. Its distances are off by at
 //! most a bound E derived from the largest coordinate (see [`BlockedPoints::slack`]),
 //! so every point that can be among the exact two nearest lies within 2E of the
 //! filter's second best; those few candidates are then measured exactly with
@@ -35,9 +37,11 @@ pub struct BlockedPoints {
     len: usize,
     /// The points, contiguous, in double precision: the exact side.
     exact: Vec<f64>,
-    /// Block b holds points b·LANES.. : value d of lane l at `b·dim4·LANES + d·LANES +
-    /// l`, rounded to f32, with the dimension padded with zeros to dim4, a multiple of
-    /// four. Unused lanes hold +∞, whose distance is +∞.
+    /// Block b holds points b·LANES.. in `(1 + dim4)·LANES` values from `b·(1 + dim4)·
+    /// LANES`: first the lanes' squared norms |y|² (taken in f64 from the exact point,
+    /// then rounded), then value d of lane l at `(1 + d)·LANES + l`, rounded to f32, with
+    /// the dimension padded with zeros to dim4, a multiple of four. Unused lanes hold
+    /// zeros and a norm of +∞, whose distance is +∞.
     coarse: Vec<f32>,
     /// The largest |coordinate| ever stored (an upper bound after moves).
     max_abs: f64,
@@ -72,6 +76,11 @@ impl BlockedPoints {
         self.dim.div_ceil(4) * 4
     }
 
+    /// Values per single-precision block: a row of norms and dim4 rows of coordinates.
+    fn block_len(&self) -> usize {
+        (1 + self.dim4()) * LANES
+    }
+
     /// Every point, one after another, in double precision (`len() × dim()` values).
     pub fn values(&self) -> &[f64] {
         &self.exact
@@ -97,11 +106,11 @@ impl BlockedPoints {
     pub fn push(&mut self, p: &[f64]) {
         assert_eq!(p.len(), self.dim, "a point of dimension {}", self.dim);
         if self.len.is_multiple_of(LANES) {
+            // Padding dimensions and unused lanes are zero, so they add nothing; an
+            // unused lane's norm is +∞.
             let start = self.coarse.len();
-            self.coarse
-                .resize(start + self.dim4() * LANES, f32::INFINITY);
-            // Padding dimensions are zero in every lane, so they add nothing.
-            self.coarse[start + self.dim * LANES..].fill(0.0);
+            self.coarse.resize(start + self.block_len(), 0.0);
+            self.coarse[start..start + LANES].fill(f32::INFINITY);
         }
         self.exact.extend_from_slice(p);
         self.len += 1;
@@ -116,28 +125,44 @@ impl BlockedPoints {
         assert!(id < self.len, "point {id} of {}", self.len);
         assert_eq!(p.len(), self.dim, "a point of dimension {}", self.dim);
         self.exact[id * self.dim..(id + 1) * self.dim].copy_from_slice(p);
-        let base = id / LANES * self.dim4() * LANES + id % LANES;
+        let base = id / LANES * self.block_len() + id % LANES;
+        self.coarse[base] = squared_norm(p) as f32;
         for (d, &v) in p.iter().enumerate() {
-            self.coarse[base + d * LANES] = v as f32;
+            self.coarse[base + (1 + d) * LANES] = v as f32;
             self.max_abs = self.max_abs.max(v.abs());
         }
     }
 
     /// E, the bound on |single-precision filter distance − exact kernel distance|
     /// for a query whose largest |coordinate| is `query_abs`; `None` when single
-    /// precision could overflow (then scans are exact scans of the doubles).
+    /// precision could overflow or underflow (then scans are exact scans of the
+    /// doubles).
     ///
-    /// With M the largest |coordinate| and u = 2⁻²⁴: rounding both coordinates and
-    /// their difference errs by at most 4.01·u·M, the square by 20.3·u·M², and the
-    /// D-term sum by D·u·4.04·D·M²; the double-precision kernel's own error is the same
-    /// with u = 2⁻⁵³. One percent is added on top.
+    /// The filter computes s = n̂ + ĉ + Σ_d (−2·x̂_d)·ŷ_d in f32: x̂, ŷ the coordinates
+    /// rounded to f32, n̂ and ĉ the squared norms |y|² and |x|² taken in f64 and
+    /// rounded. With M the largest |coordinate|, D the dimension and u = 2⁻²⁴:
+    /// * the exact value of that expression differs from |x − y|² by at most
+    ///   u·D·M² for each norm's rounding, 2·D·u·M²·(2 + u) for the product's rounded
+    ///   coordinates, and 2·D²·2⁻⁵³·M² for the norms' f64 sums: 6.0001·u·D·M² in all,
+    ///   plus that last term;
+    /// * its terms' magnitudes add up to at most 4.0001·D·M², and it takes at most
+    ///   D + 3 roundings (D fused multiply-adds, then adding up the accumulators)
+    ///   and D more where the target has no fused multiply-add (the products, at most
+    ///   2.0001·D·M² together): (4·D² + 14·D)·1.0001·u·M²;
+    ///
+    /// so (4·D² + 20·D)·1.0002·u·M² + 2·D²·2⁻⁵³·M² bounds the filter's error, below
+    /// (4.04·D² + 20.3·D)·u·M². The double-precision kernel's own error (a difference
+    /// and a square per coordinate, then D sums) is at most the same expression with
+    /// u = 2⁻⁵³. One percent is added on top, which also covers f32's gradual underflow
+    /// (at most 2⁻¹⁵⁰ an operation) once M ≥ 2⁻⁴⁰; below that the scan is exact.
     pub fn slack(&self, query_abs: f64) -> Option<f64> {
         let m = self.max_abs.max(query_abs);
         let d = self.dim as f64;
         let per_distance = |u: f64| (20.3 * d + 4.04 * d * d) * u * m * m;
         let e = 1.01 * (per_distance(f32::EPSILON as f64 / 2.0) + per_distance(f64::EPSILON / 2.0));
-        // Squared distances up to 4·D·M² must stay far inside f32's range.
-        (e.is_finite() && 4.0 * d * m * m < 1e30).then_some(e)
+        // Squared norms and distances up to 4·D·M² must stay far inside f32's range,
+        // and rounding errors far above its subnormal spacing.
+        (e.is_finite() && 4.0 * d * m * m < 1e30 && m >= MIN_FILTER_ABS).then_some(e)
     }
 
     /// The two points nearest `x` by squared Euclidean distance (ties: lower id), on
@@ -184,15 +209,16 @@ impl BlockedPoints {
     /// The exact two nearest among blocks `lo..hi`.
     fn scan_range(&self, x: &[f64], lo: usize, hi: usize) -> BestTwo {
         let (first, end) = (lo * LANES, (hi * LANES).min(self.len));
-        let Some((xf, slack)) = self.coarse_query(x) else {
+        let Some((q, slack)) = self.coarse_query(x) else {
             return self.exact(x, &mut (first..end));
         };
-        let dim4 = self.dim4();
+        let (dim4, block) = (self.dim4(), self.block_len());
         let mut found = Candidates::new(2, end - first, slack);
         filter(
-            &self.coarse[lo * dim4 * LANES..hi * dim4 * LANES],
+            &self.coarse[lo * block..hi * block],
             first,
-            &xf[..dim4],
+            &q.minus_2x[..dim4],
+            q.norm,
             &mut found,
         );
         self.refine(x, &found, slack, first..end)
@@ -301,21 +327,21 @@ impl BlockedPoints {
         if prepared.iter().any(Option::is_none) {
             return group.iter().map(|x| exact_all(x)).collect();
         }
-        let mut xs32 = [[0.0f32; MAX_FILTER_DIM]; GROUP];
+        let mut queries = [Query::default(); GROUP];
         let mut slack = 0.0f64;
-        for (row, p) in xs32.iter_mut().zip(&prepared) {
-            let (xf, e) = p.expect("checked above");
-            *row = xf;
+        for (query, p) in queries.iter_mut().zip(&prepared) {
+            let (q, e) = p.expect("checked above");
+            *query = q;
             slack = slack.max(e);
         }
-        let dim4 = self.dim4();
+        let block = self.block_len();
         let mut found: [Candidates; GROUP] =
             std::array::from_fn(|_| Candidates::new(k, end - first, slack));
         filter_group(
-            &self.coarse[lo * dim4 * LANES..hi * dim4 * LANES],
+            &self.coarse[lo * block..hi * block],
             first,
-            dim4,
-            &xs32,
+            self.dim4(),
+            &queries,
             &mut found,
         );
         group
@@ -337,19 +363,23 @@ impl BlockedPoints {
             .collect()
     }
 
-    /// The query in single precision, padded, and 2E; `None` where the filter cannot
-    /// be trusted (then the scan is exact).
-    fn coarse_query(&self, x: &[f64]) -> Option<([f32; MAX_FILTER_DIM], f64)> {
+    /// The query as the filter takes it, and 2E; `None` where the filter cannot be
+    /// trusted (then the scan is exact).
+    fn coarse_query(&self, x: &[f64]) -> Option<(Query, f64)> {
         let query_abs = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let slack = 2.0 * self.slack(query_abs)?;
         if self.dim4() > MAX_FILTER_DIM {
             return None;
         }
-        let mut xf = [0.0f32; MAX_FILTER_DIM];
-        for (f, &v) in xf.iter_mut().zip(x) {
-            *f = v as f32;
+        let mut q = Query {
+            minus_2x: [0.0; MAX_FILTER_DIM],
+            norm: squared_norm(x) as f32,
+        };
+        for (f, &v) in q.minus_2x.iter_mut().zip(x) {
+            // Doubling is exact.
+            *f = -2.0 * (v as f32);
         }
-        Some((xf, slack))
+        Some((q, slack))
     }
 
     /// Exact two nearest among `ids`.
@@ -382,6 +412,32 @@ impl BlockedPoints {
                 .map(|(i, _)| i as usize),
         )
     }
+}
+
+/// The smallest largest |coordinate| the filter takes (2⁻⁴⁰): above it, f32's
+/// subnormal rounding is far inside the slack's margin.
+const MIN_FILTER_ABS: f64 = 1.0 / (1u64 << 40) as f64;
+
+/// A query as the filter takes it: −2·x rounded to f32 (padded with zeros) and |x|²
+/// taken in f64 then rounded.
+#[derive(Clone, Copy, Debug)]
+struct Query {
+    minus_2x: [f32; MAX_FILTER_DIM],
+    norm: f32,
+}
+
+impl Default for Query {
+    fn default() -> Query {
+        Query {
+            minus_2x: [0.0; MAX_FILTER_DIM],
+            norm: 0.0,
+        }
+    }
+}
+
+/// Σ v², in f64, in order.
+fn squared_norm(v: &[f64]) -> f64 {
+    v.iter().map(|a| a * a).sum()
 }
 
 /// Sorts by squared distance then id and keeps the first k.
@@ -472,15 +528,21 @@ impl Candidates {
     fn consider(&mut self, sq: &[f32; LANES], id0: usize) {
         // Most blocks hold no candidate: their minimum against the bound, rounded up to
         // f32 so that no lane within the f64 bound is missed, settles them.
-        let b32 = self.bound32;
-        if lowest(sq) > b32 {
+        if lowest(sq) > self.bound32 {
             return;
         }
-        let slack = self.slack;
-        let mut mask = 0u32;
-        for (l, &a) in sq.iter().enumerate() {
-            mask |= u32::from(a <= b32) << l;
-        }
+        self.consider_lanes(*sq, id0);
+    }
+
+    /// The lanes of a block with some lane within the bound. Apart (and given the
+    /// distances by value) so that the filter keeps them in registers and stores them
+    /// only for the blocks that come here.
+    #[inline(never)]
+    fn consider_lanes(&mut self, sq: [f32; LANES], id0: usize) {
+        let (b32, slack) = (self.bound32, self.slack);
+        // One bit a lane, by the same operation in every lane (vector compares).
+        let bits: [u32; LANES] = std::array::from_fn(|l| if sq[l] <= b32 { 1 << l } else { 0 });
+        let mut mask = bits.iter().fold(0, |m, b| m | b);
         while mask != 0 {
             let l = mask.trailing_zeros() as usize;
             mask &= mask - 1;
@@ -552,49 +614,45 @@ impl Candidates {
 }
 
 /// The single-precision pass over whole blocks; `first` is the id of the first lane.
+/// Each lane's distance is its norm, plus `norm` (|x|²), plus Σ_d `minus_2x[d]`·y_d.
 ///
 /// Written over fixed-width rows so that LLVM vectorizes across the sixteen lanes
 /// (AVX-512 measured no faster than AVX2 here).
 #[multiversion(targets("x86_64+avx2+fma", "aarch64+neon"))]
-fn filter(data: &[f32], first: usize, x: &[f32], found: &mut Candidates) {
-    // `x` and the blocks have the padded dimension, a multiple of four.
+fn filter(data: &[f32], first: usize, minus_2x: &[f32], norm: f32, found: &mut Candidates) {
+    // `minus_2x` and the blocks have the padded dimension, a multiple of four.
     // Fused multiply-adds where the clone has them (a software fma elsewhere would be
     // slow); the filter's error bound holds either way.
     let fma = multiversion::target::target_cfg_f!(target_feature = "fma");
-    for (b, block) in data.chunks_exact(x.len() * LANES).enumerate() {
-        let (mut a0, mut a1, mut a2, mut a3) = (
-            [0.0f32; LANES],
-            [0.0f32; LANES],
-            [0.0f32; LANES],
-            [0.0f32; LANES],
-        );
-        for (rows, xq) in block.chunks_exact(4 * LANES).zip(x.chunks_exact(4)) {
+    for (b, block) in data.chunks_exact((1 + minus_2x.len()) * LANES).enumerate() {
+        let (norms, rows) = block.split_at(LANES);
+        let norms: &[f32; LANES] = norms.try_into().expect("a row of LANES");
+        // Two accumulators: enough independent chains (four vectors of eight lanes),
+        // and a block end LLVM keeps in registers (with four it spilled them).
+        let (mut a0, mut a1) = (*norms, [norm; LANES]);
+        for (rows, q) in rows.chunks_exact(4 * LANES).zip(minus_2x.chunks_exact(4)) {
             let row = |k: usize| -> &[f32; LANES] {
                 rows[k * LANES..(k + 1) * LANES]
                     .try_into()
                     .expect("a row of LANES")
             };
             let (r0, r1, r2, r3) = (row(0), row(1), row(2), row(3));
-            let (x0, x1, x2, x3) = (xq[0], xq[1], xq[2], xq[3]);
+            let (q0, q1, q2, q3) = (q[0], q[1], q[2], q[3]);
             for l in 0..LANES {
-                let (t0, t1, t2, t3) = (r0[l] - x0, r1[l] - x1, r2[l] - x2, r3[l] - x3);
                 if fma {
-                    a0[l] = t0.mul_add(t0, a0[l]);
-                    a1[l] = t1.mul_add(t1, a1[l]);
-                    a2[l] = t2.mul_add(t2, a2[l]);
-                    a3[l] = t3.mul_add(t3, a3[l]);
+                    a0[l] = q0.mul_add(r0[l], a0[l]);
+                    a1[l] = q1.mul_add(r1[l], a1[l]);
+                    a0[l] = q2.mul_add(r2[l], a0[l]);
+                    a1[l] = q3.mul_add(r3[l], a1[l]);
                 } else {
-                    a0[l] += t0 * t0;
-                    a1[l] += t1 * t1;
-                    a2[l] += t2 * t2;
-                    a3[l] += t3 * t3;
+                    a0[l] += q0 * r0[l];
+                    a1[l] += q1 * r1[l];
+                    a0[l] += q2 * r2[l];
+                    a1[l] += q3 * r3[l];
                 }
             }
         }
-        let mut sq = [0.0f32; LANES];
-        for l in 0..LANES {
-            sq[l] = (a0[l] + a1[l]) + (a2[l] + a3[l]);
-        }
+        let sq: [f32; LANES] = std::array::from_fn(|l| a0[l] + a1[l]);
         found.consider(&sq, first + b * LANES);
     }
 }
@@ -603,29 +661,31 @@ fn filter(data: &[f32], first: usize, x: &[f32], found: &mut Candidates) {
 /// once for all of them.
 const GROUP: usize = 4;
 
-/// [`filter`] for [`GROUP`] queries at once (rows `xs[g]`, each of the padded
-/// dimension).
+/// [`filter`] for [`GROUP`] queries at once, in one accumulator a query (its norm and
+/// the lane's added first: one rounding, then one a coordinate).
 #[multiversion(targets("x86_64+avx2+fma", "aarch64+neon"))]
 fn filter_group(
     data: &[f32],
     first: usize,
     dim4: usize,
-    xs: &[[f32; MAX_FILTER_DIM]; GROUP],
+    queries: &[Query; GROUP],
     found: &mut [Candidates; GROUP],
 ) {
     let fma = multiversion::target::target_cfg_f!(target_feature = "fma");
-    for (b, block) in data.chunks_exact(dim4 * LANES).enumerate() {
-        let mut acc = [[0.0f32; LANES]; GROUP];
-        for (d, row) in block.chunks_exact(LANES).enumerate() {
+    for (b, block) in data.chunks_exact((1 + dim4) * LANES).enumerate() {
+        let (norms, rows) = block.split_at(LANES);
+        let norms: &[f32; LANES] = norms.try_into().expect("a row of LANES");
+        let mut acc: [[f32; LANES]; GROUP] =
+            std::array::from_fn(|g| std::array::from_fn(|l| norms[l] + queries[g].norm));
+        for (d, row) in rows.chunks_exact(LANES).enumerate() {
             let row: &[f32; LANES] = row.try_into().expect("a row of LANES");
-            for (a, x) in acc.iter_mut().zip(xs) {
-                let xd = x[d % 64];
+            for (a, query) in acc.iter_mut().zip(queries) {
+                let qd = query.minus_2x[d % MAX_FILTER_DIM];
                 for l in 0..LANES {
-                    let t = row[l] - xd;
                     a[l] = if fma {
-                        t.mul_add(t, a[l])
+                        qd.mul_add(row[l], a[l])
                     } else {
-                        a[l] + t * t
+                        a[l] + qd * row[l]
                     };
                 }
             }
@@ -690,6 +750,92 @@ mod tests {
                 prop_assert_eq!(got, expected);
                 prop_assert_eq!(got.first_sq.to_bits(), expected.first_sq.to_bits());
             }
+        }
+    }
+
+    /// The filter's distance of every point to `x`, by the filter itself (a bound of +∞
+    /// makes every lane a candidate); at most 48 points.
+    fn filter_distances(points: &BlockedPoints, x: &[f64]) -> (Vec<f32>, [Vec<f32>; GROUP]) {
+        assert!(points.len() <= 48);
+        let (q, _) = points.coarse_query(x).expect("a filtered query");
+        let mut found = Candidates::new(1, points.len(), f64::INFINITY);
+        filter(
+            &points.coarse,
+            0,
+            &q.minus_2x[..points.dim4()],
+            q.norm,
+            &mut found,
+        );
+        let single = found.iter().take(points.len()).map(|(_, a)| a).collect();
+        let mut group: [Candidates; GROUP] =
+            std::array::from_fn(|_| Candidates::new(1, points.len(), f64::INFINITY));
+        filter_group(&points.coarse, 0, points.dim4(), &[q; GROUP], &mut group);
+        let grouped = group.map(|f| f.iter().take(points.len()).map(|(_, a)| a).collect());
+        (single, grouped)
+    }
+
+    proptest! {
+        /// Every filter distance, single or grouped, is within E of the exact kernel's:
+        /// coordinates of either sign and any scale from 2⁻⁴⁰ to 2⁴⁰ times the unit,
+        /// points near the query (where the three-term form cancels most), and points
+        /// at ±M.
+        #[test]
+        fn filter_distances_are_within_the_bound(
+            dim in 1usize..24,
+            n in 1usize..=48,
+            scale in -40i32..=40,
+            near in any::<bool>(),
+            seed in any::<u64>(),
+        ) {
+            let mut next = sampler(seed, 0);
+            let unit = 2f64.powi(scale);
+            // The query's first coordinate is ±M, so that M is the scale.
+            let x: Vec<f64> = (0..dim)
+                .map(|d| if d == 0 { unit.copysign(next() - 0.5) } else { (2.0 * next() - 1.0) * unit })
+                .collect();
+            let points: Vec<Vec<f64>> = (0..n)
+                .map(|i| {
+                    (0..dim)
+                        .map(|d| match (near, i % 3) {
+                            (true, 0) => x[d] * (1.0 + 1e-7 * (next() - 0.5)),
+                            (_, 1) => if next() < 0.5 { -unit } else { unit },
+                            _ => (2.0 * next() - 1.0) * unit,
+                        })
+                        .collect()
+                })
+                .collect();
+            let mut blocked = BlockedPoints::new(dim);
+            for p in &points {
+                blocked.push(p);
+            }
+            let query_abs = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let e = blocked.slack(query_abs).expect("a filtered scale");
+            let (single, grouped) = filter_distances(&blocked, &x);
+            for dists in std::iter::once(&single).chain(&grouped) {
+                prop_assert_eq!(dists.len(), n);
+                for (p, &s) in points.iter().zip(dists) {
+                    let k = squared_distance(p, &x);
+                    prop_assert!((f64::from(s) - k).abs() <= e, "{} against {} (E = {})", s, k, e);
+                }
+            }
+        }
+    }
+
+    /// Coordinates below 2⁻⁴⁰ (f32 would round them in its subnormal range) and the
+    /// origin: exact scans, the plain kernel's answers.
+    #[test]
+    fn tiny_coordinates_are_scanned_exactly() {
+        for unit in [0.0, 1e-13, 1e-20, 1e-40, 1e-300] {
+            let points: Vec<Vec<f64>> = (0..40)
+                .map(|i| vec![unit * f64::from(i % 7), -unit * f64::from(i % 5)])
+                .collect();
+            let mut blocked = BlockedPoints::new(2);
+            for p in &points {
+                blocked.push(p);
+            }
+            assert!(blocked.slack(0.0).is_none(), "{unit}");
+            let x = [unit * 2.6, unit];
+            assert_eq!(blocked.two_nearest(&x), reference(&points, &x), "{unit}");
         }
     }
 
