@@ -174,12 +174,18 @@ impl Store {
     /// The best two nodes of `x` (its η part, `D_η` values), ties to the lower id; the
     /// one search every phase uses. Needs two nodes.
     pub(crate) fn best_two(&self, x: &[f64], how: Search) -> BestTwo {
+        self.best_two_near(x, how, &[])
+    }
+
+    /// [`Store::best_two`] given nodes likely near `x` (a scan's head start; the
+    /// answer is the same whatever they are).
+    pub(crate) fn best_two_near(&self, x: &[f64], how: Search, hints: &[u32]) -> BestTwo {
         match (how, self.index()) {
             (Search::Auto | Search::Parallel, Some(index)) => {
                 index.two_nearest(self.eta.values(), x)
             }
-            (Search::Parallel, None) => self.eta.two_nearest_parallel(x),
-            (Search::Auto | Search::Scan, _) => self.eta.two_nearest(x),
+            (Search::Parallel, None) => self.eta.two_nearest_parallel_near(x, hints),
+            (Search::Auto | Search::Scan, _) => self.eta.two_nearest_near(x, hints),
         }
     }
 

@@ -46,8 +46,14 @@ fn winners_after(map: &Map, x: &[f64], near: &[(u32, f64)], changed: &[u32]) -> 
     best.ids()
 }
 
-/// Iterations per run (and between progress calls).
+/// Iterations between progress calls.
 const BATCH: u64 = 1024;
+
+/// Iterations per run: the stimuli of the next run are drawn while one trains, and the
+/// first run's before any training, so runs are short enough that this wait is short
+/// and that early runs, whose iterations on a small map cost less than drawing their
+/// stimuli, overlap (see `docs/BENCHMARKS.md`).
+const RUN: u64 = 64;
 
 /// The stimuli of a run of iterations, drawn ahead.
 #[derive(Default)]
@@ -194,17 +200,18 @@ fn train_inner(
     let t_max = schedule.t_max();
     let mut recorder = Recorder::new(t_max);
     let mut babbling = MotorBabbling::new(data.len(), given.q);
-    // Runs of 1024 iterations, each on a rayon worker: the scans of large maps split
-    // over the pool with `join`, which is cheap from inside the pool and costs a
-    // cross-thread wake-up from outside it. Motor Babbling and the noise never depend
-    // on the map, so the next run's stimuli are drawn (in order, from the one
-    // generator) while this run trains.
-    let batch = |from: u64| ((from - 1) / BATCH * BATCH + BATCH).min(t_max);
+    // Runs of `RUN` iterations, a `BATCH` of them at a time on a rayon worker: the
+    // scans of large maps split over the pool with `join`, which is cheap from inside
+    // the pool and costs a cross-thread wake-up from outside it. Motor Babbling and the
+    // noise never depend on the map, so the next run's stimuli are drawn (in order,
+    // from the one generator) while a run trains. `progress` is called between
+    // batches, on the calling thread.
+    let run_end = |from: u64| ((from - 1) / RUN * RUN + RUN).min(t_max);
     let mut current = Stimuli::default();
     let mut upcoming = Stimuli::default();
     let mut draw = |out: &mut Stimuli, from: u64, rng: &mut ChaCha8Rng| {
         out.draw(
-            batch(from) + 1 - from,
+            run_end(from) + 1 - from,
             &mut babbling,
             rng,
             data,
@@ -217,29 +224,34 @@ fn train_inner(
     }
     let mut from = 1;
     while from <= t_max {
-        let to = batch(from);
+        let batch_end = ((from - 1) / BATCH * BATCH + BATCH).min(t_max);
         rayon::scope(|_| {
-            let run = Run {
-                stimuli: &current,
-                from,
-                to,
-                rule: &rule,
-                lookahead_nodes,
-            };
-            if to < t_max {
-                rayon::join(
-                    || run.train(&mut map, &mut recorder),
-                    || draw(&mut upcoming, to + 1, &mut rng),
-                );
-            } else {
-                run.train(&mut map, &mut recorder);
+            while from <= batch_end {
+                let to = run_end(from);
+                let run = Run {
+                    stimuli: &current,
+                    from,
+                    to,
+                    rule: &rule,
+                    lookahead_nodes,
+                };
+                if to < t_max {
+                    rayon::join(
+                        || run.train(&mut map, &mut recorder),
+                        || draw(&mut upcoming, to + 1, &mut rng),
+                    );
+                } else {
+                    run.train(&mut map, &mut recorder);
+                }
+                std::mem::swap(&mut current, &mut upcoming);
+                from = to + 1;
             }
         });
-        std::mem::swap(&mut current, &mut upcoming);
-        if to.is_multiple_of(BATCH) && progress(to).is_break() {
-            return Err(MapError::Interrupted { iterations: to });
+        if batch_end.is_multiple_of(BATCH) && progress(batch_end).is_break() {
+            return Err(MapError::Interrupted {
+                iterations: batch_end,
+            });
         }
-        from = to + 1;
     }
     map.stats = recorder.finish(babbling.epochs(), &map);
     if progress(t_max).is_break() {
@@ -365,6 +377,8 @@ impl Run<'_> {
     fn train(&self, map: &mut Map, recorder: &mut Recorder) {
         let eta = map.store.eta_range();
         let n = (self.to + 1 - self.from) as usize;
+        // The last step's nodes nearest its stimulus: the next search's hints.
+        let mut last: Option<[u32; 2]> = None;
         let mut k = 0;
         while k < n {
             // Up to four iterations searched together (see `LOOKAHEAD`).
@@ -390,13 +404,14 @@ impl Run<'_> {
                     let (s1, s2) = winners_after(map, &xi[eta.clone()], &near[j], &changed[..j]);
                     apply(map, xi, s1, s2, self.rule)
                 } else {
-                    step(map, xi, self.rule)
+                    step_near(map, xi, self.rule, last.as_ref().map_or(&[], |l| &l[..]))
                 };
                 changed[j] = match done {
                     Step::Inserted { r, .. } => r,
                     Step::Moved { s1, .. } => s1,
                 };
                 recorder.stepped(t, &done, map);
+                last = Some(done.near());
             }
             k += g;
         }
@@ -504,11 +519,27 @@ pub(crate) enum Step {
 
 /// Steps 2–7 of spec section 5 for one presented (noisy) ξ.
 pub(crate) fn step(map: &mut Map, xi: &[f64], rule: &Rule) -> Step {
+    step_near(map, xi, rule, &[])
+}
+
+/// [`step`] with nodes likely near ξ for the search (the same step whatever they are).
+fn step_near(map: &mut Map, xi: &[f64], rule: &Rule, hints: &[u32]) -> Step {
     let (s1, s2) = map
         .store
-        .best_two(&xi[map.store.eta_range()], Search::Parallel)
+        .best_two_near(&xi[map.store.eta_range()], Search::Parallel, hints)
         .ids();
     apply(map, xi, s1, s2, rule)
+}
+
+impl Step {
+    /// The two nodes nearest ξ after the step: the next stimulus is drawn near this one
+    /// (Motor Babbling), so they are the next search's hints.
+    fn near(&self) -> [u32; 2] {
+        match *self {
+            Step::Inserted { s1, r, .. } => [r, s1],
+            Step::Moved { s1, s2, .. } => [s1, s2],
+        }
+    }
 }
 
 /// Steps 3–7 with the winners found.

@@ -186,34 +186,72 @@ impl BlockedPoints {
     /// assert_eq!(near.first_sq, stragen_groups::squared_distance(&[1.0, 0.0], &[0.9, 0.1]));
     /// ```
     pub fn two_nearest(&self, x: &[f64]) -> BestTwo {
-        assert_eq!(x.len(), self.dim, "a query of dimension {}", self.dim);
-        self.scan_range(x, 0, self.len.div_ceil(LANES))
+        self.two_nearest_near(x, &[])
     }
 
     /// [`two_nearest`](Self::two_nearest), split over the rayon pool when the set is
     /// large; the same answer.
     pub fn two_nearest_parallel(&self, x: &[f64]) -> BestTwo {
+        self.two_nearest_parallel_near(x, &[])
+    }
+
+    /// [`two_nearest`](Self::two_nearest) given `hints`: ids of points likely to be
+    /// near `x` (ids out of range are ignored). The same answer whatever the hints;
+    /// good ones make it faster: the second nearest hint bounds the second nearest
+    /// point from the start, so the filter takes the lanes of few blocks apart.
+    ///
+    /// # Example
+    /// ```
+    /// use stragen_map::BlockedPoints;
+    /// let mut points = BlockedPoints::new(1);
+    /// for v in 0..100 {
+    ///     points.push(&[f64::from(v)]);
+    /// }
+    /// let near = points.two_nearest_near(&[41.2], &[40, 42, 7_000]);
+    /// assert_eq!((near.first, near.second), (41, 42));
+    /// assert_eq!(near, points.two_nearest(&[41.2]));
+    /// ```
+    pub fn two_nearest_near(&self, x: &[f64], hints: &[u32]) -> BestTwo {
+        assert_eq!(x.len(), self.dim, "a query of dimension {}", self.dim);
+        self.scan_range(x, hints, 0, self.len.div_ceil(LANES))
+    }
+
+    /// [`two_nearest_near`](Self::two_nearest_near), split over the rayon pool when
+    /// the set is large; the same answer.
+    pub fn two_nearest_parallel_near(&self, x: &[f64], hints: &[u32]) -> BestTwo {
         assert_eq!(x.len(), self.dim, "a query of dimension {}", self.dim);
         let blocks = self.len.div_ceil(LANES);
         if self.len < PARALLEL_POINTS || rayon::current_num_threads() < 2 {
-            return self.scan_range(x, 0, blocks);
+            return self.scan_range(x, hints, 0, blocks);
         }
         let mid = blocks / 2;
         let (a, b) = rayon::join(
-            || self.scan_range(x, 0, mid),
-            || self.scan_range(x, mid, blocks),
+            || self.scan_range(x, hints, 0, mid),
+            || self.scan_range(x, hints, mid, blocks),
         );
         a.merge(b)
     }
 
-    /// The exact two nearest among blocks `lo..hi`.
-    fn scan_range(&self, x: &[f64], lo: usize, hi: usize) -> BestTwo {
+    /// The exact two nearest among blocks `lo..hi`. With two hints (of any blocks),
+    /// the farther one's exact distance plus E is a ceiling on the filter's final
+    /// second best: both hints' filter distances are at most that. So a lane above
+    /// the ceiling plus 2E cannot be one of the exact two nearest of the whole set,
+    /// the only points this range's answer must hold (the halves of a parallel scan
+    /// are merged).
+    fn scan_range(&self, x: &[f64], hints: &[u32], lo: usize, hi: usize) -> BestTwo {
         let (first, end) = (lo * LANES, (hi * LANES).min(self.len));
-        let Some((q, slack)) = self.coarse_query(x) else {
+        let mut q = Query::default();
+        let Some(slack) = self.coarse_query(x, &mut q) else {
             return self.exact(x, &mut (first..end));
         };
         let (dim4, block) = (self.dim4(), self.block_len());
-        let mut found = Candidates::new(2, end - first, slack);
+        let known = self.exact(
+            x,
+            &mut hints.iter().map(|&h| h as usize).filter(|&h| h < self.len),
+        );
+        // `slack` is 2E; the ceiling is rounded up.
+        let ceiling = (known.second_sq + slack / 2.0).next_up();
+        let mut found = Candidates::new(2, end - first, slack, ceiling);
         filter(
             &self.coarse[lo * block..hi * block],
             first,
@@ -322,21 +360,17 @@ impl BlockedPoints {
             all
         };
         // Short groups repeat their last query; its extra answers are dropped.
-        let prepared: [_; GROUP] =
-            std::array::from_fn(|g| self.coarse_query(group[g.min(group.len() - 1)]));
-        if prepared.iter().any(Option::is_none) {
-            return group.iter().map(|x| exact_all(x)).collect();
-        }
         let mut queries = [Query::default(); GROUP];
         let mut slack = 0.0f64;
-        for (query, p) in queries.iter_mut().zip(&prepared) {
-            let (q, e) = p.expect("checked above");
-            *query = q;
-            slack = slack.max(e);
+        for (g, q) in queries.iter_mut().enumerate() {
+            match self.coarse_query(group[g.min(group.len() - 1)], q) {
+                Some(e) => slack = slack.max(e),
+                None => return group.iter().map(|x| exact_all(x)).collect(),
+            }
         }
         let block = self.block_len();
         let mut found: [Candidates; GROUP] =
-            std::array::from_fn(|_| Candidates::new(k, end - first, slack));
+            std::array::from_fn(|_| Candidates::new(k, end - first, slack, f64::INFINITY));
         filter_group(
             &self.coarse[lo * block..hi * block],
             first,
@@ -351,7 +385,7 @@ impl BlockedPoints {
                 if f.overflowed {
                     return exact_all(x);
                 }
-                let bound = f.kth() + slack;
+                let bound = f.limit() + slack;
                 let mut near: Vec<(u32, f64)> = f
                     .iter()
                     .filter(|&(i, a)| f64::from(a) <= bound && (i as usize) < end)
@@ -363,23 +397,24 @@ impl BlockedPoints {
             .collect()
     }
 
-    /// The query as the filter takes it, and 2E; `None` where the filter cannot be
-    /// trusted (then the scan is exact).
-    fn coarse_query(&self, x: &[f64]) -> Option<(Query, f64)> {
-        let query_abs = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let slack = 2.0 * self.slack(query_abs)?;
+    /// Writes the query as the filter takes it into `q`, a [`Query::default`] (whose
+    /// padding stays zero), and returns 2E; `None` where the filter cannot be trusted
+    /// (then the scan is exact).
+    fn coarse_query(&self, x: &[f64], q: &mut Query) -> Option<f64> {
         if self.dim4() > MAX_FILTER_DIM {
             return None;
         }
-        let mut q = Query {
-            minus_2x: [0.0; MAX_FILTER_DIM],
-            norm: squared_norm(x) as f32,
-        };
-        for (f, &v) in q.minus_2x.iter_mut().zip(x) {
+        let (mut query_abs, mut norm) = (0.0f64, 0.0f64);
+        for (f, &v) in q.minus_2x[..self.dim].iter_mut().zip(x) {
+            // A plain maximum (NaN is never above it), not f64::max's NaN handling.
+            let a = v.abs();
+            query_abs = if a > query_abs { a } else { query_abs };
+            norm += v * v;
             // Doubling is exact.
             *f = -2.0 * (v as f32);
         }
-        Some((q, slack))
+        q.norm = norm as f32;
+        Some(2.0 * self.slack(query_abs)?)
     }
 
     /// Exact two nearest among `ids`.
@@ -403,7 +438,7 @@ impl BlockedPoints {
         if found.overflowed {
             return self.exact(x, &mut range.clone());
         }
-        let bound = found.kth() + slack;
+        let bound = found.limit() + slack;
         self.exact(
             x,
             &mut found
@@ -435,7 +470,7 @@ impl Default for Query {
     }
 }
 
-/// Σ v², in f64, in order.
+/// Σ v², in f64, in order (as the query's in [`BlockedPoints::coarse_query`]).
 fn squared_norm(v: &[f64]) -> f64 {
     v.iter().map(|a| a * a).sum()
 }
@@ -466,10 +501,12 @@ struct Candidates {
     k: usize,
     /// The running k smallest filter distances, ascending (∞ where fewer seen).
     best: [f64; MAX_K],
+    /// A bound known beforehand on the final k-th best (∞ if none).
+    ceiling: f64,
     /// The scan's slack (see [`BlockedPoints::slack`]).
     slack: f64,
-    /// The k-th best plus the slack, rounded up to f32: no lane at or below the f64
-    /// bound is above it. Kept with `best`.
+    /// The least of the k-th best and the ceiling, plus the slack, rounded up to f32:
+    /// no lane at or below the f64 bound is above it. Kept with `best`.
     bound32: f32,
     /// Where candidates go once the inline list is full of live ones (rare: many
     /// points within the slack of the k-th best); allocated only then.
@@ -487,7 +524,7 @@ const SPILL_MIN: usize = 2048;
 pub(crate) const MAX_K: usize = 8;
 
 impl Candidates {
-    fn new(k: usize, points: usize, slack: f64) -> Candidates {
+    fn new(k: usize, points: usize, slack: f64, ceiling: f64) -> Candidates {
         assert!(
             (1..=MAX_K).contains(&k),
             "between 1 and {MAX_K} nearest points"
@@ -498,8 +535,9 @@ impl Candidates {
             len: 0,
             k,
             best: [f64::INFINITY; MAX_K],
+            ceiling,
             slack,
-            bound32: f32::INFINITY,
+            bound32: Candidates::bound32(ceiling, slack),
             spill: Vec::new(),
             small: points < SPILL_MIN,
             overflowed: false,
@@ -510,6 +548,13 @@ impl Candidates {
     #[inline(always)]
     fn kth(&self) -> f64 {
         self.best[self.k - 1]
+    }
+
+    /// The least of the k-th best so far and the ceiling: a lane more than the slack
+    /// above it is no candidate.
+    #[inline(always)]
+    fn limit(&self) -> f64 {
+        self.kth().min(self.ceiling)
     }
 
     /// `kth + slack` rounded up to f32.
@@ -546,7 +591,7 @@ impl Candidates {
         while mask != 0 {
             let l = mask.trailing_zeros() as usize;
             mask &= mask - 1;
-            if f64::from(sq[l]) <= self.kth() + slack {
+            if f64::from(sq[l]) <= self.limit() + slack {
                 self.push((id0 + l) as u32, sq[l]);
             }
         }
@@ -564,7 +609,7 @@ impl Candidates {
                 i -= 1;
             }
             self.best[i] = a64;
-            self.bound32 = Candidates::bound32(self.kth(), slack);
+            self.bound32 = Candidates::bound32(self.limit(), slack);
         }
         if self.overflowed {
             return;
@@ -572,7 +617,7 @@ impl Candidates {
         if !self.spill.is_empty() {
             // Once spilling, keep to the spill so that ids stay in increasing order.
             if self.spill.len().is_power_of_two() {
-                let bound = self.kth() + slack;
+                let bound = self.limit() + slack;
                 self.spill.retain(|&(_, a)| f64::from(a) <= bound);
             }
             self.spill.push((id, a));
@@ -580,7 +625,7 @@ impl Candidates {
         }
         if self.len == CANDIDATES {
             // Drop those the k-th best has since left behind.
-            let bound = self.kth() + slack;
+            let bound = self.limit() + slack;
             let mut kept = 0;
             for k in 0..self.len {
                 if f64::from(self.approx[k]) <= bound {
@@ -757,8 +802,9 @@ mod tests {
     /// makes every lane a candidate); at most 48 points.
     fn filter_distances(points: &BlockedPoints, x: &[f64]) -> (Vec<f32>, [Vec<f32>; GROUP]) {
         assert!(points.len() <= 48);
-        let (q, _) = points.coarse_query(x).expect("a filtered query");
-        let mut found = Candidates::new(1, points.len(), f64::INFINITY);
+        let mut q = Query::default();
+        points.coarse_query(x, &mut q).expect("a filtered query");
+        let mut found = Candidates::new(1, points.len(), f64::INFINITY, f64::INFINITY);
         filter(
             &points.coarse,
             0,
@@ -768,7 +814,7 @@ mod tests {
         );
         let single = found.iter().take(points.len()).map(|(_, a)| a).collect();
         let mut group: [Candidates; GROUP] =
-            std::array::from_fn(|_| Candidates::new(1, points.len(), f64::INFINITY));
+            std::array::from_fn(|_| Candidates::new(1, points.len(), f64::INFINITY, f64::INFINITY));
         filter_group(&points.coarse, 0, points.dim4(), &[q; GROUP], &mut group);
         let grouped = group.map(|f| f.iter().take(points.len()).map(|(_, a)| a).collect());
         (single, grouped)
@@ -836,6 +882,64 @@ mod tests {
             assert!(blocked.slack(0.0).is_none(), "{unit}");
             let x = [unit * 2.6, unit];
             assert_eq!(blocked.two_nearest(&x), reference(&points, &x), "{unit}");
+        }
+    }
+
+    proptest! {
+        /// Hints change nothing but the speed: any ids (duplicates, out of range, far
+        /// from the query, none), single and parallel scans, ties included.
+        #[test]
+        fn hints_do_not_change_the_answer(
+            n in 2usize..400,
+            hints in proptest::collection::vec(0u32..500, 0..4),
+            seed in any::<u64>(),
+            coarse in any::<bool>(),
+        ) {
+            let mut next = sampler(seed, if coarse { 4 } else { 0 });
+            let points: Vec<Vec<f64>> = (0..n).map(|_| (0..7).map(|_| next()).collect()).collect();
+            let mut blocked = BlockedPoints::new(7);
+            for p in &points {
+                blocked.push(p);
+            }
+            for _ in 0..4 {
+                let x: Vec<f64> = (0..7).map(|_| next()).collect();
+                let expected = reference(&points, &x);
+                prop_assert_eq!(blocked.two_nearest_near(&x, &hints), expected);
+                prop_assert_eq!(blocked.two_nearest_parallel_near(&x, &hints), expected);
+                // The nearest two as hints, the best case.
+                let best = [expected.first, expected.second];
+                prop_assert_eq!(blocked.two_nearest_near(&x, &best), expected);
+            }
+        }
+    }
+
+    /// A parallel scan whose hints both lie in one half: the other half's answer is
+    /// cut short by them, and the merge is still exact.
+    #[test]
+    fn hints_in_one_half_of_a_parallel_scan() {
+        let dim = 15;
+        let n = 3 * PARALLEL_POINTS;
+        let mut next = sampler(17, 8);
+        let points: Vec<Vec<f64>> = (0..n).map(|_| (0..dim).map(|_| next()).collect()).collect();
+        let mut blocked = BlockedPoints::new(dim);
+        for p in &points {
+            blocked.push(p);
+        }
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(2)
+            .build()
+            .unwrap();
+        for round in 0..20u32 {
+            let x: Vec<f64> = (0..dim).map(|_| next()).collect();
+            let expected = reference(&points, &x);
+            for hints in [
+                [0, 1],
+                [n as u32 - 1, n as u32 - 2],
+                [expected.first, round],
+            ] {
+                let got = pool.install(|| blocked.two_nearest_parallel_near(&x, &hints));
+                assert_eq!(got, expected, "hints {hints:?}");
+            }
         }
     }
 
