@@ -763,6 +763,22 @@ mod tests {
         }
     }
 
+    /// The points in a [`BlockedPoints`] of dimension `dim`.
+    fn filled(dim: usize, points: &[Vec<f64>]) -> BlockedPoints {
+        let mut blocked = BlockedPoints::new(dim);
+        for p in points {
+            blocked.push(p);
+        }
+        blocked
+    }
+
+    fn two_threads() -> rayon::ThreadPool {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(2)
+            .build()
+            .unwrap()
+    }
+
     fn reference(points: &[Vec<f64>], x: &[f64]) -> BestTwo {
         let mut best = BestTwo::NONE;
         for (i, p) in points.iter().enumerate() {
@@ -784,10 +800,7 @@ mod tests {
             // Coarse values make ties common.
             let mut next = sampler(seed, if coarse { 4 } else { 0 });
             let points: Vec<Vec<f64>> = (0..n).map(|_| (0..dim).map(|_| next()).collect()).collect();
-            let mut blocked = BlockedPoints::new(dim);
-            for p in &points {
-                blocked.push(p);
-            }
+            let blocked = filled(dim, &points);
             for _ in 0..8 {
                 let x: Vec<f64> = (0..dim).map(|_| next()).collect();
                 let expected = reference(&points, &x);
@@ -850,10 +863,7 @@ mod tests {
                         .collect()
                 })
                 .collect();
-            let mut blocked = BlockedPoints::new(dim);
-            for p in &points {
-                blocked.push(p);
-            }
+            let blocked = filled(dim, &points);
             let query_abs = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
             let e = blocked.slack(query_abs).expect("a filtered scale");
             let (single, grouped) = filter_distances(&blocked, &x);
@@ -875,10 +885,7 @@ mod tests {
             let points: Vec<Vec<f64>> = (0..40)
                 .map(|i| vec![unit * f64::from(i % 7), -unit * f64::from(i % 5)])
                 .collect();
-            let mut blocked = BlockedPoints::new(2);
-            for p in &points {
-                blocked.push(p);
-            }
+            let blocked = filled(2, &points);
             assert!(blocked.slack(0.0).is_none(), "{unit}");
             let x = [unit * 2.6, unit];
             assert_eq!(blocked.two_nearest(&x), reference(&points, &x), "{unit}");
@@ -897,10 +904,7 @@ mod tests {
         ) {
             let mut next = sampler(seed, if coarse { 4 } else { 0 });
             let points: Vec<Vec<f64>> = (0..n).map(|_| (0..7).map(|_| next()).collect()).collect();
-            let mut blocked = BlockedPoints::new(7);
-            for p in &points {
-                blocked.push(p);
-            }
+            let blocked = filled(7, &points);
             for _ in 0..4 {
                 let x: Vec<f64> = (0..7).map(|_| next()).collect();
                 let expected = reference(&points, &x);
@@ -921,14 +925,8 @@ mod tests {
         let n = 3 * PARALLEL_POINTS;
         let mut next = sampler(17, 8);
         let points: Vec<Vec<f64>> = (0..n).map(|_| (0..dim).map(|_| next()).collect()).collect();
-        let mut blocked = BlockedPoints::new(dim);
-        for p in &points {
-            blocked.push(p);
-        }
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(2)
-            .build()
-            .unwrap();
+        let blocked = filled(dim, &points);
+        let pool = two_threads();
         for round in 0..20u32 {
             let x: Vec<f64> = (0..dim).map(|_| next()).collect();
             let expected = reference(&points, &x);
@@ -958,10 +956,7 @@ mod tests {
             let points: Vec<Vec<f64>> = (0..150)
                 .map(|_| (0..dim).map(|_| next()).collect())
                 .collect();
-            let mut blocked = BlockedPoints::new(dim);
-            for p in &points {
-                blocked.push(p);
-            }
+            let blocked = filled(dim, &points);
             let xs: Vec<Vec<f64>> = (0..9).map(|_| (0..dim).map(|_| next()).collect()).collect();
             let refs: Vec<&[f64]> = xs.iter().map(Vec::as_slice).collect();
             let batch = blocked.two_nearest_batch(&refs);
@@ -1028,10 +1023,7 @@ mod tests {
         }
         let xs: Vec<Vec<f64>> = (0..6).map(|_| (0..15).map(|_| next()).collect()).collect();
         let refs: Vec<&[f64]> = xs.iter().map(Vec::as_slice).collect();
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(2)
-            .build()
-            .unwrap();
+        let pool = two_threads();
         let got = pool.install(|| blocked.k_nearest_batch(&refs, 5));
         for (x, near) in xs.iter().zip(&got) {
             let mut all: Vec<(u32, f64)> = points
@@ -1091,10 +1083,7 @@ mod tests {
     #[test]
     fn huge_coordinates_fall_back_to_the_exact_scan() {
         let points: Vec<Vec<f64>> = (0..40).map(|i| vec![1e20 * f64::from(i), -3e19]).collect();
-        let mut blocked = BlockedPoints::new(2);
-        for p in &points {
-            blocked.push(p);
-        }
+        let blocked = filled(2, &points);
         assert!(blocked.slack(0.0).is_none());
         let x = [2.6e21, 0.0];
         assert_eq!(blocked.two_nearest(&x), reference(&points, &x));
@@ -1112,14 +1101,8 @@ mod tests {
         let mut next = sampler(9, 8);
         let mut points: Vec<Vec<f64>> =
             (0..n).map(|_| (0..dim).map(|_| next()).collect()).collect();
-        let mut blocked = BlockedPoints::new(dim);
-        for p in &points {
-            blocked.push(p);
-        }
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(2)
-            .build()
-            .unwrap();
+        let mut blocked = filled(dim, &points);
+        let pool = two_threads();
         for round in 0..20 {
             let x: Vec<f64> = (0..dim).map(|_| next()).collect();
             let expected = reference(&points, &x);
