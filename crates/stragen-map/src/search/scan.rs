@@ -404,16 +404,15 @@ impl BlockedPoints {
         if self.dim4() > MAX_FILTER_DIM {
             return None;
         }
-        let (mut query_abs, mut norm) = (0.0f64, 0.0f64);
+        let mut query_abs = 0.0f64;
         for (f, &v) in q.minus_2x[..self.dim].iter_mut().zip(x) {
             // A plain maximum (NaN is never above it), not f64::max's NaN handling.
             let a = v.abs();
             query_abs = if a > query_abs { a } else { query_abs };
-            norm += v * v;
             // Doubling is exact.
             *f = -2.0 * (v as f32);
         }
-        q.norm = norm as f32;
+        q.norm = squared_norm(x) as f32;
         Some(2.0 * self.slack(query_abs)?)
     }
 
@@ -470,7 +469,7 @@ impl Default for Query {
     }
 }
 
-/// Σ v², in f64, in order (as the query's in [`BlockedPoints::coarse_query`]).
+/// Σ v², in f64, in order: the points' and the queries' squared norms.
 fn squared_norm(v: &[f64]) -> f64 {
     v.iter().map(|a| a * a).sum()
 }
