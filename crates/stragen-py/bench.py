@@ -7,10 +7,13 @@ Run with `cargo xtask python --bench`. Prints medians and ratios, asserts nothin
   interleaved, one of each at a time;
 * `plan` per query on the pruned simulation-1 map: `Map.plan` (a full-row query each way)
   against the pure-Rust `Planner::plan` with a planner made once;
-* `plan_batch` of 1000 queries on all cores against the same 1000 planned one by one.
+* `plan_batch` of 1000 queries on all cores against the same 1000 planned one by one;
+* the roadmap planner on a babbled Panda map: the first `Map.plan` (which builds the
+  roadmap) against the second (which reuses it, as every later call does).
 """
 
 import os
+import pathlib
 import statistics
 import time
 
@@ -57,6 +60,19 @@ def main():
     batch = median_seconds(lambda: m.plan_batch(pairs), 5)
     print(f"1000 queries (diffusion): one by one {one * 1e3:.1f} ms, plan_batch {batch * 1e3:.1f} ms "
           f"on {os.cpu_count()} cores (median of 5): {one / batch:.2f}× faster")
+
+    panda = pathlib.Path(__file__).resolve().parents[2] / "fixtures/robots/panda/panda.urdf"
+    rows, arm = stragen.generate_urdf(panda, mode="babble", n=20000, seed=1)
+    m = stragen.train(rows, arm, p=0.002, zeta="angles", eta="angles")
+    times = []
+    for _ in range(3):
+        t = time.perf_counter()
+        m.plan(rows[0], rows[-1], planner="roadmap", criterion="angles")
+        times.append(time.perf_counter() - t)
+    print(f"roadmap planner on a babbled Panda map of {len(m)} nodes: first Map.plan "
+          f"{times[0] * 1e3:.1f} ms (builds the roadmap), then {times[1] * 1e3:.2f} and "
+          f"{times[2] * 1e3:.2f} ms (reused; kept roadmaps {m.roadmaps}): "
+          f"{times[0] / times[2]:.0f}×")
 
 
 if __name__ == "__main__":

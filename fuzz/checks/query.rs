@@ -12,9 +12,18 @@ use stragen_groups::{GroupId, Layout};
 use stragen_map::{Map, MapParams, TrainingSet, train};
 use stragen_plan::{Criterion, Method, PlanError, Planner, Query, QueryRow, complete, match_query};
 
+/// The map's planner, made once (as a user keeps one per map).
+fn planner() -> &'static Planner {
+    static PLANNER: OnceLock<Planner> = OnceLock::new();
+    PLANNER.get_or_init(|| Planner::new(trained()).expect("a trained map plans"))
+}
+
 fn map() -> &'static Map {
-    static MAP: OnceLock<Map> = OnceLock::new();
-    MAP.get_or_init(|| {
+    planner().map()
+}
+
+fn trained() -> Map {
+    {
         let layout = Layout::from_json(super::LAYOUT).expect("valid layout");
         let rows: Vec<f64> = (0..300)
             .flat_map(|i| {
@@ -28,7 +37,7 @@ fn map() -> &'static Map {
             .check(&layout)
             .expect("valid parameters");
         train(&data, &params).expect("trains")
-    })
+    }
 }
 
 fn exercise(map: &Map, query: &Query) {
@@ -43,7 +52,7 @@ fn exercise(map: &Map, query: &Query) {
         Err(PlanError::QueryOutOfRange) => return,
         Err(e) => panic!("a parsed query fails to match: {e}"),
     }
-    let planner = Planner::new(map).expect("a trained map plans");
+    let planner = planner();
     let target = Query::parse_pairs(map.layout(), "x=1,y=0").expect("valid query");
     let optimal = Method::Optimal(Criterion::group(map.layout(), GroupId(0)).expect("criterion"));
     for method in [Method::default(), optimal] {

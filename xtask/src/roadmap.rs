@@ -167,8 +167,8 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     let threshold = map.threshold_distances()[0];
     for (name, method, short, build) in &runs {
         let planner = match method {
-            Method::Roadmap(o) => Planner::with_roadmap(&map, Roadmap::build(&map, o.k)?)?,
-            _ => Planner::new(&map)?,
+            Method::Roadmap(o) => Planner::with_roadmap(map.clone(), Roadmap::build(&map, o.k)?)?,
+            _ => Planner::new(map.clone())?,
         };
         let options = PlanOptions {
             shortcut: *short,

@@ -105,7 +105,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     let report = prune_with_progress(&mut map, &set, options, |_| {})?;
     let prune_s = t0.elapsed().as_secs_f64();
 
-    let planner = Planner::new(&map)?;
+    let planner = Planner::new(map.clone())?;
     let l = set.layout().clone();
     let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5ca1e);
     let norm = map.normalization().clone();

@@ -30,21 +30,7 @@ pub(crate) fn load_data_for(path: &Path, map: &Map) -> Result<TrainingSet> {
 
 /// A group given by name or by its 1-based number (the paper's ζ = 1).
 pub(crate) fn parse_group(layout: &Layout, given: &str) -> Result<GroupId> {
-    if let Some(id) = layout.group_id(given) {
-        return Ok(id);
-    }
-    if let Ok(k) = given.parse::<u16>()
-        && k >= 1
-        && usize::from(k) <= layout.groups().len()
-    {
-        return Ok(GroupId(k - 1));
-    }
-    let names: Vec<&str> = layout.groups().iter().map(|g| g.name()).collect();
-    bail!(
-        "unknown group `{given}`; the layout has {} (or 1..{})",
-        names.join(", "),
-        names.len()
-    )
+    Ok(layout.find_group(given)?)
 }
 
 /// `true` if `a` and `b` name one file: the same device and inode when both exist

@@ -66,6 +66,8 @@ enum Command {
     Inspect(mapcmd::InspectArgs),
     /// Plan a trajectory between two (possibly partial) states.
     Plan(plancmd::PlanArgs),
+    /// Build a map's roadmap of known segments once, for `plan --roadmap` to reuse.
+    Roadmap(plancmd::RoadmapArgs),
     /// Pattern completion: the whole vector of the node best matching a partial state.
     Complete(plancmd::CompleteArgs),
     /// Export a map's nodes and edges as JSON or GraphML.
@@ -89,6 +91,7 @@ fn main() -> ExitCode {
         Command::Validate(args) => mapcmd::validate_cmd(args),
         Command::Inspect(args) => mapcmd::inspect(args),
         Command::Plan(args) => plancmd::plan(args),
+        Command::Roadmap(args) => plancmd::roadmap_cmd(args),
         Command::Complete(args) => plancmd::complete_cmd(args),
         Command::Export(args) => plancmd::export(args),
         Command::View(args) => viewcmd::view(args),

@@ -126,9 +126,14 @@ pub(crate) struct PruneArgs {
     /// I, Motor Babbling draws [default: the map's].
     #[arg(long)]
     iterations: Option<u64>,
-    /// Keep unused nodes that bridge used ones [default: the map's setting].
-    #[arg(long)]
+    /// Keep unused nodes that bridge used ones [default: the map's setting, from
+    /// `train --preserve-connectivity`].
+    #[arg(long, overrides_with = "no_preserve_connectivity")]
     preserve_connectivity: bool,
+    /// Delete unused nodes even where they bridge used ones (the paper's rule), whatever
+    /// the map's setting.
+    #[arg(long, overrides_with = "preserve_connectivity")]
+    no_preserve_connectivity: bool,
 }
 
 pub(crate) fn prune(args: PruneArgs, quiet: bool) -> Result<()> {
@@ -144,6 +149,8 @@ pub(crate) fn prune(args: PruneArgs, quiet: bool) -> Result<()> {
     }
     if args.preserve_connectivity {
         options = options.with_preserve_connectivity(true);
+    } else if args.no_preserve_connectivity {
+        options = options.with_preserve_connectivity(false);
     }
     let progress = bar(options.resolve(&map).iterations, "draws", quiet);
     let report = prune_with_progress(&mut map, &data, options, |d| progress.set_position(d))?;
@@ -294,7 +301,7 @@ pub(crate) fn inspect(args: InspectArgs) -> Result<()> {
             .join(", ")
     )?;
     outln!(
-        "params: ζ = {}, η = {}, P = {}, ε_b = {}, α_f = {}, σ_f = {}, Q = {}, t_max = {}, noise = {}, I = {}, seed = {}, preserve_connectivity = {}",
+        "params: ζ = {}, η = {}, P = {}, ε_b = {}, α_f = {}, σ_f = {}, Q = {}, t_max = {}, noise = {}, I = {}, seed = {}, prune by default with {}",
         group(g.zeta),
         group(g.eta),
         g.p,
@@ -306,7 +313,11 @@ pub(crate) fn inspect(args: InspectArgs) -> Result<()> {
         g.noise,
         g.iterations,
         g.seed,
-        g.preserve_connectivity
+        if g.preserve_connectivity {
+            "preserve_connectivity"
+        } else {
+            "the paper's rule"
+        }
     )?;
     outln!(
         "layout: {} columns in {} groups ({})",

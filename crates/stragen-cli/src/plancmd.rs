@@ -9,8 +9,7 @@ use std::path::{Path, PathBuf};
 use stragen_groups::Layout;
 use stragen_map::Map;
 use stragen_plan::{
-    Criterion, DiffusionOptions, JointLimit, Method, PlanOptions, Planner, Query, QueryRow,
-    complete,
+    JointLimit, Method, PlanOptions, Planner, PlannerKind, Query, QueryRow, complete,
 };
 
 /// A query given as a CSV file (header + the row `row` chooses, any subset of the
@@ -44,7 +43,7 @@ pub(crate) enum RowName {
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
-pub(crate) enum PlannerName {
+enum PlannerName {
     /// The paper's energy diffusion.
     Diffusion,
     /// The exact minimum-cost path under --criterion.
@@ -77,12 +76,17 @@ pub(crate) struct PlanArgs {
     #[arg(long, value_enum, default_value = "diffusion")]
     planner: PlannerName,
     /// Group whose distance an edge costs (optimal and roadmap planners): a name or
-    /// 1-based number.
-    #[arg(long, default_value = "1")]
-    criterion: String,
-    /// Nearest neighbours (on η) each node is offered to on the roadmap.
-    #[arg(long, default_value_t = stragen_plan::DEFAULT_K)]
-    k: usize,
+    /// 1-based number [default: 1].
+    #[arg(long)]
+    criterion: Option<String>,
+    /// Nearest neighbours (on η) each node is offered to on the roadmap (roadmap
+    /// planner) [default: 24].
+    #[arg(long)]
+    k: Option<usize>,
+    /// A roadmap file `stragen roadmap` wrote for this map (the roadmap planner then reads
+    /// it instead of building one; its k is the roadmap's).
+    #[arg(long)]
+    roadmap: Option<PathBuf>,
     /// Replace sub-paths by straight segments the map knows, as far ahead as they reach,
     /// until no two consecutive hops can be merged; a straight hop's rows are samples
     /// known to the map.
@@ -227,26 +231,45 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
     if let Some(urdf) = &args.urdf {
         inputs.push(("--urdf", urdf));
     }
+    if let Some(roadmap) = &args.roadmap {
+        inputs.push(("--roadmap", roadmap));
+    }
     refuse_overwrite(&outputs, &inputs)?;
     let map = Map::load(&args.map)?;
     let layout = map.layout();
     let from = parse_query(layout, &args.from, args.from_row)?;
     let to = parse_query(layout, &args.to, args.to_row)?;
-    let method = match args.planner {
-        PlannerName::Diffusion => Method::Diffusion(DiffusionOptions::default()),
-        PlannerName::Optimal => Method::Optimal(Criterion::group(
-            layout,
-            parse_group(layout, &args.criterion)?,
-        )?),
-        PlannerName::Roadmap => Method::roadmap(
-            Criterion::group(layout, parse_group(layout, &args.criterion)?)?,
-            args.k,
-        ),
+    let kind = match args.planner {
+        PlannerName::Diffusion => PlannerKind::Diffusion,
+        PlannerName::Optimal => PlannerKind::Optimal,
+        PlannerName::Roadmap => PlannerKind::Roadmap,
     };
-    if !matches!(args.planner, PlannerName::Roadmap) && args.k != stragen_plan::DEFAULT_K {
-        bail!("--k applies to --planner roadmap only");
-    }
-    let planner = Planner::new(&map)?;
+    let mut method = Method::resolve(layout, kind, args.criterion.as_deref(), args.k)
+        .map_err(|e| anyhow::anyhow!("--planner {kind}: {e}"))?;
+    let planner = match &args.roadmap {
+        None => Planner::new(map)?,
+        Some(path) => {
+            let Method::Roadmap(options) = &mut method else {
+                bail!("--roadmap applies to --planner roadmap only");
+            };
+            let roadmap = stragen_plan::Roadmap::read(path, &map)?;
+            if args
+                .k
+                .is_some_and(|k| k.min(map.node_count() - 1) != roadmap.k())
+            {
+                bail!(
+                    "--k {}: {} was built with k = {}",
+                    options.k,
+                    path.display(),
+                    roadmap.k()
+                );
+            }
+            options.k = roadmap.k();
+            Planner::with_roadmap(map, roadmap)?
+        }
+    };
+    let map = planner.map();
+    let layout = map.layout();
     let options = PlanOptions {
         shortcut: args.shortcut,
         strict: args.strict,
@@ -263,12 +286,12 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
                  speed applies to with --speed-group"
             })?,
         };
-        t.time_by_max_speed(&map, group, speed)?;
+        t.time_by_max_speed(map, group, speed)?;
     } else if args.speed_group.is_some() {
         bail!("--speed-group applies to --max-speed only");
     }
     if let Some(acceleration) = args.max_acceleration {
-        let (columns, limits) = joint_limits(&args, &map, acceleration)?;
+        let (columns, limits) = joint_limits(&args, map, acceleration)?;
         let timed = t.time_by_limits(&columns, &limits)?;
         if let (Some(path), Some(format)) = (&args.ros, ros) {
             let msg = stragen_plan::ros::joint_trajectory(&timed.columns, &timed.timing)?;
@@ -309,6 +332,40 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
                 c.timing.runs
             ))
         ))
+    )?;
+    Ok(())
+}
+
+/// Options of `stragen roadmap`.
+#[derive(clap::Args, Debug)]
+pub(crate) struct RoadmapArgs {
+    /// Map file.
+    #[arg(long)]
+    map: PathBuf,
+    /// Nearest neighbours (on η) each node is offered to.
+    #[arg(long, default_value_t = stragen_plan::DEFAULT_K)]
+    k: usize,
+    /// The roadmap file to write (`plan --roadmap` reads it; it holds the map's content
+    /// hash, so it is refused for any other map, or this one pruned or retrained).
+    #[arg(long, short = 'o')]
+    out: PathBuf,
+}
+
+pub(crate) fn roadmap_cmd(args: RoadmapArgs) -> Result<()> {
+    refuse_overwrite(&[("-o", &args.out)], &[("--map", &args.map)])?;
+    let map = Map::load(&args.map)?;
+    let started = std::time::Instant::now();
+    let roadmap = stragen_plan::Roadmap::build(&map, args.k)?;
+    let seconds = started.elapsed().as_secs_f64();
+    roadmap.write(&args.out, &map)?;
+    outln!(
+        "roadmap (k = {}): {} known segments of {} candidates, {} components ({} joined with the map's edges), built in {seconds:.3} s → {}",
+        roadmap.k(),
+        roadmap.edge_count(),
+        roadmap.candidate_count(),
+        roadmap.component_count(),
+        roadmap.joined_component_count(),
+        args.out.display()
     )?;
     Ok(())
 }

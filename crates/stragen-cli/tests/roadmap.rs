@@ -51,16 +51,24 @@ fn roadmap_and_shortcut_plans_write_known_rows() {
     }
     let json = std::fs::read_to_string(dir.join("s.json")).unwrap();
     assert!(json.contains("\"shortcut\": true") && json.contains("\"row_nodes\""));
-    // --k belongs to the roadmap planner.
-    fails(
-        dir,
-        &plan_args(&["--k", "5"]),
-        "--k applies to --planner roadmap only",
-    );
+    // --k belongs to the roadmap planner, --criterion to the two with an edge cost: the
+    // library's one check (stragen_plan::Method::resolve), as Python's.
+    for (planner, option, value) in [
+        ("diffusion", "--k", "5"),
+        ("optimal", "--k", "24"),
+        ("diffusion", "--criterion", "angles"),
+    ] {
+        let name = option.trim_start_matches('-');
+        fails(
+            dir,
+            &plan_args(&["--planner", planner, option, value]),
+            &format!("--planner {planner}: {name} does not apply to the {planner} planner"),
+        );
+    }
     fails(
         dir,
         &plan_args(&["--planner", "roadmap", "--k", "0"]),
-        "roadmap: k = 0",
+        "k = 0: a roadmap offers each node to between 1 and 256 neighbours",
     );
 }
 
@@ -87,4 +95,77 @@ fn a_far_query_warns_and_strict_refuses_it() {
     let mut strict = far.to_vec();
     strict.push("--strict");
     fails(dir, &strict, "the start query is");
+}
+
+#[test]
+fn a_roadmap_built_once_is_reused_by_plan_and_refused_for_another_map() {
+    let tmp = trained();
+    let dir = tmp.path();
+    ok(
+        dir,
+        &[
+            "roadmap",
+            "--map",
+            "m.stragen",
+            "--k",
+            "6",
+            "-o",
+            "m.roadmap",
+        ],
+    );
+    assert!(dir.join("m.roadmap").is_file());
+    ok(
+        dir,
+        &plan_args(&["--planner", "roadmap", "--k", "6", "-o", "built.csv"]),
+    );
+    ok(
+        dir,
+        &plan_args(&[
+            "--planner",
+            "roadmap",
+            "--roadmap",
+            "m.roadmap",
+            "-o",
+            "read.csv",
+        ]),
+    );
+    assert_eq!(rows(&dir.join("built.csv")), rows(&dir.join("read.csv")));
+    fails(
+        dir,
+        &plan_args(&["--planner", "roadmap", "--k", "5", "--roadmap", "m.roadmap"]),
+        "was built with k = 6",
+    );
+    fails(
+        dir,
+        &plan_args(&["--roadmap", "m.roadmap"]),
+        "--roadmap applies to --planner roadmap only",
+    );
+    // The map retrained (another seed): the roadmap is stale, and refused.
+    ok(
+        dir,
+        &[
+            "train",
+            "--data",
+            "d.csv",
+            "--layout",
+            "d.layout.json",
+            "-o",
+            "m.stragen",
+            "--p",
+            "0.02",
+            "--seed",
+            "9",
+        ],
+    );
+    fails(
+        dir,
+        &plan_args(&["--planner", "roadmap", "--roadmap", "m.roadmap"]),
+        "the roadmap was built on a map of",
+    );
+    // Its output is never one of its inputs.
+    fails(
+        dir,
+        &["roadmap", "--map", "m.stragen", "-o", "m.stragen"],
+        "refusing to overwrite it",
+    );
 }

@@ -518,12 +518,73 @@ impl Layout {
             .map(|i| GroupId(i as u16))
     }
 
+    /// The group a user names: by its name, else by its 1-based number (the paper's
+    /// ζ = 1 is the first group). A name wins: in a layout whose second group is called
+    /// `3`, `"3"` is that group. The CLI's group options and Python's group arguments all
+    /// resolve through this.
+    ///
+    /// # Errors
+    /// [`UnknownGroup`], listing the layout's groups.
+    ///
+    /// # Example
+    /// ```
+    /// # use stragen_groups::{GroupId, Layout};
+    /// let layout = Layout::builder()
+    ///     .group("positions").subgroup("tip", ["x"], "m")
+    ///     .group("angles").subgroup("j", ["q"], "rad")
+    ///     .build()?;
+    /// assert_eq!(layout.find_group("angles")?, GroupId(1));
+    /// assert_eq!(layout.find_group("1")?, GroupId(0));
+    /// assert!(layout.find_group("3").is_err());
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn find_group(&self, given: &str) -> Result<GroupId, UnknownGroup> {
+        if let Some(id) = self.group_id(given) {
+            return Ok(id);
+        }
+        given
+            .parse::<usize>()
+            .ok()
+            .and_then(|k| self.group_number(k))
+            .ok_or_else(|| UnknownGroup::new(self, given))
+    }
+
+    /// The group numbered `k`, 1-based, if the layout has it.
+    pub fn group_number(&self, k: usize) -> Option<GroupId> {
+        let id = u16::try_from(k.checked_sub(1)?).ok()?;
+        self.check_group(GroupId(id))
+    }
+
     /// The group a column belongs to.
     pub fn group_of_column(&self, column: usize) -> Option<GroupId> {
         self.groups
             .iter()
             .position(|g| g.range.contains(&column))
             .map(|i| GroupId(i as u16))
+    }
+}
+
+/// A group a user named that the layout does not have.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "unknown group `{given}`: the layout has {} (or 1..={})",
+    groups.join(", "),
+    groups.len()
+)]
+pub struct UnknownGroup {
+    /// The name or number given.
+    pub given: String,
+    /// The layout's groups, in order.
+    pub groups: Vec<String>,
+}
+
+impl UnknownGroup {
+    /// `given` is not a group of `layout`.
+    pub fn new(layout: &Layout, given: impl Into<String>) -> UnknownGroup {
+        UnknownGroup {
+            given: given.into(),
+            groups: layout.groups().iter().map(|g| g.name.clone()).collect(),
+        }
     }
 }
 

@@ -34,7 +34,7 @@ mod table_writer;
 pub use distance::{GroupSet, distance, squared_distance};
 pub use layout::{
     Column, Group, GroupError, GroupId, GroupSpec, Layout, LayoutBuilder, LayoutError, LayoutSpec,
-    MAX_LAYOUT_BYTES, Subgroup, SubgroupSpec,
+    MAX_LAYOUT_BYTES, Subgroup, SubgroupSpec, UnknownGroup,
 };
 pub use normalize::{NEAR_CONSTANT, Normalization, NormalizationError};
 pub use table::{Table, TableError, read_csv};

@@ -27,7 +27,7 @@ impl ActivityThresholds {
         p: f64,
     ) -> Result<ActivityThresholds, ParamError> {
         layout.check_group(zeta).ok_or(ParamError::UnknownGroup {
-            which: "ζ (activity group)",
+            which: crate::GroupRole::Activity,
             id: zeta,
             groups: layout.groups().len(),
         })?;

@@ -58,7 +58,7 @@ pub use file::{FORMAT_VERSION, MAGIC, MAX_PAYLOAD};
 pub use graph::NodeId;
 pub use known::Known;
 pub use map::Map;
-pub use params::{MAX_NOISE, MapParams, ParamError, Params, Schedule};
+pub use params::{GroupRole, MAX_NOISE, MapParams, ParamError, Params, Schedule};
 pub use prune::{
     GraphCounts, PruneOptions, PruneReport, Pruning, prune, prune_used, prune_with_progress,
 };

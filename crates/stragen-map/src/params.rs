@@ -34,8 +34,8 @@ pub enum ParamError {
     /// ζ or η is not a group of the layout.
     #[error("{which} = {id} is not a group of the layout, which has {groups} groups")]
     UnknownGroup {
-        /// `ζ (activity group)` or `η (neighbourhood group)`.
-        which: &'static str,
+        /// ζ or η.
+        which: GroupRole,
         /// The id given.
         id: GroupId,
         /// How many groups the layout has.
@@ -44,6 +44,24 @@ pub enum ParamError {
     /// Training needs at least two samples.
     #[error("training needs at least 2 samples, got {0}")]
     TooFewSamples(usize),
+}
+
+/// The two roles a group plays in a map's parameters.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum GroupRole {
+    /// ζ, the activity group: thresholds, insertion, pruning, validation.
+    Activity,
+    /// η, the neighbourhood group: best-matching search.
+    Neighbourhood,
+}
+
+impl std::fmt::Display for GroupRole {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            GroupRole::Activity => "ζ (activity group)",
+            GroupRole::Neighbourhood => "η (neighbourhood group)",
+        })
+    }
 }
 
 /// The parameters of a map, as given. [`check`](MapParams::check) validates them
@@ -187,8 +205,8 @@ impl MapParams {
             return Err(ParamError::SigmaF(sigma_f));
         }
         for (which, id) in [
-            ("ζ (activity group)", self.zeta),
-            ("η (neighbourhood group)", self.eta),
+            (GroupRole::Activity, self.zeta),
+            (GroupRole::Neighbourhood, self.eta),
         ] {
             if layout.check_group(id).is_none() {
                 return Err(ParamError::UnknownGroup {

@@ -98,7 +98,7 @@ fn planners(c: &mut Criterion) {
 fn batch(c: &mut Criterion) {
     use stragen_plan::{Method, Planner, Query};
     let map = grid(100);
-    let planner = Planner::new(&map).unwrap();
+    let planner = Planner::new(map.clone()).unwrap();
     let layout = map.layout().clone();
     let mut state = 7u64;
     let mut next = || {

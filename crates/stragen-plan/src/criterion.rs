@@ -24,9 +24,7 @@ impl Criterion {
     pub fn named(layout: &Layout, name: &str) -> Result<Criterion, PlanError> {
         let g = layout
             .group_id(name)
-            .ok_or_else(|| PlanError::UnknownGroup {
-                name: name.to_owned(),
-            })?;
+            .ok_or_else(|| stragen_groups::UnknownGroup::new(layout, name))?;
         Criterion::group(layout, g)
     }
 
@@ -36,15 +34,13 @@ impl Criterion {
         let mut names = Vec::new();
         for &(g, w) in weights {
             if layout.check_group(g).is_none() {
-                return Err(PlanError::UnknownGroup {
-                    name: g.to_string(),
-                });
+                return Err(stragen_groups::UnknownGroup::new(layout, g.to_string()).into());
             }
             if !(w.is_finite() && w >= 0.0) {
-                return Err(PlanError::InvalidCriterion(format!(
-                    "weight {w} of group `{}`",
-                    layout.group(g).name()
-                )));
+                return Err(PlanError::InvalidWeight {
+                    group: layout.group(g).name().to_owned(),
+                    weight: w,
+                });
             }
             if w > 0.0 {
                 terms.push((g, layout.group(g).range(), w));
@@ -56,7 +52,7 @@ impl Criterion {
             }
         }
         if terms.is_empty() {
-            return Err(PlanError::InvalidCriterion("no positive weight".to_owned()));
+            return Err(PlanError::NoPositiveWeight);
         }
         Ok(Criterion {
             terms,

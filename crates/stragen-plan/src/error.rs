@@ -43,11 +43,25 @@ pub enum PlanError {
         /// The name given.
         name: String,
     },
-    /// A query names a group the layout does not have.
-    #[error("unknown group `{name}`")]
-    UnknownGroup {
+    /// A group (a query's, a criterion's, a timing's) the layout does not have.
+    #[error(transparent)]
+    UnknownGroup(#[from] stragen_groups::UnknownGroup),
+    /// A planner name that is none of `diffusion`, `optimal`, `roadmap`.
+    #[error("unknown planner `{name}`: expected diffusion, optimal or roadmap")]
+    UnknownPlanner {
         /// The name given.
         name: String,
+    },
+    /// An option given to a planner that does not take it.
+    #[error("{option} does not apply to the {planner} planner{}", match *option {
+        "k" => " (the roadmap planner's neighbours)",
+        _ => " (an edge cost: the optimal and roadmap planners)",
+    })]
+    OptionNotApplicable {
+        /// `k` or `criterion`.
+        option: &'static str,
+        /// The planner it was given to.
+        planner: crate::PlannerKind,
     },
     /// A query gives one column twice.
     #[error("column `{name}` is given twice")]
@@ -118,15 +132,50 @@ pub enum PlanError {
         /// The threshold, normalized units.
         threshold: f64,
     },
-    /// A roadmap that cannot be built or used as asked.
-    #[error("roadmap: {0}")]
-    InvalidRoadmap(String),
+    /// A roadmap's k out of 1 ..= [`MAX_K`](crate::MAX_K).
+    #[error("k = {k}: a roadmap offers each node to between 1 and {max} neighbours")]
+    InvalidK {
+        /// The k given.
+        k: usize,
+        /// The largest accepted.
+        max: usize,
+    },
+    /// A roadmap used with a map it was not built on.
+    #[error("the roadmap was built on a map of {roadmap_nodes} nodes{}, used with one of {map_nodes}{}",
+        if *roadmap_map != 0 { format!(" (content {roadmap_map:016x})") } else { String::new() },
+        if *used_map != 0 { format!(" (content {used_map:016x})") } else { String::new() })]
+    RoadmapMismatch {
+        /// Nodes of the map the roadmap was built on.
+        roadmap_nodes: usize,
+        /// Nodes of the map it was used with.
+        map_nodes: usize,
+        /// The content hash of the map it was built on (0 when not compared).
+        roadmap_map: u64,
+        /// The content hash of the map it was used with (0 when not compared).
+        used_map: u64,
+    },
+    /// A roadmap file that cannot be read as one.
+    #[error("{}: {problem}", path.display())]
+    RoadmapFile {
+        /// The file.
+        path: std::path::PathBuf,
+        /// What is wrong.
+        problem: String,
+    },
     /// A query gives no value at all.
     #[error("the query gives no column")]
     EmptyQuery,
-    /// A criterion with no positive weight, or a negative or non-finite one.
-    #[error("invalid criterion: {0}")]
-    InvalidCriterion(String),
+    /// A criterion weight that is negative or not finite.
+    #[error("invalid criterion: weight {weight} of group `{group}` (weights are finite and ≥ 0)")]
+    InvalidWeight {
+        /// The group weighted.
+        group: String,
+        /// The weight given.
+        weight: f64,
+    },
+    /// A criterion with no positive weight.
+    #[error("invalid criterion: no positive weight")]
+    NoPositiveWeight,
     /// A joint limit that is not positive and finite.
     #[error("column `{column}`: the {what} limit must be positive and finite, got {value}")]
     InvalidLimit {

@@ -30,7 +30,7 @@
 //! let rows: Vec<f64> = (0..300).flat_map(|i| [f64::from(i).sin(), f64::from(i) / 100.0]).collect();
 //! let data = TrainingSet::new(layout.clone(), rows)?;
 //! let map = train(&data, &MapParams::default().with_p(0.02).check(&layout)?)?;
-//! let planner = Planner::new(&map)?;
+//! let planner = Planner::new(map)?;
 //! let from = Query::parse_pairs(&layout, "q=0.1")?;
 //! let to = Query::parse_pairs(&layout, "q=2.9")?;
 //! let by_angle = Method::Optimal(Criterion::named(&layout, "ang")?);
@@ -57,12 +57,12 @@ pub use diffusion::{DiffusionEngine, DiffusionOptions, diffusion_path};
 pub use error::PlanError;
 pub use optimal::optimal_path;
 pub use path::{Details, GroupCost, Path};
-pub use planner::{Method, PlanOptions, Planner, RoadmapOptions};
+pub use planner::{Method, PlanOptions, Planner, PlannerKind, RoadmapOptions};
 pub use query::{
     Completion, MAX_QUERY_BYTES, MAX_TRAJECTORY_QUERY_BYTES, Match, Query, QueryRow,
     TRAJECTORY_COLUMNS, complete, match_query,
 };
-pub use roadmap::{DEFAULT_K, MAX_K, Roadmap, roadmap_path};
+pub use roadmap::{DEFAULT_K, MAX_K, ROADMAP_MAGIC, Roadmap, map_content_hash, roadmap_path};
 pub use shortcut::{is_known_path, shortcut};
 pub use timing::{COLLINEAR, JointLimit, REPEAT, TimedPoint, Timing, time_parameterize};
 pub use trajectory::{ColumnTiming, Trajectory};

@@ -1,11 +1,18 @@
 //! Planning from queries to trajectories, one or a batch in parallel.
+//!
+//! As Pinocchio keeps a `Model` apart from its `Data`, a [`Planner`] keeps the map (shared,
+//! read-only, an [`Arc<Map>`]) apart from what planning on it prepares: the map's
+//! component labels, built once, and each roadmap, built the first time a query asks for
+//! its k and kept for every later query. Build one planner per map and reuse it.
 
 use crate::{
     Criterion, DiffusionOptions, Match, Path, PlanError, Query, Roadmap, Trajectory,
     diffusion_path, match_query, roadmap_path, shortcut,
 };
 use rayon::prelude::*;
-use std::sync::{Arc, OnceLock};
+use std::str::FromStr;
+use std::sync::{Arc, Mutex, PoisonError};
+use stragen_groups::Layout;
 use stragen_map::{Map, NodeId};
 
 /// Which planner. The default is the paper's diffusion with default options.
@@ -18,6 +25,52 @@ pub enum Method {
     Optimal(Criterion),
     /// The exact minimum-cost path on a roadmap of known segments (spec section 13).
     Roadmap(RoadmapOptions),
+}
+
+/// A planner by name, as the CLI's `--planner` and Python's `planner=` give it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum PlannerKind {
+    /// `diffusion`: the paper's energy diffusion.
+    Diffusion,
+    /// `optimal`: the exact minimum-cost path under a criterion.
+    Optimal,
+    /// `roadmap`: the minimum-cost path on the roadmap of known segments.
+    Roadmap,
+}
+
+impl PlannerKind {
+    /// Every planner, in the order the documentation lists them.
+    pub const ALL: [PlannerKind; 3] = [
+        PlannerKind::Diffusion,
+        PlannerKind::Optimal,
+        PlannerKind::Roadmap,
+    ];
+
+    /// Its name: `diffusion`, `optimal` or `roadmap`.
+    pub fn name(self) -> &'static str {
+        match self {
+            PlannerKind::Diffusion => "diffusion",
+            PlannerKind::Optimal => "optimal",
+            PlannerKind::Roadmap => "roadmap",
+        }
+    }
+}
+
+impl std::fmt::Display for PlannerKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for PlannerKind {
+    type Err = PlanError;
+
+    fn from_str(s: &str) -> Result<PlannerKind, PlanError> {
+        PlannerKind::ALL
+            .into_iter()
+            .find(|p| p.name() == s)
+            .ok_or_else(|| PlanError::UnknownPlanner { name: s.to_owned() })
+    }
 }
 
 /// The roadmap planner's options.
@@ -60,11 +113,83 @@ impl Method {
     pub fn roadmap(criterion: Criterion, k: usize) -> Method {
         Method::Roadmap(RoadmapOptions { criterion, k })
     }
+
+    /// The method a user names: a planner, the group an edge costs (a name or a 1-based
+    /// number, [`Layout::find_group`]), and the roadmap's k. This is the one place the
+    /// CLI's `--planner/--criterion/--k` and Python's `planner=, criterion=, k=` are
+    /// checked.
+    ///
+    /// * `criterion` — optimal and roadmap planners; `None` is the layout's first group.
+    ///   Given to the diffusion planner (which has no edge cost) it is an error.
+    /// * `k` — the roadmap planner only, 1 ..= [`MAX_K`](crate::MAX_K); `None` is
+    ///   [`DEFAULT_K`](crate::DEFAULT_K).
+    ///
+    /// # Errors
+    /// [`PlanError::OptionNotApplicable`] for a criterion or k the planner does not take,
+    /// [`PlanError::InvalidK`], [`PlanError::UnknownGroup`].
+    ///
+    /// # Example
+    /// ```
+    /// # use stragen_groups::Layout;
+    /// use stragen_plan::{Method, PlannerKind};
+    /// # let layout = Layout::from_json(r#"{"groups": [
+    /// #   {"name": "pos", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": "m"}]}]},
+    /// #   {"name": "ang", "subgroups": [{"name": "a", "columns": [{"name": "q", "unit": "rad"}]}]}]}"#)?;
+    /// let by_angle = Method::resolve(&layout, PlannerKind::Roadmap, Some("ang"), Some(12))?;
+    /// assert_eq!(by_angle, Method::resolve(&layout, PlannerKind::Roadmap, Some("2"), Some(12))?);
+    /// assert!(Method::resolve(&layout, PlannerKind::Optimal, None, Some(24)).is_err());
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn resolve(
+        layout: &Layout,
+        planner: PlannerKind,
+        criterion: Option<&str>,
+        k: Option<usize>,
+    ) -> Result<Method, PlanError> {
+        if let Some(k) = k {
+            if planner != PlannerKind::Roadmap {
+                return Err(PlanError::OptionNotApplicable {
+                    option: "k",
+                    planner,
+                });
+            }
+            crate::roadmap::check_k(k)?;
+        }
+        if criterion.is_some() && planner == PlannerKind::Diffusion {
+            return Err(PlanError::OptionNotApplicable {
+                option: "criterion",
+                planner,
+            });
+        }
+        let criterion = || -> Result<Criterion, PlanError> {
+            let group = match criterion {
+                Some(given) => layout.find_group(given)?,
+                None => stragen_groups::GroupId(0),
+            };
+            Criterion::group(layout, group)
+        };
+        Ok(match planner {
+            PlannerKind::Diffusion => Method::diffusion(),
+            PlannerKind::Optimal => Method::Optimal(criterion()?),
+            PlannerKind::Roadmap => Method::roadmap(criterion()?, k.unwrap_or(crate::DEFAULT_K)),
+        })
+    }
+
+    /// Which planner this is.
+    pub fn kind(&self) -> PlannerKind {
+        match self {
+            Method::Diffusion(_) => PlannerKind::Diffusion,
+            Method::Optimal(_) => PlannerKind::Optimal,
+            Method::Roadmap(_) => PlannerKind::Roadmap,
+        }
+    }
 }
 
-/// Plans on one map: caches the map's components and, from the first roadmap query on,
-/// the roadmap (of the first k asked; another k is built for its query), answers
-/// queries read-only, so one planner serves many threads.
+/// Plans on one map. The map is shared ([`Arc<Map>`]: pass a `Map` to move it in, or an
+/// `Arc` to share it); the planner prepares the map's components when it is made and each
+/// roadmap the first time a query needs its k, then keeps them, so every later query
+/// reuses them. It answers queries read-only: one planner serves many threads (it is
+/// `Send + Sync`; clone the `Arc` of it, or call it from rayon).
 ///
 /// # Example
 /// ```
@@ -75,74 +200,97 @@ impl Method {
 /// #   {"name": "a", "columns": [{"name": "x", "unit": "m"}]}]}]}"#).unwrap();
 /// let data = TrainingSet::new(layout.clone(), (0..200).map(f64::from).collect()).unwrap();
 /// let map = train(&data, &MapParams::default().with_p(0.02).check(&layout).unwrap()).unwrap();
-/// let planner = Planner::new(&map).unwrap();
+/// let planner = Planner::new(map).unwrap();
 /// let from = Query::group(&layout, "p", &[0.0]).unwrap();
 /// let to = Query::group(&layout, "p", &[199.0]).unwrap();
 /// let t = planner.plan(&from, &to, &Method::Diffusion(DiffusionOptions::default())).unwrap();
 /// assert!(t.rows.first().unwrap()[0] < 5.0 && t.rows.last().unwrap()[0] > 194.0);
 /// ```
-#[derive(Clone, Debug)]
-pub struct Planner<'m> {
-    map: &'m Map,
+#[derive(Debug)]
+pub struct Planner {
+    map: Arc<Map>,
     components: Vec<u32>,
-    roadmap: OnceLock<Arc<Roadmap>>,
+    /// The roadmaps built so far, by their k (at most N − 1); few, so a list.
+    roadmaps: Mutex<Vec<Arc<Roadmap>>>,
 }
 
-impl<'m> Planner<'m> {
-    /// A planner on `map` (which must have nodes).
-    pub fn new(map: &'m Map) -> Result<Planner<'m>, PlanError> {
-        crate::usable(map)?;
+impl Planner {
+    /// A planner on `map` (which must have at least two nodes).
+    ///
+    /// # Errors
+    /// [`PlanError::EmptyMap`], [`PlanError::TooFewNodes`].
+    pub fn new(map: impl Into<Arc<Map>>) -> Result<Planner, PlanError> {
+        let map = map.into();
+        crate::usable(&map)?;
         Ok(Planner {
-            map,
             components: map.components().0,
-            roadmap: OnceLock::new(),
+            map,
+            roadmaps: Mutex::new(Vec::new()),
         })
     }
 
-    /// A planner on `map` with a roadmap built beforehand ([`Roadmap::build`] on the
-    /// same map).
-    pub fn with_roadmap(map: &'m Map, roadmap: Roadmap) -> Result<Planner<'m>, PlanError> {
+    /// A planner on `map` with a roadmap built beforehand ([`Roadmap::build`] or
+    /// [`Roadmap::read`] on the same map).
+    ///
+    /// # Errors
+    /// As [`Planner::new`], and [`PlanError::RoadmapMismatch`] for a roadmap of another
+    /// map.
+    pub fn with_roadmap(map: impl Into<Arc<Map>>, roadmap: Roadmap) -> Result<Planner, PlanError> {
         let planner = Planner::new(map)?;
-        if roadmap.components().len() != map.node_count() {
-            return Err(PlanError::InvalidRoadmap(format!(
-                "built on a map of {} nodes, given with one of {}",
-                roadmap.components().len(),
-                map.node_count()
-            )));
-        }
-        let _ = planner.roadmap.set(Arc::new(roadmap));
+        roadmap.check_map(&planner.map)?;
+        planner.lock_roadmaps().push(Arc::new(roadmap));
         Ok(planner)
     }
 
-    /// The roadmap of `k` neighbours: the cached one if it has this k (the first built
-    /// is cached), else built now.
+    fn lock_roadmaps(&self) -> std::sync::MutexGuard<'_, Vec<Arc<Roadmap>>> {
+        // A panic while a roadmap was pushed leaves the list whole (push is one step).
+        self.roadmaps.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+
+    /// The roadmap of `k` neighbours: the one kept if it was built before, else built now
+    /// (once: concurrent callers wait for the first build) and kept.
+    ///
+    /// # Errors
+    /// [`PlanError::InvalidK`].
     pub fn roadmap(&self, k: usize) -> Result<Arc<Roadmap>, PlanError> {
+        crate::roadmap::check_k(k)?;
         let wanted = k.min(self.map.node_count() - 1);
-        if let Some(r) = self.roadmap.get() {
-            if r.k() == wanted {
-                return Ok(Arc::clone(r));
-            }
-            return Ok(Arc::new(Roadmap::build(self.map, k)?));
+        let mut kept = self.lock_roadmaps();
+        if let Some(r) = kept.iter().find(|r| r.k() == wanted) {
+            return Ok(Arc::clone(r));
         }
-        let built = Arc::new(Roadmap::build(self.map, k)?);
-        Ok(Arc::clone(self.roadmap.get_or_init(|| built)))
+        let built = Arc::new(Roadmap::build(&self.map, k)?);
+        kept.push(Arc::clone(&built));
+        Ok(built)
+    }
+
+    /// The roadmaps built so far (their k).
+    pub fn roadmap_ks(&self) -> Vec<usize> {
+        self.lock_roadmaps().iter().map(|r| r.k()).collect()
     }
 
     /// The map.
-    pub fn map(&self) -> &'m Map {
-        self.map
+    pub fn map(&self) -> &Map {
+        &self.map
+    }
+
+    /// The shared map.
+    pub fn shared_map(&self) -> &Arc<Map> {
+        &self.map
     }
 
     /// The path between two nodes.
     pub fn path(&self, start: NodeId, target: NodeId, method: &Method) -> Result<Path, PlanError> {
         if let Method::Roadmap(options) = method {
             let roadmap = self.roadmap(options.k)?;
-            return roadmap_path(self.map, &roadmap, start, target, &options.criterion);
+            return roadmap_path(&self.map, &roadmap, start, target, &options.criterion);
         }
-        crate::check_route(self.map, start, target, Some(&self.components))?;
+        crate::check_route(&self.map, start, target, Some(&self.components))?;
         Ok(match method {
-            Method::Diffusion(options) => diffusion_path(self.map, start, target, *options)?,
-            Method::Optimal(criterion) => crate::optimal::found(self.map, start, target, criterion),
+            Method::Diffusion(options) => diffusion_path(&self.map, start, target, *options)?,
+            Method::Optimal(criterion) => {
+                crate::optimal::found(&self.map, start, target, criterion)
+            }
             Method::Roadmap(_) => unreachable!("planned above"),
         })
     }
@@ -161,8 +309,9 @@ impl<'m> Planner<'m> {
         method: &Method,
         options: PlanOptions,
     ) -> Result<Trajectory, PlanError> {
-        let start = match_query(self.map, from)?;
-        let target = match_query(self.map, to)?;
+        let map = &*self.map;
+        let start = match_query(map, from)?;
+        let target = match_query(map, to)?;
         let mut warnings = Vec::new();
         for (which, m) in [("start", &start), ("target", &target)] {
             if let Some(w) = far(which, m, options.strict)? {
@@ -171,7 +320,7 @@ impl<'m> Planner<'m> {
         }
         let mut path = self.path(start.node, target.node, method)?;
         if options.shortcut {
-            path = shortcut(self.map, &path);
+            path = shortcut(map, &path);
         }
         if matches!(method, Method::Roadmap(_)) && path.map_edges() > 0 {
             warnings.push(format!(
@@ -180,7 +329,7 @@ impl<'m> Planner<'m> {
                 path.map_edges()
             ));
         }
-        let mut t = Trajectory::new(self.map, path);
+        let mut t = Trajectory::new(map, path);
         t.start_distance = start.distance;
         t.target_distance = target.distance;
         t.warnings = warnings;
@@ -188,11 +337,15 @@ impl<'m> Planner<'m> {
     }
 
     /// Plans every pair, in parallel on all cores; results in input order.
+    ///
+    /// # Errors
+    /// The outer error is one that every pair would meet (a roadmap that cannot be
+    /// built); each pair's own errors are in its place.
     pub fn plan_batch(
         &self,
         pairs: &[(Query, Query)],
         method: &Method,
-    ) -> Vec<Result<Trajectory, PlanError>> {
+    ) -> Result<Vec<Result<Trajectory, PlanError>>, PlanError> {
         self.plan_batch_with(pairs, method, PlanOptions::default())
     }
 
@@ -202,21 +355,15 @@ impl<'m> Planner<'m> {
         pairs: &[(Query, Query)],
         method: &Method,
         options: PlanOptions,
-    ) -> Vec<Result<Trajectory, PlanError>> {
+    ) -> Result<Vec<Result<Trajectory, PlanError>>, PlanError> {
         if let Method::Roadmap(r) = method {
-            // Built once before the threads start, not raced for.
-            if let Err(e) = self.roadmap(r.k) {
-                let message = e.to_string();
-                return pairs
-                    .iter()
-                    .map(|_| Err(PlanError::InvalidRoadmap(message.clone())))
-                    .collect();
-            }
+            // Built once before the threads start.
+            self.roadmap(r.k)?;
         }
-        pairs
+        Ok(pairs
             .par_iter()
             .map(|(a, b)| self.plan_with(a, b, method, options))
-            .collect()
+            .collect())
     }
 }
 
@@ -235,5 +382,66 @@ fn far(which: &'static str, m: &Match, strict: bool) -> Result<Option<String>, P
         Err(e)
     } else {
         Ok(Some(e.to_string()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn layout() -> Layout {
+        Layout::from_json(
+            r#"{"groups": [
+              {"name": "pos", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": "m"}]}]},
+              {"name": "3", "subgroups": [{"name": "a", "columns": [{"name": "q", "unit": "rad"}]}]},
+              {"name": "ang", "subgroups": [{"name": "a", "columns": [{"name": "r", "unit": "rad"}]}]}]}"#,
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn resolve_checks_what_each_planner_takes() {
+        let l = layout();
+        for p in PlannerKind::ALL {
+            assert_eq!(p.name().parse::<PlannerKind>().unwrap(), p);
+            assert_eq!(Method::resolve(&l, p, None, None).unwrap().kind(), p);
+        }
+        assert!(matches!(
+            "dijkstra".parse::<PlannerKind>(),
+            Err(PlanError::UnknownPlanner { .. })
+        ));
+        for p in [PlannerKind::Diffusion, PlannerKind::Optimal] {
+            assert!(matches!(
+                Method::resolve(&l, p, None, Some(24)),
+                Err(PlanError::OptionNotApplicable { option: "k", .. })
+            ));
+        }
+        assert!(matches!(
+            Method::resolve(&l, PlannerKind::Diffusion, Some("pos"), None),
+            Err(PlanError::OptionNotApplicable {
+                option: "criterion",
+                ..
+            })
+        ));
+        for k in [0, crate::MAX_K + 1] {
+            assert!(matches!(
+                Method::resolve(&l, PlannerKind::Roadmap, None, Some(k)),
+                Err(PlanError::InvalidK { .. })
+            ));
+        }
+        // A group's name wins over a number: "3" is the group named so (the second),
+        // "2" the second by number.
+        let named = |g: &str| match Method::resolve(&l, PlannerKind::Optimal, Some(g), None) {
+            Ok(Method::Optimal(c)) => c.name().to_owned(),
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(named("3"), "3");
+        assert_eq!(named("2"), "3");
+        assert_eq!(named("1"), "pos");
+        assert_eq!(named("ang"), "ang");
+        assert!(matches!(
+            Method::resolve(&l, PlannerKind::Optimal, Some("4"), None),
+            Err(PlanError::UnknownGroup { .. })
+        ));
     }
 }

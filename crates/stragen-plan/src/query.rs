@@ -59,9 +59,7 @@ impl Query {
     pub fn group(layout: &Layout, group: &str, values: &[f64]) -> Result<Query, PlanError> {
         let id = layout
             .group_id(group)
-            .ok_or_else(|| PlanError::UnknownGroup {
-                name: group.to_owned(),
-            })?;
+            .ok_or_else(|| stragen_groups::UnknownGroup::new(layout, group))?;
         Query::groups(layout, &[id], values)
     }
 
@@ -70,9 +68,7 @@ impl Query {
         let mut columns = Vec::new();
         for &g in groups {
             if layout.check_group(g).is_none() {
-                return Err(PlanError::UnknownGroup {
-                    name: g.to_string(),
-                });
+                return Err(stragen_groups::UnknownGroup::new(layout, g.to_string()).into());
             }
             columns.extend(layout.group(g).range());
         }

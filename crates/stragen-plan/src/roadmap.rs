@@ -4,7 +4,9 @@
 
 use crate::{Criterion, Details, Path, PlanError};
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
+use std::io::{Read as _, Write as _};
+use std::path::Path as FsPath;
 use stragen_groups::squared_distance;
 use stragen_map::{Map, NodeId};
 
@@ -18,12 +20,38 @@ pub const DEFAULT_K: usize = 24;
 /// The largest k accepted.
 pub const MAX_K: usize = 256;
 
-/// A compressed undirected adjacency with its components.
+/// A compressed undirected adjacency with its components (derived: not stored in a
+/// roadmap file).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 struct Adjacency {
     offsets: Vec<u32>,
     targets: Vec<u32>,
     components: Vec<u32>,
+}
+
+/// The first bytes of a roadmap file.
+pub const ROADMAP_MAGIC: [u8; 8] = *b"STRGNRM\x1a";
+
+/// The roadmap file format's version.
+const ROADMAP_VERSION: u32 = 1;
+
+/// What a roadmap file holds after its header (magic, version, body length, CRC-32).
+#[derive(Serialize, Deserialize)]
+struct StoredRoadmap {
+    /// [`map_content_hash`] of the map it was built on.
+    map_hash: u64,
+    k: u64,
+    candidates: u64,
+    nodes: u64,
+    known: (Vec<u32>, Vec<u32>),
+    joined: (Vec<u32>, Vec<u32>),
+}
+
+/// A content hash of a map (its map-file bytes: length and CRC-32), to tell a roadmap
+/// built on it from one built on another map.
+pub fn map_content_hash(map: &Map) -> u64 {
+    let bytes = map.to_bytes();
+    ((bytes.len() as u64) << 32) | u64::from(crc32fast::hash(&bytes))
 }
 
 /// A roadmap over a map's nodes: undirected edges between near nodes whose straight
@@ -50,7 +78,7 @@ impl Roadmap {
     /// * `k` — neighbours offered per node, 1 ..= [`MAX_K`].
     ///
     /// # Returns
-    /// The roadmap, or [`PlanError::InvalidRoadmap`] for a k out of range,
+    /// The roadmap, or [`PlanError::InvalidK`] for a k out of range,
     /// [`PlanError::EmptyMap`] / [`PlanError::TooFewNodes`] for a map that cannot plan.
     ///
     /// # Complexity
@@ -72,11 +100,7 @@ impl Roadmap {
     /// ```
     pub fn build(map: &Map, k: usize) -> Result<Roadmap, PlanError> {
         crate::usable(map)?;
-        if !(1..=MAX_K).contains(&k) {
-            return Err(PlanError::InvalidRoadmap(format!(
-                "k = {k}: between 1 and {MAX_K} neighbours"
-            )));
-        }
+        check_k(k)?;
         let n = map.node_count();
         let eta = map.layout().group(map.params().given().eta).range();
         let k = k.min(n - 1);
@@ -165,9 +189,147 @@ impl Roadmap {
         self.joined.component_count()
     }
 
+    /// Writes the roadmap to `path` (atomically), with the content hash of `map`, the map
+    /// it was built on, so that [`Roadmap::read`] refuses it for any other map. This is
+    /// how the CLI keeps a roadmap between runs (`stragen roadmap`, `stragen plan
+    /// --roadmap`), as OMPL's `PlannerDataStorage` keeps a PRM's.
+    ///
+    /// # Errors
+    /// [`PlanError::RoadmapMismatch`] for a roadmap of another map's size,
+    /// [`PlanError::Write`].
+    pub fn write(&self, path: impl AsRef<FsPath>, map: &Map) -> Result<(), PlanError> {
+        self.check_map(map)?;
+        let stored = StoredRoadmap {
+            map_hash: map_content_hash(map),
+            k: self.k as u64,
+            candidates: self.candidates as u64,
+            nodes: map.node_count() as u64,
+            known: (self.known.offsets.clone(), self.known.targets.clone()),
+            joined: (self.joined.offsets.clone(), self.joined.targets.clone()),
+        };
+        let body = bincode::serde::encode_to_vec(&stored, bincode::config::standard())
+            .expect("a roadmap encodes");
+        let mut bytes = Vec::with_capacity(24 + body.len());
+        bytes.extend_from_slice(&ROADMAP_MAGIC);
+        bytes.extend_from_slice(&ROADMAP_VERSION.to_le_bytes());
+        bytes.extend_from_slice(&(body.len() as u64).to_le_bytes());
+        bytes.extend_from_slice(&crc32fast::hash(&body).to_le_bytes());
+        bytes.extend_from_slice(&body);
+        stragen_groups::fsio::write_atomic(path.as_ref(), |w| w.write_all(&bytes))?;
+        Ok(())
+    }
+
+    /// Reads a roadmap that [`Roadmap::write`] wrote for `map`: every field checked
+    /// (header, checksum, the adjacency's shape and symmetry, node ids), the components
+    /// labelled anew, and the map's content hash compared, so a stale roadmap (the map
+    /// pruned or retrained since) is refused. Reads at most the size an adjacency of
+    /// `map`'s nodes and [`MAX_K`] neighbours can take.
+    ///
+    /// # Errors
+    /// [`PlanError::RoadmapFile`] naming the file and what is wrong,
+    /// [`PlanError::RoadmapMismatch`] for a roadmap of another map.
+    pub fn read(path: impl AsRef<FsPath>, map: &Map) -> Result<Roadmap, PlanError> {
+        let path = path.as_ref();
+        let bad = |problem: String| PlanError::RoadmapFile {
+            path: path.to_path_buf(),
+            problem,
+        };
+        let n = map.node_count() as u64;
+        // Two adjacencies of at most n·MAX_K·2 targets each (the joined one adds the
+        // map's edges, at most n·(n−1)/2 but in a map far fewer: bounded by its own).
+        let edges = map.edge_count() as u64;
+        let limit = 64 + 2 * 10 * (n + 1) + 2 * 10 * (2 * n * MAX_K as u64 + 2 * edges);
+        let mut bytes = Vec::new();
+        std::fs::File::open(path)
+            .and_then(|f| f.take(limit + 1).read_to_end(&mut bytes))
+            .map_err(|e| bad(format!("cannot read it: {e}")))?;
+        if bytes.len() as u64 > limit {
+            return Err(bad(format!(
+                "larger than a roadmap of this map's {n} nodes can be ({limit} bytes)"
+            )));
+        }
+        if bytes.len() < 24 || bytes[..8] != ROADMAP_MAGIC {
+            return Err(bad(
+                "not a roadmap file (`stragen roadmap` writes them)".into()
+            ));
+        }
+        let version = u32::from_le_bytes(bytes[8..12].try_into().expect("4 bytes"));
+        if version != ROADMAP_VERSION {
+            return Err(bad(format!(
+                "format version {version}; this build reads version {ROADMAP_VERSION}"
+            )));
+        }
+        let length = u64::from_le_bytes(bytes[12..20].try_into().expect("8 bytes"));
+        let body = &bytes[24..];
+        if body.len() as u64 != length {
+            return Err(bad(format!(
+                "the header announces {length} bytes, the file holds {}",
+                body.len()
+            )));
+        }
+        let crc = u32::from_le_bytes(bytes[20..24].try_into().expect("4 bytes"));
+        if crc32fast::hash(body) != crc {
+            return Err(bad("checksum mismatch: the file is damaged".into()));
+        }
+        let (stored, used): (StoredRoadmap, usize) =
+            bincode::serde::decode_from_slice(body, bincode::config::standard())
+                .map_err(|e| bad(format!("undecodable: {e}")))?;
+        if used != body.len() {
+            return Err(bad("trailing bytes after the roadmap".into()));
+        }
+        let used_map = map_content_hash(map);
+        if stored.nodes != n || stored.map_hash != used_map {
+            return Err(PlanError::RoadmapMismatch {
+                roadmap_nodes: usize::try_from(stored.nodes).unwrap_or(usize::MAX),
+                map_nodes: map.node_count(),
+                roadmap_map: stored.map_hash,
+                used_map,
+            });
+        }
+        let adjacency = |(offsets, targets): (Vec<u32>, Vec<u32>), which: &str| {
+            Adjacency::checked(map.node_count(), offsets, targets)
+                .map_err(|problem| bad(format!("{which} edges: {problem}")))
+        };
+        let known = adjacency(stored.known, "known")?;
+        let joined = adjacency(stored.joined, "joined")?;
+        let k = usize::try_from(stored.k).unwrap_or(usize::MAX);
+        if !(1..=MAX_K).contains(&k) || k > map.node_count() - 1 {
+            return Err(bad(format!("k = {}: not a roadmap's", stored.k)));
+        }
+        Ok(Roadmap {
+            k,
+            known,
+            joined,
+            candidates: usize::try_from(stored.candidates).unwrap_or(usize::MAX),
+        })
+    }
+
+    /// [`PlanError::RoadmapMismatch`] unless this roadmap was built on a map of
+    /// `map`'s size.
+    pub fn check_map(&self, map: &Map) -> Result<(), PlanError> {
+        if self.known.components.len() == map.node_count() {
+            return Ok(());
+        }
+        Err(PlanError::RoadmapMismatch {
+            roadmap_nodes: self.known.components.len(),
+            map_nodes: map.node_count(),
+            roadmap_map: 0,
+            used_map: 0,
+        })
+    }
+
     /// Whether `a`–`b` is an edge of the roadmap (a known segment).
     pub fn has_edge(&self, a: NodeId, b: NodeId) -> bool {
         self.neighbors(a).binary_search(&b.0).is_ok()
+    }
+}
+
+/// [`PlanError::InvalidK`] unless 1 ≤ k ≤ [`MAX_K`].
+pub(crate) fn check_k(k: usize) -> Result<(), PlanError> {
+    if (1..=MAX_K).contains(&k) {
+        Ok(())
+    } else {
+        Err(PlanError::InvalidK { k, max: MAX_K })
     }
 }
 
@@ -200,6 +362,48 @@ impl Adjacency {
         };
         adjacency.components = adjacency.label_components();
         adjacency
+    }
+
+    /// An adjacency read from a file: `n + 1` non-decreasing offsets from 0 to the
+    /// number of targets, each node's targets increasing, in range, never itself, and
+    /// every edge present both ways.
+    fn checked(n: usize, offsets: Vec<u32>, targets: Vec<u32>) -> Result<Adjacency, String> {
+        if offsets.len() != n + 1 || offsets[0] != 0 || offsets[n] as usize != targets.len() {
+            return Err(format!(
+                "{} offsets ending at {:?} for {n} nodes and {} targets",
+                offsets.len(),
+                offsets.last(),
+                targets.len()
+            ));
+        }
+        if offsets.windows(2).any(|w| w[0] > w[1]) {
+            return Err("offsets decrease".into());
+        }
+        let mut adjacency = Adjacency {
+            offsets,
+            targets,
+            components: Vec::new(),
+        };
+        for a in 0..n {
+            let list = adjacency.neighbors(NodeId(a as u32));
+            if list.windows(2).any(|w| w[0] >= w[1]) {
+                return Err(format!("node {a}'s neighbours are not increasing"));
+            }
+            for &b in list {
+                if b as usize >= n || b as usize == a {
+                    return Err(format!("node {a} joined to {b}"));
+                }
+                if adjacency
+                    .neighbors(NodeId(b))
+                    .binary_search(&(a as u32))
+                    .is_err()
+                {
+                    return Err(format!("edge {a}–{b} is not in node {b}'s list"));
+                }
+            }
+        }
+        adjacency.components = adjacency.label_components();
+        Ok(adjacency)
     }
 
     /// Component labels 0, 1, … in order of each component's lowest node.
@@ -255,13 +459,7 @@ pub fn roadmap_path(
     target: NodeId,
     criterion: &Criterion,
 ) -> Result<Path, PlanError> {
-    if roadmap.known.components.len() != map.node_count() {
-        return Err(PlanError::InvalidRoadmap(format!(
-            "built on a map of {} nodes, used on one of {}",
-            roadmap.known.components.len(),
-            map.node_count()
-        )));
-    }
+    roadmap.check_map(map)?;
     let known = &roadmap.known;
     let graph = match crate::check_route(map, start, target, Some(&known.components)) {
         Ok(()) => known,

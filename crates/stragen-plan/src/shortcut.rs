@@ -40,10 +40,10 @@ use stragen_map::{Map, NodeId};
 /// #   {"name": "a", "columns": [{"name": "x", "unit": "m"}]}]}]}"#).unwrap();
 /// let data = TrainingSet::new(layout.clone(), (0..300).map(f64::from).collect()).unwrap();
 /// let map = train(&data, &MapParams::default().with_p(0.02).check(&layout).unwrap()).unwrap();
-/// let planner = Planner::new(&map).unwrap();
+/// let planner = Planner::new(map).unwrap();
 /// let (from, to) = (Query::group(&layout, "p", &[0.0]).unwrap(), Query::group(&layout, "p", &[299.0]).unwrap());
 /// let path = planner.plan(&from, &to, &Method::diffusion()).unwrap().path;
-/// let short = shortcut(&map, &path);
+/// let short = shortcut(planner.map(), &path);
 /// // A segment of a line is known end to end: one straight hop.
 /// assert_eq!(short.nodes, [path.nodes[0], *path.nodes.last().unwrap()]);
 /// assert_eq!(short.straight, [true]);

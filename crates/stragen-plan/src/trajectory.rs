@@ -114,9 +114,7 @@ impl Trajectory {
             return Err(PlanError::InvalidSpeed(max_speed));
         }
         if map.layout().check_group(group).is_none() {
-            return Err(PlanError::UnknownGroup {
-                name: group.to_string(),
-            });
+            return Err(stragen_groups::UnknownGroup::new(map.layout(), group.to_string()).into());
         }
         let r = map.layout().group(group).range();
         let mut t = 0.0;

@@ -106,7 +106,10 @@ fn empty_map_is_an_error() {
     let norm = stragen_groups::Normalization::from_bounds(vec![0.0; 4], vec![1.0; 4]).unwrap();
     let params = MapParams::default().check(&layout).unwrap();
     let map = Map::from_parts(layout.clone(), norm, params, vec![], &[]).unwrap();
-    assert!(matches!(Planner::new(&map), Err(PlanError::EmptyMap)));
+    assert!(matches!(
+        Planner::new(map.clone()),
+        Err(PlanError::EmptyMap)
+    ));
     let q = Query::parse_pairs(&layout, "x=0").unwrap();
     assert!(matches!(match_query(&map, &q), Err(PlanError::EmptyMap)));
 }
@@ -115,7 +118,7 @@ fn empty_map_is_an_error() {
 fn trajectories_carry_costs_times_and_files() {
     let map = trained();
     let layout = map.layout().clone();
-    let planner = Planner::new(&map).unwrap();
+    let planner = Planner::new(map.clone()).unwrap();
     let from = Query::parse_pairs(&layout, "q=0").unwrap();
     let to = Query::parse_pairs(&layout, "q=1.5").unwrap();
     let diffusion = planner
@@ -156,7 +159,9 @@ fn trajectories_carry_costs_times_and_files() {
     assert_eq!(json["hops"], timed.path.hops);
     // Batch in parallel = one by one.
     let pairs = vec![(from.clone(), to.clone()), (to.clone(), from.clone())];
-    let batch = planner.plan_batch(&pairs, &Method::Diffusion(DiffusionOptions::default()));
+    let batch = planner
+        .plan_batch(&pairs, &Method::Diffusion(DiffusionOptions::default()))
+        .unwrap();
     assert_eq!(batch[0].as_ref().unwrap(), &diffusion);
     assert_eq!(
         batch[1].as_ref().unwrap().path.nodes.first(),

@@ -65,7 +65,7 @@ fn plan(map: &Map, from: [f64; 2], to: [f64; 2], method: &Method, short: bool) -
         shortcut: short,
         strict: true,
     };
-    Planner::new(map)
+    Planner::new(map.clone())
         .unwrap()
         .plan_with(&q(from), &q(to), method, options)
         .unwrap()
@@ -218,7 +218,7 @@ fn shortcutting_any_planner_keeps_its_ends_and_only_shortens() {
 fn a_far_query_is_a_warning_or_with_strict_an_error() {
     let map = map_of(walk(5_000, [0.0, 0.0], 5, |x, y| x.hypot(y) <= 1.0));
     let layout = map.layout();
-    let planner = Planner::new(&map).unwrap();
+    let planner = Planner::new(map.clone()).unwrap();
     // Beyond the disc, the unit square's corner holds no data.
     let (far, near) = (
         Query::group(layout, "pos", &[0.98, 0.98]).unwrap(),
@@ -288,7 +288,7 @@ fn where_known_segments_do_not_join_the_ends_the_map_edges_fill_in_with_a_warnin
     assert_eq!(inside.map_edges(), 0);
     // Through the planner: the same path, and a warning that says so.
     let q = |x: f64| Query::group(&layout, "pos", &[x]).unwrap();
-    let planner = Planner::with_roadmap(&map, roadmap).unwrap();
+    let planner = Planner::with_roadmap(map.clone(), roadmap).unwrap();
     let t = planner
         .plan(&q(0.0), &q(0.94), &Method::roadmap(criterion, 2))
         .unwrap();
@@ -306,4 +306,84 @@ fn where_known_segments_do_not_join_the_ends_the_map_edges_fill_in_with_a_warnin
             .iter()
             .all(|r| r[0] <= 0.04 + 1e-12 || r[0] >= 0.9 - 1e-12)
     );
+}
+
+#[test]
+fn a_planner_builds_each_roadmap_once_and_reuses_it() {
+    let map = map_of(walk(3_000, [0.0, 0.0], 11, |x, y| x.hypot(y) <= 1.0));
+    let planner = Planner::new(map).unwrap();
+    assert!(planner.roadmap_ks().is_empty());
+    let method = roadmap(planner.map());
+    let q = |p: [f64; 2]| Query::group(planner.map().layout(), "pos", &p).unwrap();
+    let first = planner
+        .plan(&q([-0.5, 0.0]), &q([0.5, 0.1]), &method)
+        .unwrap();
+    let kept = planner.roadmap(DEFAULT_K).unwrap();
+    let second = planner
+        .plan(&q([-0.5, 0.0]), &q([0.5, 0.1]), &method)
+        .unwrap();
+    assert_eq!(first, second);
+    assert_eq!(planner.roadmap_ks(), [DEFAULT_K]);
+    assert!(std::sync::Arc::ptr_eq(
+        &kept,
+        &planner.roadmap(DEFAULT_K).unwrap()
+    ));
+    // Another k is another roadmap, kept beside the first.
+    let other = planner.roadmap(4).unwrap();
+    assert_eq!(other.k(), 4);
+    assert_eq!(planner.roadmap_ks(), [DEFAULT_K, 4]);
+    let batch = planner
+        .plan_batch(&[(q([-0.5, 0.0]), q([0.5, 0.1]))], &method)
+        .unwrap();
+    assert_eq!(batch[0].as_ref().unwrap(), &first);
+    assert_eq!(planner.roadmap_ks(), [DEFAULT_K, 4]);
+}
+
+#[test]
+fn a_roadmap_file_reads_back_for_its_map_only() {
+    let rows = walk(2_000, [0.0, 0.0], 12, |x, y| x.hypot(y) <= 1.0);
+    let map = map_of(rows.clone());
+    let built = stragen_plan::Roadmap::build(&map, 8).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("m.roadmap");
+    built.write(&file, &map).unwrap();
+    let read = stragen_plan::Roadmap::read(&file, &map).unwrap();
+    assert_eq!(read, built);
+    // The same planning through either.
+    let q = |p: [f64; 2]| Query::group(map.layout(), "pos", &p).unwrap();
+    let method = Method::roadmap(Criterion::group(map.layout(), GroupId(0)).unwrap(), 8);
+    let a = Planner::with_roadmap(map.clone(), read)
+        .unwrap()
+        .plan(&q([-0.6, 0.0]), &q([0.6, 0.0]), &method)
+        .unwrap();
+    let b = Planner::new(map.clone())
+        .unwrap()
+        .plan(&q([-0.6, 0.0]), &q([0.6, 0.0]), &method)
+        .unwrap();
+    assert_eq!(a, b);
+    // Another map (the same data, another seed): refused, naming both maps.
+    let layout = layout();
+    let data = TrainingSet::new(layout.clone(), rows).unwrap();
+    let params = MapParams::default()
+        .with_p(0.02)
+        .with_seed(4)
+        .check(&layout)
+        .unwrap();
+    let other = train(&data, &params).unwrap();
+    let err = stragen_plan::Roadmap::read(&file, &other).unwrap_err();
+    assert!(
+        matches!(err, stragen_plan::PlanError::RoadmapMismatch { .. }),
+        "{err}"
+    );
+    // Every damaged byte is refused with the file's name, never a panic.
+    let bytes = std::fs::read(&file).unwrap();
+    for at in [0, 9, 13, 21, 30, bytes.len() - 1] {
+        let mut damaged = bytes.clone();
+        damaged[at] ^= 0x40;
+        std::fs::write(&file, &damaged).unwrap();
+        let err = stragen_plan::Roadmap::read(&file, &map).unwrap_err();
+        assert!(err.to_string().contains("m.roadmap"), "byte {at}: {err}");
+    }
+    std::fs::write(&file, &bytes[..bytes.len() / 2]).unwrap();
+    assert!(stragen_plan::Roadmap::read(&file, &map).is_err());
 }

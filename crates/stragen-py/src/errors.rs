@@ -11,7 +11,7 @@ use pyo3::exceptions::PyException;
 use pyo3::prelude::*;
 use std::path::Path;
 use stragen_groups::TableError;
-use stragen_map::{MapError, MapFileError as RustMapFileError, ParamError};
+use stragen_map::{GroupRole, MapError, MapFileError as RustMapFileError, ParamError};
 use stragen_plan::PlanError;
 
 create_exception!(
@@ -118,8 +118,14 @@ fn parameter_of(e: &ParamError) -> &'static str {
         ParamError::TrainingIterations(_) => "t_max",
         ParamError::Noise(_) => "noise",
         ParamError::PruneIterations(_) => "iterations",
-        ParamError::UnknownGroup { which, .. } if which.starts_with('ζ') => "zeta",
-        ParamError::UnknownGroup { .. } => "eta",
+        ParamError::UnknownGroup {
+            which: GroupRole::Activity,
+            ..
+        } => "zeta",
+        ParamError::UnknownGroup {
+            which: GroupRole::Neighbourhood,
+            ..
+        } => "eta",
         ParamError::TooFewSamples(_) => "data",
         _ => "parameters",
     }
@@ -176,7 +182,12 @@ pub(crate) fn plan_error(e: PlanError) -> PyErr {
         PlanError::QueryFile { path, line, .. } => {
             data_error_at(message, Some(path), Some(*line), None, None)
         }
-        PlanError::UnknownGroup { .. } => param_error(message, "criterion"),
+        PlanError::UnknownGroup { .. }
+        | PlanError::InvalidWeight { .. }
+        | PlanError::NoPositiveWeight => param_error(message, "criterion"),
+        PlanError::UnknownPlanner { .. } => param_error(message, "planner"),
+        PlanError::OptionNotApplicable { option, .. } => param_error(message, option),
+        PlanError::InvalidK { .. } => param_error(message, "k"),
         PlanError::InvalidLimit { column, .. } => param_error(message, column),
         _ => StragenError::new_err(message),
     }

@@ -17,9 +17,10 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict, PyTuple};
 use std::ops::ControlFlow;
 use std::path::PathBuf;
+use std::sync::{Arc, OnceLock};
 use stragen_groups::{Column, GroupId, Layout};
 use stragen_map::{Map, MapParams, PruneOptions, TrainingSet};
-use stragen_plan::{Criterion, DiffusionOptions, Method, PlanOptions, Planner, Query, Trajectory};
+use stragen_plan::{Method, PlanOptions, Planner, PlannerKind, Query, Trajectory};
 
 /// A column layout: groups of subgroups of named columns with units.
 #[pyclass(module = "stragen", name = "Layout", frozen, eq)]
@@ -128,9 +129,9 @@ impl PyLayout {
             .collect()
     }
 
-    /// The columns of group `name`.
-    fn group_columns(&self, name: &str) -> PyResult<Vec<String>> {
-        let id = group_id(&self.inner, name, "group")?;
+    /// The columns of a group (its name, or its 1-based number).
+    fn group_columns(&self, group: &Bound<'_, PyAny>) -> PyResult<Vec<String>> {
+        let id = group_of(&self.inner, group, "group")?;
         Ok(self.inner.columns()[self.inner.group(id).range()]
             .iter()
             .map(|c| c.name.clone())
@@ -156,22 +157,19 @@ impl PyLayout {
     }
 }
 
-/// A group by name, or by 1-based number as an int.
+/// A group by name (or a number in a string, [`Layout::find_group`]), or by 1-based
+/// number as an int.
 fn group_of(layout: &Layout, group: &Bound<'_, PyAny>, parameter: &str) -> PyResult<GroupId> {
     if let Ok(n) = group.extract::<usize>() {
-        return layout
-            .check_group(GroupId(
-                u16::try_from(n.wrapping_sub(1)).unwrap_or(u16::MAX),
-            ))
-            .ok_or_else(|| {
-                param_error(
-                    format!(
-                        "{parameter} = {n}: the layout has groups 1..={}",
-                        layout.groups().len()
-                    ),
-                    parameter,
-                )
-            });
+        return layout.group_number(n).ok_or_else(|| {
+            param_error(
+                format!(
+                    "{parameter} = {n}: the layout has groups 1..={}",
+                    layout.groups().len()
+                ),
+                parameter,
+            )
+        });
     }
     let name: String = group.extract().map_err(|_| {
         param_error(
@@ -179,26 +177,19 @@ fn group_of(layout: &Layout, group: &Bound<'_, PyAny>, parameter: &str) -> PyRes
             parameter,
         )
     })?;
-    group_id(layout, &name, parameter)
-}
-
-fn group_id(layout: &Layout, name: &str, parameter: &str) -> PyResult<GroupId> {
-    layout.group_id(name).ok_or_else(|| {
-        let names: Vec<&str> = layout.groups().iter().map(|g| g.name()).collect();
-        param_error(
-            format!(
-                "{parameter}: no group named `{name}` (the layout has {})",
-                names.join(", ")
-            ),
-            parameter,
-        )
-    })
+    layout
+        .find_group(&name)
+        .map_err(|e| param_error(format!("{parameter}: {e}"), parameter))
 }
 
 /// A trained map: nodes with grouped state vectors, edges, its parameters.
+///
+/// The map is shared with its planner, made at the first plan and kept (with every
+/// roadmap it builds) for the calls after it; pruning, which changes the map, drops it.
 #[pyclass(module = "stragen", name = "Map")]
 pub(crate) struct PyMap {
-    inner: Map,
+    inner: Arc<Map>,
+    planner: OnceLock<Planner>,
 }
 
 /// A planned trajectory.
@@ -210,30 +201,15 @@ pub(crate) struct PyTrajectory {
 fn method(
     layout: &Layout,
     planner: &str,
-    criterion: &Bound<'_, PyAny>,
+    criterion: Option<&Bound<'_, PyAny>>,
     k: Option<usize>,
 ) -> PyResult<Method> {
-    let criterion = || -> PyResult<Criterion> {
-        Criterion::group(layout, group_of(layout, criterion, "criterion")?).map_err(plan_error)
-    };
-    if k.is_some() && planner != "roadmap" {
-        return Err(param_error(
-            "k applies to planner=\"roadmap\" only".into(),
-            "k",
-        ));
-    }
-    match planner {
-        "diffusion" => Ok(Method::Diffusion(DiffusionOptions::default())),
-        "optimal" => Ok(Method::Optimal(criterion()?)),
-        "roadmap" => Ok(Method::roadmap(
-            criterion()?,
-            k.unwrap_or(stragen_plan::DEFAULT_K),
-        )),
-        other => Err(param_error(
-            format!("planner = {other:?}: expected \"diffusion\", \"optimal\" or \"roadmap\""),
-            "planner",
-        )),
-    }
+    let kind: PlannerKind = planner.parse().map_err(plan_error)?;
+    // An int names a group by number; its name then names it exactly.
+    let criterion = criterion
+        .map(|c| group_of(layout, c, "criterion").map(|g| layout.group(g).name().to_owned()))
+        .transpose()?;
+    Method::resolve(layout, kind, criterion.as_deref(), k).map_err(plan_error)
 }
 
 #[pymethods]
@@ -323,7 +299,10 @@ impl PyMap {
         if let Some(p) = preserve_connectivity {
             options = options.with_preserve_connectivity(p);
         }
-        let map = &mut self.inner;
+        // The planner shares the map: drop it (and its roadmaps), then prune the map in
+        // place, or a copy of it while another holder (a pickled-away clone) shares it.
+        self.planner = OnceLock::new();
+        let map = Arc::make_mut(&mut self.inner);
         py.detach(|| stragen_map::prune(map, &set, options))
             .map_err(map_error)?;
         let summary = stragen_map::export::summary(&self.inner);
@@ -387,12 +366,11 @@ impl PyMap {
         strict: bool,
     ) -> PyResult<PyTrajectory> {
         let layout = self.inner.layout();
-        let method = self.method(py, planner, criterion, k)?;
+        let method = self.method(planner, criterion, k)?;
         let (from, to) = (query(layout, start)?, query(layout, target)?);
-        let map = &self.inner;
         let options = PlanOptions { shortcut, strict };
         let t = py
-            .detach(|| Planner::new(map)?.plan_with(&from, &to, &method, options))
+            .detach(|| self.planner()?.plan_with(&from, &to, &method, options))
             .map_err(plan_error)?;
         Ok(PyTrajectory { inner: t })
     }
@@ -411,21 +389,30 @@ impl PyMap {
         strict: bool,
     ) -> PyResult<Vec<PyTrajectory>> {
         let layout = self.inner.layout();
-        let method = self.method(py, planner, criterion, k)?;
+        let method = self.method(planner, criterion, k)?;
         let mut queries: Vec<(Query, Query)> = Vec::new();
         for pair in pairs.try_iter()? {
             let (a, b): (Bound<'_, PyAny>, Bound<'_, PyAny>) = pair?.extract()?;
             queries.push((query(layout, &a)?, query(layout, &b)?));
         }
-        let map = &self.inner;
         let options = PlanOptions { shortcut, strict };
         let results = py
-            .detach(|| Planner::new(map).map(|p| p.plan_batch_with(&queries, &method, options)))
+            .detach(|| self.planner()?.plan_batch_with(&queries, &method, options))
             .map_err(plan_error)?;
         results
             .into_iter()
             .map(|r| r.map(|t| PyTrajectory { inner: t }).map_err(plan_error))
             .collect()
+    }
+
+    /// The k of every roadmap this map's planner has built and kept, in the order built:
+    /// a roadmap is built at the first `planner="roadmap"` call with its k and reused by
+    /// every later one (pruning drops them).
+    #[getter]
+    fn roadmaps(&self) -> Vec<usize> {
+        self.planner
+            .get()
+            .map_or_else(Vec::new, Planner::roadmap_ks)
     }
 
     /// Completes a partial state with its best-matching node's whole vector: a dict
@@ -446,15 +433,29 @@ impl PyMap {
 }
 
 impl PyMap {
+    fn new(map: Map) -> PyMap {
+        PyMap {
+            inner: Arc::new(map),
+            planner: OnceLock::new(),
+        }
+    }
+
     fn method(
         &self,
-        py: Python<'_>,
         planner: &str,
         criterion: Option<&Bound<'_, PyAny>>,
         k: Option<usize>,
     ) -> PyResult<Method> {
-        let first = 1usize.into_pyobject(py)?.into_any();
-        method(self.inner.layout(), planner, criterion.unwrap_or(&first), k)
+        method(self.inner.layout(), planner, criterion, k)
+    }
+
+    /// The map's planner: made at the first call, then the same one (its roadmaps kept).
+    fn planner(&self) -> Result<&Planner, stragen_plan::PlanError> {
+        if let Some(p) = self.planner.get() {
+            return Ok(p);
+        }
+        let made = Planner::new(Arc::clone(&self.inner))?;
+        Ok(self.planner.get_or_init(|| made))
     }
 }
 
@@ -602,7 +603,7 @@ fn train(
     });
     match (trained, interrupt) {
         (_, Some(e)) => Err(e),
-        (Ok(map), None) => Ok(PyMap { inner: map }),
+        (Ok(map), None) => Ok(PyMap::new(map)),
         (Err(e), None) => Err(map_error(e)),
     }
 }
@@ -614,9 +615,7 @@ fn param_error_of(e: stragen_map::ParamError) -> PyErr {
 /// Loads a map file.
 #[pyfunction]
 fn load(path: PathBuf) -> PyResult<PyMap> {
-    Map::load(&path)
-        .map(|inner| PyMap { inner })
-        .map_err(map_error)
+    Map::load(&path).map(PyMap::new).map_err(map_error)
 }
 
 /// A map from map-file bytes (what pickling uses).
@@ -627,7 +626,7 @@ fn _map_from_bytes(bytes: &[u8]) -> PyResult<PyMap> {
 
 fn map_from_bytes(bytes: &[u8]) -> PyResult<PyMap> {
     Map::from_bytes(bytes, std::path::Path::new("<bytes>"))
-        .map(|inner| PyMap { inner })
+        .map(PyMap::new)
         .map_err(|e| map_error(stragen_map::MapError::File(e)))
 }
 
@@ -793,13 +792,13 @@ fn _rust_plan_seconds(
     criterion: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Vec<f64>> {
     let layout = map.inner.layout();
-    let method = map.method(py, planner, criterion, None)?;
+    let method = map.method(planner, criterion, None)?;
     let mut queries: Vec<(Query, Query)> = Vec::new();
     for pair in pairs.try_iter()? {
         let (a, b): (Bound<'_, PyAny>, Bound<'_, PyAny>) = pair?.extract()?;
         queries.push((query(layout, &a)?, query(layout, &b)?));
     }
-    let inner = &map.inner;
+    let inner = Arc::clone(&map.inner);
     py.detach(|| {
         let planner = Planner::new(inner)?;
         queries

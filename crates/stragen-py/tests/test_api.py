@@ -12,13 +12,15 @@ import stragen
 ROOT = pathlib.Path(__file__).resolve().parents[3]
 
 
-def test_layout_from_a_dict():
+def test_layout_from_a_dict(tmp_path):
     layout = stragen.Layout({"positions": {"tip": [("x", "m"), ("y", "m")]}, "angles": {"arm": ["q1", "q2"]}})
     assert layout.columns == ["x", "y", "q1", "q2"]
     assert layout.units == ["m", "m", "", ""]
     assert layout.groups == ["positions", "angles"] and len(layout) == 4
     assert layout.group_columns("angles") == ["q1", "q2"]
-    assert stragen.Layout.from_json  # and round trip through JSON
+    (tmp_path / "l.json").write_text(layout.to_json())
+    assert stragen.Layout.from_json(tmp_path / "l.json") == layout  # a round trip through JSON
+    assert layout.group_columns(2) == layout.group_columns("2") == ["q1", "q2"]
     rows = np.array([[np.cos(t), np.sin(t), t, 2 * t] for t in np.linspace(0, 3, 400)])
     m = stragen.train(rows, layout, p=0.05)
     assert len(m) > 10 and m.nodes.shape == (len(m), 4)
@@ -48,6 +50,23 @@ def test_save_load_bytes(pruned, tmp_path):
     pruned.save(tmp_path / "m.stragen")
     assert stragen.load(tmp_path / "m.stragen").to_bytes() == pruned.to_bytes()
     assert stragen.Map.from_bytes(pruned.to_bytes()).to_bytes() == pruned.to_bytes()
+
+
+def test_the_planner_and_its_roadmap_are_kept_between_calls(sim1):
+    _, data, layout = sim1
+    m = stragen.train(data, layout, p=0.01)
+    m.prune(data, preserve_connectivity=True)
+    assert m.roadmaps == []
+    first = m.plan(data[0], data[-1], planner="roadmap", criterion="angles", k=6)
+    assert m.roadmaps == [6]
+    second = m.plan(data[0], data[-1], planner="roadmap", criterion="angles", k=6)
+    m.plan_batch([(data[0], data[-1])] * 4, planner="roadmap", criterion="angles", k=6)
+    assert m.roadmaps == [6], "the second call and the batch reuse the roadmap"
+    assert list(first.nodes) == list(second.nodes)
+    m.plan(data[0], data[-1], planner="roadmap", criterion="angles", k=3)
+    assert m.roadmaps == [6, 3]
+    m.prune(data)  # the map changes: its roadmaps go with it
+    assert m.roadmaps == []
 
 
 def _plan(args):

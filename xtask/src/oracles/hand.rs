@@ -32,7 +32,7 @@ pub(super) fn write(urdf: &Path, dir: &Path) -> Result<usize> {
     let layout = map.layout().clone();
     let closed = Query::full(&layout, &rows[0])?;
     let open = Query::full(&layout, rows.last().expect("rows"))?;
-    let planner = Planner::new(&map)?;
+    let planner = Planner::new(map.clone())?;
     let mut cases = Vec::new();
     for (direction, from, to) in [
         ("fist-to-open", &closed, &open),

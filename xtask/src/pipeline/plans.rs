@@ -109,7 +109,7 @@ pub(crate) fn run(
         let rows: Vec<_> = data.rows().collect();
         let closed = Query::full(&layout, &rows[0])?;
         let open = Query::full(&layout, rows.last().expect("rows"))?;
-        let planner = Planner::new(&map)?;
+        let planner = Planner::new(map.clone())?;
         let methods = [
             ("diffusion", Method::Diffusion(DiffusionOptions::default())),
             (

@@ -147,7 +147,7 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
     // From the first babbled state to the one half-way through the data.
     let from = Query::full(&layout, &rows[0])?;
     let to = Query::full(&layout, &rows[rows.len() / 2])?;
-    let planner = Planner::new(&map)?;
+    let planner = Planner::new(map.clone())?;
     let mut table = String::from(
         "| planner | rows | hops | joint travel (normalized) | joint travel (rad, m) | tip travel (m) | tip displacement (m) | largest joint step (normalized) |\n\
          |---|---:|---:|---:|---:|---:|---:|---:|\n",
