@@ -10,7 +10,7 @@
 //! Chromium is installed with `apt-get` when it is missing and this runs as root, as on
 //! CI; otherwise the command says what to install.
 
-use crate::ci::workspace_root;
+use crate::shared::workspace_root;
 use anyhow::{Context, Result, bail};
 use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
@@ -135,7 +135,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     let bin = root.join("target/debug/stragen");
     let traj = out.join("trajectories");
     let hand_urdf = out.join("hand/kanguera.urdf");
-    let panda_urdf = root.join(crate::pipeline::robot::URDF);
+    let panda_urdf = root.join(crate::shared::PANDA_URDF);
 
     // A `stragen view` page of one sim 2 trajectory (623 frames) on its map.
     let sim2 = traj.join("sim2-preserve-open-to-fist-diffusion.json");

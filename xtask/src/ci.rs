@@ -1,17 +1,9 @@
 //! `cargo xtask ci`: everything CI checks, in the order a failure is cheapest to find.
 
+use crate::shared::workspace_root;
 use anyhow::{Context, Result, bail};
-use std::path::PathBuf;
 use std::process::Command;
 use std::time::Instant;
-
-/// The workspace root (the parent of this crate's directory).
-pub(crate) fn workspace_root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("xtask lives one level below the workspace root")
-        .to_path_buf()
-}
 
 fn cargo() -> Command {
     let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned()));

@@ -3,7 +3,7 @@
 //! `fuzz/corpus/<target>/`, which `crates/stragen-plan/tests/fuzz_corpus.rs` replays with the same checks
 //! (`fuzz/checks/`).
 
-use crate::ci::workspace_root;
+use crate::shared::workspace_root;
 use anyhow::{Context, Result, bail};
 use std::process::Command;
 

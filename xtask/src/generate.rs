@@ -1,7 +1,7 @@
 //! `cargo xtask generate`: `stragen generate --stats` from a release build, so the
 //! figures (rows per second, peak memory) are those of optimized code.
 
-use crate::ci::workspace_root;
+use crate::shared::workspace_root;
 use anyhow::{Context, Result, bail};
 
 pub(crate) fn run(args: &[String]) -> Result<()> {

@@ -4,7 +4,6 @@ mod browser;
 mod ci;
 mod fuzz;
 mod generate;
-mod geodesic;
 mod mujoco;
 mod oracles;
 mod output;
@@ -13,6 +12,7 @@ mod python;
 mod release;
 mod roadmap;
 mod scale;
+mod shared;
 mod venv;
 
 use anyhow::{Result, bail};

@@ -9,7 +9,7 @@ use kanguera_model::{Digit, Hand, Link};
 use serde_json::{Value, json};
 use std::path::Path;
 use std::process::Command;
-use stragen_plan::{JointLimit, Trajectory, time_parameterize};
+use stragen_plan::Trajectory;
 
 /// A hand trajectory in URDF terms (see [`kanguera_data::urdf_rows`]).
 pub(crate) fn urdf_rows(name: &str, t: &Trajectory) -> Result<UrdfRows> {
@@ -46,25 +46,17 @@ pub(crate) fn case(name: &str, t: &Trajectory) -> Result<Value> {
 /// [`kanguera_model::urdf::JOINT_VELOCITY_LIMIT`]).
 pub(crate) const HAND_ACCELERATION: f64 = 20.0;
 
-/// Times a hand trajectory on its URDF joints under the URDF's velocity limit and
-/// [`HAND_ACCELERATION`] (setting the trajectory's row times), and returns it as a ROS
-/// `JointTrajectory` on those joints.
-pub(crate) fn hand_joint_trajectory(name: &str, t: &mut Trajectory) -> Result<Value> {
-    let rows = urdf_rows(name, t)?;
-    let limits = rows
-        .joints
-        .iter()
-        .map(|j| {
-            JointLimit::new(
-                j,
-                kanguera_model::urdf::JOINT_VELOCITY_LIMIT,
-                HAND_ACCELERATION,
-            )
-        })
-        .collect::<Result<Vec<_>, _>>()?;
-    let timing = time_parameterize(&rows.q, &limits)?;
-    t.times = Some(timing.row_times.clone());
-    Ok(stragen_plan::ros::joint_trajectory(&rows.joints, &timing)?)
+/// Times a hand trajectory on its URDF joints ([`stragen_robot::time_hand_trajectory`]
+/// under the URDF's velocity limit and [`HAND_ACCELERATION`]) and returns its ROS message.
+pub(crate) fn hand_joint_trajectory(
+    name: &str,
+    t: &mut Trajectory,
+) -> Result<stragen_plan::ros::JointTrajectoryMessage> {
+    Ok(
+        stragen_robot::time_hand_trajectory(t, None, HAND_ACCELERATION)
+            .with_context(|| name.to_owned())?
+            .message,
+    )
 }
 
 /// Runs the replay of `cases` on the URDF at `urdf` and returns its report (see
@@ -77,7 +69,7 @@ pub(crate) fn replay(python: &Path, urdf: &Path, cases: &[Value], dir: &Path) ->
         &input,
         serde_json::to_string(&json!({"urdf": urdf, "cases": cases}))?,
     )?;
-    let script = crate::ci::workspace_root().join("xtask/oracles/mujoco_replay.py");
+    let script = crate::shared::workspace_root().join("xtask/oracles/mujoco_replay.py");
     let status = Command::new(python)
         .arg(&script)
         .arg(&input)

@@ -12,7 +12,7 @@ mod graphs;
 mod hand;
 mod trees;
 
-use crate::ci::workspace_root;
+use crate::shared::workspace_root;
 use anyhow::{Context, Result, bail};
 use nalgebra::Vector3;
 use rand::{RngExt, SeedableRng};

@@ -16,8 +16,8 @@ pub(crate) mod robot;
 mod simulator;
 pub(crate) mod viewer;
 
-use crate::ci::workspace_root;
 use crate::output::write_atomic;
+use crate::shared::workspace_root;
 use anyhow::{Context, Result, bail};
 use std::path::PathBuf;
 use std::time::Instant;

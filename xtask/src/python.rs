@@ -6,7 +6,7 @@
 //! `stragen` binary the tests compare with, and runs the package's pytest suite.
 //! `--bench` runs `crates/stragen-py/bench.py` instead, which prints figures.
 
-use crate::ci::workspace_root;
+use crate::shared::workspace_root;
 use anyhow::{Result, bail};
 use std::process::Command;
 

@@ -1,6 +1,6 @@
 //! Numerical commands run from a release build: a debug `cargo xtask` re-runs them so.
 
-use crate::ci::workspace_root;
+use crate::shared::workspace_root;
 use anyhow::{Context, Result, bail};
 
 /// In a debug build, runs `cargo run --release -p xtask -- <command> <args>` and

@@ -4,16 +4,15 @@
 //! measure it) against the data's own geodesic (Dijkstra on the samples' dense graph)
 //! and its tip travel against the straight line.
 
-use crate::geodesic::SampleGraph;
-use crate::pipeline::robot::{
-    TIP, URDF, largest_normalized_step, normalized_rows, normalized_travel, travel,
-};
-use crate::scale::{peak_rss_mib, percentile};
+use crate::shared::{PANDA_TIP as TIP, PANDA_URDF as URDF, peak_rss_mib, percentile, travel};
 use anyhow::{Context, Result, bail};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::time::Instant;
 use stragen_map::{MapParams, PruneOptions, TrainingSet, prune, train};
+use stragen_plan::metrics::{
+    SampleGraph, largest_normalized_step, normalized_rows, normalized_travel,
+};
 use stragen_plan::{Criterion, Method, PlanError, PlanOptions, Planner, Query, Roadmap};
 use urdf_model::{ANGLES, DatasetParams, Mode, Model};
 
@@ -59,7 +58,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             other => bail!("unknown option `{other}`\n\n{HELP}"),
         }
     }
-    let model = Model::from_urdf_file(crate::ci::workspace_root().join(URDF))?;
+    let model = Model::from_urdf_file(crate::shared::workspace_root().join(URDF))?;
     let data = DatasetParams::new(Mode::Babble { period }, samples)
         .with_seed(seed)
         .with_tips([TIP])

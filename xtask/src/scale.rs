@@ -12,6 +12,8 @@ use std::time::Instant;
 use stragen_map::{MapParams, PruneOptions, TrainingSet, prune_with_progress, train_with_progress};
 use stragen_plan::{Criterion, DiffusionOptions, Method, PlanError, Planner, Query};
 
+use crate::shared::{peak_rss_mib, percentile};
+
 const HELP: &str = "\
 cargo xtask scale [--samples L] [--p P] [--prune-draws I] [--queries Q] [--seed S]
 
@@ -21,28 +23,6 @@ cargo xtask scale [--samples L] [--p P] [--prune-draws I] [--queries Q] [--seed 
   --queries Q       random start/target pairs planned      [100]
   --seed S          seed of the data and the map           [0]
 ";
-
-pub(crate) fn percentile(sorted: &[f64], q: f64) -> f64 {
-    if sorted.is_empty() {
-        return f64::NAN;
-    }
-    let k = ((sorted.len() - 1) as f64 * q).round() as usize;
-    sorted[k]
-}
-
-pub(crate) fn peak_rss_mib() -> String {
-    std::fs::read_to_string("/proc/self/status")
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("VmHWM:"))
-                .and_then(|l| l.split_whitespace().nth(1)?.parse::<f64>().ok())
-        })
-        .map_or_else(
-            || "unknown".to_owned(),
-            |kib| format!("{:.0} MiB", kib / 1024.0),
-        )
-}
 
 pub(crate) fn run(args: &[String]) -> Result<()> {
     if args.iter().any(|a| a == "--help" || a == "-h") {

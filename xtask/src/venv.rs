@@ -4,7 +4,7 @@
 //! `crates/stragen-py/requirements-test.txt`. Needs only `python3` with `venv` and the
 //! package index.
 
-use crate::ci::workspace_root;
+use crate::shared::workspace_root;
 use anyhow::{Context, Result, bail};
 use std::path::PathBuf;
 use std::process::Command;

@@ -26,6 +26,7 @@
 mod dataset;
 mod error;
 mod layout;
+mod motors;
 mod poses;
 mod urdf;
 mod write;
@@ -33,6 +34,7 @@ mod write;
 pub use dataset::{Dataset, DatasetParams, Mode, Rows, check_variation, parse_order};
 pub use error::DataError;
 pub use layout::{ANGLES, DIM, POSITIONS, TORQUES, column_names, layout};
+pub use motors::MotorDrives;
 pub use poses::{CLOSED_DEG, OPEN_DEG, Poses};
 pub use urdf::{UrdfRows, urdf_rows};
 pub use write::{PROGRESS_EVERY, layout_path_for};

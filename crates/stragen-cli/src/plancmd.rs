@@ -115,7 +115,9 @@ pub(crate) struct PlanArgs {
     #[arg(long)]
     urdf: Option<PathBuf>,
     /// The joints' group, timed under the limits and written to --ros [default: the
-    /// group named `angles`].
+    /// group named `angles`; on a Kanguera hand map without --joint-group or --urdf, the
+    /// hand's 16 independent URDF joints (`A_theta1`, `A_theta2_proximal`, …) under
+    /// --max-velocity or the URDF's velocity limit].
     #[arg(long)]
     joint_group: Option<String>,
     /// Write the timed trajectory as a ROS `trajectory_msgs/JointTrajectory` (.yaml,
@@ -128,6 +130,11 @@ pub(crate) struct PlanArgs {
     /// Trajectory JSON to write.
     #[arg(long)]
     json: Option<PathBuf>,
+    /// Kanguera hand maps: the motor angle of each of the 16 flexor cams at every row
+    /// (CSV `step[,time_s],A.theta1.motor_rad,…`), the joint angles driven through the
+    /// cams.
+    #[arg(long)]
+    motors: Option<PathBuf>,
 }
 
 /// The format of a --ros file, from its extension.
@@ -217,6 +224,7 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
         ("-o", &args.out),
         ("--json", &args.json),
         ("--ros", &args.ros),
+        ("--motors", &args.motors),
     ]
     .into_iter()
     .filter_map(|(n, p)| p.as_deref().map(|p| (n, p)))
@@ -290,17 +298,32 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
     } else if args.speed_group.is_some() {
         bail!("--speed-group applies to --max-speed only");
     }
+    let hand = stragen_robot::is_hand_layout(layout);
+    if args.motors.is_some() && !hand {
+        bail!(
+            "--motors: the map's layout is not the Kanguera hand's (motor angles are the hand's cams)"
+        );
+    }
     if let Some(acceleration) = args.max_acceleration {
-        let (columns, limits) = joint_limits(&args, map, acceleration)?;
-        let timed = t.time_by_limits(&columns, &limits)?;
+        // A hand map is timed on the hand's own URDF joints (A_theta1, A_theta2_proximal,
+        // …, the mimic joints following), unless the joints are named otherwise.
+        let msg = if hand && args.joint_group.is_none() && args.urdf.is_none() {
+            stragen_robot::time_hand_trajectory(&mut t, args.max_velocity, acceleration)?.message
+        } else {
+            let (columns, limits) = joint_limits(&args, map, acceleration)?;
+            let timed = t.time_by_limits(&columns, &limits)?;
+            stragen_plan::ros::JointTrajectoryMessage::new(&timed.columns, &timed.timing)?
+        };
         if let (Some(path), Some(format)) = (&args.ros, ros) {
-            let msg = stragen_plan::ros::joint_trajectory(&timed.columns, &timed.timing)?;
             let text = match format {
-                RosFormat::Yaml => stragen_plan::ros::to_yaml(&msg),
-                RosFormat::Json => serde_json::to_string_pretty(&msg)?,
+                RosFormat::Yaml => msg.to_yaml(),
+                RosFormat::Json => msg.to_json(),
             };
             stragen_groups::fsio::write_atomic(path, |w| w.write_all(text.as_bytes()))?;
         }
+    }
+    if let Some(path) = &args.motors {
+        stragen_robot::write_hand_motor_csv(&t, path)?;
     }
     if let Some(out) = &args.out {
         t.write_csv(out)?;

@@ -240,7 +240,8 @@ fn options_that_need_an_acceleration_limit_or_conflict_are_errors() {
     ] {
         fails(dir, &plan_args(extra), message);
     }
-    // The hand's angles with one limit for all: a YAML with its 20 angle columns.
+    // A hand map is timed on the hand's own 16 independent URDF joints, as its exported
+    // URDF names them; with --motors, the cams' motor angles beside it.
     ok(
         dir,
         &plan_args(&[
@@ -248,6 +249,42 @@ fn options_that_need_an_acceleration_limit_or_conflict_are_errors() {
             "10",
             "--max-velocity",
             "2",
+            "--ros",
+            "h.json",
+            "--motors",
+            "motors.csv",
+            "-o",
+            "h.csv",
+        ]),
+    );
+    let (names, points) = read_ros_json(&dir.join("h.json"));
+    let urdf = kanguera_model::Hand::kanguera().urdf_string().unwrap();
+    assert_eq!(names.len(), 16);
+    assert_eq!(names[0], "A_theta1");
+    for name in &names {
+        assert!(urdf.contains(&format!("<joint name=\"{name}\"")), "{name}");
+    }
+    for (_, _, v, _) in &points {
+        assert!(v.iter().all(|v| v.abs() <= 2.0 + 1e-9));
+    }
+    let motors = std::fs::read_to_string(dir.join("motors.csv")).unwrap();
+    let rows = std::fs::read_to_string(dir.join("h.csv")).unwrap();
+    assert!(
+        motors.starts_with("step,time_s,A.theta1.motor_rad,"),
+        "{}",
+        &motors[..80]
+    );
+    assert_eq!(motors.lines().count(), rows.lines().count());
+    // Named by --joint-group, the layout's own 20 angle columns.
+    ok(
+        dir,
+        &plan_args(&[
+            "--max-acceleration",
+            "10",
+            "--max-velocity",
+            "2",
+            "--joint-group",
+            "angles",
             "--ros",
             "h.yaml",
         ]),

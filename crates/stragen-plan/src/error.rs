@@ -187,7 +187,8 @@ pub enum PlanError {
         value: f64,
     },
     /// The limits make a trajectory last longer than can be represented (a duration
-    /// beyond f64, or beyond ROS's `time_from_start`, about 292 years).
+    /// beyond f64, or beyond ROS's `time_from_start`, whose `sec` is an int32: about 68
+    /// years).
     #[error("the limits make the trajectory last {seconds:e} s, longer than can be represented")]
     DurationOverflow {
         /// The duration, s (possibly infinite).

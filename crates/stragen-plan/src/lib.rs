@@ -14,6 +14,7 @@
 //!   known to the map.
 //! * [`Query`], [`match_query`], [`complete`] — full or partial start and target
 //!   vectors in physical units, matched on the columns they give; pattern completion.
+//! * [`metrics`] — a plan's travel, largest step, and the data's own geodesic.
 //! * [`Planner`] — queries to [`Trajectory`]s (rows in physical units, hops, costs under
 //!   every group, match distances, optional timing), one at a time or in parallel.
 //!
@@ -42,6 +43,7 @@
 mod criterion;
 mod diffusion;
 mod error;
+pub mod metrics;
 mod optimal;
 mod path;
 mod planner;

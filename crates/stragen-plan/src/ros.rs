@@ -19,7 +19,7 @@
 //! so times increase strictly.
 
 use crate::{PlanError, Timing};
-use serde_json::{Value, json};
+use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 
 /// `time_from_start` of `seconds`: whole seconds and nanoseconds (< 10⁹).
@@ -31,89 +31,129 @@ pub fn ros_duration(seconds: f64) -> (i64, u32) {
     )
 }
 
-/// The `JointTrajectory` of `timing` for the joints `joint_names` (one per column of
-/// the timed rows), as JSON.
-///
-/// # Errors
-/// [`PlanError::WrongWidth`] if the names are not one per joint of the timing,
-/// [`PlanError::DurationOverflow`] beyond `time_from_start`'s range (about 292 years),
-/// [`PlanError::TooFast`] if two points apart rounded to the same nanosecond.
-pub fn joint_trajectory(joint_names: &[String], timing: &Timing) -> Result<Value, PlanError> {
-    let width = timing.points.first().map_or(0, |p| p.positions.len());
-    if joint_names.len() != width {
-        return Err(PlanError::WrongWidth {
-            what: "the joint names".into(),
-            expected: width,
-            got: joint_names.len(),
-        });
-    }
-    let duration = timing.duration();
-    if !(duration * 1e9).is_finite() || duration * 1e9 >= 9.2e18 {
-        return Err(PlanError::DurationOverflow { seconds: duration });
-    }
-    let mut points: Vec<(i64, Value)> = Vec::with_capacity(timing.points.len());
-    for p in &timing.points {
-        let (sec, nanosec) = ros_duration(p.time);
-        let key = sec * 1_000_000_000 + i64::from(nanosec);
-        let point = json!({
-            "positions": p.positions,
-            "velocities": p.velocities,
-            "accelerations": p.accelerations,
-            "time_from_start": {"sec": sec, "nanosec": nanosec},
-        });
-        match points.last_mut() {
-            Some(last) if last.0 == key => {
-                // Only round-off may be merged: a point that moved is an error.
-                let moved = last.1["positions"]
-                    .as_array()
-                    .into_iter()
-                    .flatten()
-                    .zip(&p.positions)
-                    .any(|(a, b)| {
-                        let a = a.as_f64().unwrap_or(f64::NAN);
-                        (a - b).abs() > 1e-9 * (1.0 + b.abs()) || a.is_nan()
-                    });
-                if moved {
-                    return Err(PlanError::TooFast { time: p.time });
-                }
-                last.1 = point;
-            }
-            _ => points.push((key, point)),
-        }
-    }
-    Ok(json!({
-        "joint_names": joint_names,
-        "points": points.into_iter().map(|(_, p)| p).collect::<Vec<_>>(),
-    }))
+/// `builtin_interfaces/Duration`: `sec` is an int32 in ROS 2 (and ROS 1), so a
+/// trajectory lasts at most 2³¹ − 1 s (about 68 years).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RosDuration {
+    /// Nanoseconds, < 10⁹.
+    pub nanosec: u32,
+    /// Whole seconds.
+    pub sec: i32,
 }
 
-/// A `JointTrajectory` made by [`joint_trajectory`], as YAML (block lists of points,
-/// flow lists of numbers; names quoted).
-pub fn to_yaml(trajectory: &Value) -> String {
-    let list = |v: &Value| {
-        let items: Vec<String> = v
-            .as_array()
-            .map(|a| a.iter().map(Value::to_string).collect())
-            .unwrap_or_default();
-        format!("[{}]", items.join(", "))
-    };
-    let mut s = String::from("joint_names:\n");
-    for name in trajectory["joint_names"].as_array().into_iter().flatten() {
-        let _ = writeln!(s, "- {name}");
+/// `trajectory_msgs/JointTrajectoryPoint` (fields in the order the JSON writes them).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct JointTrajectoryPoint {
+    /// Joint accelerations (units/s²).
+    pub accelerations: Vec<f64>,
+    /// Joint positions.
+    pub positions: Vec<f64>,
+    /// Time from the trajectory's start.
+    pub time_from_start: RosDuration,
+    /// Joint velocities (units/s).
+    pub velocities: Vec<f64>,
+}
+
+/// `trajectory_msgs/JointTrajectory` (without its header, which the sender stamps).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct JointTrajectoryMessage {
+    /// One name per joint.
+    pub joint_names: Vec<String>,
+    /// The points, times strictly increasing.
+    pub points: Vec<JointTrajectoryPoint>,
+}
+
+impl JointTrajectoryMessage {
+    /// The message of `timing` for the joints `joint_names` (one per column of the
+    /// timed rows).
+    ///
+    /// # Errors
+    /// [`PlanError::WrongWidth`] if the names are not one per joint of the timing,
+    /// [`PlanError::DurationOverflow`] beyond `Duration.sec`'s int32 range (about 68
+    /// years), [`PlanError::TooFast`] if two points apart rounded to the same nanosecond.
+    pub fn new(
+        joint_names: &[String],
+        timing: &Timing,
+    ) -> Result<JointTrajectoryMessage, PlanError> {
+        let width = timing.points.first().map_or(0, |p| p.positions.len());
+        if joint_names.len() != width {
+            return Err(PlanError::WrongWidth {
+                what: "the joint names".into(),
+                expected: width,
+                got: joint_names.len(),
+            });
+        }
+        let duration = timing.duration();
+        if !(duration.is_finite() && duration.round() <= f64::from(i32::MAX)) {
+            return Err(PlanError::DurationOverflow { seconds: duration });
+        }
+        let mut points: Vec<(i64, JointTrajectoryPoint)> = Vec::with_capacity(timing.points.len());
+        for p in &timing.points {
+            let (sec, nanosec) = ros_duration(p.time);
+            let key = sec * 1_000_000_000 + i64::from(nanosec);
+            let sec = i32::try_from(sec)
+                .map_err(|_| PlanError::DurationOverflow { seconds: duration })?;
+            let point = JointTrajectoryPoint {
+                accelerations: p.accelerations.clone(),
+                positions: p.positions.clone(),
+                time_from_start: RosDuration { nanosec, sec },
+                velocities: p.velocities.clone(),
+            };
+            match points.last_mut() {
+                Some(last) if last.0 == key => {
+                    // Only round-off may be merged: a point that moved is an error.
+                    let moved = last
+                        .1
+                        .positions
+                        .iter()
+                        .zip(&p.positions)
+                        .any(|(a, b)| (a - b).abs() > 1e-9 * (1.0 + b.abs()) || a.is_nan());
+                    if moved {
+                        return Err(PlanError::TooFast { time: p.time });
+                    }
+                    last.1 = point;
+                }
+                _ => points.push((key, point)),
+            }
+        }
+        Ok(JointTrajectoryMessage {
+            joint_names: joint_names.to_vec(),
+            points: points.into_iter().map(|(_, p)| p).collect(),
+        })
     }
-    s.push_str("points:\n");
-    for p in trajectory["points"].as_array().into_iter().flatten() {
-        let _ = writeln!(s, "- positions: {}", list(&p["positions"]));
-        let _ = writeln!(s, "  velocities: {}", list(&p["velocities"]));
-        let _ = writeln!(s, "  accelerations: {}", list(&p["accelerations"]));
-        let t = &p["time_from_start"];
-        let _ = writeln!(
-            s,
-            "  time_from_start: {{sec: {}, nanosec: {}}}",
-            t["sec"], t["nanosec"]
-        );
+
+    /// The message as JSON (pretty-printed).
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a message serializes")
     }
-    s
+
+    /// The message as YAML (block lists of points, flow lists of numbers written as JSON
+    /// writes them; names quoted).
+    pub fn to_yaml(&self) -> String {
+        let number = |x: &f64| serde_json::to_string(x).expect("a number serializes");
+        let list = |v: &[f64]| format!("[{}]", v.iter().map(number).collect::<Vec<_>>().join(", "));
+        let mut s = String::from("joint_names:\n");
+        for name in &self.joint_names {
+            let _ = writeln!(
+                s,
+                "- {}",
+                serde_json::to_string(name).expect("a string serializes")
+            );
+        }
+        s.push_str("points:\n");
+        for p in &self.points {
+            let _ = writeln!(s, "- positions: {}", list(&p.positions));
+            let _ = writeln!(s, "  velocities: {}", list(&p.velocities));
+            let _ = writeln!(s, "  accelerations: {}", list(&p.accelerations));
+            let t = p.time_from_start;
+            let _ = writeln!(
+                s,
+                "  time_from_start: {{sec: {}, nanosec: {}}}",
+                t.sec, t.nanosec
+            );
+        }
+        s
+    }
 }
 
 #[cfg(test)]
@@ -136,21 +176,32 @@ mod tests {
         ];
         let timing = time_parameterize(&[vec![0.0, 0.0], vec![2.0, 1.0]], &limits).unwrap();
         let names = vec!["a".to_owned(), "b \"quoted\"".to_owned()];
-        let t = joint_trajectory(&names, &timing).unwrap();
-        let yaml = to_yaml(&t);
+        let t = JointTrajectoryMessage::new(&names, &timing).unwrap();
+        let yaml = t.to_yaml();
         assert!(
             yaml.starts_with("joint_names:\n- \"a\"\n- \"b \\\"quoted\\\"\"\npoints:\n"),
             "{yaml}"
         );
-        assert_eq!(
-            yaml.matches("- positions: ").count(),
-            t["points"].as_array().unwrap().len()
-        );
+        assert_eq!(yaml.matches("- positions: ").count(), t.points.len());
         assert!(
             yaml.ends_with("time_from_start: {sec: 3, nanosec: 0}\n"),
             "{yaml}"
         );
-        assert!(joint_trajectory(&names[..1], &timing).is_err());
+        assert!(JointTrajectoryMessage::new(&names[..1], &timing).is_err());
+        let back: JointTrajectoryMessage = serde_json::from_str(&t.to_json()).unwrap();
+        assert_eq!(back, t);
+        // ROS's Duration.sec is an int32: 2³¹ s is refused, 2³¹ − 1 accepted.
+        let slow = |seconds: f64| {
+            let one = [JointLimit::new("a", 1.0, 1.0).unwrap()];
+            let mut timing = time_parameterize(&[vec![0.0], vec![1.0]], &one).unwrap();
+            timing.points.last_mut().unwrap().time = seconds;
+            JointTrajectoryMessage::new(&names[..1], &timing)
+        };
+        assert!(slow(2_147_483_647.0).is_ok());
+        assert!(matches!(
+            slow(2_147_483_648.0),
+            Err(PlanError::DurationOverflow { .. })
+        ));
         // Limits so high that the motion takes under a nanosecond.
         let fast = [
             JointLimit::new("a", 1e300, 1e300).unwrap(),
@@ -158,7 +209,7 @@ mod tests {
         ];
         let timing = time_parameterize(&[vec![0.0, 0.0], vec![2.0, 1.0]], &fast).unwrap();
         assert!(matches!(
-            joint_trajectory(&names, &timing),
+            JointTrajectoryMessage::new(&names, &timing),
             Err(PlanError::TooFast { .. })
         ));
     }

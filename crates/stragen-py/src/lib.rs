@@ -522,6 +522,27 @@ impl PyTrajectory {
         )
     }
 
+    /// Kanguera hand trajectories: the motor angle (rad) of each of the 16 flexor cams at
+    /// every row, K × 16 (columns `motor_columns`), the joint angles driven through the
+    /// cams (`stragen plan --motors` writes the same).
+    fn motor_angles<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let motors = stragen_robot::hand_motor_angles(&self.inner)
+            .map_err(|e| data_error(e.to_string(), None, None, None))?;
+        let width = kanguera_model::NUM_ACTUATED;
+        array2(py, motors.into_iter().flatten().collect(), width)
+    }
+
+    /// The columns of `motor_angles`: `A.theta1.motor_rad` ….
+    #[getter]
+    fn motor_columns(&self) -> PyResult<Vec<String>> {
+        let drives = kanguera_data::MotorDrives::flexors(
+            &kanguera_model::Hand::kanguera(),
+            &kanguera_model::CamParams::default(),
+        )
+        .map_err(|e| data_error(e.to_string(), None, None, None))?;
+        Ok(drives.column_names())
+    }
+
     /// Writes the rows as CSV (`stragen plan -o` writes the same).
     fn to_csv(&self, path: PathBuf) -> PyResult<()> {
         self.inner.write_csv(&path).map_err(plan_error)

@@ -65,3 +65,17 @@ def test_a_full_row_query_and_plan_batch(pruned, sim1):
     batch = pruned.plan_batch(pairs, planner="optimal", criterion="torques")
     one = [pruned.plan(a, b, planner="optimal", criterion="torques") for a, b in pairs]
     assert [list(b.nodes) for b in batch] == [list(o.nodes) for o in one]
+
+
+def test_motor_angles_equal_the_cli(sim1, pruned, tmp_path):
+    d, data, _ = sim1
+    pruned.save(tmp_path / "m.stragen")
+    cli("plan", "--map", str(tmp_path / "m.stragen"), "--from", "B.theta2=1.4", "--to", "B.theta2=0",
+        "--motors", str(tmp_path / "motors.csv"), cwd=d)
+    t = pruned.plan({"B.theta2": 1.4}, {"B.theta2": 0.0})
+    motors = t.motor_angles()
+    assert motors.shape == (len(t), 16) and len(t.motor_columns) == 16
+    lines = (tmp_path / "motors.csv").read_text().splitlines()
+    assert lines[0].split(",") == ["step", *t.motor_columns]
+    cli_rows = np.array([[float(x) for x in line.split(",")[1:]] for line in lines[1:]])
+    assert np.array_equal(cli_rows, motors)

@@ -53,10 +53,7 @@ pub(super) fn write(urdf: &Path, dir: &Path) -> Result<usize> {
                 dir.join(format!("{stem}-ros.json")),
                 serde_json::to_string(&ros)?,
             )?;
-            std::fs::write(
-                dir.join(format!("{stem}-ros.yaml")),
-                stragen_plan::ros::to_yaml(&ros),
-            )?;
+            std::fs::write(dir.join(format!("{stem}-ros.yaml")), ros.to_yaml())?;
         }
     }
     std::fs::write(

@@ -6,79 +6,11 @@ use super::data::simulations;
 use super::maps::{Built, PAPER};
 use crate::output::write_atomic;
 use anyhow::Result;
-use kanguera_data::{ANGLES, POSITIONS};
-use kanguera_model::{Cable, Cam, CamParams, Hand, JointId, Transmission};
+use kanguera_data::{ANGLES, MotorDrives, POSITIONS};
+use kanguera_model::{CamParams, Hand};
 use std::fmt::Write as _;
-use std::path::Path;
 use stragen_map::Map;
-use stragen_plan::{Criterion, DiffusionOptions, Method, PlanError, Planner, Query, Trajectory};
-
-/// The flexor cam drive of every actuated joint.
-pub(crate) fn drives(hand: &Hand) -> Result<Vec<(JointId, Transmission<Cam>)>> {
-    JointId::actuated()
-        .map(|joint| {
-            Ok((
-                joint,
-                hand.drives(joint, Cable::Flexor, &CamParams::default())?
-                    .cam,
-            ))
-        })
-        .collect()
-}
-
-/// The motor angle (rad) of every drive at every row of a trajectory; angles outside a
-/// joint's range (a node is an average of noisy samples) are clamped to it first.
-pub(crate) fn motor_angles(
-    t: &Trajectory,
-    drives: &[(JointId, Transmission<Cam>)],
-) -> Result<Vec<Vec<f64>>> {
-    let start = t
-        .columns
-        .iter()
-        .position(|c| c == "A.theta1")
-        .expect("the hand's angle columns");
-    t.rows
-        .iter()
-        .map(|row| {
-            drives
-                .iter()
-                .map(|(joint, drive)| {
-                    let limits = drive.limits();
-                    let theta = row[start + joint.index()].clamp(limits.lower, limits.upper);
-                    Ok(drive.motor_angle(theta)?)
-                })
-                .collect()
-        })
-        .collect()
-}
-
-/// Motor angles (rad) for every row of a trajectory ([`motor_angles`]), with its
-/// `time_s` when it is timed.
-fn write_motor_angles(
-    path: &Path,
-    t: &Trajectory,
-    drives: &[(JointId, Transmission<Cam>)],
-) -> Result<()> {
-    let mut out = String::from("step");
-    if t.times.is_some() {
-        out.push_str(",time_s");
-    }
-    for (joint, _) in drives {
-        write!(out, ",{joint}.motor_rad")?;
-    }
-    out.push('\n');
-    for (k, motors) in motor_angles(t, drives)?.iter().enumerate() {
-        write!(out, "{k}")?;
-        if let Some(times) = &t.times {
-            write!(out, ",{}", times[k])?;
-        }
-        for m in motors {
-            write!(out, ",{m}")?;
-        }
-        out.push('\n');
-    }
-    write_atomic(path, out.as_bytes())
-}
+use stragen_plan::{Criterion, DiffusionOptions, Method, PlanError, Planner, Query};
 
 /// One row of the summary table.
 struct Row {
@@ -93,7 +25,7 @@ pub(crate) fn run(
     viewed: &mut Vec<super::viewer::Viewed>,
 ) -> Result<String> {
     let hand = Hand::kanguera();
-    let drives = drives(&hand)?;
+    let drives = MotorDrives::flexors(&hand, &CamParams::default())?;
     let sims = simulations(options);
     let dir = options.out.join("trajectories");
     std::fs::create_dir_all(&dir)?;
@@ -131,11 +63,16 @@ pub(crate) fn run(
                         let ros = crate::mujoco::hand_joint_trajectory(&stem, &mut t)?;
                         write_atomic(
                             &dir.join(format!("{stem}-ros.yaml")),
-                            stragen_plan::ros::to_yaml(&ros).as_bytes(),
+                            ros.to_yaml().as_bytes(),
                         )?;
                         t.write_csv(dir.join(format!("{stem}.csv")))?;
                         t.write_json(dir.join(format!("{stem}.json")))?;
-                        write_motor_angles(&dir.join(format!("{stem}-motors.csv")), &t, &drives)?;
+                        drives.write_csv(
+                            &dir.join(format!("{stem}-motors.csv")),
+                            &t.columns,
+                            &t.rows,
+                            t.times.as_deref(),
+                        )?;
                         viewed.push(super::viewer::Viewed {
                             robot: super::viewer::Robot::Hand,
                             name: stem.clone(),

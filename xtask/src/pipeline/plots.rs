@@ -1014,9 +1014,12 @@ pub(crate) fn run(
             &TORQUE_COLUMNS
         ));
         link(&name, format!("joint torques along {}", p.label));
-        let drives = super::plans::drives(&Hand::kanguera())?;
-        let motors = super::plans::motor_angles(t, &drives)?;
-        let joints: Vec<JointId> = drives.iter().map(|(j, _)| *j).collect();
+        let drives = kanguera_data::MotorDrives::flexors(
+            &Hand::kanguera(),
+            &kanguera_model::CamParams::default(),
+        )?;
+        let motors = drives.motor_angles(&t.columns, &t.rows)?;
+        let joints: Vec<JointId> = drives.drives().iter().map(|(j, _)| *j).collect();
         let name = format!("motors-{}", p.label);
         let title = format!(
             "{}: motor angles against time, closed fist → open hand",

@@ -3,107 +3,19 @@
 //! validated, planned on, plotted. The same code serves any URDF.
 
 use super::Options;
-use crate::ci::workspace_root;
+use crate::shared::{PANDA_TIP as TIP, PANDA_URDF as URDF, travel, workspace_root};
 use anyhow::Result;
 use std::fmt::Write;
-use stragen_groups::GroupId;
 use stragen_groups::table::layout_path_for;
-use stragen_map::{Map, MapParams, TrainingSet};
+use stragen_map::{MapParams, TrainingSet};
+use stragen_plan::metrics::{self, largest_normalized_step, normalized_rows, normalized_travel};
 use stragen_plan::{Criterion, DEFAULT_K, DiffusionOptions, Method, PlanOptions, Planner, Query};
-use urdf_model::{ANGLES, DatasetParams, Mode, Model, POSITIONS};
+use urdf_model::{ANGLES, DatasetParams, Mode, Model};
 
-/// The robot's URDF, inside the workspace.
-pub(crate) const URDF: &str = "fixtures/robots/panda/panda.urdf";
-/// The link whose origin is the positions group.
-pub(crate) const TIP: &str = "panda_hand_tcp";
 /// P for the angles group (8 columns).
 const P: f64 = 0.05;
 /// Mean rows of one swing of a joint.
 const PERIOD: f64 = 300.0;
-
-/// Figures of one planned trajectory, in physical units.
-pub(crate) struct Travel {
-    /// Σ‖Δq‖ over the rows, rad (the arm's seven joints and the finger's metres
-    /// together, as the angles group measures them).
-    pub(crate) angles: f64,
-    /// Σ‖Δp‖ of the tip, m.
-    pub(crate) tip: f64,
-    /// ‖p_last − p_first‖, m.
-    pub(crate) tip_displacement: f64,
-}
-
-/// Travel figures of the rows of a trajectory (or of any sequence of states).
-pub(crate) fn travel(map: &Map, rows: &[Vec<f64>]) -> Travel {
-    let layout = map.layout();
-    let angles = layout
-        .group(layout.group_id(ANGLES).expect("angles"))
-        .range();
-    let tip = layout
-        .group(layout.group_id(POSITIONS).expect("positions"))
-        .range();
-    let norm = |a: &[f64], b: &[f64]| {
-        a.iter()
-            .zip(b)
-            .map(|(x, y)| (x - y) * (x - y))
-            .sum::<f64>()
-            .sqrt()
-    };
-    let steps: Vec<f64> = rows
-        .windows(2)
-        .map(|w| norm(&w[0][angles.clone()], &w[1][angles.clone()]))
-        .collect();
-    let first = &rows[0];
-    let last = rows.last().expect("a trajectory has rows");
-    Travel {
-        angles: steps.iter().sum(),
-        tip: rows
-            .windows(2)
-            .map(|w| norm(&w[0][tip.clone()], &w[1][tip.clone()]))
-            .sum(),
-        tip_displacement: norm(&first[tip.clone()], &last[tip.clone()]),
-    }
-}
-
-/// The steps between consecutive rows on `group`, normalized units (the planners'
-/// and the map's own measure).
-fn normalized_steps<'a>(
-    map: &'a Map,
-    rows: &'a [Vec<f64>],
-    group: GroupId,
-) -> impl Iterator<Item = f64> + 'a {
-    let r = map.layout().group(group).range();
-    let norm = map.normalization();
-    rows.windows(2).map(move |w| {
-        r.clone()
-            .map(|j| {
-                let d = norm.normalize(j, w[1][j]) - norm.normalize(j, w[0][j]);
-                d * d
-            })
-            .sum::<f64>()
-            .sqrt()
-    })
-}
-
-/// The length of a sequence of states on `group`, normalized units.
-pub(crate) fn normalized_travel(map: &Map, rows: &[Vec<f64>], group: GroupId) -> f64 {
-    normalized_steps(map, rows, group).sum()
-}
-
-/// The rows normalized by the map's normalization.
-pub(crate) fn normalized_rows(map: &Map, rows: &[Vec<f64>]) -> Vec<Vec<f64>> {
-    rows.iter()
-        .map(|row| {
-            let mut out = vec![0.0; row.len()];
-            map.normalization().normalize_row(row, &mut out);
-            out
-        })
-        .collect()
-}
-
-/// The largest step between consecutive rows on `group`, normalized units.
-pub(crate) fn largest_normalized_step(map: &Map, rows: &[Vec<f64>], group: GroupId) -> f64 {
-    normalized_steps(map, rows, group).fold(0.0, f64::max)
-}
 
 pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) -> Result<String> {
     let urdf = workspace_root().join(URDF);
@@ -221,7 +133,7 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
         "–".to_owned(),
     )?;
     let angle_columns = layout.group(angles).range();
-    let (path, _) = crate::geodesic::SampleGraph::new(
+    let (path, _) = metrics::SampleGraph::new(
         &normalized_rows(&map, &rows),
         angle_columns,
         10,
