@@ -35,7 +35,8 @@ Commands:
              figures against the Rust calls)
   browser    the viewer in headless Chromium (installed with apt-get when missing): the
              pipeline's report.html and `stragen view` pages against Pinocchio's tips
-  ci         fmt check, clippy (warnings denied), all tests, the oracles, docs
+  ci         fmt check, unused dependencies (cargo machete), clippy (warnings denied), all
+             tests, release property tests, benches built, docs, the oracles, python, browser
   help       this text
 ";
 

@@ -104,12 +104,27 @@ fn small_pipeline_writes_every_file() {
         let svg = std::fs::read_to_string(out.join(format!("plots/{name}.svg"))).unwrap();
         assert!(svg.trim_start().starts_with("<svg"), "{name}.svg");
     }
-    assert!(
-        plots
-            .iter()
-            .all(|p| !p.file_name().unwrap().to_string_lossy().contains(".tmp")),
-        "temporary files left"
-    );
+    // No temporary of an atomic write is left anywhere in the output (their names start
+    // with `fsio::TEMP_PREFIX`).
+    fn temporaries(dir: &std::path::Path, found: &mut Vec<std::path::PathBuf>) {
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                temporaries(&path, found);
+            } else if path
+                .file_name()
+                .unwrap()
+                .to_string_lossy()
+                .starts_with(stragen_groups::fsio::TEMP_PREFIX)
+            {
+                found.push(path);
+            }
+        }
+    }
+    let mut left = Vec::new();
+    temporaries(&out, &mut left);
+    assert!(left.is_empty(), "temporary files left: {left:?}");
+    assert!(!plots.is_empty());
 
     // 7. The report.
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();

@@ -1,7 +1,8 @@
 //! `stragen`: learn a topological map of a robot's states and plan on it, from the
 //! command line. Run `stragen --help`.
 //!
-//! Exit codes: 0 on success, 2 on bad usage, 1 on any other error (one line on stderr).
+//! Exit codes: 0 on success, 2 on bad usage, 1 on any other error (one line on stderr),
+//! 130 on an interrupt (SIGINT or SIGTERM: the file being written keeps its old content).
 
 /// `println!` that returns an error instead of panicking when standard output is closed
 /// or full; `main` ends quietly on a closed pipe (like other Unix tools) and with exit 1

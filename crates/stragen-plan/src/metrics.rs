@@ -94,7 +94,8 @@ pub fn normalized_rows(map: &Map, rows: &[Vec<f64>]) -> Vec<Vec<f64>> {
 /// ```
 /// use stragen_plan::metrics::SampleGraph;
 /// let rows: Vec<Vec<f64>> = (0..50).map(|i| vec![f64::from(i) * 0.1]).collect();
-/// let g = SampleGraph::new(&rows, 0..1, 2, 0.0);
+/// // Each row joined to its nearest and to every row within 0.15: its two neighbours.
+/// let g = SampleGraph::new(&rows, 0..1, 1, 0.15);
 /// let (path, length) = g.path(0, 49).unwrap();
 /// assert_eq!(path.len(), 50);
 /// assert!((length - 4.9).abs() < 1e-9);

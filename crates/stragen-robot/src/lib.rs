@@ -65,13 +65,18 @@ pub struct HandJointTrajectory {
     pub joint_names: Vec<String>,
     /// The message.
     pub message: stragen_plan::ros::JointTrajectoryMessage,
+    /// The profile on those joints (not the trajectory's own columns, so it is not
+    /// stored in the trajectory: its row times are).
+    pub timing: ColumnTiming,
 }
 
 /// Times a hand trajectory on the hand's URDF joints: each row's actuated angles
 /// (clamped to the hand's limits, [`kanguera_data::urdf_rows`]) as the positions of the
 /// 16 independent URDF joints, every joint limited to `velocity` rad/s (default: the
 /// exported URDF's [`kanguera_model::urdf::JOINT_VELOCITY_LIMIT`]) and `acceleration`
-/// rad/s². Sets the trajectory's row times and timing, and returns the ROS message.
+/// rad/s². Sets the trajectory's row times (`Trajectory::times`; `Trajectory::timing`,
+/// which profiles the trajectory's own columns, is cleared) and returns the profile on
+/// the URDF joints with the ROS message.
 ///
 /// # Errors
 /// [`RobotError::Hand`] for rows without the hand's angle columns,
@@ -91,14 +96,15 @@ pub fn time_hand_trajectory(
     let timing = time_parameterize(&rows.q, &limits)?;
     let message = stragen_plan::ros::JointTrajectoryMessage::new(&rows.joints, &timing)?;
     t.times = Some(timing.row_times.clone());
-    t.timing = Some(ColumnTiming {
-        columns: rows.joints.clone(),
-        limits,
-        timing,
-    });
+    t.timing = None;
     Ok(HandJointTrajectory {
-        joint_names: rows.joints,
         message,
+        timing: ColumnTiming {
+            columns: rows.joints.clone(),
+            limits,
+            timing,
+        },
+        joint_names: rows.joints,
     })
 }
 
