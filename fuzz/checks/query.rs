@@ -58,9 +58,9 @@ fn exercise(map: &Map, query: &Query) {
     for method in [Method::default(), optimal] {
         match planner.plan(query, &target, &method) {
             Ok(t) => {
-                assert_eq!(t.rows.len(), t.path.nodes.len());
-                assert!(t.start_distance.is_finite());
-                assert!(t.rows.iter().flatten().all(|v| v.is_finite()));
+                assert_eq!(t.rows().len(), t.path().nodes.len());
+                assert!(t.start_distance().is_finite());
+                assert!(t.rows().iter().flatten().all(|v| v.is_finite()));
             }
             Err(PlanError::NoRoute { .. }) => {}
             Err(e) => panic!("a matched query fails to plan: {e}"),

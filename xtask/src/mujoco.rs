@@ -13,7 +13,7 @@ use stragen_plan::Trajectory;
 
 /// A hand trajectory in URDF terms (see [`kanguera_data::urdf_rows`]).
 pub(crate) fn urdf_rows(name: &str, t: &Trajectory) -> Result<UrdfRows> {
-    kanguera_data::urdf_rows(&Hand::kanguera(), &t.columns, &t.rows)
+    kanguera_data::urdf_rows(&Hand::kanguera(), t.columns(), t.rows())
         .with_context(|| name.to_owned())
 }
 

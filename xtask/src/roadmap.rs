@@ -188,19 +188,19 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
                 Err(e) => return Err(e.into()),
             };
             times.push(t0.elapsed().as_secs_f64() * 1e3);
-            lens.push(t.rows.len() as f64);
-            let f = travel(&map, &t.rows);
+            lens.push(t.rows().len() as f64);
+            let f = travel(&map, t.rows());
             if let Some(&Some(g)) = references.get(q)
                 && g > 0.0
             {
-                ratios.push(normalized_travel(&map, &t.rows, angles) / g);
+                ratios.push(normalized_travel(&map, t.rows(), angles) / g);
             }
             if f.tip_displacement > 1e-3 {
                 tips.push(f.tip / f.tip_displacement);
             }
-            let largest = largest_normalized_step(&map, &t.rows, angles) / threshold;
+            let largest = largest_normalized_step(&map, t.rows(), angles) / threshold;
             steps = steps.max(largest);
-            if t.path.map_edges() > 0 {
+            if t.path().map_edges() > 0 {
                 with_map_edges += 1;
             } else {
                 known_steps = known_steps.max(largest);

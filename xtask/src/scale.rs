@@ -115,7 +115,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             match planner.plan(a, b, method) {
                 Ok(t) => {
                     times.push(t0.elapsed().as_secs_f64() * 1e3);
-                    hops.push(t.path.hops as f64);
+                    hops.push(t.path().hops as f64);
                 }
                 Err(PlanError::NoRoute { .. }) => no_route += 1,
                 Err(e) => return Err(e.into()),

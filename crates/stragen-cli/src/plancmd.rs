@@ -283,7 +283,7 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
         strict: args.strict,
     };
     let mut t = planner.plan_with(&from, &to, &method, options)?;
-    for w in &t.warnings {
+    for w in t.warnings() {
         errln!("warning: {w}");
     }
     if let Some(speed) = args.max_speed {
@@ -332,25 +332,25 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
         t.write_json(json)?;
     }
     let costs: Vec<String> = t
-        .path
+        .path()
         .costs
         .iter()
         .map(|c| format!("{} {:.6}", c.group, c.normalized))
         .collect();
     outln!(
         "{}: {} rows ({} hops), nodes {} → {}; costs (normalized): {}; start match {:.6}, target match {:.6}{}",
-        t.path.planner,
-        t.path.nodes.len(),
-        t.path.hops,
-        t.path.nodes[0],
-        t.path.nodes[t.path.hops],
+        t.path().planner,
+        t.path().nodes.len(),
+        t.path().hops,
+        t.path().nodes[0],
+        t.path().nodes[t.path().hops],
         costs.join(", "),
-        t.start_distance,
-        t.target_distance,
-        t.times.as_ref().map_or(String::new(), |ts| format!(
+        t.start_distance(),
+        t.target_distance(),
+        t.times().map_or(String::new(), |ts| format!(
             "; duration {:.3} s{}",
             ts[ts.len() - 1],
-            t.timing.as_ref().map_or(String::new(), |c| format!(
+            t.timing().map_or(String::new(), |c| format!(
                 " ({} straight runs, at rest between)",
                 c.timing.runs
             ))

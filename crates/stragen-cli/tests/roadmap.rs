@@ -141,22 +141,7 @@ fn a_roadmap_built_once_is_reused_by_plan_and_refused_for_another_map() {
         "--roadmap applies to --planner roadmap only",
     );
     // The map retrained (another seed): the roadmap is stale, and refused.
-    ok(
-        dir,
-        &[
-            "train",
-            "--data",
-            "d.csv",
-            "--layout",
-            "d.layout.json",
-            "-o",
-            "m.stragen",
-            "--p",
-            "0.02",
-            "--seed",
-            "9",
-        ],
-    );
+    common::train(dir, &["--seed", "9"]);
     fails(
         dir,
         &plan_args(&["--planner", "roadmap", "--roadmap", "m.roadmap"]),

@@ -182,32 +182,40 @@ fn bad_inputs_are_named_and_nothing_is_written() {
         "no column named as the actuated joint `j1`",
     );
     keep(dir);
-    std::fs::write(
-        dir.join("junk.json"),
-        "{\"columns\": [\"a\"], \"rows\": [[1, \"x\"]]}",
-    )
-    .unwrap();
+    // A plan's JSON with one value made a string, one row cut short, or cut off: each
+    // refused naming the file, the line and the field (Trajectory::read_json).
+    let plan = std::fs::read_to_string(dir.join("t.json")).unwrap();
+    let first_row = plan.find("\"rows\": [").unwrap();
+    let number_at = first_row
+        + plan[first_row..]
+            .find(|c: char| c.is_ascii_digit() || c == '-')
+            .unwrap();
+    let number_end = number_at + plan[number_at..].find([',', '\n', ']']).unwrap();
+    let junk = format!("{}\"x\"{}", &plan[..number_at], &plan[number_end..]);
+    std::fs::write(dir.join("junk.json"), junk).unwrap();
     fails(
         dir,
         &["view", "--trajectory", "junk.json", "-o", "v.html"],
-        "trajectory junk.json: field `rows[0][1]`: not a number",
+        "junk.json, line ",
+    );
+    let (_, said) = common::run(dir, &["view", "--trajectory", "junk.json", "-o", "v.html"]);
+    assert!(
+        said.contains("field `rows[0][0]`: invalid type: string \"x\""),
+        "{said}"
     );
     keep(dir);
-    std::fs::write(
-        dir.join("short.json"),
-        "{\"columns\": [\"a\", \"b\"], \"rows\": [[1]], \"row_nodes\": [0]}",
-    )
-    .unwrap();
+    let short = format!("{}{}", &plan[..number_at], &plan[number_end + 1..]);
+    std::fs::write(dir.join("short.json"), short).unwrap();
     fails(
         dir,
         &["view", "--trajectory", "short.json", "-o", "v.html"],
-        "field `rows[0]`: 1 values for the 2 columns",
+        "field `rows[0]`: 54 values for the 55 columns",
     );
     std::fs::write(dir.join("broken.json"), "{\"columns\": [").unwrap();
     fails(
         dir,
         &["view", "--trajectory", "broken.json", "-o", "v.html"],
-        "trajectory broken.json: EOF while parsing a list at line 1 column 13",
+        "broken.json, line 1: field `columns`: EOF while parsing a list (column 13)",
     );
     fails(
         dir,

@@ -43,6 +43,32 @@ pub enum PlanError {
         /// The name given.
         name: String,
     },
+    /// A column index beyond a trajectory's columns.
+    #[error("column index {index}: the trajectory has {columns} columns")]
+    ColumnIndex {
+        /// The index given.
+        index: usize,
+        /// Columns of the trajectory.
+        columns: usize,
+    },
+    /// Row times that are not finite or go back.
+    #[error("the time of row {row}, {time}, is not finite or earlier than the row before")]
+    InvalidTimes {
+        /// The row (0-based).
+        row: usize,
+        /// Its time, s.
+        time: f64,
+    },
+    /// A trajectory file that cannot be read as one.
+    #[error("{}{}: {problem}", path.display(), if *line > 0 { format!(", line {line}") } else { String::new() })]
+    TrajectoryFile {
+        /// The file.
+        path: std::path::PathBuf,
+        /// The line (1-based; 0 when the problem is the file's content as a whole).
+        line: u64,
+        /// What is wrong: the field and why.
+        problem: String,
+    },
     /// A group (a query's, a criterion's, a timing's) the layout does not have.
     #[error(transparent)]
     UnknownGroup(#[from] stragen_groups::UnknownGroup),

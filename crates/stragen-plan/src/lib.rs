@@ -36,7 +36,7 @@
 //! let to = Query::parse_pairs(&layout, "q=2.9")?;
 //! let by_angle = Method::Optimal(Criterion::named(&layout, "ang")?);
 //! let t = planner.plan(&from, &to, &by_angle)?;
-//! assert!(t.path.hops >= 1);
+//! assert!(t.path().hops >= 1);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
@@ -67,7 +67,7 @@ pub use query::{
 pub use roadmap::{DEFAULT_K, MAX_K, ROADMAP_MAGIC, Roadmap, map_content_hash, roadmap_path};
 pub use shortcut::{is_known_path, shortcut};
 pub use timing::{COLLINEAR, JointLimit, REPEAT, TimedPoint, Timing, time_parameterize};
-pub use trajectory::{ColumnTiming, Trajectory};
+pub use trajectory::{ColumnTiming, MAX_TRAJECTORY_JSON_BYTES, Trajectory, trajectory_csv_prefix};
 
 // The common path in one crate: layouts, training, pruning and validation re-exported.
 pub use stragen_groups::{GroupId, Layout, LayoutBuilder, LayoutError};

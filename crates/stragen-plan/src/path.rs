@@ -1,13 +1,13 @@
 //! [`Path`]: what every planner returns — the node chain, its hops, its cost under
 //! every group, and what the planner did.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use stragen_groups::distance;
 use stragen_map::export::edge_costs;
 use stragen_map::{Map, NodeId};
 
 /// The cost of a path under one group's distance.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct GroupCost {
     /// The group.
     pub group: String,
@@ -19,7 +19,7 @@ pub struct GroupCost {
 }
 
 /// What the planner that found a path did.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 #[non_exhaustive]
 pub enum Details {
@@ -47,7 +47,7 @@ pub enum Details {
 }
 
 /// A path on a map, as every planner returns it.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Path {
     /// `diffusion` or `optimal (<criterion>)`.
     pub planner: String,

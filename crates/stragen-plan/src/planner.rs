@@ -204,7 +204,7 @@ impl Method {
 /// let from = Query::group(&layout, "p", &[0.0]).unwrap();
 /// let to = Query::group(&layout, "p", &[199.0]).unwrap();
 /// let t = planner.plan(&from, &to, &Method::Diffusion(DiffusionOptions::default())).unwrap();
-/// assert!(t.rows.first().unwrap()[0] < 5.0 && t.rows.last().unwrap()[0] > 194.0);
+/// assert!(t.rows().first().unwrap()[0] < 5.0 && t.rows().last().unwrap()[0] > 194.0);
 /// ```
 #[derive(Debug)]
 pub struct Planner {

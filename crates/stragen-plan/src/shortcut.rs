@@ -42,7 +42,7 @@ use stragen_map::{Map, NodeId};
 /// let map = train(&data, &MapParams::default().with_p(0.02).check(&layout).unwrap()).unwrap();
 /// let planner = Planner::new(map).unwrap();
 /// let (from, to) = (Query::group(&layout, "p", &[0.0]).unwrap(), Query::group(&layout, "p", &[299.0]).unwrap());
-/// let path = planner.plan(&from, &to, &Method::diffusion()).unwrap().path;
+/// let path = planner.plan(&from, &to, &Method::diffusion()).unwrap().path().clone();
 /// let short = shortcut(planner.map(), &path);
 /// // A segment of a line is known end to end: one straight hop.
 /// assert_eq!(short.nodes, [path.nodes[0], *path.nodes.last().unwrap()]);

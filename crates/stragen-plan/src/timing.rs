@@ -30,13 +30,13 @@
 //! shares its time and its point, so point times increase strictly.
 
 use crate::PlanError;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Two unit directions closer than this (Euclidean) are one straight run.
 pub const COLLINEAR: f64 = 1e-9;
 
 /// Limits of one joint (column), in its unit per second and per second squared.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct JointLimit {
     /// Largest |velocity|.
     pub velocity: f64,
@@ -67,7 +67,7 @@ impl JointLimit {
 }
 
 /// One point of a timed trajectory.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TimedPoint {
     /// Time from the start, s.
     pub time: f64,
@@ -80,7 +80,7 @@ pub struct TimedPoint {
 }
 
 /// A time parameterization: the time of every row and the points of the profile.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Timing {
     /// Time of each row of the chain, s.
     pub row_times: Vec<f64>,

@@ -1,7 +1,7 @@
 //! Trajectories: node chains as rows in physical units, with costs and times.
 
 use crate::{JointLimit, Path, PlanError, Timing, time_parameterize};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::io::Write;
 
 use stragen_groups::GroupId;
@@ -9,7 +9,7 @@ use stragen_groups::fsio::write_atomic;
 use stragen_map::{Known, Map, NodeId};
 
 /// A trajectory's profile under joint limits: which columns, their limits, the timing.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ColumnTiming {
     /// The timed columns (the joints), by name.
     pub columns: Vec<String>,
@@ -20,35 +20,42 @@ pub struct ColumnTiming {
     pub timing: Timing,
 }
 
+/// Largest trajectory JSON [`Trajectory::read_json`] reads, bytes (256 MiB, about 13
+/// million numbers).
+pub const MAX_TRAJECTORY_JSON_BYTES: u64 = 256 << 20;
+
+/// The columns a trajectory CSV has before the layout's: `step`, `node`, and `time_s`
+/// when it is timed ([`Trajectory::write_csv`]; [`crate::TRAJECTORY_COLUMNS`] lists all
+/// three for the query reader).
+pub fn trajectory_csv_prefix(timed: bool) -> &'static [&'static str] {
+    if timed {
+        &crate::TRAJECTORY_COLUMNS
+    } else {
+        &crate::TRAJECTORY_COLUMNS[..2]
+    }
+}
+
 /// A planned trajectory: a [`Path`] with its rows in physical units.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+///
+/// Its parts stay consistent: one node entry and one time (when timed) per row, every row
+/// as wide as the columns; the timing profile, when there is one, gives the row times.
+/// It is made by a [`Planner`](crate::Planner), read back from its JSON
+/// ([`Trajectory::read_json`]), and timed by [`Trajectory::time_by_max_speed`] or
+/// [`Trajectory::time_by_limits`] (or given times, [`Trajectory::set_times`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Trajectory {
     /// The path (planner, nodes, hops, costs, details); flattened into the JSON.
     #[serde(flatten)]
-    pub path: Path,
-    /// Column names.
-    pub columns: Vec<String>,
-    /// Column units.
-    pub units: Vec<String>,
-    /// The rows, physical units: one per node, and on a straight hop
-    /// ([`Path::straight`]) its sample points between the nodes, at most half the map's
-    /// smallest threshold distance apart on ζ.
-    pub rows: Vec<Vec<f64>>,
-    /// The node of each row; `None` for a segment's sample point.
-    pub row_nodes: Vec<Option<NodeId>>,
-    /// Distance of the start query to its node, normalized units, on its columns.
-    pub start_distance: f64,
-    /// Distance of the target query to its node.
-    pub target_distance: f64,
-    /// Time of each row (s), after [`Trajectory::time_by_max_speed`] or
-    /// [`Trajectory::time_by_limits`].
-    pub times: Option<Vec<f64>>,
-    /// The velocity- and acceleration-limited profile, after
-    /// [`Trajectory::time_by_limits`].
-    pub timing: Option<ColumnTiming>,
-    /// What a user should know about the plan: a query that matched far from every
-    /// node (see [`Match::is_far`](crate::Match::is_far)).
-    pub warnings: Vec<String>,
+    path: Path,
+    columns: Vec<String>,
+    units: Vec<String>,
+    rows: Vec<Vec<f64>>,
+    row_nodes: Vec<Option<NodeId>>,
+    pub(crate) start_distance: f64,
+    pub(crate) target_distance: f64,
+    times: Option<Vec<f64>>,
+    timing: Option<ColumnTiming>,
+    pub(crate) warnings: Vec<String>,
 }
 
 impl Trajectory {
@@ -96,6 +103,151 @@ impl Trajectory {
         }
     }
 
+    /// The path (planner, nodes, hops, costs, details).
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// Column names.
+    pub fn columns(&self) -> &[String] {
+        &self.columns
+    }
+
+    /// Column units.
+    pub fn units(&self) -> &[String] {
+        &self.units
+    }
+
+    /// The rows, physical units: one per node, and on a straight hop
+    /// ([`Path::straight`]) its sample points between the nodes, at most half the map's
+    /// smallest threshold distance apart on ζ.
+    pub fn rows(&self) -> &[Vec<f64>] {
+        &self.rows
+    }
+
+    /// The node of each row; `None` for a segment's sample point.
+    pub fn row_nodes(&self) -> &[Option<NodeId>] {
+        &self.row_nodes
+    }
+
+    /// Distance of the start query to its node, normalized units, on its columns.
+    pub fn start_distance(&self) -> f64 {
+        self.start_distance
+    }
+
+    /// Distance of the target query to its node.
+    pub fn target_distance(&self) -> f64 {
+        self.target_distance
+    }
+
+    /// Time of each row (s), once timed.
+    pub fn times(&self) -> Option<&[f64]> {
+        self.times.as_deref()
+    }
+
+    /// The velocity- and acceleration-limited profile, after
+    /// [`Trajectory::time_by_limits`].
+    pub fn timing(&self) -> Option<&ColumnTiming> {
+        self.timing.as_ref()
+    }
+
+    /// What a user should know about the plan: a query that matched far from every
+    /// node (see [`Match::is_far`](crate::Match::is_far)), map edges a roadmap plan took.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    /// Gives the rows times computed elsewhere (a profile on other joints than the
+    /// trajectory's columns, say): one per row, finite, non-decreasing. The profile on
+    /// the trajectory's own columns ([`Trajectory::timing`]) is cleared.
+    ///
+    /// # Errors
+    /// [`PlanError::WrongWidth`] for another count than the rows',
+    /// [`PlanError::InvalidTimes`] for a time that is not finite or goes back.
+    pub fn set_times(&mut self, times: Vec<f64>) -> Result<(), PlanError> {
+        check_times(&times, self.rows.len())?;
+        self.times = Some(times);
+        self.timing = None;
+        Ok(())
+    }
+
+    /// Reads a trajectory that [`Trajectory::write_json`] (or `stragen plan --json`)
+    /// wrote, at most [`MAX_TRAJECTORY_JSON_BYTES`]: parsed straight into the typed
+    /// trajectory (no intermediate document), then checked for consistency.
+    ///
+    /// # Errors
+    /// [`PlanError::Read`] for an unreadable or over-long file,
+    /// [`PlanError::TrajectoryFile`] naming the file, the line and the field.
+    pub fn read_json(path: impl AsRef<std::path::Path>) -> Result<Trajectory, PlanError> {
+        let path = path.as_ref();
+        let text = stragen_groups::fsio::read_to_string_bounded(path, MAX_TRAJECTORY_JSON_BYTES)?;
+        Trajectory::from_json(&text, path)
+    }
+
+    /// [`Trajectory::read_json`] of a text; `path` names it in errors.
+    pub fn from_json(text: &str, path: &std::path::Path) -> Result<Trajectory, PlanError> {
+        let bad = |line: u64, problem: String| PlanError::TrajectoryFile {
+            path: path.to_path_buf(),
+            line,
+            problem,
+        };
+        let mut reader = serde_json::Deserializer::from_str(text);
+        let t: Trajectory = serde_path_to_error::deserialize(&mut reader).map_err(|e| {
+            let field = e.path().to_string();
+            let inner = e.into_inner();
+            let (line, column) = (inner.line() as u64, inner.column());
+            let message = strip_position(&inner.to_string());
+            let at = if field == "." || field.is_empty() {
+                String::new()
+            } else {
+                format!("field `{field}`: ")
+            };
+            bad(line, format!("{at}{message} (column {column})"))
+        })?;
+        t.check().map_err(|problem| bad(0, problem))?;
+        Ok(t)
+    }
+
+    /// Whether the parts agree (see the type's documentation): the problem if not.
+    fn check(&self) -> Result<(), String> {
+        let d = self.columns.len();
+        if self.units.len() != d {
+            return Err(format!(
+                "field `units`: {} units for {d} columns",
+                self.units.len()
+            ));
+        }
+        if let Some((r, row)) = self.rows.iter().enumerate().find(|(_, r)| r.len() != d) {
+            return Err(format!(
+                "field `rows[{r}]`: {} values for the {d} columns",
+                row.len()
+            ));
+        }
+        if self.row_nodes.len() != self.rows.len() {
+            return Err(format!(
+                "field `row_nodes`: {} entries for {} rows",
+                self.row_nodes.len(),
+                self.rows.len()
+            ));
+        }
+        if self.path.nodes.is_empty() || self.path.hops + 1 != self.path.nodes.len() {
+            return Err(format!(
+                "fields `nodes`, `hops`: {} nodes for {} hops",
+                self.path.nodes.len(),
+                self.path.hops
+            ));
+        }
+        if let Some(times) = &self.times {
+            check_times(times, self.rows.len()).map_err(|e| format!("field `times`: {e}"))?;
+        }
+        if let Some(timing) = &self.timing
+            && self.times.as_deref() != Some(&timing.timing.row_times[..])
+        {
+            return Err("field `row_times`: not the trajectory's `times`".into());
+        }
+        Ok(())
+    }
+
     /// The cost under the group called `name`, normalized units.
     pub fn cost(&self, name: &str) -> Option<f64> {
         self.path.cost(name)
@@ -138,7 +290,7 @@ impl Trajectory {
     /// resting at every corner): sets [`Trajectory::times`] and [`Trajectory::timing`].
     ///
     /// # Errors
-    /// [`PlanError::UnknownColumn`] for a column index beyond the rows,
+    /// [`PlanError::ColumnIndex`] for a column index beyond the rows,
     /// [`PlanError::WrongWidth`] if `limits` is not one per column.
     pub fn time_by_limits(
         &mut self,
@@ -146,8 +298,9 @@ impl Trajectory {
         limits: &[JointLimit],
     ) -> Result<&ColumnTiming, PlanError> {
         if let Some(&c) = columns.iter().find(|&&c| c >= self.columns.len()) {
-            return Err(PlanError::UnknownColumn {
-                name: format!("column {c}"),
+            return Err(PlanError::ColumnIndex {
+                index: c,
+                columns: self.columns.len(),
             });
         }
         if limits.len() != columns.len() {
@@ -178,10 +331,10 @@ impl Trajectory {
         write_atomic(path, |w| {
             let mut out = csv::Writer::from_writer(w);
             let io = std::io::Error::other;
-            let mut header = vec!["step".to_owned(), "node".to_owned()];
-            if self.times.is_some() {
-                header.push("time_s".to_owned());
-            }
+            let mut header: Vec<String> = trajectory_csv_prefix(self.times.is_some())
+                .iter()
+                .map(|&c| c.to_owned())
+                .collect();
             header.extend(self.columns.iter().cloned());
             out.write_record(&header).map_err(io)?;
             for (k, (node, row)) in self.row_nodes.iter().zip(&self.rows).enumerate() {
@@ -204,5 +357,33 @@ impl Trajectory {
         let text = serde_json::to_string_pretty(self).expect("a trajectory serializes");
         write_atomic(path, |w| w.write_all(text.as_bytes()))?;
         Ok(())
+    }
+}
+
+/// One time per row, finite and non-decreasing.
+fn check_times(times: &[f64], rows: usize) -> Result<(), PlanError> {
+    if times.len() != rows {
+        return Err(PlanError::WrongWidth {
+            what: "the row times".into(),
+            expected: rows,
+            got: times.len(),
+        });
+    }
+    if let Some(k) =
+        (0..times.len()).find(|&k| !times[k].is_finite() || (k > 0 && times[k] < times[k - 1]))
+    {
+        return Err(PlanError::InvalidTimes {
+            row: k,
+            time: times[k],
+        });
+    }
+    Ok(())
+}
+
+/// serde_json's message without its " at line L column C" (the error names the line).
+fn strip_position(message: &str) -> String {
+    match message.rfind(" at line ") {
+        Some(at) => message[..at].to_owned(),
+        None => message.to_owned(),
     }
 }

@@ -131,16 +131,16 @@ fn trajectories_carry_costs_times_and_files() {
             &Method::Optimal(Criterion::named(&layout, "pos").unwrap()),
         )
         .unwrap();
-    assert_eq!(diffusion.path.hops + 1, diffusion.rows.len());
-    assert_eq!(diffusion.path.costs.len(), 3);
+    assert_eq!(diffusion.path().hops + 1, diffusion.rows().len());
+    assert_eq!(diffusion.path().costs.len(), 3);
     assert!(optimal.cost("pos").unwrap() <= diffusion.cost("pos").unwrap() + 1e-12);
-    assert!(diffusion.start_distance < 0.05 && diffusion.target_distance < 0.05);
+    assert!(diffusion.start_distance() < 0.05 && diffusion.target_distance() < 0.05);
     // Timing: no angle moves faster than 2 rad/s.
     let mut timed = diffusion.clone();
     let ang = layout.group_id("ang").unwrap();
     timed.time_by_max_speed(&map, ang, 2.0).unwrap();
-    let times = timed.times.as_ref().unwrap();
-    for (k, w) in timed.rows.windows(2).enumerate() {
+    let times = timed.times().unwrap();
+    for (k, w) in timed.rows().windows(2).enumerate() {
         let dt = times[k + 1] - times[k];
         assert!((w[1][2] - w[0][2]).abs() <= 2.0 * dt + 1e-12);
     }
@@ -153,10 +153,58 @@ fn trajectories_carry_costs_times_and_files() {
     timed.write_json(dir.path().join("t.json")).unwrap();
     let text = std::fs::read_to_string(dir.path().join("t.csv")).unwrap();
     assert!(text.starts_with("step,node,time_s,x,y,q,t\n"));
-    assert_eq!(text.lines().count(), timed.rows.len() + 1);
+    assert_eq!(text.lines().count(), timed.rows().len() + 1);
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.path().join("t.json")).unwrap()).unwrap();
-    assert_eq!(json["hops"], timed.path.hops);
+    assert_eq!(json["hops"], timed.path().hops);
+    // The JSON reads back to the same trajectory, timed by limits too.
+    assert_eq!(
+        stragen_plan::Trajectory::read_json(dir.path().join("t.json")).unwrap(),
+        timed
+    );
+    let mut limited = diffusion.clone();
+    let limits = [
+        stragen_plan::JointLimit::new("q", 1.0, 2.0).unwrap(),
+        stragen_plan::JointLimit::new("t", 1.0, 2.0).unwrap(),
+    ];
+    limited.time_by_limits(&[2, 3], &limits).unwrap();
+    limited.write_json(dir.path().join("l.json")).unwrap();
+    let back = stragen_plan::Trajectory::read_json(dir.path().join("l.json")).unwrap();
+    assert_eq!(back, limited);
+    assert_eq!(
+        back.timing().unwrap().timing.row_times,
+        back.times().unwrap()
+    );
+    assert!(matches!(
+        limited.time_by_limits(&[9], &limits[..1]),
+        Err(PlanError::ColumnIndex { index: 9, .. })
+    ));
+    // Times are one per row, finite and non-decreasing; setting them clears the profile.
+    let n = limited.rows().len();
+    assert!(matches!(
+        limited.set_times(vec![0.0; n + 1]),
+        Err(PlanError::WrongWidth { .. })
+    ));
+    let mut back_in_time: Vec<f64> = (0..n).map(|k| k as f64).collect();
+    back_in_time[n - 1] = -1.0;
+    assert!(matches!(
+        limited.set_times(back_in_time),
+        Err(PlanError::InvalidTimes { .. })
+    ));
+    limited
+        .set_times((0..n).map(|k| k as f64).collect())
+        .unwrap();
+    assert!(limited.timing().is_none() && limited.times().unwrap()[n - 1] == (n - 1) as f64);
+    // A file whose parts disagree is refused, naming the file and the field.
+    let text = std::fs::read_to_string(dir.path().join("t.json")).unwrap();
+    let edited = text.replacen("\"units\": [", "\"units\": [\"extra\", ", 1);
+    let err = stragen_plan::Trajectory::from_json(&edited, std::path::Path::new("e.json"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.starts_with("e.json: field `units`: 5 units for 4 columns"),
+        "{err}"
+    );
     // Batch in parallel = one by one.
     let pairs = vec![(from.clone(), to.clone()), (to.clone(), from.clone())];
     let batch = planner
@@ -164,8 +212,8 @@ fn trajectories_carry_costs_times_and_files() {
         .unwrap();
     assert_eq!(batch[0].as_ref().unwrap(), &diffusion);
     assert_eq!(
-        batch[1].as_ref().unwrap().path.nodes.first(),
-        diffusion.path.nodes.last()
+        batch[1].as_ref().unwrap().path().nodes.first(),
+        diffusion.path().nodes.last()
     );
     let _ = NodeId(0);
 }

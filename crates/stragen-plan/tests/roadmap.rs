@@ -79,29 +79,29 @@ fn roadmap(map: &Map) -> Method {
 }
 
 fn length(t: &Trajectory) -> f64 {
-    t.rows
+    t.rows()
         .windows(2)
         .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
         .sum()
 }
 
 fn ends(t: &Trajectory) -> ([f64; 2], [f64; 2]) {
-    let (a, b) = (&t.rows[0], &t.rows[t.rows.len() - 1]);
+    let (a, b) = (&t.rows()[0], &t.rows()[t.rows().len() - 1]);
     ([a[0], a[1]], [b[0], b[1]])
 }
 
 /// Every row of the trajectory is known to the map, and the path keeps its promise.
 fn assert_known(map: &Map, t: &Trajectory) {
     let mut known = map.known();
-    for (k, row) in t.rows.iter().enumerate() {
+    for (k, row) in t.rows().iter().enumerate() {
         assert!(known.state(row).unwrap(), "row {k} {row:?} is not known");
     }
-    assert!(is_known_path(map, &t.path));
+    assert!(is_known_path(map, t.path()));
 }
 
 /// The largest step between rows, physical units.
 fn largest_step(t: &Trajectory) -> f64 {
-    t.rows
+    t.rows()
         .windows(2)
         .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
         .fold(0.0, f64::max)
@@ -161,7 +161,7 @@ fn around_an_annulus_the_path_follows_the_geodesic_and_stays_known() {
     );
     assert_known(&map, &t);
     // No row inside the hole.
-    for row in &t.rows {
+    for row in t.rows() {
         assert!(row[0].hypot(row[1]) > inner - 0.03, "{row:?} in the hole");
     }
 }
@@ -177,7 +177,7 @@ fn on_an_l_the_path_does_not_cut_the_corner() {
     let t = plan(&map, from, to, &roadmap(&map), true);
     assert_known(&map, &t);
     // No row in the missing square, beyond the map's reach from its edges.
-    for row in &t.rows {
+    for row in t.rows() {
         assert!(
             row[0] <= arm + 0.05 || row[1] <= arm + 0.05,
             "{row:?} cuts the corner"
@@ -202,13 +202,13 @@ fn shortcutting_any_planner_keeps_its_ends_and_only_shortens() {
         Method::roadmap(criterion, 6),
     ] {
         let t = plan(&map, [-0.5, 0.5], [0.5, -0.6], &method, false);
-        let short = shortcut(&map, &t.path);
-        assert_eq!(short.nodes.first(), t.path.nodes.first());
-        assert_eq!(short.nodes.last(), t.path.nodes.last());
-        assert!(short.cost("pos").unwrap() <= t.path.cost("pos").unwrap() + 1e-12);
+        let short = shortcut(&map, t.path());
+        assert_eq!(short.nodes.first(), t.path().nodes.first());
+        assert_eq!(short.nodes.last(), t.path().nodes.last());
+        assert!(short.cost("pos").unwrap() <= t.path().cost("pos").unwrap() + 1e-12);
         assert!(is_known_path(&map, &short));
         // Deterministic, and a fixed point.
-        assert_eq!(shortcut(&map, &t.path), short);
+        assert_eq!(shortcut(&map, t.path()), short);
         let again = shortcut(&map, &short);
         assert_eq!(again.nodes, short.nodes);
     }
@@ -225,8 +225,8 @@ fn a_far_query_is_a_warning_or_with_strict_an_error() {
         Query::group(layout, "pos", &[0.0, 0.0]).unwrap(),
     );
     let t = planner.plan(&far, &near, &Method::diffusion()).unwrap();
-    assert_eq!(t.warnings.len(), 1, "{:?}", t.warnings);
-    assert!(t.warnings[0].contains("start query") && t.warnings[0].contains("threshold"));
+    assert_eq!(t.warnings().len(), 1, "{:?}", t.warnings());
+    assert!(t.warnings()[0].contains("start query") && t.warnings()[0].contains("threshold"));
     let strict = PlanOptions {
         shortcut: false,
         strict: true,
@@ -292,17 +292,17 @@ fn where_known_segments_do_not_join_the_ends_the_map_edges_fill_in_with_a_warnin
     let t = planner
         .plan(&q(0.0), &q(0.94), &Method::roadmap(criterion, 2))
         .unwrap();
-    assert_eq!(t.path.map_edges(), 1);
+    assert_eq!(t.path().map_edges(), 1);
     assert!(
-        t.warnings
+        t.warnings()
             .iter()
             .any(|w| w.contains("takes 1 of the map's edges")),
         "{:?}",
-        t.warnings
+        t.warnings()
     );
     // The gap is not sampled; the known hops are.
     assert!(
-        t.rows
+        t.rows()
             .iter()
             .all(|r| r[0] <= 0.04 + 1e-12 || r[0] >= 0.9 - 1e-12)
     );

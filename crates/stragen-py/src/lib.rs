@@ -464,28 +464,28 @@ impl PyTrajectory {
     /// The rows, physical units, K × D (a straight hop's samples included).
     #[getter]
     fn rows<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let d = self.inner.columns.len();
-        array2(py, self.inner.rows.iter().flatten().copied().collect(), d)
+        let d = self.inner.columns().len();
+        array2(py, self.inner.rows().iter().flatten().copied().collect(), d)
     }
 
     /// The node chain (start and target included).
     #[getter]
     fn nodes<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<u32>> {
-        let ids: Vec<u32> = self.inner.path.nodes.iter().map(|n| n.0).collect();
+        let ids: Vec<u32> = self.inner.path().nodes.iter().map(|n| n.0).collect();
         ids.into_pyarray(py)
     }
 
     /// Hops (nodes − 1).
     #[getter]
     fn hops(&self) -> usize {
-        self.inner.path.hops
+        self.inner.path().hops
     }
 
     /// The path's cost under every group, normalized units: {group: cost}.
     #[getter]
     fn costs<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let out = PyDict::new(py);
-        for c in &self.inner.path.costs {
+        for c in &self.inner.path().costs {
             out.set_item(&c.group, c.normalized)?;
         }
         Ok(out)
@@ -494,31 +494,31 @@ impl PyTrajectory {
     /// `diffusion`, `optimal (<criterion>)` or `roadmap (<criterion>, k = …)`.
     #[getter]
     fn planner(&self) -> String {
-        self.inner.path.planner.clone()
+        self.inner.path().planner.clone()
     }
 
     /// Column names of the rows.
     #[getter]
     fn columns(&self) -> Vec<String> {
-        self.inner.columns.clone()
+        self.inner.columns().to_vec()
     }
 
     /// What to know about the plan (far queries).
     #[getter]
     fn warnings(&self) -> Vec<String> {
-        self.inner.warnings.clone()
+        self.inner.warnings().to_vec()
     }
 
     fn __len__(&self) -> usize {
-        self.inner.rows.len()
+        self.inner.rows().len()
     }
 
     fn __repr__(&self) -> String {
         format!(
             "Trajectory({}: {} rows, {} hops)",
-            self.inner.path.planner,
-            self.inner.rows.len(),
-            self.inner.path.hops
+            self.inner.path().planner,
+            self.inner.rows().len(),
+            self.inner.path().hops
         )
     }
 

@@ -9,6 +9,7 @@
 //!   MuJoCo.
 //! * [`hand_motor_angles`] — the joint angles of a trajectory → the motor angles through
 //!   the cams ([`kanguera_data::MotorDrives`]).
+//! * [`view`] — the viewer's bridge: a map as a graph, a trajectory as a playback.
 //!
 //! # Example
 //! ```
@@ -28,11 +29,13 @@
 //! let mut t = planner.plan(&from, &to, &Method::default())?;
 //! let ros = stragen_robot::time_hand_trajectory(&mut t, None, 20.0)?;
 //! assert_eq!(ros.joint_names[0], "A_theta1");
-//! assert_eq!(t.times.as_ref().unwrap().len(), t.rows.len());
+//! assert_eq!(t.times().unwrap().len(), t.rows().len());
 //! let motors = stragen_robot::hand_motor_angles(&t)?;
-//! assert_eq!(motors.len(), t.rows.len());
+//! assert_eq!(motors.len(), t.rows().len());
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
+
+pub mod view;
 
 use kanguera_data::{DataError, MotorDrives};
 use kanguera_model::{CamParams, Hand};
@@ -49,6 +52,15 @@ pub enum RobotError {
     /// Timing or the ROS message failed.
     #[error(transparent)]
     Plan(#[from] PlanError),
+    /// The robot's URDF model refused the rows (an actuated joint without a column).
+    #[error(transparent)]
+    Urdf(#[from] urdf_model::UrdfError),
+    /// A group chosen to draw a map's nodes has no subgroup of three columns.
+    #[error("group `{group}`: no subgroup of three columns (x, y, z) to draw the nodes at")]
+    NoPointGroup {
+        /// The group.
+        group: String,
+    },
 }
 
 /// Whether `layout` is the Kanguera hand's ([`kanguera_data::layout`]): the same groups,
@@ -86,7 +98,7 @@ pub fn time_hand_trajectory(
     velocity: Option<f64>,
     acceleration: f64,
 ) -> Result<HandJointTrajectory, RobotError> {
-    let rows = kanguera_data::urdf_rows(&Hand::kanguera(), &t.columns, &t.rows)?;
+    let rows = kanguera_data::urdf_rows(&Hand::kanguera(), t.columns(), t.rows())?;
     let velocity = velocity.unwrap_or(kanguera_model::urdf::JOINT_VELOCITY_LIMIT);
     let limits = rows
         .joints
@@ -95,8 +107,7 @@ pub fn time_hand_trajectory(
         .collect::<Result<Vec<_>, _>>()?;
     let timing = time_parameterize(&rows.q, &limits)?;
     let message = stragen_plan::ros::JointTrajectoryMessage::new(&rows.joints, &timing)?;
-    t.times = Some(timing.row_times.clone());
-    t.timing = None;
+    t.set_times(timing.row_times.clone())?;
     Ok(HandJointTrajectory {
         message,
         timing: ColumnTiming {
@@ -115,7 +126,7 @@ pub fn time_hand_trajectory(
 /// [`RobotError::Hand`].
 pub fn hand_motor_angles(t: &Trajectory) -> Result<Vec<Vec<f64>>, RobotError> {
     let drives = MotorDrives::flexors(&Hand::kanguera(), &CamParams::default())?;
-    Ok(drives.motor_angles(&t.columns, &t.rows)?)
+    Ok(drives.motor_angles(t.columns(), t.rows())?)
 }
 
 /// Writes [`hand_motor_angles`] as CSV (`step[,time_s],A.theta1.motor_rad,…`),
@@ -128,5 +139,5 @@ pub fn write_hand_motor_csv(
     path: impl AsRef<std::path::Path>,
 ) -> Result<(), RobotError> {
     let drives = MotorDrives::flexors(&Hand::kanguera(), &CamParams::default())?;
-    Ok(drives.write_csv(path.as_ref(), &t.columns, &t.rows, t.times.as_deref())?)
+    Ok(drives.write_csv(path.as_ref(), t.columns(), t.rows(), t.times())?)
 }

@@ -69,9 +69,9 @@ pub(crate) fn run(
                         t.write_json(dir.join(format!("{stem}.json")))?;
                         drives.write_csv(
                             &dir.join(format!("{stem}-motors.csv")),
-                            &t.columns,
-                            &t.rows,
-                            t.times.as_deref(),
+                            t.columns(),
+                            t.rows(),
+                            t.times(),
                         )?;
                         viewed.push(super::viewer::Viewed {
                             robot: super::viewer::Robot::Hand,
@@ -82,17 +82,17 @@ pub(crate) fn run(
                         writeln!(
                             detail,
                             "| {label} | {direction} | {planner_name} | {} | {} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} |",
-                            t.path.hops + 1,
-                            t.path.hops,
+                            t.path().hops + 1,
+                            t.path().hops,
                             t.cost("positions").unwrap_or(f64::NAN),
                             t.cost("angles").unwrap_or(f64::NAN),
                             t.cost("torques").unwrap_or(f64::NAN),
-                            t.start_distance,
-                            t.target_distance
+                            t.start_distance(),
+                            t.target_distance()
                         )?;
                         if direction == "fist-to-open" && *planner_name == "diffusion" {
                             closing.push(Row {
-                                hops: Some(t.path.hops),
+                                hops: Some(t.path().hops),
                                 note: String::new(),
                             });
                             planned.push(super::plots::Planned {

@@ -217,13 +217,17 @@ fn angles_chart<DB: DrawingBackend>(
 ) -> DrawResult<DB> {
     root.fill(&WHITE)?;
     let root = root.titled(title, ("sans-serif", 22))?;
-    let start = t.columns.iter().position(|c| c == what.first).unwrap_or(15);
+    let start = t
+        .columns()
+        .iter()
+        .position(|c| c == what.first)
+        .unwrap_or(15);
     let cells = root.split_evenly((3, 2));
-    let steps = t.rows.len().saturating_sub(1).max(1) as f64;
+    let steps = t.rows().len().saturating_sub(1).max(1) as f64;
     for (d, cell) in cells.iter().take(5).enumerate() {
         let column = |k: usize| start + 4 * d + k;
         let (lo, hi) = bounds(
-            t.rows
+            t.rows()
                 .iter()
                 .flat_map(|r| (0..4).map(move |k| (what.convert)(r[column(k)]))),
         );
@@ -235,7 +239,7 @@ fn angles_chart<DB: DrawingBackend>(
         )?;
         for k in 0..4 {
             let points: Vec<(f64, f64)> = t
-                .rows
+                .rows()
                 .iter()
                 .enumerate()
                 .map(|(i, r)| (i as f64, (what.convert)(r[column(k)])))
@@ -263,11 +267,11 @@ fn motors_chart<DB: DrawingBackend>(
 ) -> DrawResult<DB> {
     root.fill(&WHITE)?;
     let root = root.titled(title, ("sans-serif", 22))?;
-    let times: Vec<f64> = match &t.times {
-        Some(ts) => ts.clone(),
-        None => (0..t.rows.len()).map(|i| i as f64).collect(),
+    let times: Vec<f64> = match t.times() {
+        Some(ts) => ts.to_vec(),
+        None => (0..t.rows().len()).map(|i| i as f64).collect(),
     };
-    let x_desc = if t.times.is_some() {
+    let x_desc = if t.times().is_some() {
         "time (s)"
     } else {
         "trajectory row"
@@ -323,27 +327,27 @@ fn tips_by_step_chart<DB: DrawingBackend>(
     root.fill(&WHITE)?;
     let mm = |v: f64| v * 1e3;
     let (xa, xb) = bounds(
-        t.rows
+        t.rows()
             .iter()
             .flat_map(|r| (0..5).map(move |d| mm(r[3 * d]))),
     );
     let (ya, yb) = bounds(
-        t.rows
+        t.rows()
             .iter()
             .flat_map(|r| (0..5).map(move |d| mm(r[3 * d + 2]))),
     );
     let yb = yb + 0.12 * (yb - ya);
     let mut chart = chart(&root, title, (xa..xb, ya..yb), ("x (mm)", "z (mm)"))?;
-    let last = t.rows.len().saturating_sub(1).max(1) as f64;
+    let last = t.rows().len().saturating_sub(1).max(1) as f64;
     for d in 0..5 {
-        chart.draw_series(t.rows.iter().enumerate().map(|(i, r)| {
+        chart.draw_series(t.rows().iter().enumerate().map(|(i, r)| {
             Circle::new(
                 (mm(r[3 * d]), mm(r[3 * d + 2])),
                 2,
                 step_color(i as f64 / last).filled(),
             )
         }))?;
-        let r0 = &t.rows[0];
+        let r0 = &t.rows()[0];
         chart.draw_series(std::iter::once(Text::new(
             Digit::ALL[d].to_string(),
             (mm(r0[3 * d]), mm(r0[3 * d + 2])),
@@ -386,12 +390,12 @@ fn fingertip_chart<DB: DrawingBackend>(
     for (panel, (a, b, na, nb)) in panels.iter().zip(views) {
         let mm = |v: f64| v * 1e3;
         let (xa, xb) = bounds(
-            t.rows
+            t.rows()
                 .iter()
                 .flat_map(|r| (0..5).map(move |d| mm(r[3 * d + a]))),
         );
         let (ya, yb) = bounds(
-            t.rows
+            t.rows()
                 .iter()
                 .flat_map(|r| (0..5).map(move |d| mm(r[3 * d + b]))),
         );
@@ -405,7 +409,9 @@ fn fingertip_chart<DB: DrawingBackend>(
             let color = digit_color(d);
             chart
                 .draw_series(LineSeries::new(
-                    t.rows.iter().map(|r| (mm(r[3 * d + a]), mm(r[3 * d + b]))),
+                    t.rows()
+                        .iter()
+                        .map(|r| (mm(r[3 * d + a]), mm(r[3 * d + b]))),
                     color.stroke_width(2),
                 ))?
                 .label(Digit::ALL[d].to_string())
@@ -510,13 +516,13 @@ fn map_chart<DB: DrawingBackend>(
     let path = RED.mix(0.45);
     chart
         .draw_series(LineSeries::new(
-            t.path.nodes.iter().map(|n| coords[n.index()]),
+            t.path().nodes.iter().map(|n| coords[n.index()]),
             path.stroke_width(5),
         ))?
         .label(format!(
             "{} ({} points)",
-            t.path.planner,
-            t.path.nodes.len()
+            t.path().planner,
+            t.path().nodes.len()
         ))
         .legend(line_key(path.stroke_width(5)));
     chart
@@ -993,7 +999,8 @@ pub(crate) fn run(
         let name = format!("angles-{}", p.label);
         let title = format!(
             "{}: joint angles, closed fist → open hand ({})",
-            p.label, t.path.planner
+            p.label,
+            t.path().planner
         );
         render!(dir, name, (1100, 900), |root| angles_chart(
             root,
@@ -1005,7 +1012,8 @@ pub(crate) fn run(
         let name = format!("torques-{}", p.label);
         let title = format!(
             "{}: static joint torques, closed fist → open hand ({})",
-            p.label, t.path.planner
+            p.label,
+            t.path().planner
         );
         render!(dir, name, (1100, 900), |root| angles_chart(
             root,
@@ -1018,7 +1026,7 @@ pub(crate) fn run(
             &Hand::kanguera(),
             &kanguera_model::CamParams::default(),
         )?;
-        let motors = drives.motor_angles(&t.columns, &t.rows)?;
+        let motors = drives.motor_angles(t.columns(), t.rows())?;
         let joints: Vec<JointId> = drives.drives().iter().map(|(j, _)| *j).collect();
         let name = format!("motors-{}", p.label);
         let title = format!(
@@ -1181,10 +1189,10 @@ fn tip_path_chart<DB: DrawingBackend>(
     for (panel, (axis, name)) in panels.iter().zip([(1usize, "y (m)"), (2, "z (m)")]) {
         let xs = trajectories
             .iter()
-            .flat_map(|t| t.rows.iter().map(|r| r[0]));
+            .flat_map(|t| t.rows().iter().map(|r| r[0]));
         let ys = trajectories
             .iter()
-            .flat_map(|t| t.rows.iter().map(move |r| r[axis]));
+            .flat_map(|t| t.rows().iter().map(move |r| r[axis]));
         let (xa, xb) = bounds(xs);
         let (ya, yb) = bounds(ys);
         let mut chart = chart(panel, "", (xa..xb, ya..yb), ("x (m)", name))?;
@@ -1199,13 +1207,13 @@ fn tip_path_chart<DB: DrawingBackend>(
             };
             chart
                 .draw_series(LineSeries::new(
-                    t.rows.iter().map(|r| (r[0], r[axis])),
+                    t.rows().iter().map(|r| (r[0], r[axis])),
                     color.stroke_width(width),
                 ))?
-                .label(format!("{} ({} rows)", t.path.planner, t.rows.len()))
+                .label(format!("{} ({} rows)", t.path().planner, t.rows().len()))
                 .legend(line_key(color.stroke_width(width)));
-            let first = &t.rows[0];
-            let last = t.rows.last().expect("rows");
+            let first = &t.rows()[0];
+            let last = t.rows().last().expect("rows");
             chart.draw_series([Circle::new((first[0], first[axis]), 6, BLACK.filled())])?;
             chart.draw_series([Cross::new((last[0], last[axis]), 8, BLACK.stroke_width(3))])?;
         }

@@ -112,7 +112,7 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
         t.time_by_max_speed(&map, angles, 1.0)?;
         t.write_csv(dir.join(format!("panda-{name}.csv")))?;
         t.write_json(dir.join(format!("panda-{name}.json")))?;
-        row(&t.path.planner, &t.rows, t.path.hops.to_string())?;
+        row(&t.path().planner, t.rows(), t.path().hops.to_string())?;
         viewed.push(super::viewer::Viewed {
             robot: super::viewer::Robot::Urdf(urdf.clone()),
             name: format!("panda-{name}"),
@@ -124,8 +124,8 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
     // The references: the straight line between the plan's ends, and the data's own
     // geodesic between the two babbled states the queries give.
     let ends = [
-        planned[0].rows[0].clone(),
-        planned[0].rows.last().expect("rows").clone(),
+        planned[0].rows()[0].clone(),
+        planned[0].rows().last().expect("rows").clone(),
     ];
     row(
         "straight line (not known to the map)",
@@ -150,7 +150,7 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
     let threshold = map.threshold_distances()[0];
     let shown = [planned[0].clone(), planned[1].clone(), planned[4].clone()];
     let plots = super::plots::robot(options, &map, &shown, &dir)?;
-    let same = if planned[0].path.nodes == planned[2].path.nodes {
+    let same = if planned[0].path().nodes == planned[2].path().nodes {
         format!(
             "The two planners return the same path: the pruned map is {} ({} edges on {} nodes), \
              so one path joins any two nodes. ",
@@ -197,12 +197,12 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
         report.after_isolated.components,
         validation.error,
         validation_angles,
-        travel(&map, &planned[0].rows).tip,
-        travel(&map, &planned[0].rows).tip_displacement,
-        normalized_travel(&map, &planned[4].rows, angles),
-        normalized_travel(&map, &planned[4].rows, angles) / geodesic,
+        travel(&map, planned[0].rows()).tip,
+        travel(&map, planned[0].rows()).tip_displacement,
+        normalized_travel(&map, planned[4].rows(), angles),
+        normalized_travel(&map, planned[4].rows(), angles) / geodesic,
         geodesic,
-        largest_normalized_step(&map, &planned[4].rows, angles),
+        largest_normalized_step(&map, planned[4].rows(), angles),
         threshold,
     ))
 }

@@ -3,7 +3,8 @@
 //! `report.html`, and the report itself as HTML.
 
 use anyhow::{Context, Result};
-use robot_view::{Graph, GraphId, Layer, Playback, View};
+use robot_view::{GraphId, Playback, View};
+use stragen_robot::view::Played;
 
 use std::collections::HashMap;
 use std::fmt::Write as _;
@@ -39,53 +40,14 @@ pub(crate) struct Fragment {
     pub(crate) html: String,
 }
 
-/// The map's nodes at its tips' learned positions (the `positions` group), and edges.
-fn graph(map: &Map, name: &str) -> Result<Graph> {
-    let positions = map
-        .layout()
-        .group_id("positions")
-        .context("the map has no `positions` group")?;
-    Ok(Graph {
-        name: name.to_owned(),
-        layers: stragen_map::export::subgroup_points(map, positions)
-            .into_iter()
-            .map(|(name, points)| Layer { name, points })
-            .collect(),
-        edges: map.edges().map(|(a, b)| [a.0, b.0]).collect(),
-    })
-}
-
-/// A trajectory's playback: its coordinates on `model`, its times, and per frame the
-/// node last passed.
+/// A trajectory's playback on its robot ([`stragen_robot::view::playback`]).
 fn playback(model: &Model, v: &Viewed, graph: GraphId) -> Result<Playback> {
-    let t = &v.trajectory;
-    let q = match &v.robot {
-        Robot::Hand => {
-            kanguera_data::urdf_rows(&kanguera_model::Hand::kanguera(), &t.columns, &t.rows)
-                .with_context(|| v.name.clone())?
-                .q
-        }
-        Robot::Urdf(_) => {
-            let index = model.actuated_columns(&t.columns)?;
-            t.rows
-                .iter()
-                .map(|row| index.iter().map(|&c| row[c]).collect())
-                .collect()
-        }
+    let robot = match &v.robot {
+        Robot::Hand => Played::Hand(model),
+        Robot::Urdf(_) => Played::Urdf(model),
     };
-    let nodes = t
-        .row_nodes
-        .iter()
-        .scan(None, |last, n| {
-            *last = n.map(|n| n.0).or(*last);
-            Some(*last)
-        })
-        .collect();
-    let mut p = Playback::new(v.name.clone(), q).on_graph(graph, nodes);
-    if let Some(times) = &t.times {
-        p = p.timed(times.clone());
-    }
-    Ok(p)
+    stragen_robot::view::playback(robot, &v.name, &v.trajectory, Some(graph))
+        .with_context(|| v.name.clone())
 }
 
 /// A robot's page as written, its fragment for the report, and its notes.
@@ -110,7 +72,11 @@ fn page(model: &Model, title: &str, viewed: &[&Viewed], path: &Path, out: &Path)
                     .unwrap_or(&v.map)
                     .display()
                     .to_string();
-                let id = view.add_graph(graph(&map, &name)?)?;
+                let positions = map
+                    .layout()
+                    .group_id("positions")
+                    .context("the map has no `positions` group")?;
+                let id = view.add_graph(stragen_robot::view::map_graph(&map, &name, positions)?)?;
                 graphs.insert(&v.map, id);
                 id
             }
@@ -223,7 +189,7 @@ pub(crate) fn run(
             fragment,
             notes,
         } = page(model, title, list, &path, &options.out)?;
-        let frames: usize = list.iter().map(|v| v.trajectory.rows.len()).sum();
+        let frames: usize = list.iter().map(|v| v.trajectory.rows().len()).sum();
         writeln!(
             body,
             "| [view/{name}.html](view/{name}.html) | {} | {frames} | {:.2} MB |",

@@ -52,21 +52,24 @@ pub fn trained() -> tempfile::TempDir {
             "d.csv",
         ],
     );
-    ok(
-        dir,
-        &[
-            "train",
-            "--data",
-            "d.csv",
-            "--layout",
-            "d.layout.json",
-            "-o",
-            "m.stragen",
-            "--p",
-            "0.02",
-        ],
-    );
+    train(dir, &[]);
     tmp
+}
+
+/// Trains `m.stragen` on the `trained()` folder's data (P = 2 %), with `extra` options.
+pub fn train(dir: &Path, extra: &[&str]) {
+    let base = [
+        "train",
+        "--data",
+        "d.csv",
+        "--layout",
+        "d.layout.json",
+        "-o",
+        "m.stragen",
+        "--p",
+        "0.02",
+    ];
+    ok(dir, &[&base[..], extra].concat());
 }
 
 /// `stragen plan` on the `trained()` map, from B.θ2 = 1.4 to 0, followed by `extra`.

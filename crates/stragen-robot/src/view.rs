@@ -1,0 +1,85 @@
+//! The viewer's bridge: a map as a [`robot_view::Graph`] and a trajectory as a
+//! [`robot_view::Playback`], the one place `stragen view` and the pipeline's pages make
+//! them.
+
+use crate::RobotError;
+use robot_view::{Graph, GraphId, Layer, Playback};
+use stragen_groups::GroupId;
+use stragen_map::Map;
+use stragen_plan::Trajectory;
+
+/// The robot a trajectory is played on.
+#[derive(Clone, Copy, Debug)]
+pub enum Played<'m> {
+    /// The Kanguera hand through its exported URDF (`model` is that URDF's): the rows'
+    /// joint angles as its 16 independent URDF joints ([`kanguera_data::urdf_rows`]).
+    Hand(&'m urdf_model::Model),
+    /// A robot from its URDF: the trajectory's columns named as its actuated joints.
+    Urdf(&'m urdf_model::Model),
+}
+
+/// The map's nodes at each three-column subgroup of `group` (a tip's learned position),
+/// and its edges, named `name`.
+///
+/// # Errors
+/// [`RobotError::NoPointGroup`] when `group` has no subgroup of three columns.
+pub fn map_graph(map: &Map, name: &str, group: GroupId) -> Result<Graph, RobotError> {
+    let layers: Vec<Layer> = stragen_map::export::subgroup_points(map, group)
+        .into_iter()
+        .map(|(name, points)| Layer { name, points })
+        .collect();
+    if layers.is_empty() {
+        return Err(RobotError::NoPointGroup {
+            group: map.layout().group(group).name().to_owned(),
+        });
+    }
+    Ok(Graph {
+        name: name.to_owned(),
+        layers,
+        edges: map.edges().map(|(a, b)| [a.0, b.0]).collect(),
+    })
+}
+
+/// A trajectory's playback named `name`: each row's actuated coordinates on the robot,
+/// its row times when timed, and, on `graph`, per frame the node last passed.
+///
+/// # Errors
+/// [`RobotError::Hand`] for rows without the hand's angle columns,
+/// [`RobotError::Urdf`] for an actuated joint without a column.
+pub fn playback(
+    robot: Played<'_>,
+    name: &str,
+    t: &Trajectory,
+    graph: Option<GraphId>,
+) -> Result<Playback, RobotError> {
+    let (model, names, rows) = match robot {
+        Played::Hand(model) => {
+            let rows =
+                kanguera_data::urdf_rows(&kanguera_model::Hand::kanguera(), t.columns(), t.rows())?;
+            (model, rows.joints, rows.q)
+        }
+        Played::Urdf(model) => (model, t.columns().to_vec(), t.rows().to_vec()),
+    };
+    let index = model.actuated_columns(&names)?;
+    let q = rows
+        .iter()
+        .map(|row| index.iter().map(|&c| row[c]).collect())
+        .collect();
+    let mut p = Playback::new(name, q);
+    if let Some(times) = t.times() {
+        p = p.timed(times.to_vec());
+    }
+    if let Some(id) = graph {
+        // Between nodes, the node last passed.
+        let nodes = t
+            .row_nodes()
+            .iter()
+            .scan(None, |last, n| {
+                *last = n.map(|n| n.0).or(*last);
+                Some(*last)
+            })
+            .collect();
+        p = p.on_graph(id, nodes);
+    }
+    Ok(p)
+}
