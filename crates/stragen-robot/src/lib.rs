@@ -69,7 +69,7 @@ pub fn is_hand_layout(layout: &Layout) -> bool {
     *layout == kanguera_data::layout()
 }
 
-/// A ROS `trajectory_msgs/JointTrajectory` as [`stragen_plan::ros::joint_trajectory`]
+/// A ROS `trajectory_msgs/JointTrajectory` ([`stragen_plan::ros::JointTrajectoryMessage`])
 /// builds it, with its joint names.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HandJointTrajectory {
