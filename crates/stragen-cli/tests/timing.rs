@@ -60,6 +60,41 @@ fn max_speed_times_the_angles_group_by_default() {
             "c.csv",
         ]),
     );
+    // …and c.csv is timed by the positions: no position column moves faster than 0.1 m/s.
+    let c = std::fs::read_to_string(dir.join("c.csv")).unwrap();
+    let header: Vec<&str> = c.lines().next().unwrap().split(',').skip(2).collect();
+    let positions: Vec<usize> = header
+        .iter()
+        .enumerate()
+        .filter(|(_, h)| h.ends_with(".x") || h.ends_with(".y") || h.ends_with(".z"))
+        .map(|(k, _)| k)
+        .collect();
+    assert_eq!(positions.len(), 15, "{header:?}");
+    let rows: Vec<Vec<f64>> = c
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').skip(2).map(|v| v.parse().unwrap()).collect())
+        .collect();
+    let mut fastest = 0.0f64;
+    for w in rows.windows(2) {
+        let dt = w[1][0] - w[0][0];
+        let step = positions
+            .iter()
+            .map(|&k| (w[1][k] - w[0][k]).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            step <= 0.1 * dt * (1.0 + 1e-9) + 1e-12,
+            "{step} m in {dt} s"
+        );
+        if dt > 0.0 {
+            fastest = fastest.max(step / dt);
+        }
+    }
+    assert!(
+        fastest > 0.1 * (1.0 - 1e-9),
+        "some step runs at the limit: {fastest}"
+    );
+    assert_ne!(a, c, "another group, another timing");
     fails(
         dir,
         &plan_args(&["--speed-group", "angles"]),

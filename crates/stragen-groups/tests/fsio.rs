@@ -6,12 +6,26 @@ use stragen_groups::fsio::write_atomic;
 
 #[test]
 fn a_character_device_is_written_into_not_replaced() {
-    write_atomic(std::path::Path::new("/dev/null"), |w| {
-        w.write_all(b"discarded")
-    })
-    .unwrap();
-    let meta = std::fs::metadata("/dev/null").unwrap();
-    assert!(!meta.is_file(), "/dev/null is still a device");
+    // Through a link in a temporary folder: a regression that replaced the target with a
+    // regular file would replace the link, never the machine's own /dev/null.
+    let dir = tempfile::tempdir().unwrap();
+    let null = dir.path().join("null");
+    std::os::unix::fs::symlink("/dev/null", &null).unwrap();
+    write_atomic(&null, |w| w.write_all(b"discarded")).unwrap();
+    let link = std::fs::symlink_metadata(&null).unwrap();
+    assert!(link.file_type().is_symlink(), "the link was replaced");
+    use std::os::unix::fs::FileTypeExt;
+    assert!(
+        std::fs::metadata(&null)
+            .unwrap()
+            .file_type()
+            .is_char_device()
+    );
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        1,
+        "no temporary left"
+    );
 }
 
 #[test]

@@ -143,6 +143,20 @@ pub enum MapFileError {
     },
 }
 
+impl MapFileError {
+    /// The file the error is about (every variant names one).
+    pub fn path(&self) -> Option<&std::path::Path> {
+        match self {
+            MapFileError::Io { path, .. }
+            | MapFileError::NotAMapFile { path }
+            | MapFileError::NewerVersion { path, .. }
+            | MapFileError::Truncated { path, .. }
+            | MapFileError::Corrupted { path, .. }
+            | MapFileError::TooLarge { path, .. } => Some(path),
+        }
+    }
+}
+
 /// How a map file's content is damaged.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]

@@ -147,10 +147,7 @@ pub(crate) fn map_error(e: MapError) -> PyErr {
 }
 
 fn map_file_error(message: String, e: &RustMapFileError) -> PyErr {
-    let path = match e {
-        RustMapFileError::Io { path, .. } => Some(path.display().to_string()),
-        _ => None,
-    };
+    let path = e.path().map(|p| p.display().to_string());
     with_attrs(MapFileError::new_err(message), &[("path", path)], &[])
 }
 

@@ -702,9 +702,22 @@ fn generate<'py>(
     }
     params.mode = mode;
     let hand = kanguera_model::Hand::kanguera();
-    let data = params
-        .check(&hand)
-        .map_err(|e| param_error(e.to_string(), "generate"))?;
+    let data = params.check(&hand).map_err(|e| {
+        let parameter = match &e {
+            kanguera_data::DataError::ZeroSamples
+            | kanguera_data::DataError::TooFewSamples { .. } => "n",
+            kanguera_data::DataError::UnknownMode { .. } => "mode",
+            kanguera_data::DataError::InvalidOrder { .. } => "order",
+            kanguera_data::DataError::NotFinite { what, .. }
+            | kanguera_data::DataError::InvalidParameter { what, .. } => match *what {
+                "grip force" => "grip_force",
+                "palm orientation" => "palm_rpy",
+                other => other,
+            },
+            _ => return data_error(e.to_string(), None, None, None),
+        };
+        param_error(e.to_string(), parameter)
+    })?;
     let values: Vec<f64> = py.detach(|| data.rows().flatten().collect());
     let layout = kanguera_data::layout();
     Ok((

@@ -31,9 +31,21 @@ def test_parameter_errors_name_the_parameter(sim1):
         assert isinstance(e.value, stragen.StragenError)
 
 
+def test_generate_errors_name_the_parameter():
+    for args, kwargs, parameter in [
+        (("sequential",), dict(n=0), "n"),
+        (("parallel",), dict(n=1), "n"),
+        (("workspace",), dict(n=10, grip_force=-1.0), "grip_force"),
+    ]:
+        with pytest.raises(stragen.ParameterError) as e:
+            stragen.generate(*args, **kwargs)
+        assert e.value.parameter == parameter, (args, kwargs, str(e.value))
+
+
 def test_planner_parameters(pruned):
     for kwargs, parameter in [(dict(planner="astar"), "planner"), (dict(criterion="elbows", planner="optimal"), "criterion"),
-                              (dict(k=3), "k")]:
+                              (dict(k=3), "k"), (dict(planner="optimal", k=24), "k"),
+                              (dict(criterion="angles"), "criterion"), (dict(planner="roadmap", k=0), "k")]:
         with pytest.raises(stragen.ParameterError) as e:
             pruned.plan({"B.theta2": 1.4}, {"B.theta2": 0.0}, **kwargs)
         assert e.value.parameter == parameter
@@ -96,8 +108,9 @@ def test_no_route_names_both_components():
 
 def test_map_file_errors(tmp_path):
     (tmp_path / "junk.stragen").write_bytes(b"not a map at all")
-    with pytest.raises(stragen.MapFileError):
+    with pytest.raises(stragen.MapFileError) as e:
         stragen.load(tmp_path / "junk.stragen")
+    assert e.value.path == str(tmp_path / "junk.stragen")  # every map file error names it
     with pytest.raises(stragen.MapFileError) as e:
         stragen.load(tmp_path / "missing.stragen")
     assert e.value.path == str(tmp_path / "missing.stragen")

@@ -185,14 +185,15 @@
     // Camera: orbit about `target` (z up, the URDF convention).
     const camera = { target: [0, 0, 0], distance: 1, yaw: -0.9, pitch: 0.45, fit: null };
 
-    function pose(t, f, l) { void t; return (f * L + l) * 7; }
+    // Where link l's pose at frame f starts in a trajectory's `poses` (7 numbers a pose).
+    function poseIndex(f, l) { return (f * L + l) * 7; }
 
     function fitCamera() {
       let lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
       for (const t of trajectories) {
         for (let f = 0; f < t.frames; f += Math.max(1, Math.floor(t.frames / 50))) {
           for (let l = 0; l < L; l++) {
-            const k = pose(t, f, l);
+            const k = poseIndex(f, l);
             for (let a = 0; a < 3; a++) {
               lo[a] = Math.min(lo[a], t.poses[k + a]);
               hi[a] = Math.max(hi[a], t.poses[k + a]);
@@ -287,7 +288,7 @@
       // The robot: every face, bone and mesh frame, far to near.
       const items = [];
       for (let l = 0; l < L; l++) {
-        const k = pose(t, frame, l);
+        const k = poseIndex(frame, l);
         for (const piece of pieces[l]) {
           const centre = apply(t.poses, k, piece.center);
           const colour = piece.rgba;
@@ -305,7 +306,7 @@
         }
         const parent = links[l].parent;
         if (links[l].bone && parent !== null) {
-          const a = project([t.poses[pose(t, frame, parent)], t.poses[pose(t, frame, parent) + 1], t.poses[pose(t, frame, parent) + 2]]);
+          const a = project([t.poses[poseIndex(frame, parent)], t.poses[poseIndex(frame, parent) + 1], t.poses[poseIndex(frame, parent) + 2]]);
           const b = project([t.poses[k], t.poses[k + 1], t.poses[k + 2]]);
           if (a[2] > near && b[2] > near) {
             items.push({ depth: (a[2] + b[2]) / 2, line: [a, b], stroke: "#4a4a4a", width: 6 * lw });
@@ -363,7 +364,7 @@
             ctx.beginPath();
             let open = false;
             for (let f = from; f < to; f++) {
-              const k = pose(t, f, l);
+              const k = poseIndex(f, l);
               const s = project([t.poses[k], t.poses[k + 1], t.poses[k + 2]]);
               if (s[2] < near) { open = false; continue; }
               if (open) ctx.lineTo(s[0], s[1]); else ctx.moveTo(s[0], s[1]);
@@ -374,7 +375,7 @@
           ctx.setLineDash([]);
           ctx.globalAlpha = 1;
         }
-        const k = pose(t, frame, l);
+        const k = poseIndex(frame, l);
         const s = project([t.poses[k], t.poses[k + 1], t.poses[k + 2]]);
         if (s[2] > near) {
           ctx.fillStyle = colour;
@@ -564,7 +565,7 @@
         const l = linkIndex.get(name);
         if (l === undefined) return null;
         const t = trajectories[current];
-        const k = pose(t, frame, l);
+        const k = poseIndex(frame, l);
         return [t.poses[k], t.poses[k + 1], t.poses[k + 2]];
       },
       /** The names of the links the view carries, and of its tips. */

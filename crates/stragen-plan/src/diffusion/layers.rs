@@ -94,7 +94,7 @@ impl<'m> Layers<'m> {
 
     /// The local numbers of the neighbours of the node at position `p` of layer d (which
     /// has rows), in the map's order.
-    pub(super) fn neighbours(&self, d: usize, p: usize, f: &mut dyn FnMut(u32)) {
+    pub(super) fn neighbors(&self, d: usize, p: usize, f: &mut dyn FnMut(u32)) {
         if self.is_wide[d] {
             for slot in self.wide_slots(d) {
                 let Some(&x) = slot.get(p) else { break };

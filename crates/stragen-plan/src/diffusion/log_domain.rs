@@ -94,7 +94,7 @@ impl Field for LogDomain<'_> {
         Ok(())
     }
 
-    fn neighbours(&self, local: u32, f: &mut dyn FnMut(u32)) {
+    fn neighbors(&self, local: u32, f: &mut dyn FnMut(u32)) {
         for &j in self.map.neighbor_indices(NodeId(local)) {
             f(j);
         }

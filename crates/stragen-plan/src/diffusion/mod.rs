@@ -75,7 +75,7 @@ trait Field {
     /// `true` if diffusion from the target will reach `n` (same component).
     fn reaches(&mut self, n: NodeId) -> bool;
     /// Calls `f(local neighbour)` in the map's neighbour order.
-    fn neighbours(&self, local: u32, f: &mut dyn FnMut(u32));
+    fn neighbors(&self, local: u32, f: &mut dyn FnMut(u32));
     /// A key whose order is that of the energies (no energy = the least key).
     fn key(&self, local: u32) -> (i64, u64);
 }
@@ -205,7 +205,7 @@ fn run<F: Field>(
         let next = loop {
             let here = field.key(at);
             let mut best: Option<((i64, u64), u32)> = None;
-            field.neighbours(at, &mut |m| {
+            field.neighbors(at, &mut |m| {
                 let k = field.key(m);
                 if !visited[field.node(m).index()] && k > here && best.is_none_or(|(b, _)| k > b) {
                     best = Some((k, m));

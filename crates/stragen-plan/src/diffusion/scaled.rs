@@ -535,11 +535,11 @@ impl Field for Scaled<'_> {
         Ok(())
     }
 
-    fn neighbours(&self, local: u32, f: &mut dyn FnMut(u32)) {
+    fn neighbors(&self, local: u32, f: &mut dyn FnMut(u32)) {
         let l = &self.layers;
         let d = l.layer_of[local as usize] as usize;
         let p = local as usize - l.layer_start[d] as usize;
-        l.neighbours(d, p, f);
+        l.neighbors(d, p, f);
     }
 
     fn key(&self, local: u32) -> (i64, u64) {
