@@ -62,8 +62,9 @@ def main():
           f"on {os.cpu_count()} cores (median of 5): {one / batch:.2f}× faster")
 
     panda = pathlib.Path(__file__).resolve().parents[2] / "fixtures/robots/panda/panda.urdf"
-    rows, arm = stragen.generate_urdf(panda, mode="babble", n=20000, seed=1)
-    m = stragen.train(rows, arm, p=0.002, zeta="angles", eta="angles")
+    # `cargo xtask roadmap`'s map: 40 000 babbled rows (a swing every 300), P = 3 %.
+    rows, arm = stragen.generate_urdf(panda, mode="babble", n=40000, seed=0, period=300)
+    m = stragen.train(rows, arm, p=0.03, zeta="angles", eta="angles")
     times = []
     for _ in range(3):
         t = time.perf_counter()

@@ -205,7 +205,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         )?,
     ];
     let manifest = dir.join("manifest.json");
-    std::fs::write(
+    crate::output::write_atomic(
         &manifest,
         serde_json::to_string_pretty(&json!({
             "chromium": CHROMIUM,

@@ -65,7 +65,7 @@ pub(crate) fn hand_joint_trajectory(
 pub(crate) fn replay(python: &Path, urdf: &Path, cases: &[Value], dir: &Path) -> Result<Value> {
     let input = dir.join("mujoco-cases.json");
     let output = dir.join("mujoco-replay.json");
-    std::fs::write(
+    crate::output::write_atomic(
         &input,
         serde_json::to_string(&json!({"urdf": urdf, "cases": cases}))?,
     )?;

@@ -72,12 +72,12 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     }
     for t in 0..RANDOM_TREES {
         let urdf = dir.join(format!("trees/tree-{t:03}.urdf"));
-        std::fs::write(&urdf, trees::random_tree(&mut rng, t))?;
+        crate::output::write_atomic(&urdf, trees::random_tree(&mut rng, t))?;
         let out = dir.join(format!("tree-{t:03}.json"));
         dump(&urdf, CONFIGS_PER_TREE, &mut rng, &out)?;
         cases.push(out);
     }
-    std::fs::write(
+    crate::output::write_atomic(
         dir.join("manifest.json"),
         serde_json::to_string_pretty(&json!({
             "robots": robots.len(),
@@ -165,6 +165,6 @@ fn dump(urdf: &Path, configs: usize, rng: &mut ChaCha8Rng, out: &Path) -> Result
         "links": model.links().iter().map(|l| l.name.clone()).collect::<Vec<_>>(),
         "configs": cases,
     });
-    std::fs::write(out, serde_json::to_string(&doc)?)?;
+    crate::output::write_atomic(out, serde_json::to_string(&doc)?)?;
     Ok(())
 }

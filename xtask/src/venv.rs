@@ -53,7 +53,7 @@ pub(crate) fn python_for(dir: &str, requirements: &str) -> Result<PathBuf> {
             .arg(&requirements),
         "pip install -r <requirements>",
     )?;
-    std::fs::write(&stamp, wanted)?;
+    crate::output::write_atomic(&stamp, wanted)?;
     Ok(python)
 }
 

@@ -1,7 +1,8 @@
 //! Tidy tests (rust-analyzer's idea): the documents stay true to the tree.
 //! * every source file is named in its crate's section of `ARCHITECTURE.md`;
 //! * every crate root starts with a `//!` doc;
-//! * every `cargo xtask` and `stragen` command the README shows exists, with its flags.
+//! * every `cargo xtask` and `stragen` command the README shows exists, with its flags;
+//! * dependencies point one way (map crates, robot crates, the joins).
 
 use std::path::{Path, PathBuf};
 
@@ -206,4 +207,74 @@ fn the_readme_examples_are_doctests() {
         ignored += 1;
     }
     assert!(ignored >= 1);
+}
+
+/// The workspace crates a crate's `[dependencies]` (not dev-dependencies) name.
+fn internal_dependencies(dir: &str) -> Vec<String> {
+    let text = read(&root().join(dir).join("Cargo.toml"));
+    let Some(start) = text.find("\n[dependencies]\n") else {
+        return Vec::new();
+    };
+    let body = &text[start + 16..];
+    let body = &body[..body.find("\n[").unwrap_or(body.len())];
+    let workspace: Vec<String> = crate_dirs()
+        .iter()
+        .map(|d| d.rsplit('/').next().unwrap().to_owned())
+        .collect();
+    body.lines()
+        .filter_map(|l| l.split(['.', ' ', '=']).next())
+        .filter(|name| workspace.iter().any(|w| w == name))
+        .map(str::to_owned)
+        .collect()
+}
+
+/// ARCHITECTURE.md's first invariant, checked on the manifests: the map crates know no
+/// robot, the robot crates no map (but `stragen-groups`' layouts, tables and files), and
+/// only the joins depend on both sides.
+#[test]
+fn dependencies_point_one_way() {
+    let map_side = ["stragen-groups", "stragen-map", "stragen-plan"];
+    let robot_side = [
+        "kanguera-model",
+        "kanguera-data",
+        "urdf-model",
+        "robot-view",
+    ];
+    let joins = ["stragen-robot", "stragen-cli", "stragen-py", "xtask"];
+    let mut seen = Vec::new();
+    for dir in crate_dirs() {
+        let name = dir.rsplit('/').next().unwrap().to_owned();
+        let deps = internal_dependencies(&dir);
+        if map_side.contains(&name.as_str()) {
+            let wrong: Vec<_> = deps
+                .iter()
+                .filter(|d| !map_side.contains(&d.as_str()))
+                .collect();
+            assert!(
+                wrong.is_empty(),
+                "{name} (a map crate) depends on {wrong:?}"
+            );
+        } else if robot_side.contains(&name.as_str()) {
+            let wrong: Vec<_> = deps
+                .iter()
+                .filter(|d| !robot_side.contains(&d.as_str()) && *d != "stragen-groups")
+                .collect();
+            assert!(
+                wrong.is_empty(),
+                "{name} (a robot crate) depends on {wrong:?}"
+            );
+        } else {
+            assert!(
+                joins.contains(&name.as_str()),
+                "{name}: which side is it on?"
+            );
+        }
+        seen.push(name);
+    }
+    assert!(seen.len() >= 11, "{seen:?}");
+    // The join is what joins: stragen-robot depends on both sides.
+    let robot = internal_dependencies("crates/stragen-robot");
+    assert!(
+        robot.iter().any(|d| d == "stragen-plan") && robot.iter().any(|d| d == "kanguera-data")
+    );
 }

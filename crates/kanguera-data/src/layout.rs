@@ -5,12 +5,9 @@ use stragen_groups::{Column, GroupSpec, Layout, LayoutSpec, SubgroupSpec};
 
 /// Number of columns of a Kanguera sample.
 pub const DIM: usize = 55;
-/// Name of the fingertip-position group (V1).
-pub const POSITIONS: &str = "positions";
-/// Name of the joint-angle group (V2).
-pub const ANGLES: &str = "angles";
-/// Name of the joint-torque group (V3).
-pub const TORQUES: &str = "torques";
+/// The group names (V1 fingertip positions, V2 joint angles, V3 joint torques), as
+/// every data set names them.
+pub use stragen_groups::names::{ANGLES, POSITIONS, TORQUES};
 
 /// Column names in row order: `A.x A.y A.z … E.z`, `A.theta1 … E.theta4`,
 /// `A.tau1 … E.tau4`.

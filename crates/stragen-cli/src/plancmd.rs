@@ -165,10 +165,12 @@ fn joint_limits(
     let layout = map.layout();
     let group = match &args.joint_group {
         Some(g) => parse_group(layout, g)?,
-        None => layout.group_id("angles").with_context(|| {
-            "--max-acceleration: the layout has no group named `angles`; name the joints' \
+        None => layout
+            .group_id(stragen_groups::names::ANGLES)
+            .with_context(|| {
+                "--max-acceleration: the layout has no group named `angles`; name the joints' \
              group with --joint-group"
-        })?,
+            })?,
     };
     let urdf = args
         .urdf
@@ -289,10 +291,12 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
     if let Some(speed) = args.max_speed {
         let group = match &args.speed_group {
             Some(g) => parse_group(layout, g)?,
-            None => layout.group_id("angles").with_context(|| {
-                "--max-speed: the layout has no group named `angles`; name the group the \
+            None => layout
+                .group_id(stragen_groups::names::ANGLES)
+                .with_context(|| {
+                    "--max-speed: the layout has no group named `angles`; name the group the \
                  speed applies to with --speed-group"
-            })?,
+                })?,
         };
         t.time_by_max_speed(map, group, speed)?;
     } else if args.speed_group.is_some() {

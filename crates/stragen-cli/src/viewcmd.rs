@@ -76,7 +76,10 @@ pub(crate) fn view(args: ViewArgs) -> Result<()> {
         .transpose()?;
     let graph: Option<GraphId> = match &map {
         Some((map, path)) => {
-            let given = args.graph_group.as_deref().unwrap_or("positions");
+            let given = args
+                .graph_group
+                .as_deref()
+                .unwrap_or(stragen_groups::names::POSITIONS);
             let group = crate::common::parse_group(map.layout(), given)?;
             let graph = map_graph(map, &display_name(path), group)
                 .with_context(|| format!("--graph-group {given}"))?;

@@ -27,6 +27,7 @@
 mod distance;
 pub mod fsio;
 mod layout;
+pub mod names;
 mod normalize;
 pub mod table;
 mod table_writer;

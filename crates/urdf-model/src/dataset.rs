@@ -13,12 +13,9 @@ use std::io::Write;
 use std::path::Path;
 use stragen_groups::{Column, Layout};
 
-/// Name of the tip-position group.
-pub const POSITIONS: &str = "positions";
-/// Name of the joint-position group.
-pub const ANGLES: &str = "angles";
-/// Name of the static-torque group.
-pub const TORQUES: &str = "torques";
+/// The group names (tip positions, joint positions, static torques), as every data set
+/// names them.
+pub use stragen_groups::names::{ANGLES, POSITIONS, TORQUES};
 
 /// How the robot moves from row to row.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -50,17 +50,21 @@ pub(super) fn write(dir: &Path) -> Result<usize> {
                 PruneOptions::default().with_preserve_connectivity(preserve),
             )?;
         }
-        std::fs::write(
+        crate::output::write_atomic(
             dir.join(format!("{name}.json")),
             serde_json::to_string(&stragen_map::export::to_json(&map))?,
         )?;
-        std::fs::write(
+        crate::output::write_atomic(
             dir.join(format!("{name}.graphml")),
             stragen_map::export::to_graphml(&map),
         )?;
         let (labels, _) = map.components();
         let mut plans = Vec::new();
-        for criterion in ["positions", "angles", "torques"] {
+        for criterion in [
+            kanguera_data::POSITIONS,
+            kanguera_data::ANGLES,
+            kanguera_data::TORQUES,
+        ] {
             let criterion = Criterion::named(map.layout(), criterion)?;
             let mut found = 0;
             while found < PAIRS {
@@ -85,7 +89,7 @@ pub(super) fn write(dir: &Path) -> Result<usize> {
             }
         }
         plans_written += plans.len();
-        std::fs::write(
+        crate::output::write_atomic(
             dir.join(format!("{name}-plans.json")),
             serde_json::to_string(&plans)?,
         )?;

@@ -49,14 +49,14 @@ pub(super) fn write(urdf: &Path, dir: &Path) -> Result<usize> {
             let stem = format!("sim1-{direction}-{name}");
             cases.push(crate::mujoco::case(&stem, &t)?);
             let ros = crate::mujoco::hand_joint_trajectory(&stem, &mut t)?;
-            std::fs::write(
+            crate::output::write_atomic(
                 dir.join(format!("{stem}-ros.json")),
                 serde_json::to_string(&ros)?,
             )?;
-            std::fs::write(dir.join(format!("{stem}-ros.yaml")), ros.to_yaml())?;
+            crate::output::write_atomic(dir.join(format!("{stem}-ros.yaml")), ros.to_yaml())?;
         }
     }
-    std::fs::write(
+    crate::output::write_atomic(
         dir.join("cases.json"),
         serde_json::to_string(&json!({
             "urdf": urdf,

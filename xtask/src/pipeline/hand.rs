@@ -10,7 +10,7 @@ use std::fmt::Write;
 pub(crate) fn run(options: &Options) -> Result<String> {
     let hand = Hand::kanguera();
     let dir = options.out.join("hand");
-    write_atomic(&dir.join("kanguera.urdf"), hand.urdf_string()?.as_bytes())?;
+    write_atomic(dir.join("kanguera.urdf"), hand.urdf_string()?.as_bytes())?;
 
     let params = CamParams::default();
     let mut profiles = String::from(
@@ -64,8 +64,8 @@ pub(crate) fn run(options: &Options) -> Result<String> {
             )?;
         }
     }
-    write_atomic(&dir.join("cam_profiles.csv"), profiles.as_bytes())?;
-    write_atomic(&dir.join("cam_vs_pulley.csv"), curves.as_bytes())?;
+    write_atomic(dir.join("cam_profiles.csv"), profiles.as_bytes())?;
+    write_atomic(dir.join("cam_vs_pulley.csv"), curves.as_bytes())?;
     let p = hand.params();
     Ok(format!(
         "Default Kanguera hand: hand length {:.0} mm, coupling c = {:.4}, \

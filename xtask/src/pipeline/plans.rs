@@ -62,7 +62,7 @@ pub(crate) fn run(
                         // written for ROS as well.
                         let ros = crate::mujoco::hand_joint_trajectory(&stem, &mut t)?;
                         write_atomic(
-                            &dir.join(format!("{stem}-ros.yaml")),
+                            dir.join(format!("{stem}-ros.yaml")),
                             ros.to_yaml().as_bytes(),
                         )?;
                         t.write_csv(dir.join(format!("{stem}.csv")))?;
@@ -84,9 +84,9 @@ pub(crate) fn run(
                             "| {label} | {direction} | {planner_name} | {} | {} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} |",
                             t.path().hops + 1,
                             t.path().hops,
-                            t.cost("positions").unwrap_or(f64::NAN),
-                            t.cost("angles").unwrap_or(f64::NAN),
-                            t.cost("torques").unwrap_or(f64::NAN),
+                            t.cost(POSITIONS).unwrap_or(f64::NAN),
+                            t.cost(ANGLES).unwrap_or(f64::NAN),
+                            t.cost(kanguera_data::TORQUES).unwrap_or(f64::NAN),
                             t.start_distance(),
                             t.target_distance()
                         )?;

@@ -74,7 +74,7 @@ fn page(model: &Model, title: &str, viewed: &[&Viewed], path: &Path, out: &Path)
                     .to_string();
                 let positions = map
                     .layout()
-                    .group_id("positions")
+                    .group_id(stragen_groups::names::POSITIONS)
                     .context("the map has no `positions` group")?;
                 let id = view.add_graph(stragen_robot::view::map_graph(&map, &name, positions)?)?;
                 graphs.insert(&v.map, id);
