@@ -64,7 +64,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         .with_tips([TIP])
         .check(&model)?;
     let layout = data.layout().clone();
-    let rows = data.rows();
+    let rows: Vec<Vec<f64>> = data.rows().collect();
     let set = TrainingSet::new(layout.clone(), rows.concat())?;
     let angles = layout.group_id(ANGLES).context("angles group")?;
     let params = MapParams::default()

@@ -9,6 +9,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
 use std::fmt;
 use std::str::FromStr;
+use stragen_groups::table::{RowSource, SourceRows};
 
 /// How the samples move the hand.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -249,6 +250,7 @@ impl DatasetParams {
             params: self,
             palm,
             exponents,
+            layout: crate::layout(),
         })
     }
 }
@@ -263,6 +265,7 @@ pub struct Dataset {
     params: DatasetParams,
     palm: PalmOrientation,
     exponents: [f64; 5],
+    layout: stragen_groups::Layout,
 }
 
 impl Dataset {
@@ -286,12 +289,15 @@ impl Dataset {
         self.exponents
     }
 
-    /// The rows, in order, each of [`DIM`] values in physical units.
-    pub fn rows(&self) -> Rows<'_> {
-        Rows {
-            data: self,
-            next: 0,
-        }
+    /// The rows, in order, each of [`DIM`] values in physical units (the
+    /// [`RowSource`] iterator, as every data set's).
+    pub fn rows(&self) -> SourceRows<'_, Dataset> {
+        RowSource::rows(self)
+    }
+
+    /// The paper's D = 55 layout ([`crate::layout`]).
+    pub fn layout(&self) -> &stragen_groups::Layout {
+        &self.layout
     }
 
     /// Writes row `i` (0-based, `i < len`) into `out` (length [`DIM`]). Every row is a
@@ -375,35 +381,22 @@ impl Dataset {
     }
 }
 
-/// The rows of a [`Dataset`], generated one at a time.
-#[derive(Debug)]
-pub struct Rows<'a> {
-    data: &'a Dataset,
-    next: u64,
-}
+/// The hand's data set as a row source: no workspace (a row is made from the seed and
+/// its index alone).
+impl RowSource for Dataset {
+    type Workspace = ();
 
-impl Rows<'_> {
-    /// Writes the next row into `out` (length [`DIM`]); `false` when there are no more.
-    pub fn next_into(&mut self, out: &mut [f64]) -> bool {
-        if self.next >= self.data.len() {
-            return false;
-        }
-        self.data.row_into(self.next, out);
-        self.next += 1;
-        true
-    }
-}
-
-impl Iterator for Rows<'_> {
-    type Item = [f64; DIM];
-
-    fn next(&mut self) -> Option<[f64; DIM]> {
-        let mut row = [0.0; DIM];
-        self.next_into(&mut row).then_some(row)
+    fn layout(&self) -> &stragen_groups::Layout {
+        &self.layout
     }
 
-    fn size_hint(&self) -> (usize, Option<usize>) {
-        let left = usize::try_from(self.data.len() - self.next).unwrap_or(usize::MAX);
-        (left, Some(left))
+    fn len(&self) -> u64 {
+        Dataset::len(self)
+    }
+
+    fn workspace(&self) {}
+
+    fn row_into(&self, (): &mut (), i: u64, out: &mut [f64]) {
+        Dataset::row_into(self, i, out);
     }
 }

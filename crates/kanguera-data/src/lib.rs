@@ -31,10 +31,10 @@ mod poses;
 mod urdf;
 mod write;
 
-pub use dataset::{Dataset, DatasetParams, Mode, Rows, check_variation, parse_order};
+pub use dataset::{Dataset, DatasetParams, Mode, check_variation, parse_order};
 pub use error::DataError;
 pub use layout::{ANGLES, DIM, POSITIONS, TORQUES, column_names, layout};
 pub use motors::MotorDrives;
 pub use poses::{CLOSED_DEG, OPEN_DEG, Poses};
 pub use urdf::{UrdfRows, urdf_rows};
-pub use write::{PROGRESS_EVERY, layout_path_for};
+pub use write::{PROGRESS_EVERY, RowSource, layout_path_for};

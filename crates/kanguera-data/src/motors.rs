@@ -159,7 +159,7 @@ mod tests {
         let data = crate::DatasetParams::new("sequential".parse().unwrap(), 20)
             .check(&hand)
             .unwrap();
-        let rows: Vec<Vec<f64>> = data.rows().map(|r| r.to_vec()).collect();
+        let rows: Vec<Vec<f64>> = data.rows().collect();
         let motors = drives.motor_angles(&columns, &rows).unwrap();
         assert_eq!(motors.len(), rows.len());
         for (row, m) in rows.iter().zip(&motors) {

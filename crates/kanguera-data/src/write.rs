@@ -1,10 +1,8 @@
 //! Writing a data set: a CSV with a header row and the layout JSON beside it.
 
-use crate::{DataError, Dataset, layout};
-use std::io::Write;
+use crate::{DataError, Dataset};
 use std::path::Path;
-use stragen_groups::fsio::write_atomic;
-pub use stragen_groups::table::{PROGRESS_EVERY, layout_path_for};
+pub use stragen_groups::table::{PROGRESS_EVERY, RowSource, layout_path_for};
 
 impl Dataset {
     /// Streams the rows to `csv` (header row of column names, then one row per
@@ -12,7 +10,7 @@ impl Dataset {
     /// the layout to `layout_json`. Both are written to temporary files and renamed,
     /// so a failure leaves no partial file. `progress` gets the number of rows written
     /// about every [`PROGRESS_EVERY`] rows and at the end. Rows are formatted on all
-    /// cores (rayon, [`stragen_groups::table::write_rows`]); the bytes do not depend on
+    /// cores ([`RowSource::write_csv`], every data set's writer); the bytes do not depend on
     /// the number of threads.
     pub fn write_csv(
         &self,
@@ -20,15 +18,6 @@ impl Dataset {
         layout_json: &Path,
         progress: impl FnMut(u64),
     ) -> Result<(), DataError> {
-        stragen_groups::table::write_rows(
-            csv,
-            &layout::column_names(),
-            self.len(),
-            |i, row| self.row_into(i, row),
-            progress,
-        )?;
-        let json = layout::layout().to_json();
-        write_atomic(layout_json, |w| w.write_all(json.as_bytes()))?;
-        Ok(())
+        Ok(RowSource::write_csv(self, csv, layout_json, progress)?)
     }
 }

@@ -1,9 +1,9 @@
 //! The four modes against the data-set issue's points 1–3.
 
-use kanguera_data::{DIM, DatasetParams, Mode, layout};
+use kanguera_data::{DatasetParams, Mode, layout};
 use kanguera_model::{Digit, Hand};
 
-fn rows(mode: Mode, samples: u64, seed: u64) -> Vec<[f64; DIM]> {
+fn rows(mode: Mode, samples: u64, seed: u64) -> Vec<Vec<f64>> {
     DatasetParams::new(mode, samples)
         .with_seed(seed)
         .check(&Hand::kanguera())
@@ -13,11 +13,11 @@ fn rows(mode: Mode, samples: u64, seed: u64) -> Vec<[f64; DIM]> {
 }
 
 /// Columns 15..35 hold the angles, four per digit.
-fn digit_angles(row: &[f64; DIM], d: Digit) -> &[f64] {
+fn digit_angles(row: &[f64], d: Digit) -> &[f64] {
     &row[15 + 4 * d.index()..19 + 4 * d.index()]
 }
 
-fn moved(a: &[f64; DIM], b: &[f64; DIM]) -> Vec<Digit> {
+fn moved(a: &[f64], b: &[f64]) -> Vec<Digit> {
     Digit::ALL
         .into_iter()
         .filter(|&d| digit_angles(a, d) != digit_angles(b, d))

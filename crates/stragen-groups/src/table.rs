@@ -2,7 +2,9 @@
 //! name the file, line and column.
 
 use crate::Layout;
-pub use crate::table_writer::{PROGRESS_EVERY, layout_path_for, write_rows, write_rows_with};
+pub use crate::table_writer::{
+    PROGRESS_EVERY, RowSource, SourceRows, layout_path_for, write_rows, write_rows_with,
+};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 

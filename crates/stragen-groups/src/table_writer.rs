@@ -1,6 +1,7 @@
 //! Writing a data table: a CSV with a header row whose rows are made on demand, in
 //! parallel, in bounded memory, atomically.
 
+use crate::Layout;
 use crate::fsio::{WriteError, write_atomic};
 use rayon::prelude::*;
 use std::io::Write;
@@ -116,3 +117,128 @@ pub fn write_rows_with<S>(
 pub fn layout_path_for(csv: &Path) -> std::path::PathBuf {
     csv.with_extension("layout.json")
 }
+
+/// A data set whose rows are made on demand: its layout, its number of rows, and row `i`
+/// written into a buffer, a pure function of `i` (so rows can be made on every core, in
+/// any order, and the same row comes out each time). Both generators (the Kanguera
+/// hand's `kanguera_data::Dataset`, any URDF's `urdf_model::Dataset`) are row sources;
+/// [`RowSource::write_csv`] is their one writer and [`RowSource::rows`] their one
+/// iterator.
+///
+/// # Example
+/// ```
+/// use stragen_groups::Layout;
+/// use stragen_groups::table::RowSource;
+/// struct Line(Layout);
+/// impl RowSource for Line {
+///     type Workspace = ();
+///     fn layout(&self) -> &Layout { &self.0 }
+///     fn len(&self) -> u64 { 3 }
+///     fn workspace(&self) {}
+///     fn row_into(&self, _: &mut (), i: u64, out: &mut [f64]) { out[0] = i as f64 / 2.0; }
+/// }
+/// let line = Line(Layout::builder().group("p").subgroup("a", ["x"], "m").build()?);
+/// assert_eq!(line.rows().collect::<Vec<_>>(), [vec![0.0], vec![0.5], vec![1.0]]);
+/// let dir = tempfile::tempdir()?;
+/// let (csv, json) = (dir.path().join("d.csv"), dir.path().join("d.layout.json"));
+/// line.write_csv(&csv, &json, |_| {})?;
+/// assert_eq!(std::fs::read_to_string(&csv)?, "x\n0\n0.5\n1\n");
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub trait RowSource: Sync {
+    /// Buffers one row needs (a robot model's, say); `()` when none.
+    type Workspace: Send;
+
+    /// The rows' layout (D columns).
+    fn layout(&self) -> &Layout;
+
+    /// The number of rows.
+    fn len(&self) -> u64;
+
+    /// Whether there is no row.
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// A workspace for [`RowSource::row_into`].
+    fn workspace(&self) -> Self::Workspace;
+
+    /// Writes row `i` (< [`RowSource::len`]) into `out` (D values).
+    fn row_into(&self, ws: &mut Self::Workspace, i: u64, out: &mut [f64]);
+
+    /// Every row, in order, each a new vector (for small sets; large ones go to
+    /// [`RowSource::write_csv`]).
+    fn rows(&self) -> SourceRows<'_, Self>
+    where
+        Self: Sized,
+    {
+        SourceRows {
+            source: self,
+            ws: self.workspace(),
+            next: 0,
+        }
+    }
+
+    /// Streams the rows to `csv` (a header of column names, then one line per row;
+    /// floats in the shortest form that reads back exactly) on every core in bounded
+    /// memory ([`write_rows_with`]), and writes the layout to `layout_json`; both
+    /// atomically. `progress` gets the rows written about every [`PROGRESS_EVERY`] rows
+    /// and at the end. The bytes do not depend on the number of threads.
+    ///
+    /// # Errors
+    /// [`WriteError`] for either file (a failure leaves no partial file).
+    fn write_csv(
+        &self,
+        csv: &Path,
+        layout_json: &Path,
+        progress: impl FnMut(u64),
+    ) -> Result<(), WriteError>
+    where
+        Self: Sized,
+    {
+        let header: Vec<String> = self
+            .layout()
+            .columns()
+            .iter()
+            .map(|c| c.name.clone())
+            .collect();
+        write_rows_with(
+            csv,
+            &header,
+            self.len(),
+            || self.workspace(),
+            |ws, i, row| self.row_into(ws, i, row),
+            progress,
+        )?;
+        let json = self.layout().to_json();
+        write_atomic(layout_json, |w| w.write_all(json.as_bytes()))
+    }
+}
+
+/// The rows of a [`RowSource`], in order ([`RowSource::rows`]).
+pub struct SourceRows<'s, S: RowSource> {
+    source: &'s S,
+    ws: S::Workspace,
+    next: u64,
+}
+
+impl<S: RowSource> Iterator for SourceRows<'_, S> {
+    type Item = Vec<f64>;
+
+    fn next(&mut self) -> Option<Vec<f64>> {
+        if self.next >= self.source.len() {
+            return None;
+        }
+        let mut row = vec![0.0; self.source.layout().dim()];
+        self.source.row_into(&mut self.ws, self.next, &mut row);
+        self.next += 1;
+        Some(row)
+    }
+
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        let left = usize::try_from(self.source.len() - self.next).unwrap_or(usize::MAX);
+        (left, Some(left))
+    }
+}
+
+impl<S: RowSource> ExactSizeIterator for SourceRows<'_, S> {}

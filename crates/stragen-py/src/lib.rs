@@ -768,7 +768,7 @@ fn generate_urdf<'py>(
         .check(&model)
         .map_err(|e| param_error(e.to_string(), "generate_urdf"))?;
     let layout = data.layout().clone();
-    let values: Vec<f64> = py.detach(|| data.rows().into_iter().flatten().collect());
+    let values: Vec<f64> = py.detach(|| data.rows().flatten().collect());
     Ok((
         array2(py, values, layout.dim())?,
         PyLayout { inner: layout },

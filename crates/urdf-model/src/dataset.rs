@@ -9,8 +9,8 @@ use nalgebra::Vector3;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::f64::consts::TAU;
-use std::io::Write;
 use std::path::Path;
+use stragen_groups::table::{RowSource, SourceRows};
 use stragen_groups::{Column, Layout};
 
 /// The group names (tip positions, joint positions, static torques), as every data set
@@ -419,16 +419,10 @@ impl Dataset {
         }
     }
 
-    /// All rows, in order (for small sets; large ones go to [`Dataset::write_csv`]).
-    pub fn rows(&self) -> Vec<Vec<f64>> {
-        let mut ws = self.workspace();
-        (0..self.len())
-            .map(|i| {
-                let mut row = vec![0.0; self.layout.dim()];
-                self.row_into(&mut ws, i, &mut row);
-                row
-            })
-            .collect()
+    /// All rows, in order (the [`RowSource`] iterator, as every data set's; large sets go
+    /// to [`Dataset::write_csv`]).
+    pub fn rows(&self) -> SourceRows<'_, Dataset> {
+        RowSource::rows(self)
     }
 
     /// Streams the rows to `csv` (header of column names) on every core, in bounded
@@ -440,22 +434,27 @@ impl Dataset {
         layout_json: &Path,
         progress: impl FnMut(u64),
     ) -> Result<(), UrdfError> {
-        let header: Vec<String> = self
-            .layout
-            .columns()
-            .iter()
-            .map(|c| c.name.clone())
-            .collect();
-        stragen_groups::table::write_rows_with(
-            csv,
-            &header,
-            self.len(),
-            || self.workspace(),
-            |ws, i, row| self.row_into(ws, i, row),
-            progress,
-        )?;
-        let json = self.layout.to_json();
-        stragen_groups::fsio::write_atomic(layout_json, |w| w.write_all(json.as_bytes()))?;
-        Ok(())
+        Ok(RowSource::write_csv(self, csv, layout_json, progress)?)
+    }
+}
+
+/// A URDF data set as a row source: a workspace of the model's buffers per task.
+impl RowSource for Dataset {
+    type Workspace = RowWorkspace;
+
+    fn layout(&self) -> &Layout {
+        &self.layout
+    }
+
+    fn len(&self) -> u64 {
+        Dataset::len(self)
+    }
+
+    fn workspace(&self) -> RowWorkspace {
+        Dataset::workspace(self)
+    }
+
+    fn row_into(&self, ws: &mut RowWorkspace, i: u64, out: &mut [f64]) {
+        Dataset::row_into(self, ws, i, out);
     }
 }

@@ -50,7 +50,7 @@ fn rows_are_forward_kinematics_inside_the_limits() {
             .with_seed(3)
             .check(&model)
             .unwrap();
-        let rows = data.rows();
+        let rows: Vec<Vec<f64>> = data.rows().collect();
         let mut fk = model.data();
         let tips = data.tips().len();
         for row in &rows {
@@ -74,7 +74,7 @@ fn rows_are_forward_kinematics_inside_the_limits() {
 fn sweep_moves_one_joint_per_row_from_lower_to_upper() {
     let model = panda();
     let data = DatasetParams::new(Mode::Sweep, 81).check(&model).unwrap();
-    let rows = data.rows();
+    let rows: Vec<Vec<f64>> = data.rows().collect();
     let start = 3 * data.tips().len();
     let n = model.dof();
     for pair in rows.windows(2) {
@@ -98,7 +98,7 @@ fn babbling_is_smooth_and_covers_the_range() {
         .with_seed(1)
         .check(&model)
         .unwrap();
-    let rows = data.rows();
+    let rows: Vec<Vec<f64>> = data.rows().collect();
     let start = 3 * data.tips().len();
     for (c, &a) in data.joint_order().iter().enumerate() {
         let r = model.sampling_range(a);

@@ -29,7 +29,7 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
     let csv = dir.join("panda.csv");
     data.write_csv(&csv, &layout_path_for(&csv), |_| {})?;
     let layout = data.layout().clone();
-    let rows = data.rows();
+    let rows: Vec<Vec<f64>> = data.rows().collect();
     let set = TrainingSet::new(layout.clone(), rows.concat())?;
     let angles = layout.group_id(ANGLES).expect("angles group");
     let mut params = MapParams::default()
