@@ -14,7 +14,8 @@ use stragen_plan::metrics::{
     SampleGraph, largest_normalized_step, normalized_rows, normalized_travel,
 };
 use stragen_plan::{Criterion, Method, PlanError, PlanOptions, Planner, Query, Roadmap};
-use urdf_model::{ANGLES, DatasetParams, Mode, Model};
+use urdf_data::{ANGLES, DatasetParams, Mode};
+use urdf_model::Model;
 
 const HELP: &str = "\
 cargo xtask roadmap [--samples L] [--p P] [--period T] [--k K,K,…] [--queries Q] [--geodesics G] [--seed S]

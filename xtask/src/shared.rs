@@ -4,9 +4,9 @@
 //! helpers.
 
 use std::path::PathBuf;
+use stragen_groups::names::{ANGLES, POSITIONS};
 use stragen_map::Map;
 use stragen_plan::metrics;
-use urdf_model::{ANGLES, POSITIONS};
 
 /// The workspace root (the parent of this crate's directory).
 pub(crate) fn workspace_root() -> PathBuf {

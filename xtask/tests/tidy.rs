@@ -238,6 +238,7 @@ fn dependencies_point_one_way() {
         "kanguera-model",
         "kanguera-data",
         "urdf-model",
+        "urdf-data",
         "robot-view",
     ];
     let joins = ["stragen-robot", "stragen-cli", "stragen-py", "xtask"];
@@ -271,7 +272,9 @@ fn dependencies_point_one_way() {
         }
         seen.push(name);
     }
-    assert!(seen.len() >= 11, "{seen:?}");
+    assert!(seen.len() >= 12, "{seen:?}");
+    // urdf-model is kinematics and statics only: no layout crate.
+    assert!(internal_dependencies("crates/urdf-model").is_empty());
     // The join is what joins: stragen-robot depends on both sides.
     let robot = internal_dependencies("crates/stragen-robot");
     assert!(

@@ -8,7 +8,8 @@ use kanguera_data::{DatasetParams, Mode, check_variation, layout_path_for, parse
 use kanguera_model::Hand;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use urdf_model::{DatasetParams as UrdfParams, Mode as UrdfMode, Model};
+use urdf_data::{DatasetParams as UrdfParams, Mode as UrdfMode};
+use urdf_model::Model;
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub(crate) enum ModeName {

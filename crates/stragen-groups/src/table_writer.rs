@@ -121,7 +121,7 @@ pub fn layout_path_for(csv: &Path) -> std::path::PathBuf {
 /// A data set whose rows are made on demand: its layout, its number of rows, and row `i`
 /// written into a buffer, a pure function of `i` (so rows can be made on every core, in
 /// any order, and the same row comes out each time). Both generators (the Kanguera
-/// hand's `kanguera_data::Dataset`, any URDF's `urdf_model::Dataset`) are row sources;
+/// hand's `kanguera_data::Dataset`, any URDF's `urdf_data::Dataset`) are row sources;
 /// [`RowSource::write_csv`] is their one writer and [`RowSource::rows`] their one
 /// iterator.
 ///
@@ -142,7 +142,7 @@ pub fn layout_path_for(csv: &Path) -> std::path::PathBuf {
 /// let dir = tempfile::tempdir()?;
 /// let (csv, json) = (dir.path().join("d.csv"), dir.path().join("d.layout.json"));
 /// line.write_csv(&csv, &json, |_| {})?;
-/// assert_eq!(std::fs::read_to_string(&csv)?, "x\n0\n0.5\n1\n");
+/// assert_eq!(std::fs::read_to_string(&csv)?, "x\n0.0\n0.5\n1.0\n");
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub trait RowSource: Sync {

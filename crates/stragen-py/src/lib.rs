@@ -740,12 +740,13 @@ fn generate_urdf<'py>(
     gravity: Option<[f64; 3]>,
     period: Option<f64>,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, PyLayout)> {
-    use urdf_model::{DatasetParams, Mode, Model};
+    use urdf_data::{DatasetParams, Mode};
+    use urdf_model::Model;
     let model = Model::from_urdf_file(&path)
         .map_err(|e| data_error(format!("{}: {e}", path.display()), Some(&path), None, None))?;
     let mut mode: Mode = mode
         .parse()
-        .map_err(|e: urdf_model::UrdfError| param_error(e.to_string(), "mode"))?;
+        .map_err(|e: urdf_data::DataError| param_error(e.to_string(), "mode"))?;
     if let Some(p) = period {
         match &mut mode {
             Mode::Babble { period } => *period = p,
@@ -764,9 +765,18 @@ fn generate_urdf<'py>(
     if let Some(tips) = tips {
         params = params.with_tips(tips);
     }
-    let data = params
-        .check(&model)
-        .map_err(|e| param_error(e.to_string(), "generate_urdf"))?;
+    let data = params.check(&model).map_err(|e| {
+        let parameter = match &e {
+            urdf_data::DataError::InvalidParameter { what, .. } => match *what {
+                "samples" => "n",
+                "tip" => "tips",
+                other => other,
+            },
+            urdf_data::DataError::Model(urdf_model::UrdfError::UnknownLink { .. }) => "tips",
+            _ => return data_error(e.to_string(), Some(&path), None, None),
+        };
+        param_error(e.to_string(), parameter)
+    })?;
     let layout = data.layout().clone();
     let values: Vec<f64> = py.detach(|| data.rows().flatten().collect());
     Ok((

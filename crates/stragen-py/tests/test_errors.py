@@ -1,6 +1,7 @@
 """Every exception type from a real bad input; bad arrays get clear errors."""
 
 import os
+import pathlib
 import signal
 import subprocess
 import sys
@@ -10,6 +11,8 @@ import numpy as np
 import pandas as pd
 import pytest
 import stragen
+
+ROOT = pathlib.Path(__file__).resolve().parents[3]
 
 
 def test_parameter_errors_name_the_parameter(sim1):
@@ -40,6 +43,11 @@ def test_generate_errors_name_the_parameter():
         with pytest.raises(stragen.ParameterError) as e:
             stragen.generate(*args, **kwargs)
         assert e.value.parameter == parameter, (args, kwargs, str(e.value))
+    panda = str(ROOT / "fixtures/robots/panda/panda.urdf")
+    for kwargs, parameter in [(dict(n=0), "n"), (dict(tips=["nope"]), "tips"), (dict(mode="sweep", n=1), "n")]:
+        with pytest.raises(stragen.ParameterError) as e:
+            stragen.generate_urdf(panda, **kwargs)
+        assert e.value.parameter == parameter, (kwargs, str(e.value))
 
 
 def test_planner_parameters(pruned):

@@ -1,5 +1,5 @@
-//! Forward kinematics + gravity torques per configuration, and data-set rows per second
-//! (`cargo bench -p urdf-model`). Pinocchio's class on a 7-joint arm is about 1 µs.
+//! Forward kinematics + gravity torques per configuration (`cargo bench -p urdf-model`;
+//! data-set rows per second are `urdf-data`'s bench). Pinocchio's class on a 7-joint arm is about 1 µs.
 
 #![allow(missing_docs)]
 
@@ -9,7 +9,7 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
 use std::path::PathBuf;
-use urdf_model::{DatasetParams, Mode, Model, STANDARD_GRAVITY};
+use urdf_model::{Model, STANDARD_GRAVITY};
 
 fn fixture(path: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -102,27 +102,5 @@ fn forward_against_k(c: &mut Criterion) {
     group.finish();
 }
 
-fn rows(c: &mut Criterion) {
-    let mut group = c.benchmark_group("rows");
-    for (name, model) in robots() {
-        let rows = 10_000u64;
-        let data = DatasetParams::new(Mode::Workspace, rows)
-            .check(&model)
-            .unwrap();
-        let mut ws = data.workspace();
-        let mut row = vec![0.0; data.layout().dim()];
-        group.throughput(Throughput::Elements(rows));
-        group.bench_function(BenchmarkId::new(name, rows), |b| {
-            b.iter(|| {
-                for i in 0..rows {
-                    data.row_into(&mut ws, i, &mut row);
-                    black_box(&row);
-                }
-            })
-        });
-    }
-    group.finish();
-}
-
-criterion_group!(benches, forward_and_gravity, forward_against_k, rows);
+criterion_group!(benches, forward_and_gravity, forward_against_k);
 criterion_main!(benches);

@@ -1,13 +1,13 @@
 //! Any robot from its URDF, for STRAGEN: the kinematic tree, link poses, point
-//! Jacobians, static torques, and data sets of tip positions, joint positions and
-//! torques (spec section 12). Nothing here knows of maps.
+//! Jacobians and static torques (spec section 12) — kinematics and statics only; the
+//! data sets made from them are `urdf-data`'s. Nothing here knows of maps or layouts.
 //!
 //! The main types: [`Model`] (the immutable description, read by
 //! [`Model::from_urdf_file`]: `fixed`, `revolute`, `continuous` and `prismatic` joints,
 //! `<mimic>` chains resolved, inertials with their own frames), [`Data`] (the
 //! workspace an evaluation writes into: [`Model::forward`], [`Model::link_pose`],
-//! [`Model::point_jacobian`], [`Model::gravity_torques`], [`Model::add_force_torques`]),
-//! and [`DatasetParams`] → [`Dataset`] for the rows and their layout. The conventions
+//! [`Model::point_jacobian`], [`Model::gravity_torques`], [`Model::add_force_torques`]).
+//! The conventions
 //! (frames, units, signs) are in the [`model`] module's documentation; they match
 //! Pinocchio's, which the tests use as the oracle.
 //!
@@ -37,14 +37,12 @@
 //! # Ok::<(), urdf_model::UrdfError>(())
 //! ```
 
-mod dataset;
 mod error;
 mod kinematics;
 pub mod model;
 mod parse;
 mod statics;
 
-pub use dataset::{ANGLES, Dataset, DatasetParams, Mode, POSITIONS, RowWorkspace, TORQUES};
 pub use error::{Problem, UrdfError};
 pub use kinematics::Data;
 pub use model::{

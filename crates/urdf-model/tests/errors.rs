@@ -1,6 +1,6 @@
 //! Every rejected description gives its typed error, naming the element and line.
 
-use urdf_model::{DatasetParams, Mode, Model, Problem, UrdfError};
+use urdf_model::{Model, Problem, UrdfError};
 
 /// A two-link robot with `joint` (the inside of `<robot>`) added.
 fn robot(body: &str) -> String {
@@ -234,52 +234,6 @@ fn no_actuated_joint() {
         r#"<joint name="weld" type="fixed"><parent link="base"/><child link="arm"/></joint>"#,
     );
     assert_eq!(problem(&text), Problem::NoActuatedJoint);
-}
-
-#[test]
-fn a_tip_that_is_not_a_link() {
-    let model = Model::from_urdf_str(&robot(HINGE)).unwrap();
-    let err = DatasetParams::new(Mode::Workspace, 10)
-        .with_tips(["hand"])
-        .check(&model)
-        .unwrap_err();
-    assert!(matches!(err, UrdfError::UnknownLink { name } if name == "hand"));
-}
-
-#[test]
-fn bad_data_set_parameters() {
-    let model = Model::from_urdf_str(&robot(HINGE)).unwrap();
-    let check = |p: DatasetParams| p.check(&model).unwrap_err();
-    assert!(matches!(
-        check(DatasetParams::new(Mode::Workspace, 0)),
-        UrdfError::InvalidParameter {
-            what: "samples",
-            ..
-        }
-    ));
-    assert!(matches!(
-        check(DatasetParams::new(Mode::Sweep, 1)),
-        UrdfError::InvalidParameter {
-            what: "samples",
-            ..
-        }
-    ));
-    assert!(matches!(
-        check(DatasetParams::new(Mode::Babble { period: 1.0 }, 10)),
-        UrdfError::InvalidParameter { what: "period", .. }
-    ));
-    assert!(matches!(
-        check(DatasetParams::new(Mode::Workspace, 10).with_gravity([0.0, f64::NAN, 0.0])),
-        UrdfError::InvalidParameter {
-            what: "gravity",
-            ..
-        }
-    ));
-    assert!(matches!(
-        check(DatasetParams::new(Mode::Workspace, 10).with_tips(["arm", "arm"])),
-        UrdfError::InvalidParameter { what: "tip", .. }
-    ));
-    assert!("spiral".parse::<Mode>().is_err());
 }
 
 #[test]

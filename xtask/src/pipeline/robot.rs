@@ -10,7 +10,8 @@ use stragen_groups::table::layout_path_for;
 use stragen_map::{MapParams, TrainingSet};
 use stragen_plan::metrics::{self, largest_normalized_step, normalized_rows, normalized_travel};
 use stragen_plan::{Criterion, DEFAULT_K, DiffusionOptions, Method, PlanOptions, Planner, Query};
-use urdf_model::{ANGLES, DatasetParams, Mode, Model};
+use urdf_data::{ANGLES, DatasetParams, Mode};
+use urdf_model::Model;
 
 /// P for the angles group (8 columns).
 const P: f64 = 0.05;

@@ -1,7 +1,8 @@
 //! Data sets from a URDF: the columns, the modes, and the bytes.
 
 use std::path::PathBuf;
-use urdf_model::{DatasetParams, Mode, Model};
+use urdf_data::{DatasetParams, Mode};
+use urdf_model::Model;
 
 fn panda() -> Model {
     let path =

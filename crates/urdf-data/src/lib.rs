@@ -1,17 +1,39 @@
 //! STRAGEN data sets from any robot (spec section 12): rows of tip positions, actuated
-//! joint positions and static torques, with their layout.
+//! joint positions and static torques, with their layout — beside `urdf-model` (which is
+//! kinematics and statics only), as `kanguera-data` sits beside `kanguera-model`.
+//!
+//! [`DatasetParams`] (mode, L, seed, gravity, tips) → [`DatasetParams::check`] →
+//! [`Dataset`], a [`RowSource`]: row i is a pure function of the parameters and i,
+//! written by the one writer every data set shares ([`RowSource::write_csv`]).
+//!
+//! # Example
+//! ```
+//! use urdf_data::{DatasetParams, Mode};
+//! let urdf = r#"<robot name="arm"><link name="base"/><link name="tip"/>
+//!   <joint name="j1" type="revolute"><parent link="base"/><child link="tip"/>
+//!     <origin xyz="0 0 0.3"/><axis xyz="0 1 0"/>
+//!     <limit lower="-1" upper="1" effort="5" velocity="1"/></joint></robot>"#;
+//! let model = urdf_model::Model::from_urdf_str(urdf)?;
+//! let data = DatasetParams::new(Mode::Workspace, 100).check(&model)?;
+//! assert_eq!(data.layout().columns()[0].name, "tip.x");
+//! assert_eq!(data.rows().count(), 100);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
-use crate::UrdfError;
-use crate::kinematics::Data;
-use crate::model::{LinkId, Model};
-use crate::statics::STANDARD_GRAVITY;
+mod error;
+
+pub use error::DataError;
+pub use stragen_groups::table::RowSource;
+
 use nalgebra::Vector3;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::f64::consts::TAU;
 use std::path::Path;
-use stragen_groups::table::{RowSource, SourceRows};
+use stragen_groups::table::SourceRows;
 use stragen_groups::{Column, Layout};
+use urdf_model::model::{LinkId, Model};
+use urdf_model::{Data, STANDARD_GRAVITY};
 
 /// The group names (tip positions, joint positions, static torques), as every data set
 /// names them.
@@ -54,16 +76,16 @@ impl Mode {
 }
 
 impl std::str::FromStr for Mode {
-    type Err = UrdfError;
+    type Err = DataError;
 
-    fn from_str(s: &str) -> Result<Mode, UrdfError> {
+    fn from_str(s: &str) -> Result<Mode, DataError> {
         match s {
             "workspace" => Ok(Mode::Workspace),
             "babble" => Ok(Mode::Babble {
                 period: Mode::DEFAULT_PERIOD,
             }),
             "sweep" => Ok(Mode::Sweep),
-            _ => Err(UrdfError::InvalidParameter {
+            _ => Err(DataError::InvalidParameter {
                 what: "mode",
                 value: s.to_owned(),
                 reason: "expected one of: workspace, babble, sweep",
@@ -120,13 +142,13 @@ impl DatasetParams {
     /// Checks the parameters against `model` and fixes the columns.
     ///
     /// # Errors
-    /// [`UrdfError::InvalidParameter`] for L = 0, too few rows for a sweep (L ≤ the
+    /// [`DataError::InvalidParameter`] for L = 0, too few rows for a sweep (L ≤ the
     /// number of actuated joints), a babbling period below 2 rows or not finite, a
-    /// non-finite gravity, a tip named twice; [`UrdfError::UnknownLink`] for a tip
-    /// that is not a link; [`UrdfError::Layout`] when joint and link names make two
+    /// non-finite gravity, a tip named twice; [`DataError::UnknownLink`] for a tip
+    /// that is not a link; [`DataError::Layout`] when joint and link names make two
     /// columns of one name.
-    pub fn check(self, model: &Model) -> Result<Dataset, UrdfError> {
-        let invalid = |what, value: String, reason| UrdfError::InvalidParameter {
+    pub fn check(self, model: &Model) -> Result<Dataset, DataError> {
+        let invalid = |what, value: String, reason| DataError::InvalidParameter {
             what,
             value,
             reason,
@@ -193,7 +215,7 @@ impl DatasetParams {
 /// The column order of the joints and the layout: positions per tip; angles and
 /// torques per branch (the actuated joints on the way to each tip not already on an
 /// earlier tip's way, then any others as `other`).
-fn layout_for(model: &Model, tips: &[LinkId]) -> Result<(Vec<usize>, Layout), UrdfError> {
+fn layout_for(model: &Model, tips: &[LinkId]) -> Result<(Vec<usize>, Layout), DataError> {
     let mut claimed = vec![false; model.dof()];
     let mut branches: Vec<(String, Vec<usize>)> = Vec::new();
     for &tip in tips {
@@ -433,7 +455,7 @@ impl Dataset {
         csv: &Path,
         layout_json: &Path,
         progress: impl FnMut(u64),
-    ) -> Result<(), UrdfError> {
+    ) -> Result<(), DataError> {
         Ok(RowSource::write_csv(self, csv, layout_json, progress)?)
     }
 }
