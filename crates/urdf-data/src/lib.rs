@@ -144,8 +144,9 @@ impl DatasetParams {
     /// # Errors
     /// [`DataError::InvalidParameter`] for L = 0, too few rows for a sweep (L ≤ the
     /// number of actuated joints), a babbling period below 2 rows or not finite, a
-    /// non-finite gravity, a tip named twice; [`DataError::UnknownLink`] for a tip
-    /// that is not a link; [`DataError::Layout`] when joint and link names make two
+    /// non-finite gravity, a tip named twice; [`DataError::Model`] (the model's
+    /// [`UnknownLink`](urdf_model::UrdfError::UnknownLink)) for a tip that is not a
+    /// link; [`DataError::Layout`] when joint and link names make two
     /// columns of one name.
     pub fn check(self, model: &Model) -> Result<Dataset, DataError> {
         let invalid = |what, value: String, reason| DataError::InvalidParameter {
