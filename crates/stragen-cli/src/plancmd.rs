@@ -344,7 +344,7 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
     outln!(
         "{}: {} rows ({} hops), nodes {} → {}; costs (normalized): {}; start match {:.6}, target match {:.6}{}",
         t.path().planner,
-        t.path().nodes.len(),
+        t.rows().len(),
         t.path().hops,
         t.path().nodes[0],
         t.path().nodes[t.path().hops],

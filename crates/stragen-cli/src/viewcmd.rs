@@ -47,6 +47,15 @@ fn display_name(path: &Path) -> String {
 }
 
 pub(crate) fn view(args: ViewArgs) -> Result<()> {
+    // The page is never written over one of its inputs (the plan, the map, the URDF).
+    let mut inputs: Vec<(&str, &Path)> = args
+        .trajectories
+        .iter()
+        .map(|t| ("--trajectory", t.as_path()))
+        .collect();
+    inputs.extend(args.map.as_deref().map(|m| ("--map", m)));
+    inputs.extend(args.urdf.as_deref().map(|u| ("--urdf", u)));
+    crate::common::refuse_overwrite(&[("-o", &args.out)], &inputs)?;
     let hand = args.urdf.is_none();
     let model = match &args.urdf {
         Some(path) => urdf_model::Model::from_urdf_file(path)

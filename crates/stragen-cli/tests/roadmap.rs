@@ -154,3 +154,21 @@ fn a_roadmap_built_once_is_reused_by_plan_and_refused_for_another_map() {
         "refusing to overwrite it",
     );
 }
+
+#[test]
+fn the_summary_counts_the_rows_written() {
+    let tmp = trained();
+    let dir = tmp.path();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_stragen"))
+        .current_dir(dir)
+        .args(plan_args(&["--shortcut", "-o", "s.csv"]))
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let said = String::from_utf8_lossy(&out.stdout);
+    let written = rows(&dir.join("s.csv")).len() - 1;
+    assert!(
+        said.contains(&format!(": {written} rows (")),
+        "{said} for {written} rows"
+    );
+}

@@ -265,3 +265,48 @@ fn bad_inputs_are_named_and_nothing_is_written() {
     );
     keep(dir);
 }
+
+#[test]
+fn the_page_is_never_written_over_an_input() {
+    let tmp = trained();
+    let dir = tmp.path();
+    ok(dir, &plan_args(&["--json", "t.json"]));
+    std::fs::write(dir.join("arm.urdf"), ARM).unwrap();
+    let before = |f: &str| std::fs::read(dir.join(f)).unwrap();
+    let (map, plan, urdf) = (before("m.stragen"), before("t.json"), before("arm.urdf"));
+    for (args, flag) in [
+        (
+            vec![
+                "view",
+                "--trajectory",
+                "t.json",
+                "--map",
+                "m.stragen",
+                "-o",
+                "m.stragen",
+            ],
+            "--map",
+        ),
+        (
+            vec!["view", "--trajectory", "t.json", "-o", "t.json"],
+            "--trajectory",
+        ),
+        (
+            vec![
+                "view",
+                "--urdf",
+                "arm.urdf",
+                "--trajectory",
+                "t.json",
+                "-o",
+                "arm.urdf",
+            ],
+            "--urdf",
+        ),
+    ] {
+        fails(dir, &args, &format!("is the same file as the input {flag}"));
+    }
+    assert_eq!(before("m.stragen"), map);
+    assert_eq!(before("t.json"), plan);
+    assert_eq!(before("arm.urdf"), urdf);
+}
