@@ -15,17 +15,43 @@ pub(crate) fn load_layout(path: &Path) -> Result<Layout> {
 /// Reads a CSV of `layout` with its own normalization.
 pub(crate) fn load_training_set(path: &Path, layout: &Layout) -> Result<TrainingSet> {
     let table = read_csv(path, layout, 2)?;
-    Ok(TrainingSet::new(layout.clone(), table.into_values())?)
+    TrainingSet::new(layout.clone(), table.into_values()).map_err(|e| in_file(e, path, layout))
+}
+
+/// A data set's error, naming the file and, for a column's own problem, the column by
+/// its name (the error itself knows only the index).
+fn in_file(e: stragen_map::MapError, path: &Path, layout: &Layout) -> anyhow::Error {
+    use stragen_groups::NormalizationError as N;
+    let name = |c: usize| {
+        layout.columns().get(c).map_or_else(
+            || format!("column {c}"),
+            |col| format!("column `{}`", col.name),
+        )
+    };
+    let detail = match &e {
+        stragen_map::MapError::Normalization(N::RangeOverflow { column, min, max }) => format!(
+            "{}: the range of its values, {min:e} to {max:e}, overflows",
+            name(*column)
+        ),
+        stragen_map::MapError::Normalization(N::NotFinite { row, column, value }) => format!(
+            "data row {} (after the header), {}: value {value} is not finite",
+            row + 1,
+            name(*column)
+        ),
+        other => other.to_string(),
+    };
+    anyhow::anyhow!("{}: {detail}", path.display())
 }
 
 /// Reads a CSV of a map's layout, normalized as the map was.
 pub(crate) fn load_data_for(path: &Path, map: &Map) -> Result<TrainingSet> {
     let table = read_csv(path, map.layout(), 1)?;
-    Ok(TrainingSet::with_normalization(
+    TrainingSet::with_normalization(
         map.layout().clone(),
         map.normalization().clone(),
         table.into_values(),
-    )?)
+    )
+    .map_err(|e| in_file(e, path, map.layout()))
 }
 
 /// A group given by name or by its 1-based number (the paper's ζ = 1).

@@ -67,7 +67,7 @@ fn overflowing_values_are_errors() {
             "-o",
             "w.stragen",
         ],
-        "overflows",
+        "wide.csv: column `x`: the range of its values, -1e308 to 1e308, overflows",
     );
     // Noise is bounded.
     fails(

@@ -238,7 +238,15 @@ impl Query {
             })?;
             pairs.push((*name, value));
         }
-        Query::pairs(layout, pairs).map_err(|e| fail(line, e.to_string()))
+        Query::pairs(layout, pairs).map_err(|e| {
+            // A column the layout lacks, or named twice, is the header's fault (line 1);
+            // a value's, its row's.
+            let at = match e {
+                PlanError::UnknownColumn { .. } | PlanError::DuplicateColumn { .. } => 1,
+                _ => line,
+            };
+            fail(at, e.to_string())
+        })
     }
 
     fn from_indexed(

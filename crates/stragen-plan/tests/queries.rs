@@ -261,3 +261,29 @@ fn a_query_beyond_every_finite_distance_is_an_error_not_node_0() {
     let m = match_query(&map, &near).unwrap();
     assert!(map.weight(m.node)[0] > 0.9);
 }
+
+#[test]
+fn a_query_file_names_the_line_at_fault() {
+    let layout = stragen_groups::Layout::from_json(
+        r#"{"groups": [{"name": "p", "subgroups": [
+        {"name": "a", "columns": [{"name": "x", "unit": "m"}, {"name": "y", "unit": "m"}]}]}]}"#,
+    )
+    .unwrap();
+    let path = std::path::Path::new("other.csv");
+    let line_of = |text: &str| {
+        Query::from_csv(&layout, text, path, stragen_plan::QueryRow::Last)
+            .unwrap_err()
+            .to_string()
+    };
+    // Another map's trajectory: the column it names is in the header, line 1.
+    let err = line_of("step,node,x,z\n0,4,0.5,1\n1,7,0.25,2\n2,9,0.1,3\n");
+    assert!(
+        err.starts_with("other.csv, line 1: unknown column `z`"),
+        "{err}"
+    );
+    let err = line_of("x,x\n1,2\n3,4\n");
+    assert!(err.starts_with("other.csv, line 1:"), "{err}");
+    // A value that is not finite is its row's: the last row is line 4.
+    let err = line_of("step,node,x,y\n0,4,0.5,1\n1,7,0.25,2\n2,9,inf,3\n");
+    assert!(err.starts_with("other.csv, line 4:"), "{err}");
+}
