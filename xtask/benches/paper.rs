@@ -14,7 +14,7 @@ fn training_set(mode: Mode, samples: u64) -> TrainingSet {
     let data = DatasetParams::new(mode, samples)
         .check(&Hand::kanguera())
         .unwrap();
-    TrainingSet::new(layout(), data.rows().flatten().collect()).unwrap()
+    TrainingSet::new(layout(), data.values()).unwrap()
 }
 
 fn paper(c: &mut Criterion) {

@@ -295,6 +295,11 @@ impl Dataset {
         RowSource::rows(self)
     }
 
+    /// Every row, row-major in one buffer of L × [`DIM`] values ([`RowSource::values`]).
+    pub fn values(&self) -> Vec<f64> {
+        RowSource::values(self)
+    }
+
     /// The paper's D = 55 layout ([`crate::layout`]).
     pub fn layout(&self) -> &stragen_groups::Layout {
         &self.layout

@@ -139,6 +139,7 @@ pub fn layout_path_for(csv: &Path) -> std::path::PathBuf {
 /// }
 /// let line = Line(Layout::builder().group("p").subgroup("a", ["x"], "m").build()?);
 /// assert_eq!(line.rows().collect::<Vec<_>>(), [vec![0.0], vec![0.5], vec![1.0]]);
+/// assert_eq!(line.values(), [0.0, 0.5, 1.0]);
 /// let dir = tempfile::tempdir()?;
 /// let (csv, json) = (dir.path().join("d.csv"), dir.path().join("d.layout.json"));
 /// line.write_csv(&csv, &json, |_| {})?;
@@ -177,6 +178,23 @@ pub trait RowSource: Sync {
             ws: self.workspace(),
             next: 0,
         }
+    }
+
+    /// Every row, in order, row-major in one buffer of len × D values: what a
+    /// `TrainingSet` or a numpy array takes, made with one workspace and no allocation
+    /// per row.
+    fn values(&self) -> Vec<f64>
+    where
+        Self: Sized,
+    {
+        let d = self.layout().dim();
+        let rows = usize::try_from(self.len()).expect("a data set held in memory");
+        let mut out = vec![0.0; rows * d];
+        let mut ws = self.workspace();
+        for (i, row) in out.chunks_exact_mut(d).enumerate() {
+            self.row_into(&mut ws, i as u64, row);
+        }
+        out
     }
 
     /// Streams the rows to `csv` (a header of column names, then one line per row;

@@ -718,7 +718,7 @@ fn generate<'py>(
         };
         param_error(e.to_string(), parameter)
     })?;
-    let values: Vec<f64> = py.detach(|| data.rows().flatten().collect());
+    let values: Vec<f64> = py.detach(|| data.values());
     let layout = kanguera_data::layout();
     Ok((
         array2(py, values, layout.dim())?,
@@ -778,7 +778,7 @@ fn generate_urdf<'py>(
         param_error(e.to_string(), parameter)
     })?;
     let layout = data.layout().clone();
-    let values: Vec<f64> = py.detach(|| data.rows().flatten().collect());
+    let values: Vec<f64> = py.detach(|| data.values());
     Ok((
         array2(py, values, layout.dim())?,
         PyLayout { inner: layout },

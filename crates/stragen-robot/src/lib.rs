@@ -19,7 +19,7 @@
 //! let hand = Hand::kanguera();
 //! let data = kanguera_data::DatasetParams::new("sequential".parse()?, 200).check(&hand)?;
 //! let layout = kanguera_data::layout();
-//! let rows: Vec<f64> = data.rows().flatten().collect();
+//! let rows: Vec<f64> = data.values();
 //! let set = TrainingSet::new(layout.clone(), rows)?;
 //! let map = train(&set, &MapParams::default().with_p(0.02).check(&layout)?)?;
 //! assert!(stragen_robot::is_hand_layout(map.layout()));

@@ -6,30 +6,11 @@
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
-use std::path::PathBuf;
 use urdf_data::{DatasetParams, Mode};
-use urdf_model::Model;
 
-fn fixture(path: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../fixtures")
-        .join(path)
-}
-
-const ROBOT_NAMES: [&str; 3] = ["panda-7-arm-joints", "ur5", "kanguera-16"];
-const ROBOT_FILES: [&str; 3] = [
-    "robots/panda/panda.urdf",
-    "robots/ur5/ur5_robot.urdf",
-    "kanguera.urdf",
-];
-
-fn robots() -> Vec<(&'static str, Model)> {
-    ROBOT_NAMES
-        .into_iter()
-        .zip(ROBOT_FILES)
-        .map(|(name, path)| (name, Model::from_urdf_file(fixture(path)).unwrap()))
-        .collect()
-}
+#[path = "../../urdf-model/benches/common/mod.rs"]
+mod common;
+use common::robots;
 
 fn rows(c: &mut Criterion) {
     let mut group = c.benchmark_group("rows");

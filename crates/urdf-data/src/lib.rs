@@ -448,6 +448,11 @@ impl Dataset {
         RowSource::rows(self)
     }
 
+    /// Every row, row-major in one buffer of L × D values ([`RowSource::values`]).
+    pub fn values(&self) -> Vec<f64> {
+        RowSource::values(self)
+    }
+
     /// Streams the rows to `csv` (header of column names) on every core, in bounded
     /// memory, and writes the layout to `layout_json`; both atomically (a failure
     /// leaves no partial file). The same parameters give the same bytes.

@@ -1,5 +1,6 @@
 //! Forward kinematics + gravity torques per configuration (`cargo bench -p urdf-model`;
-//! data-set rows per second are `urdf-data`'s bench). Pinocchio's class on a 7-joint arm is about 1 µs.
+//! data-set rows per second are `urdf-data`'s bench). Pinocchio's class on a 7-joint arm
+//! is about 1 µs.
 
 #![allow(missing_docs)]
 
@@ -8,29 +9,10 @@ use nalgebra::Vector3;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
-use std::path::PathBuf;
 use urdf_model::{Model, STANDARD_GRAVITY};
 
-fn fixture(path: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../fixtures")
-        .join(path)
-}
-
-const ROBOT_NAMES: [&str; 3] = ["panda-7-arm-joints", "ur5", "kanguera-16"];
-const ROBOT_FILES: [&str; 3] = [
-    "robots/panda/panda.urdf",
-    "robots/ur5/ur5_robot.urdf",
-    "kanguera.urdf",
-];
-
-fn robots() -> Vec<(&'static str, Model)> {
-    ROBOT_NAMES
-        .into_iter()
-        .zip(ROBOT_FILES)
-        .map(|(name, path)| (name, Model::from_urdf_file(fixture(path)).unwrap()))
-        .collect()
-}
+mod common;
+use common::{ROBOT_FILES, fixture, robots};
 
 /// 64 seeded configurations within the sampling ranges.
 fn configurations(model: &Model) -> Vec<Vec<f64>> {

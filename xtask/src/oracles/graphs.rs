@@ -40,7 +40,7 @@ pub(super) fn write(dir: &Path) -> Result<usize> {
     let mut plans_written = 0;
     for (name, mode, rows, p, preserve) in sets {
         let data = DatasetParams::new(mode, rows).check(&hand)?;
-        let data = TrainingSet::new(kanguera_data::layout(), data.rows().flatten().collect())?;
+        let data = TrainingSet::new(kanguera_data::layout(), data.values())?;
         let params = MapParams::default().with_p(p).check(data.layout())?;
         let mut map: Map = train(&data, &params)?;
         if let Some(preserve) = preserve {

@@ -64,7 +64,7 @@ pub(crate) struct Trained {
 /// The training set of a simulation, in memory.
 pub(crate) fn training_set(sim: &Simulation) -> Result<TrainingSet> {
     let data = sim.data.clone().check(&Hand::kanguera())?;
-    let rows: Vec<f64> = data.rows().flatten().collect();
+    let rows: Vec<f64> = data.values();
     Ok(TrainingSet::new(layout(), rows)?)
 }
 
