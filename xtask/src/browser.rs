@@ -129,10 +129,10 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     crate::venv::run(
         Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned()))
             .current_dir(&root)
-            .args(["build", "--quiet", "-p", "stragen-cli"]),
-        "cargo build -p stragen-cli",
+            .args(["build", "--quiet", "--release", "-p", "stragen-cli"]),
+        "cargo build --release -p stragen-cli",
     )?;
-    let bin = root.join("target/debug/stragen");
+    let bin = root.join("target/release/stragen");
     let traj = out.join("trajectories");
     let hand_urdf = out.join("hand/kanguera.urdf");
     let panda_urdf = root.join(crate::shared::PANDA_URDF);

@@ -72,9 +72,20 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     ]);
     step("cargo clippy", clippy)?;
 
+    // One optimized build serves every step below: the tests, the benchmarks, the
+    // `stragen` binary the Python and browser steps drive, and xtask itself (crates/
+    // workspace-hack gives them one feature set; a debug build of the tests would compile
+    // every dependency a second time, minutes on 2 cores). The property tests run with
+    // many more cases than their default (only stragen-groups, -map and -plan have any).
     let mut test = cargo();
-    test.args(["test", "--workspace"]);
-    step("cargo test", test)?;
+    test.args(["test", "--release", "--workspace"])
+        .env("PROPTEST_CASES", "2048");
+    step("cargo test --release (PROPTEST_CASES=2048)", test)?;
+
+    // Benchmarks are not run in CI, but they must keep compiling and linking.
+    let mut bench = cargo();
+    bench.args(["build", "--release", "--workspace", "--benches"]);
+    step("cargo build --release --benches", bench)?;
 
     // The outside oracles: urdf-model against Pinocchio (a venv with pinned wheels).
     println!("==> cargo xtask oracles");
@@ -102,29 +113,6 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         "    cargo xtask browser: {:.1} s",
         browser.elapsed().as_secs_f64()
     );
-
-    // The property tests again, optimized and with many more cases.
-    let mut props = cargo();
-    props
-        .args([
-            "test",
-            "--release",
-            "-p",
-            "stragen-groups",
-            "-p",
-            "stragen-map",
-            "-p",
-            "stragen-plan",
-        ])
-        .env("PROPTEST_CASES", "2048");
-    step("cargo test --release (PROPTEST_CASES=2048)", props)?;
-
-    // Benchmarks are not run in CI, but they must keep compiling and linking. Built
-    // with the test profile, so they reuse what `cargo test` compiled (an optimized
-    // `cargo bench --no-run` would rebuild every dependency, minutes on 2 cores).
-    let mut bench = cargo();
-    bench.args(["build", "--workspace", "--benches"]);
-    step("cargo build --benches", bench)?;
 
     let mut doc = cargo();
     doc.args(["doc", "--workspace", "--no-deps"])

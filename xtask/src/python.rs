@@ -3,7 +3,7 @@
 //! Makes `target/py-venv` (pinned: `crates/stragen-py/requirements-test.txt`), runs
 //! `pip install ./crates/stragen-py` there (maturin, pinned in the package's
 //! `pyproject.toml`, comes from the package index into pip's isolated build), builds the
-//! `stragen` binary the tests compare with, and runs the package's pytest suite.
+//! release `stragen` binary the tests compare with, and runs the package's pytest suite.
 //! `--bench` runs `crates/stragen-py/bench.py` instead, which prints figures.
 
 use crate::shared::workspace_root;
@@ -39,19 +39,15 @@ pub(crate) fn run_python(args: &[String]) -> Result<()> {
         ]),
         "pip install ./crates/stragen-py (maturin, a release build of the extension)",
     )?;
-    let profile = if bench { "release" } else { "debug" };
-    let mut build = Command::new(&cargo);
-    build
-        .current_dir(&root)
-        .args(["build", "-p", "stragen-cli"]);
-    if bench {
-        build.arg("--release");
-    }
+    // Release, as every other step of `cargo xtask ci`: the binary `cargo test --release`
+    // already built (one feature set, see crates/workspace-hack), so this is a no-op there.
     run(
-        &mut build,
-        &format!("cargo build -p stragen-cli ({profile})"),
+        Command::new(&cargo)
+            .current_dir(&root)
+            .args(["build", "--release", "-p", "stragen-cli"]),
+        "cargo build --release -p stragen-cli",
     )?;
-    let bin = root.join("target").join(profile).join("stragen");
+    let bin = root.join("target/release/stragen");
     let pkg = root.join("crates/stragen-py");
     if bench {
         return run(

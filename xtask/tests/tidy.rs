@@ -2,7 +2,8 @@
 //! * every source file is named in its crate's section of `ARCHITECTURE.md`;
 //! * every crate root starts with a `//!` doc;
 //! * every `cargo xtask` and `stragen` command the README shows exists, with its flags;
-//! * dependencies point one way (map crates, robot crates, the joins).
+//! * dependencies point one way (map crates, robot crates, the joins);
+//! * one build serves the tests and the binaries (`crates/workspace-hack`).
 
 use std::path::{Path, PathBuf};
 
@@ -242,6 +243,8 @@ fn dependencies_point_one_way() {
         "robot-view",
     ];
     let joins = ["stragen-robot", "stragen-cli", "stragen-py", "xtask"];
+    // Build plumbing, no code: it depends on no workspace crate.
+    let plumbing = ["workspace-hack"];
     let mut seen = Vec::new();
     for dir in crate_dirs() {
         let name = dir.rsplit('/').next().unwrap().to_owned();
@@ -264,6 +267,8 @@ fn dependencies_point_one_way() {
                 wrong.is_empty(),
                 "{name} (a robot crate) depends on {wrong:?}"
             );
+        } else if plumbing.contains(&name.as_str()) {
+            assert!(deps.is_empty(), "{name} depends on {deps:?}");
         } else {
             assert!(
                 joins.contains(&name.as_str()),
@@ -279,5 +284,64 @@ fn dependencies_point_one_way() {
     let robot = internal_dependencies("crates/stragen-robot");
     assert!(
         robot.iter().any(|d| d == "stragen-plan") && robot.iter().any(|d| d == "kanguera-data")
+    );
+}
+
+/// Every package of a `cargo tree` with its resolved features (a set: a crate built both
+/// for the host and the target may show two).
+fn resolved_features(args: &[&str]) -> std::collections::BTreeMap<String, Vec<String>> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
+    let out = std::process::Command::new(cargo)
+        .current_dir(root())
+        .args(["tree", "--offline", "--prefix", "none", "-f", "{p}|{f}"])
+        .args(args)
+        .output()
+        .expect("cargo tree runs");
+    assert!(
+        out.status.success(),
+        "cargo tree {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut packages = std::collections::BTreeMap::<String, Vec<String>>::new();
+    for line in String::from_utf8(out.stdout).unwrap().lines() {
+        let line = line.trim_end_matches(" (*)").trim();
+        let Some((package, features)) = line.split_once('|') else {
+            continue;
+        };
+        let sets = packages.entry(package.trim().to_owned()).or_default();
+        if !sets.iter().any(|f| f == features.trim()) {
+            sets.push(features.trim().to_owned());
+            sets.sort();
+        }
+    }
+    packages
+}
+
+/// `cargo xtask ci` builds once, in release: `cargo test --release --workspace` (which
+/// adds every dev-dependency's features), then `cargo build -p stragen-cli`, maturin's
+/// build of `stragen-py` and xtask's own (`cargo run -p xtask`) must find every shared
+/// crate already built, so with the same features. A crate on which they differ is built
+/// twice, with everything above it (this happened: libc, num-complex, matrixmultiply…
+/// minutes of CI on 2 cores). The fix is a line in `crates/workspace-hack/Cargo.toml`.
+#[test]
+fn one_build_serves_tests_and_binaries() {
+    let tests = resolved_features(&["--workspace", "-e", "normal,build,dev"]);
+    let mut differ = Vec::new();
+    for binary in ["xtask", "stragen-cli", "stragen-py"] {
+        let own = resolved_features(&["-p", binary, "-e", "normal,build"]);
+        assert!(own.len() > 20, "{binary}: {own:?}");
+        for (package, features) in &own {
+            let in_tests = tests.get(package);
+            if in_tests != Some(features) {
+                differ.push(format!(
+                    "{binary} builds {package} with features {features:?}, the tests with {in_tests:?}"
+                ));
+            }
+        }
+    }
+    assert!(
+        differ.is_empty(),
+        "add these crates to crates/workspace-hack/Cargo.toml with the tests' features:\n{}",
+        differ.join("\n")
     );
 }

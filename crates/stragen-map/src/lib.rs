@@ -69,6 +69,6 @@ pub use train::{Learned, train, train_with_control, train_with_progress};
 pub use validate::{ColumnValidation, GroupValidation, Validation, validate};
 
 pub use search::BestTwo;
-#[cfg(feature = "bench-internals")]
+// The benchmarks' handle on the scan: not part of the documented API.
 #[doc(hidden)]
 pub use search::BlockedPoints;

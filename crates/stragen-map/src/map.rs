@@ -73,8 +73,7 @@ impl Map {
     }
 
     /// [`Map::best_two`] by the plain exact scan, whatever the map's size: the
-    /// brute-force side of the benchmarks (feature `bench-internals`).
-    #[cfg(feature = "bench-internals")]
+    /// brute-force side of the benchmarks and tests; not part of the documented API.
     #[doc(hidden)]
     pub fn best_two_scan(&self, eta_values: &[f64]) -> (NodeId, NodeId) {
         assert!(self.node_count() >= 2, "best_two_scan needs two nodes");

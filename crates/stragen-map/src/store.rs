@@ -34,7 +34,6 @@ pub(crate) enum Search {
     Parallel,
     /// The plain scan, whatever the map's size (the reference of tests and
     /// benchmarks).
-    #[cfg_attr(not(feature = "bench-internals"), allow(dead_code))]
     Scan,
 }
 

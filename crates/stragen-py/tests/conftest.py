@@ -9,7 +9,7 @@ import pytest
 import stragen
 
 ROOT = pathlib.Path(__file__).resolve().parents[3]
-BIN = os.environ.get("STRAGEN_BIN", str(ROOT / "target" / "debug" / "stragen"))
+BIN = os.environ.get("STRAGEN_BIN", str(ROOT / "target" / "release" / "stragen"))
 
 
 def cli(*args, cwd):

@@ -3,13 +3,9 @@
 //! large structured maps). Both answer exactly as a plain scan with
 //! `stragen_groups::squared_distance` does, ties to the lower id.
 
-// Public inside for the benchmarks (feature `bench-internals`), private otherwise.
-#![cfg_attr(not(feature = "bench-internals"), allow(unreachable_pub, dead_code))]
-
 pub(crate) mod best;
 pub(crate) mod index;
 pub(crate) mod scan;
 
 pub use best::BestTwo;
-#[cfg(feature = "bench-internals")]
 pub use scan::BlockedPoints;
