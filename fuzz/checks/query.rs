@@ -10,7 +10,9 @@ use std::path::Path;
 use std::sync::OnceLock;
 use stragen_groups::{GroupId, Layout};
 use stragen_map::{Map, MapParams, TrainingSet, train};
-use stragen_plan::{Criterion, Method, PlanError, Planner, Query, QueryRow, complete, match_query};
+use stragen_plan::{
+    Criterion, Method, PlanError, Planner, Query, QueryRow, RowKind, complete, match_query,
+};
 
 /// The map's planner, made once (as a user keeps one per map).
 fn planner() -> &'static Planner {
@@ -58,11 +60,18 @@ fn exercise(map: &Map, query: &Query) {
     for method in [Method::default(), optimal] {
         match planner.plan(query, &target, &method) {
             Ok(t) => {
-                assert_eq!(t.rows().len(), t.path().nodes.len());
+                let nodes = t
+                    .row_kinds()
+                    .iter()
+                    .filter(|k| **k == RowKind::Node)
+                    .count();
+                assert_eq!(nodes, t.path().nodes.len());
+                assert_eq!(t.row_kinds().len(), t.rows().len());
                 assert!(t.start_distance().is_finite());
                 assert!(t.rows().iter().flatten().all(|v| v.is_finite()));
             }
-            Err(PlanError::NoRoute { .. }) => {}
+            // An exact end outside the data's range is no state to plan from.
+            Err(PlanError::NoRoute { .. } | PlanError::OutsideLimits { .. }) => {}
             Err(e) => panic!("a matched query fails to plan: {e}"),
         }
     }

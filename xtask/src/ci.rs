@@ -72,7 +72,10 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     ]);
     step("cargo clippy", clippy)?;
 
-    // One optimized build serves every step below: the tests, the benchmarks, the
+    // Benchmarks are not run in CI; clippy's `--all-targets` above compiles them (a
+    // release build of them only to link would cost minutes on 2 cores).
+    //
+    // One optimized build serves every step below: the tests, the
     // `stragen` binary the Python and browser steps drive, and xtask itself (crates/
     // workspace-hack gives them one feature set; a debug build of the tests would compile
     // every dependency a second time, minutes on 2 cores). The property tests run with
@@ -81,11 +84,6 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     test.args(["test", "--release", "--workspace"])
         .env("PROPTEST_CASES", "2048");
     step("cargo test --release (PROPTEST_CASES=2048)", test)?;
-
-    // Benchmarks are not run in CI, but they must keep compiling and linking.
-    let mut bench = cargo();
-    bench.args(["build", "--release", "--workspace", "--benches"]);
-    step("cargo build --release --benches", bench)?;
 
     // The outside oracles: urdf-model against Pinocchio (a venv with pinned wheels).
     println!("==> cargo xtask oracles");

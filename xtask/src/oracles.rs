@@ -7,9 +7,13 @@
 //! the actuated joints' gravity torques and the centre of mass, as `urdf-model`
 //! computes them. `xtask/oracles/test_pinocchio.py` (pytest, in the oracle venv)
 //! loads each URDF with Pinocchio, resolves the mimics itself, and compares.
+//! `xtask/oracles/test_plans.py` checks plans on maps of the URDF fixtures
+//! (`oracles/plans.rs`): every row's tips and gravity torques recomputed by Pinocchio
+//! from its joints, every row and ROS point inside the limits, the ends exact.
 
 mod graphs;
 mod hand;
+mod plans;
 mod trees;
 
 use crate::shared::workspace_root;
@@ -42,6 +46,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     std::fs::create_dir_all(dir.join("trees"))?;
     std::fs::create_dir_all(dir.join("graphs"))?;
     std::fs::create_dir_all(dir.join("mujoco"))?;
+    std::fs::create_dir_all(dir.join("plans"))?;
     let replays = hand::write(&root.join("fixtures/kanguera.urdf"), &dir.join("mujoco"))?;
     println!(
         "    {replays} simulation-1 trajectories for MuJoCo written to {}",
@@ -51,6 +56,11 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     println!(
         "    {plans} plans on two maps written to {}",
         dir.join("graphs").display()
+    );
+    let planned = plans::write(&dir.join("plans"))?;
+    println!(
+        "    {planned} plans on maps of the URDF fixtures written to {}",
+        dir.join("plans").display()
     );
     let mut robots: Vec<PathBuf> = vec![root.join("fixtures/kanguera.urdf")];
     for entry in std::fs::read_dir(root.join("fixtures/robots"))? {

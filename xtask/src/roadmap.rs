@@ -173,6 +173,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         let options = PlanOptions {
             shortcut: *short,
             strict: false,
+            ..PlanOptions::default()
         };
         let (mut times, mut lens, mut ratios, mut tips, mut steps) =
             (Vec::new(), Vec::new(), Vec::new(), Vec::new(), 0.0f64);

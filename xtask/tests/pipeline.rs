@@ -50,7 +50,9 @@ fn small_pipeline_writes_every_file() {
         assert_eq!(&bytes[..8], b"STRAGEN\x1a");
     }
 
-    // 4. Trajectories: every JSON has its CSV with one row per node and its motor angles.
+    // 4. Trajectories: every JSON has its CSV with one row per row and its motor angles;
+    // the ends are the data's fist and open hand themselves (every joint given), joined
+    // to their nodes; every row the hand's model at its joints.
     let mut trajectories = 0;
     for entry in std::fs::read_dir(out.join("trajectories")).unwrap() {
         let path = entry.unwrap().path();
@@ -61,10 +63,18 @@ fn small_pipeline_writes_every_file() {
             assert_eq!(t["hops"].as_u64().unwrap() as usize + 1, points);
             assert!(t["costs"].as_array().unwrap().len() == 3);
             let stem = path.file_stem().unwrap().to_string_lossy().into_owned();
-            assert_eq!(csv_rows(&path.with_extension("csv")), points);
+            let rows = t["rows"].as_array().unwrap().len();
+            let kinds = t["row_kinds"].as_array().unwrap();
+            assert_eq!(kinds.iter().filter(|k| *k == "node").count(), points);
+            assert_eq!(
+                (&kinds[0], &kinds[rows - 1]),
+                (&"start".into(), &"target".into())
+            );
+            assert_eq!(t["robot"], "the Kanguera hand");
+            assert_eq!(csv_rows(&path.with_extension("csv")), rows);
             assert_eq!(
                 csv_rows(&path.with_file_name(format!("{stem}-motors.csv"))),
-                points
+                rows
             );
             trajectories += 1;
         }

@@ -1,9 +1,9 @@
 //! Data-set parameters, their validation, and the row generator.
 
 use crate::layout::DIM;
+use crate::robot::{HandRobot, HandRowModel};
 use crate::{DataError, Poses};
-use kanguera_model::{Digit, FingertipForces, Hand, JointId, Link, NUM_ACTUATED, PalmOrientation};
-use nalgebra::Vector3;
+use kanguera_model::{Digit, Hand, JointId, NUM_ACTUATED};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
@@ -206,31 +206,7 @@ impl DatasetParams {
                 got: self.samples,
             });
         }
-        if !self.grip_force.is_finite() {
-            return Err(DataError::NotFinite {
-                what: "grip force",
-                value: self.grip_force,
-            });
-        }
-        if self.grip_force < 0.0 {
-            return Err(DataError::InvalidParameter {
-                what: "grip force",
-                value: self.grip_force,
-                reason: "must not be negative",
-            });
-        }
-        if let Some(&bad) = self.palm_rpy.iter().find(|v| !v.is_finite()) {
-            return Err(DataError::NotFinite {
-                what: "palm orientation",
-                value: bad,
-            });
-        }
-        let [roll, pitch, yaw] = self.palm_rpy;
-        let palm =
-            PalmOrientation::from_rpy(roll, pitch, yaw).map_err(|source| DataError::Model {
-                context: "palm orientation".to_owned(),
-                source,
-            })?;
+        let rows = HandRowModel::new(hand, self.palm_rpy, self.grip_force)?;
         let mut exponents = [1.0; 5];
         match self.mode {
             Mode::Sequential { order } => check_order(&order)?,
@@ -245,12 +221,15 @@ impl DatasetParams {
             Mode::Independent | Mode::Workspace => {}
         }
         self.poses.check(hand)?;
+        let robot = HandRobot {
+            palm_rpy: self.palm_rpy,
+            grip_force: self.grip_force,
+        };
         Ok(Dataset {
-            hand: hand.clone(),
+            rows,
             params: self,
-            palm,
             exponents,
-            layout: crate::layout(),
+            layout: crate::layout().with_robot(Some(robot.record())),
         })
     }
 }
@@ -261,9 +240,8 @@ const WORDS_PER_ROW: u128 = 64;
 /// A validated data set: a recipe for its rows, generated on demand in constant memory.
 #[derive(Clone, Debug)]
 pub struct Dataset {
-    hand: Hand,
+    rows: HandRowModel,
     params: DatasetParams,
-    palm: PalmOrientation,
     exponents: [f64; 5],
     layout: stragen_groups::Layout,
 }
@@ -300,9 +278,16 @@ impl Dataset {
         RowSource::values(self)
     }
 
-    /// The paper's D = 55 layout ([`crate::layout`]).
+    /// The paper's D = 55 layout ([`crate::layout`]) recording the hand
+    /// ([`HandRobot`]: palm orientation, grip force), so that maps trained on the rows
+    /// know their robot.
     pub fn layout(&self) -> &stragen_groups::Layout {
         &self.layout
+    }
+
+    /// The model of every row: a row from its 16 actuated angles.
+    pub fn row_model(&self) -> &HandRowModel {
+        &self.rows
     }
 
     /// Writes row `i` (0-based, `i < len`) into `out` (length [`DIM`]). Every row is a
@@ -353,36 +338,20 @@ impl Dataset {
     }
 
     fn fill(&self, i: u64, rng: &mut ChaCha8Rng, out: &mut [f64]) {
+        let hand = self.rows.hand();
         let actuated: [f64; NUM_ACTUATED] = match self.params.mode {
             Mode::Workspace => {
                 let mut a = [0.0; NUM_ACTUATED];
                 for (slot, joint) in a.iter_mut().zip(JointId::actuated()) {
-                    *slot = self.hand.limits(joint).lerp(rng.random::<f64>());
+                    *slot = hand.limits(joint).lerp(rng.random::<f64>());
                 }
                 a
             }
             _ => self.params.poses.at(&self.closures(i, rng)),
         };
-        let q = self
-            .hand
-            .expand(&actuated)
+        self.rows
+            .row_from_actuated(&actuated, out)
             .expect("poses and draws are inside the limits (checked)");
-        let frames = self.hand.forward(&q);
-        for (d, tip) in frames.fingertips().iter().enumerate() {
-            out[3 * d..3 * d + 3].copy_from_slice(tip.coords.as_slice());
-        }
-        out[15..35].copy_from_slice(q.as_array());
-        let forces: Option<FingertipForces> = (self.params.grip_force > 0.0).then(|| {
-            Digit::ALL.map(|d| {
-                let normal = frames.get(d, Link::Phalanx3).rotation * Vector3::new(0.0, 0.0, -1.0);
-                (self.params.grip_force * normal).into()
-            })
-        });
-        let torques = self
-            .hand
-            .static_torques_at(&frames, &self.palm, forces.as_ref())
-            .expect("forces are finite (checked)");
-        out[35..55].copy_from_slice(&torques);
     }
 }
 

@@ -7,6 +7,12 @@ use stragen_groups::fsio::WriteError;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum DataError {
+    /// A layout's robot record is not the hand's.
+    #[error("the robot record: {problem}")]
+    RobotRecord {
+        /// What is wrong.
+        problem: String,
+    },
     /// L = 0.
     #[error("the number of samples must be at least 1, got 0")]
     ZeroSamples,

@@ -28,6 +28,7 @@ mod error;
 mod layout;
 mod motors;
 mod poses;
+mod robot;
 mod urdf;
 mod write;
 
@@ -36,5 +37,6 @@ pub use error::DataError;
 pub use layout::{ANGLES, DIM, POSITIONS, TORQUES, column_names, layout};
 pub use motors::MotorDrives;
 pub use poses::{CLOSED_DEG, OPEN_DEG, Poses};
+pub use robot::{HandRobot, HandRowModel};
 pub use urdf::{UrdfRows, urdf_rows};
 pub use write::{PROGRESS_EVERY, RowSource, layout_path_for};

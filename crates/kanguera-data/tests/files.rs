@@ -43,7 +43,17 @@ fn csv_has_header_and_reads_back_exactly() {
     }
     assert_eq!(n, 9000);
     let json = std::fs::read_to_string(layout_path_for(&csv)).unwrap();
-    assert_eq!(stragen_groups::Layout::from_json(&json).unwrap(), layout());
+    // The hand's columns, recording the hand (palm, grip) the torques were made under.
+    let written = stragen_groups::Layout::from_json(&json).unwrap();
+    assert!(written.same_columns(&layout()));
+    let record = written.robot().expect("the layout records the hand");
+    assert_eq!(
+        kanguera_data::HandRobot::from_record(record).unwrap(),
+        kanguera_data::HandRobot {
+            palm_rpy: [0.0; 3],
+            grip_force: 0.0
+        }
+    );
 }
 
 #[test]

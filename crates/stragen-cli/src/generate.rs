@@ -9,7 +9,6 @@ use kanguera_model::Hand;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 use urdf_data::{DatasetParams as UrdfParams, Mode as UrdfMode};
-use urdf_model::Model;
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub(crate) enum ModeName {
@@ -147,12 +146,15 @@ fn run_urdf(args: &Args, urdf: &Path, quiet: bool) -> Result<(&'static str, u64)
             format!("{other:?}").to_lowercase()
         ),
     };
-    let model = Model::from_urdf_file(urdf)?;
+    // The data set records its robot (the URDF's absolute path and SHA-256, tips,
+    // gravity) in its layout, so every map trained on it knows its robot.
+    let (source, model) = urdf_data::UrdfSource::read(urdf)?;
     let data = UrdfParams::new(mode, args.samples)
         .with_seed(args.seed)
         .with_gravity(args.gravity)
         .with_tips(args.tips.iter().cloned())
-        .check(&model)?;
+        .check(&model)?
+        .with_source(&source);
     write_with_progress(args, quiet, |csv, layout, progress| {
         data.write_csv(csv, layout, progress)
     })?;

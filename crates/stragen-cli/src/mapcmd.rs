@@ -241,6 +241,21 @@ pub(crate) fn validate_cmd(args: ValidateArgs) -> Result<()> {
         v.max_column_percent,
         v.max_column
     )?;
+    // Spec section 13's "known": training on the row would insert no node.
+    let known = map.known_rows_normalized(data.data());
+    outln!(
+        "known to the map: {} of {} rows ({:.2} %){}",
+        known.known,
+        known.rows,
+        100.0 * known.fraction(),
+        known
+            .worst
+            .as_ref()
+            .map_or(String::new(), |(row, check)| format!(
+                "; the farthest unknown, data row {}: {check}",
+                row + 1
+            ))
+    )?;
     if args.columns {
         outln!("  column        mean % of range   largest %")?;
         for c in &v.columns {

@@ -92,10 +92,16 @@ pub(crate) struct PlanArgs {
     /// known to the map.
     #[arg(long)]
     shortcut: bool,
-    /// A start or target that matches beyond the map's threshold distance is an error
-    /// (otherwise a warning on standard error and in the trajectory JSON).
+    /// A start or target that is not a state the map knows (training on it would insert
+    /// a node), or an exact one whose straight segment to its node leaves the known
+    /// states, is an error (otherwise a warning on standard error and in the JSON).
     #[arg(long)]
     strict: bool,
+    /// A partial --to takes the start's values for the columns it leaves unnamed only
+    /// from its matched node, not from the start (by default, naming `B.theta2` moves
+    /// that joint alone: the other columns of the groups it names keep the start's).
+    #[arg(long)]
+    no_keep_rest: bool,
     /// Time the rows so no column of --speed-group moves faster than this (units/s).
     #[arg(long)]
     max_speed: Option<f64>,
@@ -110,8 +116,10 @@ pub(crate) struct PlanArgs {
     /// The velocity limit (units/s) of every --joint-group column that --urdf gives none.
     #[arg(long)]
     max_velocity: Option<f64>,
-    /// Velocity limits from this URDF: the `<limit velocity>` of the joint named as
-    /// each column.
+    /// The robot's URDF, when it is not where the map records it (checked against the
+    /// recorded SHA-256), or for a map that records none; also the velocity limits (the
+    /// `<limit velocity>` of the joint named as each column). A map made from a URDF
+    /// finds it without this option.
     #[arg(long)]
     urdf: Option<PathBuf>,
     /// The joints' group, timed under the limits and written to --ros [default: the
@@ -172,14 +180,11 @@ fn joint_limits(
              group with --joint-group"
             })?,
     };
-    let urdf = args
-        .urdf
-        .as_ref()
-        .map(|path| {
-            urdf_model::Model::from_urdf_file(path)
-                .with_context(|| format!("--urdf {}", path.display()))
-        })
-        .transpose()?;
+    let urdf =
+        stragen_robot::urdf_of(layout, args.urdf.as_deref()).with_context(|| match &args.urdf {
+            Some(path) => format!("--urdf {}", path.display()),
+            None => "the URDF the map records".to_owned(),
+        })?;
     let columns: Vec<usize> = layout.group(group).range().collect();
     let mut limits = Vec::with_capacity(columns.len());
     for &c in &columns {
@@ -192,12 +197,11 @@ fn joint_limits(
             format!(
                 "column `{name}`: no velocity limit ({}); give --max-velocity",
                 match (&args.urdf, &urdf) {
-                    (Some(path), Some(m)) if m.joint_id(name).is_ok() => format!(
-                        "joint `{name}` of {} has no <limit velocity>",
-                        path.display()
-                    ),
-                    (Some(path), _) => format!("{} has no joint `{name}`", path.display()),
-                    _ => "no --urdf".to_owned(),
+                    (_, Some(m)) if m.joint_id(name).is_ok() => {
+                        format!("joint `{name}` of the robot's URDF has no <limit velocity>")
+                    }
+                    (_, Some(_)) => format!("the robot's URDF has no joint `{name}`"),
+                    _ => "the map records no URDF and no --urdf is given".to_owned(),
                 }
             )
         })?;
@@ -212,7 +216,6 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
         for (flag, given) in [
             ("--ros", args.ros.is_some()),
             ("--max-velocity", args.max_velocity.is_some()),
-            ("--urdf", args.urdf.is_some()),
             ("--joint-group", args.joint_group.is_some()),
         ] {
             if given {
@@ -247,6 +250,15 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
     refuse_overwrite(&outputs, &inputs)?;
     let map = Map::load(&args.map)?;
     let layout = map.layout();
+    // A hand map's model is the hand's own: there --urdf gives velocity limits only.
+    if args.urdf.is_some()
+        && args.max_acceleration.is_none()
+        && stragen_robot::is_hand_layout(layout)
+    {
+        bail!(
+            "--urdf needs --max-acceleration on a Kanguera hand map (it gives the joints' velocity limits)"
+        );
+    }
     let from = parse_query(layout, &args.from, args.from_row)?;
     let to = parse_query(layout, &args.to, args.to_row)?;
     let kind = match args.planner {
@@ -278,11 +290,13 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
             Planner::with_roadmap(map, roadmap)?
         }
     };
+    let planner = stragen_robot::with_robot(planner, args.urdf.as_deref())?;
     let map = planner.map();
     let layout = map.layout();
     let options = PlanOptions {
         shortcut: args.shortcut,
         strict: args.strict,
+        keep_rest: !args.no_keep_rest,
     };
     let mut t = planner.plan_with(&from, &to, &method, options)?;
     for w in t.warnings() {
@@ -341,16 +355,25 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
         .iter()
         .map(|c| format!("{} {:.6}", c.group, c.normalized))
         .collect();
+    let end = |e: Option<&stragen_plan::End>| match e {
+        Some(e) if e.exact => format!("exact (node {})", e.node),
+        Some(e) => format!("node {} at {:.6}", e.node, e.distance),
+        None => "–".to_owned(),
+    };
     outln!(
-        "{}: {} rows ({} hops), nodes {} → {}; costs (normalized): {}; start match {:.6}, target match {:.6}{}",
+        "{}: {} rows ({} hops), nodes {} → {}; costs (normalized): {}; start {}, target {}{}{}",
         t.path().planner,
         t.rows().len(),
         t.path().hops,
         t.path().nodes[0],
         t.path().nodes[t.path().hops],
         costs.join(", "),
-        t.start_distance(),
-        t.target_distance(),
+        end(t.start()),
+        end(t.target()),
+        t.robot().map_or(String::new(), |r| format!(
+            "; {} column(s) computed at every row by the model of {r}",
+            t.computed_columns().len()
+        )),
         t.times().map_or(String::new(), |ts| format!(
             "; duration {:.3} s{}",
             ts[ts.len() - 1],
@@ -428,6 +451,9 @@ pub(crate) fn complete_cmd(args: CompleteArgs) -> Result<()> {
     let layout = map.layout();
     let query = parse_query(layout, &args.query, args.query_row)?;
     let c = complete(&map, &query)?;
+    for w in c.warnings() {
+        errln!("warning: {w}");
+    }
     let mut text = String::new();
     let names: Vec<&str> = layout.columns().iter().map(|c| c.name.as_str()).collect();
     writeln!(text, "{}", names.join(","))?;

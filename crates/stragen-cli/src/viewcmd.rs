@@ -10,8 +10,10 @@ use stragen_robot::view::{Played, map_graph, playback};
 #[derive(clap::Args, Debug)]
 pub(crate) struct ViewArgs {
     /// The robot's URDF: its actuated joints are played from the trajectory columns of
-    /// their names [default: the Kanguera hand, played from its joint-angle columns
-    /// A.theta1 … E.theta4 through its exported URDF].
+    /// their names [default: the robot --map records (a map made from a URDF finds it;
+    /// this option then overrides the path, checked against the recorded SHA-256),
+    /// else the Kanguera hand, played from its joint-angle columns A.theta1 … E.theta4
+    /// through its exported URDF].
     #[arg(long)]
     urdf: Option<PathBuf>,
     /// A trajectory JSON written by `stragen plan --json`; repeat for several (the
@@ -56,11 +58,26 @@ pub(crate) fn view(args: ViewArgs) -> Result<()> {
     inputs.extend(args.map.as_deref().map(|m| ("--map", m)));
     inputs.extend(args.urdf.as_deref().map(|u| ("--urdf", u)));
     crate::common::refuse_overwrite(&[("-o", &args.out)], &inputs)?;
-    let hand = args.urdf.is_none();
-    let model = match &args.urdf {
-        Some(path) => urdf_model::Model::from_urdf_file(path)
+    let map = args
+        .map
+        .as_ref()
+        .map(|path| {
+            Map::load(path)
+                .with_context(|| format!("--map {}", path.display()))
+                .map(|m| (m, path))
+        })
+        .transpose()?;
+    // The robot: --urdf, else the URDF the map records, else the hand.
+    let recorded = match &map {
+        Some((map, _)) => stragen_robot::urdf_of(map.layout(), args.urdf.as_deref())?,
+        None => None,
+    };
+    let hand = args.urdf.is_none() && recorded.is_none();
+    let model = match (recorded, &args.urdf) {
+        (Some(model), _) => model,
+        (None, Some(path)) => urdf_model::Model::from_urdf_file(path)
             .with_context(|| format!("--urdf {}", path.display()))?,
-        None => {
+        (None, None) => {
             let text = kanguera_model::Hand::kanguera().urdf_string()?;
             urdf_model::Model::from_urdf_str(&text).context("the Kanguera hand's URDF")?
         }
@@ -74,15 +91,6 @@ pub(crate) fn view(args: ViewArgs) -> Result<()> {
     if !args.tips.is_empty() {
         view = view.with_tips(&args.tips).context("--tips")?;
     }
-    let map = args
-        .map
-        .as_ref()
-        .map(|path| {
-            Map::load(path)
-                .with_context(|| format!("--map {}", path.display()))
-                .map(|m| (m, path))
-        })
-        .transpose()?;
     let graph: Option<GraphId> = match &map {
         Some((map, path)) => {
             let given = args

@@ -44,9 +44,17 @@ fn roadmap_and_shortcut_plans_write_known_rows() {
     );
     for file in ["r.csv", "s.csv", "rs.csv"] {
         let table = rows(&dir.join(file));
-        assert_eq!(table[0][..2], ["step".to_owned(), "node".to_owned()]);
-        // Both ends are nodes; rows between may be segment samples (no node).
-        assert!(!table[1][1].is_empty() && !table[table.len() - 1][1].is_empty());
+        assert_eq!(table[0][..4], ["step", "node", "row", "values"]);
+        // The partial start is its node; the target (B.θ2 = 0, the start's other joints
+        // kept) gives every joint, so it is the last row itself; rows between are nodes
+        // or segment samples. Every row is the hand's model at its joints.
+        let last = &table[table.len() - 1];
+        assert!(!table[1][1].is_empty() && table[1][2] == "node", "{file}");
+        assert!(
+            last[1].is_empty() && last[2] == "target",
+            "{file}: {last:?}"
+        );
+        assert!(table[1..].iter().all(|r| r[3] == "model"), "{file}");
         assert!(table.len() >= 3, "{file}: {} rows", table.len());
     }
     let json = std::fs::read_to_string(dir.join("s.json")).unwrap();
@@ -76,25 +84,47 @@ fn roadmap_and_shortcut_plans_write_known_rows() {
 fn a_far_query_warns_and_strict_refuses_it() {
     let tmp = trained();
     let dir = tmp.path();
-    // θ2 of finger B far beyond anything trained (the data set sweeps 0 … 1.57 rad).
-    let far = [
-        "plan",
-        "--map",
-        "m.stragen",
-        "--from",
-        "B.theta2=40",
-        "--to",
-        "B.theta2=0",
-    ];
-    let (code, stderr) = run(dir, &far);
+    // θ2 of finger B far beyond its limit (the hand's joints stop at 1.57 rad): no state
+    // of the hand, refused with or without --strict.
+    let plan = |from: &'static str| {
+        [
+            "plan",
+            "--map",
+            "m.stragen",
+            "--from",
+            from,
+            "--to",
+            "B.theta2=0",
+        ]
+    };
+    fails(
+        dir,
+        &plan("B.theta2=40"),
+        "the start's `B.theta2` = 40 is outside the joint's limits",
+    );
+    // Fingers B and C half closed together: the data (one digit at a time) never had
+    // it, so training on it would insert a node — a warning, or with --strict an error.
+    let unknown = plan("B.theta2=0.7,C.theta2=0.7");
+    let (code, stderr) = run(dir, &unknown);
     assert_eq!(code, Some(0), "{stderr}");
     assert!(
-        stderr.contains("warning: the start query is") && stderr.contains("threshold"),
+        stderr.contains("warning: the start is not a state the map knows: on subgroup")
+            && stderr.contains("beyond the map's threshold"),
         "{stderr}"
     );
-    let mut strict = far.to_vec();
+    let mut strict = unknown.to_vec();
     strict.push("--strict");
-    fails(dir, &strict, "the start query is");
+    fails(
+        dir,
+        &strict,
+        "the start is not a state the map knows: on subgroup",
+    );
+    // One column of 55 matches many nodes as well: the plan says which it took.
+    let (_, stderr) = run(dir, &plan("B.theta2=1.48"));
+    assert!(
+        stderr.contains("warning: the start matches") && stderr.contains("give more columns"),
+        "{stderr}"
+    );
 }
 
 #[test]

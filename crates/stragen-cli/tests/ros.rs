@@ -163,13 +163,15 @@ fn urdf_velocity_limits_and_the_acceleration_limit_hold() {
     );
     assert_eq!(yaml.matches("- positions: ").count(), points.len());
 
-    // A column the URDF does not limit needs --max-velocity; it fills in there only.
+    // The map records its URDF: without --urdf, the same limits and the same plan.
     let args = plan(&["--max-acceleration", "3", "--ros", "u.json"]);
-    fails(
-        dir,
-        &args.iter().map(String::as_str).collect::<Vec<_>>(),
-        "column `j1`: no velocity limit (no --urdf); give --max-velocity",
+    ok(dir, &args.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(
+        read_ros_json(&dir.join("u.json")),
+        (names.clone(), points.clone()),
+        "the map finds its URDF"
     );
+    // --max-velocity fills in only where the URDF gives no limit.
     let args = plan(&[
         "--urdf",
         "arm.urdf",

@@ -28,9 +28,20 @@ fn max_speed_times_the_angles_group_by_default() {
     let rows: Vec<Vec<f64>> = a
         .lines()
         .skip(1)
-        .map(|l| l.split(',').skip(2).map(|v| v.parse().unwrap()).collect())
+        .map(|l| {
+            let cells: Vec<&str> = l.split(',').collect();
+            // step, node, then time_s; row and values are words.
+            std::iter::once(cells[2])
+                .chain(cells[5..].iter().copied())
+                .map(|v| v.parse().unwrap())
+                .collect()
+        })
         .collect();
-    let header: Vec<&str> = a.lines().next().unwrap().split(',').skip(2).collect();
+    let cells: Vec<&str> = a.lines().next().unwrap().split(',').collect();
+    assert_eq!(cells[2..5], ["time_s", "row", "values"]);
+    let header: Vec<&str> = std::iter::once(cells[2])
+        .chain(cells[5..].iter().copied())
+        .collect();
     let angles: Vec<usize> = header
         .iter()
         .enumerate()
@@ -62,7 +73,10 @@ fn max_speed_times_the_angles_group_by_default() {
     );
     // …and c.csv is timed by the positions: no position column moves faster than 0.1 m/s.
     let c = std::fs::read_to_string(dir.join("c.csv")).unwrap();
-    let header: Vec<&str> = c.lines().next().unwrap().split(',').skip(2).collect();
+    let cells: Vec<&str> = c.lines().next().unwrap().split(',').collect();
+    let header: Vec<&str> = std::iter::once(cells[2])
+        .chain(cells[5..].iter().copied())
+        .collect();
     let positions: Vec<usize> = header
         .iter()
         .enumerate()
@@ -73,7 +87,13 @@ fn max_speed_times_the_angles_group_by_default() {
     let rows: Vec<Vec<f64>> = c
         .lines()
         .skip(1)
-        .map(|l| l.split(',').skip(2).map(|v| v.parse().unwrap()).collect())
+        .map(|l| {
+            let cells: Vec<&str> = l.split(',').collect();
+            std::iter::once(cells[2])
+                .chain(cells[5..].iter().copied())
+                .map(|v| v.parse().unwrap())
+                .collect()
+        })
         .collect();
     let mut fastest = 0.0f64;
     for w in rows.windows(2) {

@@ -130,7 +130,11 @@ fn generate_train_prune_plan_complete_export() {
     );
     assert!(planned.starts_with("optimal (angles)"), "{planned}");
     let csv = std::fs::read_to_string(dir.join("t.csv")).unwrap();
-    assert!(csv.starts_with("step,node,time_s,A.x"));
+    assert!(
+        csv.starts_with("step,node,time_s,row,values,A.x"),
+        "{}",
+        &csv[..60]
+    );
     let t: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("t.json")).unwrap()).unwrap();
     assert_eq!(t["rows"].as_array().unwrap().len(), csv.lines().count() - 1);

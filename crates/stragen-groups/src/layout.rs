@@ -1,5 +1,6 @@
 //! The column layout: named columns with units, in groups and subgroups.
 
+use crate::RobotRecord;
 use serde::{Deserialize, Serialize};
 use std::collections::{HashMap, HashSet};
 use std::fmt;
@@ -87,8 +88,9 @@ impl Group {
     }
 }
 
-/// The serialized form of a layout (JSON): groups of subgroups of columns, in the
-/// order the columns take inside the library.
+/// The serialized form of a layout's columns: groups of subgroups of columns, in the
+/// order the columns take inside the library. A layout's JSON is this and, when the
+/// layout records one, its robot (member `robot`, a [`RobotRecord`]).
 ///
 /// ```json
 /// { "groups": [
@@ -233,6 +235,17 @@ pub struct Layout {
     /// Column name → index: name look-ups (matching a CSV header) are O(1), so checking
     /// a header is linear in its length.
     by_name: HashMap<String, usize>,
+    /// The robot the rows describe, when a robot crate recorded it.
+    robot: Option<RobotRecord>,
+}
+
+/// A layout's JSON: its spec's groups and, when recorded, its robot.
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LayoutJson {
+    groups: Vec<GroupSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    robot: Option<RobotRecord>,
 }
 
 /// Why a column name cannot be written and read back (CSV headers are trimmed when
@@ -433,17 +446,39 @@ impl Layout {
             columns,
             groups,
             by_name,
+            robot: None,
         })
     }
 
-    /// Parses and validates a layout from JSON text.
+    /// Parses and validates a layout from JSON text: its groups, and the member `robot`
+    /// ([`RobotRecord`]) when there is one.
     pub fn from_json(text: &str) -> Result<Layout, LayoutError> {
-        let spec: LayoutSpec = serde_json::from_str(text).map_err(|e| LayoutError::Json {
+        let json: LayoutJson = serde_json::from_str(text).map_err(|e| LayoutError::Json {
             line: e.line(),
             column: e.column(),
             message: e.to_string(),
         })?;
-        Layout::new(spec)
+        Ok(Layout::new(LayoutSpec {
+            groups: json.groups,
+        })?
+        .with_robot(json.robot))
+    }
+
+    /// The robot the rows describe, when a robot crate recorded it.
+    pub fn robot(&self) -> Option<&RobotRecord> {
+        self.robot.as_ref()
+    }
+
+    /// This layout recording `robot` (or none).
+    pub fn with_robot(mut self, robot: Option<RobotRecord>) -> Layout {
+        self.robot = robot;
+        self
+    }
+
+    /// Whether two layouts have the same groups, subgroups, columns and units, whatever
+    /// robot each records: the test for rows of one to be read under the other.
+    pub fn same_columns(&self, other: &Layout) -> bool {
+        self.columns == other.columns && self.groups == other.groups
     }
 
     /// The serializable form.
@@ -467,9 +502,13 @@ impl Layout {
         }
     }
 
-    /// The layout as pretty-printed JSON.
+    /// The layout as pretty-printed JSON, with its robot when it records one.
     pub fn to_json(&self) -> String {
-        serde_json::to_string_pretty(&self.spec()).expect("a layout spec always serializes")
+        let json = LayoutJson {
+            groups: self.spec().groups,
+            robot: self.robot.clone(),
+        };
+        serde_json::to_string_pretty(&json).expect("a layout always serializes")
     }
 
     /// Number of columns D.

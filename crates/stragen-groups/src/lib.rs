@@ -2,7 +2,8 @@
 //! named columns, from JSON or [`Layout::builder`]), per-column [`Normalization`],
 //! grouped distances ([`GroupSet`], [`Layout::group_distance`], the slice kernel
 //! [`squared_distance`]), data tables ([`table::read_csv`], [`table::write_rows`]) and
-//! atomic file writes ([`fsio::write_atomic`]). Nothing here knows of any robot or map.
+//! atomic file writes ([`fsio::write_atomic`]), and the [`RobotRecord`] a layout carries
+//! for the robot crates. Nothing here knows of any robot or map.
 //!
 //! # Example
 //! ```
@@ -29,6 +30,7 @@ pub mod fsio;
 mod layout;
 pub mod names;
 mod normalize;
+mod robot;
 pub mod table;
 mod table_writer;
 
@@ -38,4 +40,5 @@ pub use layout::{
     MAX_LAYOUT_BYTES, Subgroup, SubgroupSpec, UnknownGroup,
 };
 pub use normalize::{NEAR_CONSTANT, Normalization, NormalizationError};
+pub use robot::RobotRecord;
 pub use table::{Table, TableError, read_csv};

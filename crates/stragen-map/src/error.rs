@@ -193,6 +193,9 @@ pub enum Inconsistency {
     /// The layout is invalid.
     #[error("invalid layout: {0}")]
     Layout(#[from] stragen_groups::LayoutError),
+    /// The layout's robot record is not a record.
+    #[error("the robot record is unreadable: {0}")]
+    RobotRecord(String),
     /// The stored dimension is not the layout's.
     #[error("dimension {dim} but the layout has {columns} columns")]
     Dimension {

@@ -9,6 +9,9 @@
 //! 20      4     CRC-32 of the payload, little endian
 //! 24      …     payload: bincode 2 (standard config) of the map's serde form
 //! ```
+//!
+//! Version 2 added the layout's robot record (its JSON text, or none) after the rest;
+//! version 1 files are read as maps that record no robot.
 
 use crate::error::{Corruption, Inconsistency};
 use crate::graph::Graph;
@@ -23,7 +26,7 @@ use stragen_groups::{Layout, LayoutSpec, Normalization};
 /// The first bytes of every map file.
 pub const MAGIC: [u8; 8] = *b"STRAGEN\x1a";
 /// The format version this build writes (and the newest it reads).
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 /// Largest payload a map file may announce (4 GiB): a corrupted or hostile header
 /// cannot make the reader allocate more.
 pub const MAX_PAYLOAD: u64 = 1 << 32;
@@ -50,6 +53,42 @@ struct Payload {
     rng: RngState,
     stats: TrainStats,
     prune: Option<PruneReport>,
+    /// The layout's robot record as JSON (format version 2).
+    robot: Option<String>,
+}
+
+/// The payload of format version 1: version 2's without the robot.
+#[derive(Deserialize)]
+#[cfg_attr(test, derive(Serialize))]
+struct PayloadV1 {
+    layout: LayoutSpec,
+    normalization: Normalization,
+    params: StoredParams,
+    dim: u32,
+    weights: Vec<f64>,
+    firings: Vec<u64>,
+    edges: Vec<(u32, u32)>,
+    rng: RngState,
+    stats: TrainStats,
+    prune: Option<PruneReport>,
+}
+
+impl From<PayloadV1> for Payload {
+    fn from(v1: PayloadV1) -> Payload {
+        Payload {
+            layout: v1.layout,
+            normalization: v1.normalization,
+            params: v1.params,
+            dim: v1.dim,
+            weights: v1.weights,
+            firings: v1.firings,
+            edges: v1.edges,
+            rng: v1.rng,
+            stats: v1.stats,
+            prune: v1.prune,
+            robot: None,
+        }
+    }
 }
 
 /// Checks a map file's header (its first [`HEADER`] bytes, or fewer for a short file):
@@ -124,6 +163,10 @@ impl Map {
             rng: self.rng,
             stats: self.stats.clone(),
             prune: self.prune.clone(),
+            robot: self
+                .layout
+                .robot()
+                .map(|r| serde_json::to_string(r).expect("a robot record always serializes")),
         };
         framed(&bincode::serde::encode_to_vec(&payload, config()).expect("a map always encodes"))
     }
@@ -182,9 +225,16 @@ impl Map {
         if crc32fast::hash(body) != crc {
             return Err(corrupted(Corruption::Checksum));
         }
-        let (payload, used): (Payload, usize) =
-            bincode::serde::decode_from_slice(body, config())
-                .map_err(|e| corrupted(Corruption::Undecodable(e.to_string())))?;
+        let version = u32::from_le_bytes(word(8, 4).try_into().expect("4 bytes"));
+        let undecodable =
+            |e: bincode::error::DecodeError| corrupted(Corruption::Undecodable(e.to_string()));
+        let (payload, used): (Payload, usize) = if version == 1 {
+            let (v1, used): (PayloadV1, usize) =
+                bincode::serde::decode_from_slice(body, config()).map_err(undecodable)?;
+            (v1.into(), used)
+        } else {
+            bincode::serde::decode_from_slice(body, config()).map_err(undecodable)?
+        };
         if used != body.len() {
             return Err(corrupted(Corruption::TrailingBytes));
         }
@@ -208,7 +258,12 @@ impl Payload {
 
     /// Rebuilds the map, checking every invariant a decoded file could break.
     fn into_map(self) -> Result<Map, Inconsistency> {
-        let layout = Layout::new(self.layout)?;
+        let robot = self
+            .robot
+            .map(|json| serde_json::from_str(&json))
+            .transpose()
+            .map_err(|e| Inconsistency::RobotRecord(e.to_string()))?;
+        let layout = Layout::new(self.layout)?.with_robot(robot);
         let dim = layout.dim();
         if self.dim as usize != dim {
             return Err(Inconsistency::Dimension {
@@ -343,6 +398,41 @@ mod tests {
             .check(data.layout())
             .unwrap();
         train(&data, &params).unwrap()
+    }
+
+    /// A version 1 file (before robot records) loads as the same map, recording none;
+    /// a map recording its robot keeps it through a file.
+    #[test]
+    fn version_1_files_load_and_robot_records_round_trip() {
+        let m = map();
+        let p = Payload::of(&m);
+        let v1 = PayloadV1 {
+            layout: p.layout,
+            normalization: p.normalization,
+            params: p.params,
+            dim: p.dim,
+            weights: p.weights,
+            firings: p.firings,
+            edges: p.edges,
+            rng: p.rng,
+            stats: p.stats,
+            prune: p.prune,
+        };
+        let mut bytes = framed(&bincode::serde::encode_to_vec(&v1, config()).unwrap());
+        bytes[8..12].copy_from_slice(&1u32.to_le_bytes());
+        let old = Map::from_bytes(&bytes, Path::new("v1.stragen")).unwrap();
+        assert_eq!(old.to_bytes(), m.to_bytes());
+        assert!(old.layout().robot().is_none());
+
+        let mut record = stragen_groups::RobotRecord::new("urdf");
+        record.file = Some("/robots/arm.urdf".into());
+        record
+            .settings
+            .insert("tips".into(), serde_json::json!(["tip"]));
+        let mut with = m.clone();
+        with.layout = with.layout.clone().with_robot(Some(record.clone()));
+        let back = Map::from_bytes(&with.to_bytes(), Path::new("r.stragen")).unwrap();
+        assert_eq!(back.layout().robot(), Some(&record));
     }
 
     fn rejects(payload: &Payload, what: &str) {

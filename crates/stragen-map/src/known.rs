@@ -148,6 +148,71 @@ impl<'m> Known<'m> {
         !self.activity.needs_new_node(x, w)
     }
 
+    /// Why a whole normalized vector (`D` values) is known or not: its best-matching
+    /// node on η and, on the subgroup of ζ farthest from that node relative to its
+    /// threshold, the distance and the threshold. `known` is exactly
+    /// [`Known::normalized`]'s answer.
+    ///
+    /// # Panics
+    /// As [`Known::normalized`].
+    pub fn check_normalized(&self, x: &[f64]) -> KnownCheck {
+        assert_eq!(x.len(), self.map.layout.dim(), "a whole normalized vector");
+        let best = self.map.store.best_two(&x[self.eta.clone()], Search::Auto);
+        let zeta = self.map.params.given().zeta;
+        let group = self.map.layout.group(zeta);
+        let thresholds = self.map.threshold_distances();
+        let mut check = KnownCheck {
+            known: false,
+            node: NodeId(best.first),
+            group: group.name().to_owned(),
+            subgroup: group.subgroups()[0].name().to_owned(),
+            distance: f64::INFINITY,
+            threshold: thresholds[0],
+        };
+        if !best.first_sq.is_finite() {
+            return check;
+        }
+        let w = self.map.weight(NodeId(best.first));
+        let mut worst = f64::NEG_INFINITY;
+        for ((s, r), &t) in group
+            .subgroups()
+            .iter()
+            .zip(&self.zeta_subgroups)
+            .zip(&thresholds)
+        {
+            let d = stragen_groups::distance(&x[r.clone()], &w[r.clone()]);
+            if d / t > worst {
+                worst = d / t;
+                check.subgroup = s.name().to_owned();
+                check.distance = d;
+                check.threshold = t;
+            }
+        }
+        check.known = !self.activity.needs_new_node(x, w);
+        check
+    }
+
+    /// [`Known::check_normalized`] of a state in physical units.
+    ///
+    /// # Errors
+    /// As [`Known::state`].
+    pub fn check(&mut self, state: &[f64]) -> Result<KnownCheck, MapError> {
+        self.check_input(state)?;
+        let mut point = std::mem::take(&mut self.point);
+        self.map.normalization.normalize_row(state, &mut point);
+        let check = if point.iter().all(|v| v.is_finite()) {
+            self.check_normalized(&point)
+        } else {
+            KnownCheck {
+                known: false,
+                distance: f64::INFINITY,
+                ..self.check_normalized(&vec![0.5; point.len()])
+            }
+        };
+        self.point = point;
+        Ok(check)
+    }
+
     /// Whether a state in physical units (`D` values) is known to the map.
     ///
     /// # Errors
@@ -155,7 +220,7 @@ impl<'m> Known<'m> {
     /// [`MapError::SampleNotFinite`] for a NaN or an infinity, [`MapError::TooFewNodes`]
     /// below two nodes.
     pub fn state(&mut self, state: &[f64]) -> Result<bool, MapError> {
-        self.check(state)?;
+        self.check_input(state)?;
         let mut point = std::mem::take(&mut self.point);
         self.map.normalization.normalize_row(state, &mut point);
         let known = point.iter().all(|v| v.is_finite()) && self.normalized(&point);
@@ -168,8 +233,8 @@ impl<'m> Known<'m> {
     /// # Errors
     /// As [`Known::state`], for either end.
     pub fn segment(&mut self, from: &[f64], to: &[f64]) -> Result<bool, MapError> {
-        self.check(from)?;
-        self.check(to)?;
+        self.check_input(from)?;
+        self.check_input(to)?;
         let (mut a, mut b) = (std::mem::take(&mut self.a), std::mem::take(&mut self.b));
         self.map.normalization.normalize_row(from, &mut a);
         self.map.normalization.normalize_row(to, &mut b);
@@ -221,7 +286,7 @@ impl<'m> Known<'m> {
         known
     }
 
-    fn check(&self, state: &[f64]) -> Result<(), MapError> {
+    fn check_input(&self, state: &[f64]) -> Result<(), MapError> {
         self.map.require_nodes(2)?;
         if state.len() != self.map.layout.dim() {
             return Err(MapError::DimensionMismatch {
@@ -234,6 +299,131 @@ impl<'m> Known<'m> {
             return Err(MapError::SampleNotFinite { column });
         }
         Ok(())
+    }
+}
+
+/// Why a state is or is not known to a map ([`Known::check`]).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct KnownCheck {
+    /// Whether it is: training on it would insert no node.
+    pub known: bool,
+    /// Its best-matching node on η (as training finds it).
+    pub node: NodeId,
+    /// The group ζ.
+    pub group: String,
+    /// The subgroup of ζ where the state is farthest from the node relative to the
+    /// threshold (the one that decides).
+    pub subgroup: String,
+    /// Its distance there, normalized units.
+    pub distance: f64,
+    /// The threshold distance P·√D_ζk there.
+    pub threshold: f64,
+}
+
+impl std::fmt::Display for KnownCheck {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "on subgroup `{}` of group `{}` it lies {:.6} from node {} ({} the map's threshold {:.6})",
+            self.subgroup,
+            self.group,
+            self.distance,
+            self.node.0,
+            if self.known { "within" } else { "beyond" },
+            self.threshold
+        )
+    }
+}
+
+/// How many rows of a data set a map knows ([`Map::known_rows`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct KnownRows {
+    /// Rows known.
+    pub known: usize,
+    /// Rows tested.
+    pub rows: usize,
+    /// The unknown row that lies farthest beyond its threshold (relative), if any: its
+    /// index and its check.
+    pub worst: Option<(usize, KnownCheck)>,
+}
+
+impl KnownRows {
+    /// Known rows / rows (1 for no rows).
+    pub fn fraction(&self) -> f64 {
+        if self.rows == 0 {
+            1.0
+        } else {
+            self.known as f64 / self.rows as f64
+        }
+    }
+}
+
+impl Map {
+    /// Which rows of `rows` (row-major, physical units, D per row) the map knows: the
+    /// test of [`Known::check`] on each, on every core.
+    ///
+    /// # Errors
+    /// [`MapError::DimensionMismatch`] for a length that is not a whole number of
+    /// rows, and the errors of [`Known::check`].
+    pub fn known_rows(&self, rows: &[f64]) -> Result<KnownRows, MapError> {
+        let dim = self.layout.dim();
+        if !rows.len().is_multiple_of(dim) {
+            return Err(MapError::DimensionMismatch {
+                what: "rows",
+                expected: dim,
+                got: rows.len() % dim,
+            });
+        }
+        if let Some(k) = rows.iter().position(|v| !v.is_finite()) {
+            return Err(MapError::SampleNotFinite { column: k % dim });
+        }
+        let mut normalized = vec![0.0; rows.len()];
+        for (row, out) in rows.chunks(dim).zip(normalized.chunks_mut(dim)) {
+            self.normalization.normalize_row(row, out);
+        }
+        self.require_nodes(2)?;
+        Ok(self.known_rows_normalized(&normalized))
+    }
+
+    /// [`Map::known_rows`] of rows already normalized by the map's normalization (a
+    /// [`crate::TrainingSet`]'s `data()` made with it).
+    ///
+    /// # Panics
+    /// If the length is not a whole number of rows or the map has fewer than two nodes.
+    pub fn known_rows_normalized(&self, rows: &[f64]) -> KnownRows {
+        use rayon::prelude::*;
+        let dim = self.layout.dim();
+        assert!(rows.len().is_multiple_of(dim), "whole rows");
+        let checks: Vec<KnownCheck> = rows
+            .par_chunks(dim)
+            .map_init(
+                || self.known(),
+                |known, row| {
+                    if row.iter().all(|v| v.is_finite()) {
+                        known.check_normalized(row)
+                    } else {
+                        KnownCheck {
+                            known: false,
+                            distance: f64::INFINITY,
+                            ..known.check_normalized(&vec![0.5; dim])
+                        }
+                    }
+                },
+            )
+            .collect();
+        let worst = checks
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| !c.known)
+            .max_by(|(_, a), (_, b)| {
+                (a.distance / a.threshold).total_cmp(&(b.distance / b.threshold))
+            })
+            .map(|(i, c)| (i, c.clone()));
+        KnownRows {
+            known: checks.iter().filter(|c| c.known).count(),
+            rows: checks.len(),
+            worst,
+        }
     }
 }
 

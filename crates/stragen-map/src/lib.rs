@@ -56,7 +56,7 @@ pub use babbling::MotorBabbling;
 pub use error::{Corruption, Inconsistency, MapError, MapFileError};
 pub use file::{FORMAT_VERSION, MAGIC, MAX_PAYLOAD};
 pub use graph::NodeId;
-pub use known::Known;
+pub use known::{Known, KnownCheck, KnownRows};
 pub use map::Map;
 pub use params::{GroupRole, MAX_NOISE, MapParams, ParamError, Params, Schedule};
 pub use prune::{

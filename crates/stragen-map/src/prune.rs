@@ -147,7 +147,7 @@ pub fn prune_with_progress(
     options: PruneOptions,
     mut progress: impl FnMut(u64),
 ) -> Result<PruneReport, MapError> {
-    if data.layout() != map.layout() {
+    if !data.layout().same_columns(map.layout()) {
         return Err(MapError::LayoutMismatch);
     }
     map.require_nodes(2)?;

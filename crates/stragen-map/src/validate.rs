@@ -74,7 +74,7 @@ pub struct GroupValidation {
 /// assert!(v.error < 0.02); // nodes every ≈ 0.01
 /// ```
 pub fn validate(map: &Map, data: &TrainingSet, iterations: u64) -> Result<Validation, MapError> {
-    if data.layout() != map.layout() {
+    if !data.layout().same_columns(map.layout()) {
         return Err(MapError::LayoutMismatch);
     }
     if iterations == 0 {

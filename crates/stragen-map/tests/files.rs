@@ -122,8 +122,8 @@ fn newer_version() {
         matches!(
             err,
             MapFileError::NewerVersion {
-                found: 2,
-                supported: 1,
+                found: 3,
+                supported: 2,
                 ..
             }
         ),

@@ -144,19 +144,53 @@ pub enum PlanError {
     /// A query file that cannot be read within its limit.
     #[error(transparent)]
     Read(#[from] stragen_groups::fsio::ReadError),
-    /// A query matched beyond the map's threshold distance, with strict planning.
-    #[error(
-        "the {which} query is {distance:.6} from its nearest node {node} (normalized), beyond the map's threshold {threshold:.6}: the map knows no state near it"
-    )]
-    FarQuery {
+    /// With strict planning, a start or target that is not a state the map knows
+    /// (training on it would insert a node).
+    #[error("the {which} is not a state the map knows: {check}")]
+    UnknownQuery {
         /// `start` or `target`.
         which: &'static str,
-        /// The node matched.
+        /// Where it is farthest: the subgroup of ζ, the distance and the threshold.
+        check: Box<stragen_map::KnownCheck>,
+    },
+    /// With strict planning, an exact start or target whose straight segment to its
+    /// node leaves the states the map knows.
+    #[error(
+        "the {which} is joined to its node {node} by a straight segment that leaves the states the map knows (it would be a bridge: plan without --strict to take it with a warning)"
+    )]
+    UnknownJoin {
+        /// `start` or `target`.
+        which: &'static str,
+        /// The node it is joined to.
         node: NodeId,
-        /// Its distance, normalized units.
-        distance: f64,
-        /// The threshold, normalized units.
-        threshold: f64,
+    },
+    /// An exact start or target outside a joint's limit (or, without a robot, outside
+    /// the data's range): no state of the robot.
+    #[error("the {which}'s `{column}` = {value} is outside {what} [{lower}, {upper}]")]
+    OutsideLimits {
+        /// `start` or `target`.
+        which: &'static str,
+        /// The column.
+        column: String,
+        /// Its value.
+        value: f64,
+        /// The lower limit.
+        lower: f64,
+        /// The upper limit.
+        upper: f64,
+        /// `the joint's limits` or `the data's range`.
+        what: &'static str,
+    },
+    /// The map refused a state (a non-finite value, a map of fewer than two nodes).
+    #[error(transparent)]
+    Map(#[from] stragen_map::MapError),
+    /// The map's robot model refused, or does not fit the map.
+    #[error("the robot model {robot}: {problem}")]
+    Model {
+        /// The robot.
+        robot: String,
+        /// What is wrong.
+        problem: String,
     },
     /// A roadmap's k out of 1 ..= [`MAX_K`](crate::MAX_K).
     #[error("k = {k}: a roadmap offers each node to between 1 and {max} neighbours")]

@@ -51,6 +51,7 @@ mod query;
 mod roadmap;
 pub mod ros;
 mod shortcut;
+mod state;
 mod timing;
 mod trajectory;
 
@@ -66,14 +67,18 @@ pub use query::{
 };
 pub use roadmap::{DEFAULT_K, MAX_K, ROADMAP_MAGIC, Roadmap, map_content_hash, roadmap_path};
 pub use shortcut::{is_known_path, shortcut};
+pub use state::{ModelError, StateModel};
 pub use timing::{COLLINEAR, JointLimit, REPEAT, TimedPoint, Timing, time_parameterize};
-pub use trajectory::{ColumnTiming, MAX_TRAJECTORY_JSON_BYTES, Trajectory, trajectory_csv_prefix};
+pub use trajectory::{
+    ColumnTiming, End, GroupDifference, LearnedRow, MAX_TRAJECTORY_JSON_BYTES, RowKind,
+    TIES_WORTH_A_WARNING, Trajectory, trajectory_csv_prefix,
+};
 
 // The common path in one crate: layouts, training, pruning and validation re-exported.
 pub use stragen_groups::{GroupId, Layout, LayoutBuilder, LayoutError};
 pub use stragen_map::{
-    Known, Map, MapError, MapParams, NodeId, ParamError, Params, PruneOptions, PruneReport,
-    TrainingSet, Validation, prune, train, validate,
+    Known, KnownCheck, Map, MapError, MapParams, NodeId, ParamError, Params, PruneOptions,
+    PruneReport, TrainingSet, Validation, prune, train, validate,
 };
 
 /// The README's examples, compiled and run as doctests.

@@ -5,9 +5,11 @@
 //! component labels, built once, and each roadmap, built the first time a query asks for
 //! its k and kept for every later query. Build one planner per map and reuse it.
 
+use crate::state::{StateModel, States};
+use crate::trajectory::{End, TIES_WORTH_A_WARNING};
 use crate::{
-    Criterion, DiffusionOptions, Match, Path, PlanError, Query, Roadmap, Trajectory,
-    diffusion_path, match_query, roadmap_path, shortcut,
+    Criterion, DiffusionOptions, Path, PlanError, Query, Roadmap, Trajectory, diffusion_path,
+    match_query, roadmap_path, shortcut,
 };
 use rayon::prelude::*;
 use std::str::FromStr;
@@ -83,13 +85,29 @@ pub struct RoadmapOptions {
 }
 
 /// How queries become trajectories, whatever the planner.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PlanOptions {
     /// Shortcut the path ([`shortcut`]): rows then stay on known states.
     pub shortcut: bool,
-    /// A query that matches beyond the map's threshold distance is an error
-    /// ([`PlanError::FarQuery`]) instead of a warning in the trajectory.
+    /// A start or target the map does not know ([`PlanError::UnknownQuery`]), or an
+    /// exact one joined to its node by a segment the map does not know
+    /// ([`PlanError::UnknownJoin`]), is an error instead of a warning.
     pub strict: bool,
+    /// A partial target keeps the start's values on the columns it leaves unnamed in
+    /// the groups it names (MoveIt's joint goal: name one joint, the others stay where
+    /// they are). Default on; off, the target's node supplies them.
+    pub keep_rest: bool,
+}
+
+impl Default for PlanOptions {
+    /// No shortcut, unknown queries a warning, keep-rest on.
+    fn default() -> PlanOptions {
+        PlanOptions {
+            shortcut: false,
+            strict: false,
+            keep_rest: true,
+        }
+    }
 }
 
 impl Default for Method {
@@ -210,6 +228,8 @@ impl Method {
 pub struct Planner {
     map: Arc<Map>,
     components: Vec<u32>,
+    /// How nodes and segments become rows: the robot's model, or the data's range.
+    states: States,
     /// The roadmaps built so far, by their k (at most N − 1); few, so a list.
     roadmaps: Mutex<Vec<Arc<Roadmap>>>,
 }
@@ -224,9 +244,26 @@ impl Planner {
         crate::usable(&map)?;
         Ok(Planner {
             components: map.components().0,
+            states: States::of_data(&map),
             map,
             roadmaps: Mutex::new(Vec::new()),
         })
+    }
+
+    /// This planner with the map's robot: every row it plans is then a state of the
+    /// robot — joints inside their limits, every other column the model's (see
+    /// [`StateModel`]).
+    ///
+    /// # Errors
+    /// [`PlanError::Model`] for a model whose columns do not fit the map's layout.
+    pub fn with_model(mut self, model: Arc<dyn StateModel>) -> Result<Planner, PlanError> {
+        self.states = States::of_model(&self.map, model)?;
+        Ok(self)
+    }
+
+    /// The robot model, if the planner has one.
+    pub fn model(&self) -> Option<&Arc<dyn StateModel>> {
+        self.states.model()
     }
 
     /// A planner on `map` with a roadmap built beforehand ([`Roadmap::build`] or
@@ -301,7 +338,15 @@ impl Planner {
         self.plan_with(from, to, method, PlanOptions::default())
     }
 
-    /// [`Planner::plan`] with options: shortcutting, strict matching.
+    /// [`Planner::plan`] with options: shortcutting, strict matching, keep-rest.
+    ///
+    /// Each end is matched to a node on the columns its query gives. When the query
+    /// fixes a state — every joint column with a robot model, every column of ζ without
+    /// — the trajectory begins (ends) exactly at that state, joined to its node by a
+    /// straight segment; a joint outside its limit is refused
+    /// ([`PlanError::OutsideLimits`]). Whether the map knows each end is training's own
+    /// test ([`stragen_map::Known::check`]); what is unknown, tied, bridged or kept is
+    /// said in [`Trajectory::warnings`] and [`Trajectory::start`] / `target`.
     pub fn plan_with(
         &self,
         from: &Query,
@@ -310,14 +355,18 @@ impl Planner {
         options: PlanOptions,
     ) -> Result<Trajectory, PlanError> {
         let map = &*self.map;
-        let start = match_query(map, from)?;
-        let target = match_query(map, to)?;
         let mut warnings = Vec::new();
-        for (which, m) in [("start", &start), ("target", &target)] {
-            if let Some(w) = far(which, m, options.strict)? {
-                warnings.push(w);
-            }
-        }
+        let (start, start_state) = self.end("start", from, Vec::new(), options, &mut warnings)?;
+        let to = if options.keep_rest {
+            let start_row = match &start_state {
+                Some(state) => state.clone(),
+                None => self.node_state(start.node)?,
+            };
+            keep_rest(map, to, &start_row)
+        } else {
+            (to.clone(), Vec::new())
+        };
+        let (target, target_state) = self.end("target", &to.0, to.1, options, &mut warnings)?;
         let mut path = self.path(start.node, target.node, method)?;
         if options.shortcut {
             path = shortcut(map, &path);
@@ -329,11 +378,149 @@ impl Planner {
                 path.map_edges()
             ));
         }
-        let mut t = Trajectory::new(map, path);
-        t.start_distance = start.distance;
-        t.target_distance = target.distance;
+        let mut t = Trajectory::build(
+            map,
+            path,
+            &self.states,
+            Some((start, start_state)),
+            Some((target, target_state)),
+        )?;
         t.warnings = warnings;
         Ok(t)
+    }
+
+    /// A node as a row: its learned values clamped into the limits, the computed
+    /// columns the model's.
+    fn node_state(&self, node: stragen_map::NodeId) -> Result<Vec<f64>, PlanError> {
+        let mut row = vec![0.0; self.map.layout().dim()];
+        self.map.weight_physical(node, &mut row);
+        self.states.clamp(&mut row);
+        self.states.complete(std::slice::from_mut(&mut row))?;
+        Ok(row)
+    }
+
+    /// One end: its match, its state when the query fixes one, whether the map knows
+    /// it; warnings (or, strict, errors) for what a user should know.
+    fn end(
+        &self,
+        which: &'static str,
+        query: &Query,
+        kept: Vec<String>,
+        options: PlanOptions,
+        warnings: &mut Vec<String>,
+    ) -> Result<(End, Option<Vec<f64>>), PlanError> {
+        let map = &*self.map;
+        let layout = map.layout();
+        let matched = match_query(map, query)?;
+        let mut learned = vec![0.0; layout.dim()];
+        map.weight_physical(matched.node, &mut learned);
+        let exact = self.states.determined_by(map, query.columns());
+        // The query's state: its values, its node's elsewhere (clamped into the limits)
+        // and, with a robot, the model's values at those joints for every computed
+        // column the query does not give — all of them when it is exact.
+        let mut state = learned.clone();
+        self.states.clamp(&mut state);
+        for (&c, &v) in query.columns().iter().zip(query.values()) {
+            state[c] = v;
+        }
+        // A joint beyond its limit is no state of the robot; without a robot, an exact
+        // end (a row) stays inside the data's range.
+        let checked = exact || self.states.model().is_some();
+        if let Some((c, lower, upper)) = self
+            .states
+            .outside(&state, query.columns())
+            .filter(|_| checked)
+        {
+            return Err(PlanError::OutsideLimits {
+                which,
+                column: layout.columns()[c].name.clone(),
+                value: state[c],
+                lower,
+                upper,
+                what: if self.states.model().is_some() {
+                    "the joint's limits"
+                } else {
+                    "the data's range"
+                },
+            });
+        }
+        let given = state.clone();
+        self.states.complete(std::slice::from_mut(&mut state))?;
+        if exact {
+            if let Some((c, d)) = query
+                .columns()
+                .iter()
+                .map(|&c| (c, (given[c] - state[c]).abs()))
+                .filter(|(_, d)| *d > 1e-9)
+                .max_by(|a, b| a.1.total_cmp(&b.1))
+            {
+                warnings.push(format!(
+                    "the {which} gives `{}` = {}, the robot's model has {} at its joints (off by {d:.3e}): every row takes the model's",
+                    layout.columns()[c].name,
+                    given[c],
+                    state[c]
+                ));
+            }
+        } else {
+            for &c in query.columns() {
+                state[c] = given[c];
+            }
+        }
+        let node_row = if exact {
+            Some(self.node_state(matched.node)?)
+        } else {
+            None
+        };
+        let mut known = map.known();
+        let check = known.check(&state)?;
+        if !check.known {
+            if options.strict {
+                return Err(PlanError::UnknownQuery {
+                    which,
+                    check: Box::new(check),
+                });
+            }
+            warnings.push(format!("the {which} is not a state the map knows: {check}"));
+        }
+        if matched.ties > TIES_WORTH_A_WARNING {
+            warnings.push(format!(
+                "the {which} matches {} nodes about as well on the {} column(s) it gives (within a tenth of the map's threshold {:.6} of the best): node {} was taken; give more columns to choose",
+                matched.ties,
+                query.columns().len(),
+                matched.threshold,
+                matched.node.0
+            ));
+        }
+        let joined_known = match &node_row {
+            Some(node_row) => {
+                let joined = known.segment(&state, node_row)?;
+                if !joined {
+                    if options.strict {
+                        return Err(PlanError::UnknownJoin {
+                            which,
+                            node: matched.node,
+                        });
+                    }
+                    warnings.push(format!(
+                        "the {which} is joined to its node {} by a straight segment that leaves the states the map knows (a bridge)",
+                        matched.node.0
+                    ));
+                }
+                Some(joined)
+            }
+            None => None,
+        };
+        let end = End {
+            node: matched.node,
+            distance: matched.distance,
+            threshold: matched.threshold,
+            ties: matched.ties,
+            exact,
+            known: check,
+            joined_known,
+            kept,
+        };
+        Ok((end, exact.then_some(state)))
     }
 
     /// Plans every pair, in parallel on all cores; results in input order.
@@ -367,22 +554,34 @@ impl Planner {
     }
 }
 
-/// The warning for a far match, or the error when strict.
-fn far(which: &'static str, m: &Match, strict: bool) -> Result<Option<String>, PlanError> {
-    if !m.is_far() {
-        return Ok(None);
+/// The target with keep-rest: in every group whose columns it names some of, the
+/// columns it leaves unnamed take the start's values (`start`, a whole row). Returns the
+/// query and the names of the columns kept.
+fn keep_rest(map: &Map, to: &Query, start: &[f64]) -> (Query, Vec<String>) {
+    let layout = map.layout();
+    let named = to.columns();
+    let mut pairs: Vec<(usize, f64)> = named
+        .iter()
+        .copied()
+        .zip(to.values().iter().copied())
+        .collect();
+    let mut kept = Vec::new();
+    for g in layout.groups() {
+        let range = g.range();
+        if !named.iter().any(|c| range.contains(c)) {
+            continue;
+        }
+        for c in range.filter(|c| !named.contains(c)) {
+            pairs.push((c, start[c]));
+            kept.push(layout.columns()[c].name.clone());
+        }
     }
-    let e = PlanError::FarQuery {
-        which,
-        node: m.node,
-        distance: m.distance,
-        threshold: m.threshold,
-    };
-    if strict {
-        Err(e)
-    } else {
-        Ok(Some(e.to_string()))
+    if kept.is_empty() {
+        return (to.clone(), kept);
     }
+    let query =
+        Query::from_indexed(layout, pairs).expect("the columns are the layout's, each once");
+    (query, kept)
 }
 
 #[cfg(test)]

@@ -29,7 +29,7 @@ pub enum QueryRow {
 
 /// The bookkeeping columns of a trajectory CSV, skipped by [`QueryRow::First`] and
 /// [`QueryRow::Last`] when the layout has no column of that name.
-pub const TRAJECTORY_COLUMNS: [&str; 3] = ["step", "node", "time_s"];
+pub const TRAJECTORY_COLUMNS: [&str; 5] = ["step", "node", "time_s", "row", "values"];
 
 /// A start or target state: values for some columns, in physical units.
 ///
@@ -249,7 +249,7 @@ impl Query {
         })
     }
 
-    fn from_indexed(
+    pub(crate) fn from_indexed(
         layout: &Layout,
         items: impl IntoIterator<Item = (usize, f64)>,
     ) -> Result<Query, PlanError> {
@@ -309,8 +309,14 @@ pub struct Match {
     /// The map's threshold distance on the query's columns: P·√(columns given), the
     /// training's insertion rule (spec section 3) applied to them. A query farther
     /// than this from its node [`is_far`](Match::is_far): no state the map learned
-    /// is that close.
+    /// is that close on those columns. (Whether the map knows the query's *state* is
+    /// the training's own test, [`stragen_map::Known::check`], which plans use.)
     pub threshold: f64,
+    /// How many nodes match as well as the node up to a tenth of `threshold` (their
+    /// distance on the query's columns at most the best plus `threshold / 10`; the node
+    /// included): more than one, and the match is a choice among equals — a query of one
+    /// column of a large map can tie hundreds.
+    pub ties: usize,
 }
 
 impl Match {
@@ -329,23 +335,31 @@ pub fn match_query(map: &Map, query: &Query) -> Result<Match, PlanError> {
     let target = query.normalized(map.normalization());
     // The map's one rule for "nearest": squared distance, then the lower id.
     let mut best = stragen_map::BestTwo::NONE;
-    for n in map.node_ids() {
-        let w = map.weight(n);
-        let d: f64 = query
-            .columns
-            .iter()
-            .zip(&target)
-            .map(|(&j, &t)| (w[j] - t) * (w[j] - t))
-            .sum();
-        best.offer(n.0, d);
-    }
+    let squared: Vec<f64> = map
+        .node_ids()
+        .map(|n| {
+            let w = map.weight(n);
+            let d: f64 = query
+                .columns
+                .iter()
+                .zip(&target)
+                .map(|(&j, &t)| (w[j] - t) * (w[j] - t))
+                .sum();
+            best.offer(n.0, d);
+            d
+        })
+        .collect();
     if !best.first_sq.is_finite() {
         return Err(PlanError::QueryOutOfRange);
     }
+    let distance = best.first_sq.sqrt();
+    let threshold = map.params().given().p * (query.columns.len() as f64).sqrt();
+    let within = (distance + threshold / 10.0) * (distance + threshold / 10.0);
     Ok(Match {
         node: NodeId(best.first),
-        distance: best.first_sq.sqrt(),
-        threshold: map.params().given().p * (query.columns.len() as f64).sqrt(),
+        distance,
+        threshold,
+        ties: squared.iter().filter(|&&d| d <= within).count(),
     })
 }
 
@@ -356,6 +370,30 @@ pub struct Completion {
     pub matched: Match,
     /// The node's whole vector, physical units.
     pub values: Vec<f64>,
+    /// Whether the map knows the query completed by the node (its values, the node's
+    /// elsewhere): training's test, as a plan's ends are tested.
+    pub known: stragen_map::KnownCheck,
+}
+
+impl Completion {
+    /// What a user should know, as a plan's warnings say it: a query the map does not
+    /// know, a match among many.
+    pub fn warnings(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        if !self.known.known {
+            out.push(format!(
+                "the query is not a state the map knows: {}",
+                self.known
+            ));
+        }
+        if self.matched.ties > crate::TIES_WORTH_A_WARNING {
+            out.push(format!(
+                "the query matches {} nodes about as well (within a tenth of the map's threshold {:.6} of the best): node {} was taken; give more columns to choose",
+                self.matched.ties, self.matched.threshold, self.matched.node.0
+            ));
+        }
+        out
+    }
 }
 
 /// Completes a partial query with the whole vector of its best-matching node (for
@@ -379,5 +417,14 @@ pub fn complete(map: &Map, query: &Query) -> Result<Completion, PlanError> {
     let matched = match_query(map, query)?;
     let mut values = vec![0.0; map.layout().dim()];
     map.weight_physical(matched.node, &mut values);
-    Ok(Completion { matched, values })
+    let mut state = values.clone();
+    for (&c, &v) in query.columns.iter().zip(&query.values) {
+        state[c] = v;
+    }
+    let known = map.known().check(&state)?;
+    Ok(Completion {
+        matched,
+        values,
+        known,
+    })
 }

@@ -4,9 +4,10 @@ use crate::{JointLimit, Path, PlanError, Timing, time_parameterize};
 use serde::{Deserialize, Serialize};
 use std::io::Write;
 
+use crate::state::States;
 use stragen_groups::GroupId;
 use stragen_groups::fsio::write_atomic;
-use stragen_map::{Known, Map, NodeId};
+use stragen_map::{KnownCheck, Map, NodeId};
 
 /// A trajectory's profile under joint limits: which columns, their limits, the timing.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -24,24 +25,108 @@ pub struct ColumnTiming {
 /// million numbers).
 pub const MAX_TRAJECTORY_JSON_BYTES: u64 = 256 << 20;
 
-/// The columns a trajectory CSV has before the layout's: `step`, `node`, and `time_s`
-/// when it is timed ([`Trajectory::write_csv`]; [`crate::TRAJECTORY_COLUMNS`] lists all
-/// three for the query reader).
-pub fn trajectory_csv_prefix(timed: bool) -> &'static [&'static str] {
-    if timed {
-        &crate::TRAJECTORY_COLUMNS
-    } else {
-        &crate::TRAJECTORY_COLUMNS[..2]
+/// The columns a trajectory CSV has before the layout's: `step`, `node`, `time_s` when it
+/// is timed, `row` and `values` ([`Trajectory::write_csv`]; [`crate::TRAJECTORY_COLUMNS`]
+/// lists them all for the query reader).
+pub fn trajectory_csv_prefix(timed: bool) -> Vec<&'static str> {
+    crate::TRAJECTORY_COLUMNS
+        .iter()
+        .copied()
+        .filter(|&c| timed || c != "time_s")
+        .collect()
+}
+
+/// What a trajectory row is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RowKind {
+    /// The start as the query gave it (an exact end).
+    Start,
+    /// A node of the path.
+    Node,
+    /// A point of a straight segment: between two nodes (a known hop), or between an
+    /// exact end and its node.
+    Segment,
+    /// The target as the query gave it (an exact end).
+    Target,
+}
+
+impl RowKind {
+    /// Its name in the CSV's `row` column.
+    pub fn name(self) -> &'static str {
+        match self {
+            RowKind::Start => "start",
+            RowKind::Node => "node",
+            RowKind::Segment => "segment",
+            RowKind::Target => "target",
+        }
     }
 }
 
+/// A node row's learned values, where the row is not them (the model's values at the
+/// node's joints, or the node clamped into the limits).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LearnedRow {
+    /// The row.
+    pub row: usize,
+    /// The node's learned vector, physical units.
+    pub values: Vec<f64>,
+}
+
+/// The largest difference, on one group, between the path's nodes as learned and as
+/// the trajectory's rows have them (physical units).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GroupDifference {
+    /// The group.
+    pub group: String,
+    /// The column where it is largest.
+    pub column: String,
+    /// |learned − row| there.
+    pub largest: f64,
+}
+
+/// One end of a trajectory: how its query matched, whether the map knows it, and
+/// whether the trajectory begins (ends) exactly at it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct End {
+    /// The node the query matched on the columns it gives (ties: the lower id).
+    pub node: NodeId,
+    /// Its distance there, normalized units.
+    pub distance: f64,
+    /// The threshold distance on those columns, P·√(columns given).
+    pub threshold: f64,
+    /// Nodes that match as well up to a tenth of that threshold ([`crate::Match::ties`]):
+    /// more than [`TIES_WORTH_A_WARNING`] and the match is a choice among many.
+    pub ties: usize,
+    /// Whether the trajectory's first (last) row is the query's state itself: the
+    /// query gave every joint column (with a robot) or every column of ζ (without).
+    pub exact: bool,
+    /// Whether the map knows the query's state (completed by its node where the query
+    /// is partial): the test training would apply (spec section 13).
+    pub known: KnownCheck,
+    /// For an exact end, whether the straight segment joining it to its node is known
+    /// to the map (every sample point known); `false`: a bridge.
+    pub joined_known: Option<bool>,
+    /// The target's columns that came from the start (keep-rest), by name.
+    pub kept: Vec<String>,
+}
+
+/// More tied matches than this, and a plan says so.
+pub const TIES_WORTH_A_WARNING: usize = 5;
+
 /// A planned trajectory: a [`Path`] with its rows in physical units.
 ///
-/// Its parts stay consistent: one node entry and one time (when timed) per row, every row
-/// as wide as the columns; the timing profile, when there is one, gives the row times.
-/// It is made by a [`Planner`](crate::Planner), read back from its JSON
+/// Its parts stay consistent: one node entry, one kind and one time (when timed) per
+/// row, every row as wide as the columns; the timing profile, when there is one, gives
+/// the row times. It is made by a [`Planner`](crate::Planner), read back from its JSON
 /// ([`Trajectory::read_json`]), and timed by [`Trajectory::time_by_max_speed`] or
 /// [`Trajectory::time_by_limits`] (or given times, [`Trajectory::set_times`]).
+///
+/// When the map knows its robot ([`Trajectory::robot`]), every row is a state of it:
+/// the joint columns inside their limits and every other column
+/// ([`Trajectory::computed_columns`]) the model's value at the row's joints; the nodes'
+/// learned values stay in [`Trajectory::learned`]. Without a robot, rows stay inside
+/// the data's range and `segment` rows are interpolations.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Trajectory {
     /// The path (planner, nodes, hops, costs, details); flattened into the JSON.
@@ -51,56 +136,220 @@ pub struct Trajectory {
     units: Vec<String>,
     rows: Vec<Vec<f64>>,
     row_nodes: Vec<Option<NodeId>>,
+    #[serde(default)]
+    row_kinds: Vec<RowKind>,
+    #[serde(default)]
+    robot: Option<String>,
+    #[serde(default)]
+    computed_columns: Vec<String>,
+    #[serde(default)]
+    learned: Vec<LearnedRow>,
+    #[serde(default)]
+    learned_differences: Vec<GroupDifference>,
     pub(crate) start_distance: f64,
     pub(crate) target_distance: f64,
+    #[serde(default)]
+    start: Option<End>,
+    #[serde(default)]
+    target: Option<End>,
     times: Option<Vec<f64>>,
     timing: Option<ColumnTiming>,
     pub(crate) warnings: Vec<String>,
 }
 
+/// A trajectory's exact end: its report and its state (physical units, complete).
+pub(crate) type ExactEnd = (End, Option<Vec<f64>>);
+
 impl Trajectory {
-    /// The rows of `path` on `map`.
+    /// The rows of `path` on `map`, without a robot model or exact ends: node rows
+    /// clamped into the data's range, straight hops sampled between them.
+    ///
+    /// # Panics
+    /// Never: without a model no row can be refused.
     pub fn new(map: &Map, path: Path) -> Trajectory {
+        Trajectory::build(map, path, &States::of_data(map), None, None)
+            .expect("without a model, rows are always made")
+    }
+
+    /// The rows of `path` under `states`, from `start`'s state and to `target`'s when
+    /// they are exact.
+    pub(crate) fn build(
+        map: &Map,
+        path: Path,
+        states: &States,
+        start: Option<ExactEnd>,
+        target: Option<ExactEnd>,
+    ) -> Result<Trajectory, PlanError> {
         let layout = map.layout();
-        let node_row = |n: NodeId| {
-            let mut row = vec![0.0; layout.dim()];
-            map.weight_physical(n, &mut row);
-            row
+        let dim = layout.dim();
+        let normalization = map.normalization();
+        let known = map.known();
+        // The nodes as states: learned values clamped, computed columns the model's.
+        let mut node_rows: Vec<Vec<f64>> = path
+            .nodes
+            .iter()
+            .map(|&n| {
+                let mut row = vec![0.0; dim];
+                map.weight_physical(n, &mut row);
+                row
+            })
+            .collect();
+        let learned_nodes = node_rows.clone();
+        for row in &mut node_rows {
+            states.clamp(row);
+        }
+        states.complete(&mut node_rows)?;
+        let normalized = |row: &[f64]| {
+            let mut out = vec![0.0; dim];
+            normalization.normalize_row(row, &mut out);
+            out
         };
-        let mut rows = Vec::with_capacity(path.nodes.len());
-        let mut row_nodes = Vec::with_capacity(path.nodes.len());
-        let known = path.straight.contains(&true).then(|| map.known());
-        let mut sample = vec![0.0; layout.dim()];
-        for (h, &n) in path.nodes.iter().enumerate() {
-            rows.push(node_row(n));
-            row_nodes.push(Some(n));
-            let (Some(known), Some(&next), Some(true)) =
-                (&known, path.nodes.get(h + 1), path.straight.get(h).copied())
-            else {
-                continue;
-            };
-            let (a, b) = (map.weight(n), map.weight(next));
-            let steps = known.steps(a, b);
+        let mut rows: Vec<Vec<f64>> = Vec::new();
+        let mut kinds: Vec<RowKind> = Vec::new();
+        let mut row_nodes: Vec<Option<NodeId>> = Vec::new();
+        // Points strictly between two rows, at most half the smallest threshold apart
+        // on ζ (their computed columns come later).
+        let segment = |a: &[f64],
+                       b: &[f64],
+                       rows: &mut Vec<Vec<f64>>,
+                       kinds: &mut Vec<RowKind>,
+                       row_nodes: &mut Vec<Option<NodeId>>| {
+            let steps = known.steps(&normalized(a), &normalized(b));
             for i in 1..steps {
-                Known::sample_into(a, b, i, steps, &mut sample);
-                let mut row = vec![0.0; layout.dim()];
-                map.normalization().denormalize_row(&sample, &mut row);
+                let mut row = vec![0.0; dim];
+                states.lerp_into(a, b, i as f64 / steps as f64, &mut row);
                 rows.push(row);
+                kinds.push(RowKind::Segment);
                 row_nodes.push(None);
             }
+        };
+        if let Some((_, Some(state))) = &start {
+            rows.push(state.clone());
+            kinds.push(RowKind::Start);
+            row_nodes.push(None);
+            segment(state, &node_rows[0], &mut rows, &mut kinds, &mut row_nodes);
         }
-        Trajectory {
+        let mut learned = Vec::new();
+        for (h, &n) in path.nodes.iter().enumerate() {
+            if learned_nodes[h] != node_rows[h] {
+                learned.push(LearnedRow {
+                    row: rows.len(),
+                    values: learned_nodes[h].clone(),
+                });
+            }
+            rows.push(node_rows[h].clone());
+            kinds.push(RowKind::Node);
+            row_nodes.push(Some(n));
+            if path.straight.get(h).copied() == Some(true) {
+                segment(
+                    &node_rows[h],
+                    &node_rows[h + 1],
+                    &mut rows,
+                    &mut kinds,
+                    &mut row_nodes,
+                );
+            }
+        }
+        if let Some((_, Some(state))) = &target {
+            let last = node_rows.last().expect("a path has a node");
+            segment(last, state, &mut rows, &mut kinds, &mut row_nodes);
+            rows.push(state.clone());
+            kinds.push(RowKind::Target);
+            row_nodes.push(None);
+        }
+        // Every row the model did not yet make: the segments' points.
+        let pending: Vec<usize> = (0..rows.len())
+            .filter(|&r| kinds[r] == RowKind::Segment)
+            .collect();
+        if states.model().is_some() && !pending.is_empty() {
+            let mut batch: Vec<Vec<f64>> = pending
+                .iter()
+                .map(|&r| std::mem::take(&mut rows[r]))
+                .collect();
+            states.complete(&mut batch)?;
+            for (&r, row) in pending.iter().zip(batch) {
+                rows[r] = row;
+            }
+        }
+        let learned_differences = layout
+            .groups()
+            .iter()
+            .filter_map(|g| {
+                let mut best: Option<(usize, f64)> = None;
+                for l in &learned {
+                    for c in g.range() {
+                        let d = (l.values[c] - rows[l.row][c]).abs();
+                        if best.is_none_or(|(_, b)| d > b) {
+                            best = Some((c, d));
+                        }
+                    }
+                }
+                best.map(|(c, d)| GroupDifference {
+                    group: g.name().to_owned(),
+                    column: layout.columns()[c].name.clone(),
+                    largest: d,
+                })
+            })
+            .collect();
+        Ok(Trajectory {
             path,
             columns: layout.columns().iter().map(|c| c.name.clone()).collect(),
             units: layout.columns().iter().map(|c| c.unit.clone()).collect(),
             rows,
             row_nodes,
-            start_distance: 0.0,
-            target_distance: 0.0,
+            row_kinds: kinds,
+            robot: states.robot(),
+            computed_columns: states
+                .computed()
+                .map(|c| layout.columns()[c].name.clone())
+                .collect(),
+            learned,
+            learned_differences,
+            start_distance: start.as_ref().map_or(0.0, |(e, _)| e.distance),
+            target_distance: target.as_ref().map_or(0.0, |(e, _)| e.distance),
+            start: start.map(|(e, _)| e),
+            target: target.map(|(e, _)| e),
             times: None,
             timing: None,
             warnings: Vec::new(),
-        }
+        })
+    }
+
+    /// What each row is (start, node, segment, target), one per row.
+    pub fn row_kinds(&self) -> &[RowKind] {
+        &self.row_kinds
+    }
+
+    /// The robot whose model made the rows, if the map knows it.
+    pub fn robot(&self) -> Option<&str> {
+        self.robot.as_deref()
+    }
+
+    /// The columns the robot's model computed at every row from the row's joints
+    /// (empty without a robot).
+    pub fn computed_columns(&self) -> &[String] {
+        &self.computed_columns
+    }
+
+    /// The node rows' learned values, where a row is not them.
+    pub fn learned(&self) -> &[LearnedRow] {
+        &self.learned
+    }
+
+    /// Per group, the largest difference between a node's learned values and its row.
+    pub fn learned_differences(&self) -> &[GroupDifference] {
+        &self.learned_differences
+    }
+
+    /// The start: its match, whether the map knows it, whether the trajectory begins
+    /// exactly at it.
+    pub fn start(&self) -> Option<&End> {
+        self.start.as_ref()
+    }
+
+    /// The target, as [`Trajectory::start`].
+    pub fn target(&self) -> Option<&End> {
+        self.target.as_ref()
     }
 
     /// The path (planner, nodes, hops, costs, details).
@@ -118,9 +367,10 @@ impl Trajectory {
         &self.units
     }
 
-    /// The rows, physical units: one per node, and on a straight hop
-    /// ([`Path::straight`]) its sample points between the nodes, at most half the map's
-    /// smallest threshold distance apart on ζ.
+    /// The rows, physical units: the start's state when the start is exact, one per
+    /// node, on a straight hop ([`Path::straight`]) its sample points between the nodes
+    /// (at most half the map's smallest threshold distance apart on ζ), and the target's
+    /// state when it is exact, joined to their nodes by sampled segments too.
     pub fn rows(&self) -> &[Vec<f64>] {
         &self.rows
     }
@@ -230,6 +480,32 @@ impl Trajectory {
                 self.rows.len()
             ));
         }
+        if !self.row_kinds.is_empty() && self.row_kinds.len() != self.rows.len() {
+            return Err(format!(
+                "field `row_kinds`: {} entries for {} rows",
+                self.row_kinds.len(),
+                self.rows.len()
+            ));
+        }
+        if let Some(l) = self
+            .learned
+            .iter()
+            .find(|l| l.row >= self.rows.len() || l.values.len() != d)
+        {
+            return Err(format!(
+                "field `learned`: row {} of {} with {} values for {d} columns",
+                l.row,
+                self.rows.len(),
+                l.values.len()
+            ));
+        }
+        if let Some(c) = self
+            .computed_columns
+            .iter()
+            .find(|c| !self.columns.contains(c))
+        {
+            return Err(format!("field `computed_columns`: `{c}` is not a column"));
+        }
         if self.path.nodes.is_empty() || self.path.hops + 1 != self.path.nodes.len() {
             return Err(format!(
                 "fields `nodes`, `hops`: {} nodes for {} hops",
@@ -324,8 +600,25 @@ impl Trajectory {
         }))
     }
 
-    /// Writes the rows as CSV: `step,node[,time_s],<columns>` (`node` empty for a
-    /// segment's sample point).
+    /// Where row `r`'s values come from, as the CSV's `values` column says: `model` (the
+    /// joint columns as planned, every other column the robot's model at them — the
+    /// JSON's `computed_columns`), else `learned` (a node, clamped into the data's
+    /// range), `interpolated` (a segment's point) or `given` (an exact end: the query's
+    /// values, its node's for the columns it does not give).
+    pub fn values_source(&self, r: usize) -> &'static str {
+        if self.robot.is_some() {
+            return "model";
+        }
+        match self.row_kinds.get(r) {
+            Some(RowKind::Node) | None => "learned",
+            Some(RowKind::Segment) => "interpolated",
+            Some(RowKind::Start | RowKind::Target) => "given",
+        }
+    }
+
+    /// Writes the rows as CSV: `step,node[,time_s],row,values,<columns>` (`node` empty
+    /// for a row that is no node; `row` the [`RowKind`]; `values` where they come from,
+    /// [`Trajectory::values_source`]).
     pub fn write_csv(&self, path: impl AsRef<std::path::Path>) -> Result<(), PlanError> {
         let path = path.as_ref();
         write_atomic(path, |w| {
@@ -343,6 +636,9 @@ impl Trajectory {
                 if let Some(times) = &self.times {
                     record.push(times[k].to_string());
                 }
+                let kind = self.row_kinds.get(k).copied().unwrap_or(RowKind::Node);
+                record.push(kind.name().to_owned());
+                record.push(self.values_source(k).to_owned());
                 record.extend(row.iter().map(|v| v.to_string()));
                 out.write_record(&record).map_err(io)?;
             }

@@ -152,7 +152,15 @@ fn trajectories_carry_costs_times_and_files() {
     timed.write_csv(dir.path().join("t.csv")).unwrap();
     timed.write_json(dir.path().join("t.json")).unwrap();
     let text = std::fs::read_to_string(dir.path().join("t.csv")).unwrap();
-    assert!(text.starts_with("step,node,time_s,x,y,q,t\n"));
+    assert!(
+        text.starts_with("step,node,time_s,row,values,x,y,q,t\n"),
+        "{text}"
+    );
+    // Without a robot, node rows are learned values, the rest interpolations.
+    assert!(
+        text.lines().nth(1).unwrap().contains(",node,learned,"),
+        "{text}"
+    );
     assert_eq!(text.lines().count(), timed.rows().len() + 1);
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.path().join("t.json")).unwrap()).unwrap();

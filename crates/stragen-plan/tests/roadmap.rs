@@ -64,6 +64,7 @@ fn plan(map: &Map, from: [f64; 2], to: [f64; 2], method: &Method, short: bool) -
     let options = PlanOptions {
         shortcut: short,
         strict: true,
+        ..PlanOptions::default()
     };
     Planner::new(map.clone())
         .unwrap()
@@ -225,11 +226,26 @@ fn a_far_query_is_a_warning_or_with_strict_an_error() {
         Query::group(layout, "pos", &[0.0, 0.0]).unwrap(),
     );
     let t = planner.plan(&far, &near, &Method::diffusion()).unwrap();
-    assert_eq!(t.warnings().len(), 1, "{:?}", t.warnings());
-    assert!(t.warnings()[0].contains("start query") && t.warnings()[0].contains("threshold"));
+    // The start is no state the map knows, and the segment joining it to its node leaves
+    // the known states (a bridge); the target is known.
+    assert_eq!(t.warnings().len(), 2, "{:?}", t.warnings());
+    assert!(
+        t.warnings()[0].contains("the start is not a state the map knows")
+            && t.warnings()[0].contains("threshold"),
+        "{:?}",
+        t.warnings()
+    );
+    assert!(t.warnings()[1].contains("bridge"), "{:?}", t.warnings());
+    assert!(!t.start().unwrap().known.known && t.target().unwrap().known.known);
+    assert_eq!(
+        t.rows()[0],
+        [0.98, 0.98],
+        "the start is the trajectory's first row"
+    );
     let strict = PlanOptions {
         shortcut: false,
         strict: true,
+        ..PlanOptions::default()
     };
     let e = planner
         .plan_with(&near, &far, &Method::diffusion(), strict)
@@ -237,7 +253,7 @@ fn a_far_query_is_a_warning_or_with_strict_an_error() {
     assert!(
         matches!(
             e,
-            stragen_plan::PlanError::FarQuery {
+            stragen_plan::PlanError::UnknownQuery {
                 which: "target",
                 ..
             }

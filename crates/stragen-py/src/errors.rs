@@ -173,9 +173,10 @@ pub(crate) fn plan_error(e: PlanError) -> PyErr {
             data_error(message, None, None, Some(name))
         }
         PlanError::NotFinite { column, .. } => data_error(message, None, None, Some(column)),
-        PlanError::WrongWidth { .. } | PlanError::FarQuery { .. } => {
-            data_error(message, None, None, None)
-        }
+        PlanError::WrongWidth { .. }
+        | PlanError::UnknownQuery { .. }
+        | PlanError::UnknownJoin { .. } => data_error(message, None, None, None),
+        PlanError::OutsideLimits { column, .. } => data_error(message, None, None, Some(column)),
         PlanError::QueryFile { path, line, .. } => {
             data_error_at(message, Some(path), Some(*line), None, None)
         }
@@ -209,4 +210,17 @@ pub(crate) fn table_error(e: TableError) -> PyErr {
         _ => (None, None, None),
     };
     data_error_at(message, path, line, None, column)
+}
+
+/// A robot a map records that cannot be opened (a moved or changed URDF): a `DataError`
+/// naming the file when there is one.
+pub(crate) fn robot_error(e: stragen_robot::RobotError) -> PyErr {
+    let message = e.to_string();
+    match &e {
+        stragen_robot::RobotError::UrdfData(
+            urdf_data::DataError::RobotFileMissing { path, .. }
+            | urdf_data::DataError::RobotFileChanged { path, .. },
+        ) => data_error(message, Some(path), None, None),
+        _ => data_error(message, None, None, None),
+    }
 }

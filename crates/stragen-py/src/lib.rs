@@ -190,6 +190,8 @@ fn group_of(layout: &Layout, group: &Bound<'_, PyAny>, parameter: &str) -> PyRes
 pub(crate) struct PyMap {
     inner: Arc<Map>,
     planner: OnceLock<Planner>,
+    /// The robot's URDF when it is not where the map records it (`load(..., urdf=)`).
+    urdf: Option<PathBuf>,
 }
 
 /// A planned trajectory.
@@ -352,7 +354,12 @@ impl PyMap {
 
     /// Plans from `start` to `target` (each a dict column → value, any subset, or a
     /// full row).
-    #[pyo3(signature = (start, target, *, planner = "diffusion", criterion = None, k = None, shortcut = false, strict = false))]
+    ///
+    /// With the robot the map records (its URDF found where it was, or `load(...,
+    /// urdf=)`), every row is a state of the robot. A target naming some columns of a
+    /// group keeps the start's values for the group's others (`keep_rest`); a start or
+    /// target giving every joint column is the trajectory's first or last row itself.
+    #[pyo3(signature = (start, target, *, planner = "diffusion", criterion = None, k = None, shortcut = false, strict = false, keep_rest = true))]
     #[allow(clippy::too_many_arguments)]
     fn plan(
         &self,
@@ -364,19 +371,25 @@ impl PyMap {
         k: Option<usize>,
         shortcut: bool,
         strict: bool,
+        keep_rest: bool,
     ) -> PyResult<PyTrajectory> {
         let layout = self.inner.layout();
         let method = self.method(planner, criterion, k)?;
         let (from, to) = (query(layout, start)?, query(layout, target)?);
-        let options = PlanOptions { shortcut, strict };
+        let options = PlanOptions {
+            shortcut,
+            strict,
+            keep_rest,
+        };
+        let planner = self.planner()?;
         let t = py
-            .detach(|| self.planner()?.plan_with(&from, &to, &method, options))
+            .detach(|| planner.plan_with(&from, &to, &method, options))
             .map_err(plan_error)?;
         Ok(PyTrajectory { inner: t })
     }
 
     /// Plans every (start, target) pair on all cores; raises the first pair's error.
-    #[pyo3(signature = (pairs, *, planner = "diffusion", criterion = None, k = None, shortcut = false, strict = false))]
+    #[pyo3(signature = (pairs, *, planner = "diffusion", criterion = None, k = None, shortcut = false, strict = false, keep_rest = true))]
     #[allow(clippy::too_many_arguments)]
     fn plan_batch(
         &self,
@@ -387,6 +400,7 @@ impl PyMap {
         k: Option<usize>,
         shortcut: bool,
         strict: bool,
+        keep_rest: bool,
     ) -> PyResult<Vec<PyTrajectory>> {
         let layout = self.inner.layout();
         let method = self.method(planner, criterion, k)?;
@@ -395,9 +409,14 @@ impl PyMap {
             let (a, b): (Bound<'_, PyAny>, Bound<'_, PyAny>) = pair?.extract()?;
             queries.push((query(layout, &a)?, query(layout, &b)?));
         }
-        let options = PlanOptions { shortcut, strict };
+        let options = PlanOptions {
+            shortcut,
+            strict,
+            keep_rest,
+        };
+        let planner = self.planner()?;
         let results = py
-            .detach(|| self.planner()?.plan_batch_with(&queries, &method, options))
+            .detach(|| planner.plan_batch_with(&queries, &method, options))
             .map_err(plan_error)?;
         results
             .into_iter()
@@ -424,6 +443,15 @@ impl PyMap {
     ) -> PyResult<Bound<'py, PyDict>> {
         let q = query(self.inner.layout(), partial)?;
         let c = stragen_plan::complete(&self.inner, &q).map_err(plan_error)?;
+        for w in c.warnings() {
+            let message = std::ffi::CString::new(w).unwrap_or_default();
+            PyErr::warn(
+                py,
+                &py.get_type::<pyo3::exceptions::PyUserWarning>(),
+                &message,
+                1,
+            )?;
+        }
         let out = PyDict::new(py);
         for (column, value) in self.inner.layout().columns().iter().zip(c.values) {
             out.set_item(&column.name, value)?;
@@ -437,6 +465,7 @@ impl PyMap {
         PyMap {
             inner: Arc::new(map),
             planner: OnceLock::new(),
+            urdf: None,
         }
     }
 
@@ -449,12 +478,15 @@ impl PyMap {
         method(self.inner.layout(), planner, criterion, k)
     }
 
-    /// The map's planner: made at the first call, then the same one (its roadmaps kept).
-    fn planner(&self) -> Result<&Planner, stragen_plan::PlanError> {
+    /// The map's planner: made at the first call with the robot the map records (so
+    /// every row is a state of it), then the same one (its roadmaps kept).
+    fn planner(&self) -> PyResult<&Planner> {
         if let Some(p) = self.planner.get() {
             return Ok(p);
         }
-        let made = Planner::new(Arc::clone(&self.inner))?;
+        let made = Planner::new(Arc::clone(&self.inner)).map_err(plan_error)?;
+        let made =
+            stragen_robot::with_robot(made, self.urdf.as_deref()).map_err(errors::robot_error)?;
         Ok(self.planner.get_or_init(|| made))
     }
 }
@@ -503,10 +535,56 @@ impl PyTrajectory {
         self.inner.columns().to_vec()
     }
 
-    /// What to know about the plan (far queries).
+    /// What to know about the plan: an end the map does not know, a match among many
+    /// nodes, a bridge, map edges a roadmap plan took.
     #[getter]
     fn warnings(&self) -> Vec<String> {
         self.inner.warnings().to_vec()
+    }
+
+    /// What each row is: `start`, `node`, `segment` or `target`.
+    #[getter]
+    fn row_kinds(&self) -> Vec<&'static str> {
+        self.inner.row_kinds().iter().map(|k| k.name()).collect()
+    }
+
+    /// The robot whose model computed the rows, if the map records one.
+    #[getter]
+    fn robot(&self) -> Option<String> {
+        self.inner.robot().map(str::to_owned)
+    }
+
+    /// The columns the robot's model computed at every row from its joints.
+    #[getter]
+    fn computed_columns(&self) -> Vec<String> {
+        self.inner.computed_columns().to_vec()
+    }
+
+    /// The start: its node, distance, ties, whether it is exact and known (a dict, as
+    /// the JSON's `start`).
+    #[getter]
+    fn start<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        json_to_py(
+            py,
+            &serde_json::to_value(self.inner.start()).expect("serializes"),
+        )
+    }
+
+    /// The target, as `start` (with `kept`: the columns that came from the start).
+    #[getter]
+    fn target<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        json_to_py(
+            py,
+            &serde_json::to_value(self.inner.target()).expect("serializes"),
+        )
+    }
+
+    /// Per group, the largest difference between a path node's learned values and its
+    /// row: a list of dicts `group`, `column`, `largest`.
+    #[getter]
+    fn learned_differences<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let value = serde_json::to_value(self.inner.learned_differences()).expect("serializes");
+        json_to_py(py, &value)
     }
 
     fn __len__(&self) -> usize {
@@ -633,10 +711,14 @@ fn param_error_of(e: stragen_map::ParamError) -> PyErr {
     map_error(stragen_map::MapError::Params(e))
 }
 
-/// Loads a map file.
+/// Loads a map file. `urdf`: the robot's URDF when it is not where the map records it
+/// (checked against the recorded SHA-256), or for a map that records none.
 #[pyfunction]
-fn load(path: PathBuf) -> PyResult<PyMap> {
-    Map::load(&path).map(PyMap::new).map_err(map_error)
+#[pyo3(signature = (path, *, urdf = None))]
+fn load(path: PathBuf, urdf: Option<PathBuf>) -> PyResult<PyMap> {
+    let mut map = Map::load(&path).map(PyMap::new).map_err(map_error)?;
+    map.urdf = urdf;
+    Ok(map)
 }
 
 /// A map from map-file bytes (what pickling uses).
@@ -719,7 +801,8 @@ fn generate<'py>(
         param_error(e.to_string(), parameter)
     })?;
     let values: Vec<f64> = py.detach(|| data.values());
-    let layout = kanguera_data::layout();
+    // The layout records the hand (palm, grip), so maps trained on it know their robot.
+    let layout = data.layout().clone();
     Ok((
         array2(py, values, layout.dim())?,
         PyLayout { inner: layout },
@@ -741,8 +824,8 @@ fn generate_urdf<'py>(
     period: Option<f64>,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, PyLayout)> {
     use urdf_data::{DatasetParams, Mode};
-    use urdf_model::Model;
-    let model = Model::from_urdf_file(&path)
+    // The layout records the URDF (absolute path, SHA-256), its tips and gravity.
+    let (source, model) = urdf_data::UrdfSource::read(&path)
         .map_err(|e| data_error(format!("{}: {e}", path.display()), Some(&path), None, None))?;
     let mut mode: Mode = mode
         .parse()
@@ -777,6 +860,7 @@ fn generate_urdf<'py>(
         };
         param_error(e.to_string(), parameter)
     })?;
+    let data = data.with_source(&source);
     let layout = data.layout().clone();
     let values: Vec<f64> = py.detach(|| data.values());
     Ok((

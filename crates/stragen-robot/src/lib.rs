@@ -9,6 +9,8 @@
 //!   MuJoCo.
 //! * [`hand_motor_angles`] — the joint angles of a trajectory → the motor angles through
 //!   the cams ([`kanguera_data::MotorDrives`]).
+//! * [`robot_model`] — the robot a map records, as its planner's model
+//!   ([`stragen_plan::StateModel`]): every planned row a state of the robot.
 //! * [`view`] — the viewer's bridge: a map as a graph, a trajectory as a playback.
 //!
 //! # Example
@@ -35,7 +37,10 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+mod model;
 pub mod view;
+
+pub use model::{HandStates, UrdfStates, planner_for, robot_model, urdf_of, with_robot};
 
 use kanguera_data::{DataError, MotorDrives};
 use kanguera_model::{CamParams, Hand};
@@ -55,6 +60,25 @@ pub enum RobotError {
     /// The robot's URDF model refused the rows (an actuated joint without a column).
     #[error(transparent)]
     Urdf(#[from] urdf_model::UrdfError),
+    /// The map's URDF robot could not be opened (missing, changed, an unreadable record).
+    #[error(transparent)]
+    UrdfData(#[from] urdf_data::DataError),
+    /// The robot's columns are not the map's.
+    #[error("the robot {robot} does not fit the map: {problem}")]
+    Columns {
+        /// The robot.
+        robot: String,
+        /// How its columns differ.
+        problem: String,
+    },
+    /// A robot record of a kind no model here reads.
+    #[error(
+        "the map records a robot of kind `{kind}`, which this build cannot model (known: urdf, kanguera)"
+    )]
+    UnknownRobot {
+        /// The record's kind.
+        kind: String,
+    },
     /// A group chosen to draw a map's nodes has no subgroup of three columns.
     #[error("group `{group}`: no subgroup of three columns (x, y, z) to draw the nodes at")]
     NoPointGroup {
@@ -64,9 +88,9 @@ pub enum RobotError {
 }
 
 /// Whether `layout` is the Kanguera hand's ([`kanguera_data::layout`]): the same groups,
-/// subgroups, columns and units.
+/// subgroups, columns and units (whatever robot record it carries).
 pub fn is_hand_layout(layout: &Layout) -> bool {
-    *layout == kanguera_data::layout()
+    layout.same_columns(&kanguera_data::layout())
 }
 
 /// A ROS `trajectory_msgs/JointTrajectory` ([`stragen_plan::ros::JointTrajectoryMessage`])

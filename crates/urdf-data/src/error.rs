@@ -20,6 +20,32 @@ pub enum DataError {
     /// The joint and link names make an invalid layout (two columns of one name).
     #[error("the data set's columns: {0}")]
     Layout(#[from] stragen_groups::LayoutError),
+    /// A layout's robot record is not a URDF robot's.
+    #[error("the robot record: {problem}")]
+    RobotRecord {
+        /// What is wrong.
+        problem: String,
+    },
+    /// The robot's URDF is not where the record (or the option) says.
+    #[error("{}: cannot read the robot's URDF ({source}){}", path.display(), if *given { "" } else { "; the map records this file: give the robot's URDF with --urdf (Python: urdf=)" })]
+    RobotFileMissing {
+        /// The file.
+        path: std::path::PathBuf,
+        /// Whether it was given (else recorded).
+        given: bool,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// The robot's URDF is not the one the data set was made from.
+    #[error("{}: not the URDF the data set was made from (SHA-256 {found}, recorded {recorded})", path.display())]
+    RobotFileChanged {
+        /// The file.
+        path: std::path::PathBuf,
+        /// The recorded hash.
+        recorded: String,
+        /// The file's.
+        found: String,
+    },
     /// A data-set output could not be written (the old file, if any, is untouched).
     #[error(transparent)]
     Write(#[from] stragen_groups::fsio::WriteError),

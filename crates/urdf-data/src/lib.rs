@@ -21,19 +21,22 @@
 //! ```
 
 mod error;
+mod robot;
+mod rows;
 
 pub use error::DataError;
+pub use robot::{UrdfRobot, UrdfSource, sha256_hex};
+pub use rows::{RowModel, RowWorkspace};
 pub use stragen_groups::table::RowSource;
 
-use nalgebra::Vector3;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::f64::consts::TAU;
 use std::path::Path;
+use stragen_groups::Layout;
 use stragen_groups::table::SourceRows;
-use stragen_groups::{Column, Layout};
+use urdf_model::STANDARD_GRAVITY;
 use urdf_model::model::{LinkId, Model};
-use urdf_model::{Data, STANDARD_GRAVITY};
 
 /// The group names (tip positions, joint positions, static torques), as every data set
 /// names them.
@@ -173,27 +176,7 @@ impl DatasetParams {
                 "must be a finite number of rows ≥ 2",
             ));
         }
-        if self.gravity.iter().any(|g| !g.is_finite()) {
-            return Err(invalid(
-                "gravity",
-                format!("{:?}", self.gravity),
-                "must be finite",
-            ));
-        }
-        let tips: Vec<LinkId> = if self.tips.is_empty() {
-            model.leaves()
-        } else {
-            self.tips
-                .iter()
-                .map(|t| model.link_id(t))
-                .collect::<Result<_, _>>()?
-        };
-        for (k, tip) in tips.iter().enumerate() {
-            if tips[..k].contains(tip) {
-                return Err(invalid("tip", model.link(*tip).name.clone(), "named twice"));
-            }
-        }
-        let (order, layout) = layout_for(model, &tips)?;
+        let rows = RowModel::new(model, &self.tips, self.gravity)?;
         let mut waves = Vec::new();
         if let Mode::Babble { period } = self.mode {
             let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
@@ -203,73 +186,11 @@ impl DatasetParams {
                 .collect();
         }
         Ok(Dataset {
-            model: model.clone(),
+            rows,
             params: self,
-            tips,
-            order,
-            layout,
             waves,
         })
     }
-}
-
-/// The column order of the joints and the layout: positions per tip; angles and
-/// torques per branch (the actuated joints on the way to each tip not already on an
-/// earlier tip's way, then any others as `other`).
-fn layout_for(model: &Model, tips: &[LinkId]) -> Result<(Vec<usize>, Layout), DataError> {
-    let mut claimed = vec![false; model.dof()];
-    let mut branches: Vec<(String, Vec<usize>)> = Vec::new();
-    for &tip in tips {
-        let joints: Vec<usize> = model
-            .path(tip)
-            .into_iter()
-            .filter(|&j| model.joint(j).is_actuated())
-            .filter_map(|j| model.joint(j).coordinate)
-            .map(|c| c.actuated)
-            .filter(|&a| !std::mem::replace(&mut claimed[a], true))
-            .collect();
-        if !joints.is_empty() {
-            branches.push((model.link(tip).name.clone(), joints));
-        }
-    }
-    let rest: Vec<usize> = (0..model.dof()).filter(|&a| !claimed[a]).collect();
-    if !rest.is_empty() {
-        let name = if branches.iter().any(|(n, _)| n == "other") {
-            "other joints"
-        } else {
-            "other"
-        };
-        branches.push((name.to_owned(), rest));
-    }
-    let order: Vec<usize> = branches
-        .iter()
-        .flat_map(|(_, j)| j.iter().copied())
-        .collect();
-    let joint = |a: usize| model.joint(model.actuated()[a]);
-    let mut builder = Layout::builder().group(POSITIONS);
-    for &tip in tips {
-        let name = &model.link(tip).name;
-        builder = builder.subgroup(name, ["x", "y", "z"].map(|a| format!("{name}.{a}")), "m");
-    }
-    // Angles and torques: one subgroup per branch, each column in its joint's unit.
-    let angle = |a: usize| Column {
-        name: joint(a).name.clone(),
-        unit: joint(a).kind.position_unit().to_owned(),
-    };
-    let torque = |a: usize| Column {
-        name: format!("{}.tau", joint(a).name),
-        unit: joint(a).kind.torque_unit().to_owned(),
-    };
-    for (group, column) in [
-        (ANGLES, &angle as &dyn Fn(usize) -> Column),
-        (TORQUES, &torque),
-    ] {
-        builder = builder.group(group);
-        for (name, joints) in &branches {
-            builder = builder.subgroup_of(name, joints.iter().map(|&a| column(a)));
-        }
-    }
-    Ok((order, builder.build()?))
 }
 
 /// One joint's babbling phase: φ(t) = φ₀ + ω·t + Σ (b/ν)·sin(ν·t + ψ).
@@ -313,27 +234,34 @@ impl Wave {
 /// on demand by [`Dataset::row_into`]; [`Dataset::write_csv`] writes them all.
 #[derive(Debug, Clone)]
 pub struct Dataset {
-    model: Model,
+    rows: RowModel,
     params: DatasetParams,
-    tips: Vec<LinkId>,
-    /// The actuated coordinate of each angle column.
-    order: Vec<usize>,
-    layout: Layout,
     waves: Vec<Wave>,
 }
 
-/// The buffers one thread needs to make rows ([`Dataset::workspace`]).
-#[derive(Debug, Clone)]
-pub struct RowWorkspace {
-    data: Data,
-    q: Vec<f64>,
-    tau: Vec<f64>,
-}
-
 impl Dataset {
-    /// The columns: `<tip>.x/.y/.z` (m), `<joint>` (rad or m), `<joint>.tau` (N·m or N).
+    /// The columns: `<tip>.x/.y/.z` (m), `<joint>` (rad or m), `<joint>.tau` (N·m or N);
+    /// with the robot's record once [`Dataset::with_source`] gave it.
     pub fn layout(&self) -> &Layout {
-        &self.layout
+        self.rows.layout()
+    }
+
+    /// The model of every row: a row's tips and torques from its joints.
+    pub fn row_model(&self) -> &RowModel {
+        &self.rows
+    }
+
+    /// This data set recording its robot in its layout (so in the layout file it writes
+    /// and every map trained on it): `source`, the tips and gravity
+    /// ([`UrdfRobot`]).
+    pub fn with_source(mut self, source: &UrdfSource) -> Dataset {
+        let robot = UrdfRobot {
+            source: source.clone(),
+            tips: self.rows.tip_names(),
+            gravity: self.rows.gravity(),
+        };
+        self.rows.record(robot.record());
+        self
     }
 
     /// The parameters.
@@ -343,17 +271,17 @@ impl Dataset {
 
     /// The robot.
     pub fn model(&self) -> &Model {
-        &self.model
+        self.rows.model()
     }
 
     /// The tip links, in column order.
     pub fn tips(&self) -> &[LinkId] {
-        &self.tips
+        self.rows.tips()
     }
 
     /// The actuated coordinate (index into [`Model::actuated`]) of each angle column.
     pub fn joint_order(&self) -> &[usize] {
-        &self.order
+        self.rows.joint_order()
     }
 
     /// Number of rows L.
@@ -368,16 +296,13 @@ impl Dataset {
 
     /// Buffers for [`Dataset::row_into`].
     pub fn workspace(&self) -> RowWorkspace {
-        RowWorkspace {
-            data: self.model.data(),
-            q: vec![0.0; self.model.dof()],
-            tau: vec![0.0; self.model.dof()],
-        }
+        self.rows.workspace()
     }
 
     /// The actuated coordinates of row `i`.
     pub fn configuration_into(&self, i: u64, q: &mut [f64]) {
-        let n = self.model.dof();
+        let model = self.rows.model();
+        let n = model.dof();
         match self.params.mode {
             Mode::Workspace => {
                 let mut rng = ChaCha8Rng::seed_from_u64(self.params.seed);
@@ -385,15 +310,12 @@ impl Dataset {
                 // Each f64 draw reads two 32-bit words.
                 rng.set_word_pos(u128::from(i) * 2 * n as u128);
                 for (k, slot) in q.iter_mut().enumerate() {
-                    *slot = self.model.sampling_range(k).lerp(rng.random::<f64>());
+                    *slot = model.sampling_range(k).lerp(rng.random::<f64>());
                 }
             }
             Mode::Babble { .. } => {
                 for (k, slot) in q.iter_mut().enumerate() {
-                    *slot = self
-                        .model
-                        .sampling_range(k)
-                        .lerp(self.waves[k].at(i as f64));
+                    *slot = model.sampling_range(k).lerp(self.waves[k].at(i as f64));
                 }
             }
             Mode::Sweep => {
@@ -401,10 +323,10 @@ impl Dataset {
                 let steps = self.params.samples - 1;
                 let (base, extra) = (steps / n as u64, steps % n as u64);
                 let mut start = 0;
-                for (c, &a) in self.order.iter().enumerate() {
+                for (c, &a) in self.rows.joint_order().iter().enumerate() {
                     let len = base + u64::from((c as u64) < extra);
                     let done = i.saturating_sub(start).min(len);
-                    q[a] = self.model.sampling_range(a).lerp(done as f64 / len as f64);
+                    q[a] = model.sampling_range(a).lerp(done as f64 / len as f64);
                     start += len;
                 }
             }
@@ -418,28 +340,10 @@ impl Dataset {
     /// # Panics
     /// If `out` is not D long (a caller's bug; [`Dataset::layout`] gives D).
     pub fn row_into(&self, ws: &mut RowWorkspace, i: u64, out: &mut [f64]) {
-        assert_eq!(
-            out.len(),
-            self.layout.dim(),
-            "a row of this data set has D values"
-        );
-        self.configuration_into(i, &mut ws.q);
-        self.model
-            .forward(&mut ws.data, &ws.q)
-            .expect("configurations are finite and of the robot's length");
-        for (k, &tip) in self.tips.iter().enumerate() {
-            let p = self.model.link_pose(&ws.data, tip).translation.vector;
-            out[3 * k..3 * k + 3].copy_from_slice(p.as_slice());
-        }
-        let g = Vector3::from(self.params.gravity);
-        self.model
-            .gravity_torques(&mut ws.data, &g, &mut ws.tau)
-            .expect("the buffer has dof values");
-        let (angles, torques) = out[3 * self.tips.len()..].split_at_mut(self.order.len());
-        for ((angle, torque), &a) in angles.iter_mut().zip(torques.iter_mut()).zip(&self.order) {
-            *angle = ws.q[a];
-            *torque = ws.tau[a];
-        }
+        let mut q = std::mem::take(&mut ws.q);
+        self.configuration_into(i, &mut q);
+        ws.q = q;
+        self.rows.fill(ws, out);
     }
 
     /// All rows, in order (the [`RowSource`] iterator, as every data set's; large sets go
@@ -471,7 +375,7 @@ impl RowSource for Dataset {
     type Workspace = RowWorkspace;
 
     fn layout(&self) -> &Layout {
-        &self.layout
+        self.rows.layout()
     }
 
     fn len(&self) -> u64 {

@@ -49,5 +49,5 @@ pub use model::{
     Coordinate, Geometry, Inertial, Joint, JointId, JointKind, Limits, Link, LinkId, Mimic, Model,
     Visual,
 };
-pub use parse::MAX_URDF_BYTES;
+pub use parse::{MAX_URDF_BYTES, read_urdf_bytes};
 pub use statics::{STANDARD_GRAVITY, TipForce};

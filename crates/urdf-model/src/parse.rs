@@ -15,6 +15,30 @@ use std::path::Path;
 /// Largest URDF file read, bytes (64 MiB): a larger one is refused before it is read.
 pub const MAX_URDF_BYTES: u64 = 64 << 20;
 
+/// The bytes of the URDF at `path`, at most [`MAX_URDF_BYTES`] (a larger file is
+/// refused before more is read).
+///
+/// # Errors
+/// [`UrdfError::Read`], [`UrdfError::TooLarge`].
+pub fn read_urdf_bytes(path: &Path) -> Result<Vec<u8>, UrdfError> {
+    let read = |source| UrdfError::Read {
+        path: path.to_path_buf(),
+        source,
+    };
+    let file = std::fs::File::open(path).map_err(read)?;
+    let mut bytes = Vec::new();
+    file.take(MAX_URDF_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(read)?;
+    if bytes.len() as u64 > MAX_URDF_BYTES {
+        return Err(UrdfError::TooLarge {
+            path: path.to_path_buf(),
+            limit: MAX_URDF_BYTES,
+        });
+    }
+    Ok(bytes)
+}
+
 impl Model {
     /// Reads and checks the URDF at `path`.
     ///
@@ -23,28 +47,23 @@ impl Model {
     /// naming the element (and its line) for a description the model cannot take.
     pub fn from_urdf_file(path: impl AsRef<Path>) -> Result<Model, UrdfError> {
         let path = path.as_ref();
-        let read = |source| UrdfError::Read {
-            path: path.to_path_buf(),
-            source,
-        };
-        let file = std::fs::File::open(path).map_err(read)?;
-        let mut bytes = Vec::new();
-        file.take(MAX_URDF_BYTES + 1)
-            .read_to_end(&mut bytes)
-            .map_err(read)?;
-        if bytes.len() as u64 > MAX_URDF_BYTES {
-            return Err(UrdfError::TooLarge {
-                path: path.to_path_buf(),
-                limit: MAX_URDF_BYTES,
-            });
-        }
-        let text = String::from_utf8(bytes).map_err(|e| UrdfError::Invalid {
+        Model::from_urdf_bytes(&read_urdf_bytes(path)?, path)
+    }
+
+    /// Checks the URDF whose bytes were read from `path` ([`read_urdf_bytes`]): for a
+    /// caller that needs the bytes too (to hash them, say) without reading twice.
+    ///
+    /// # Errors
+    /// [`UrdfError::Invalid`] as [`Model::from_urdf_file`], for bytes that are not UTF-8
+    /// too.
+    pub fn from_urdf_bytes(bytes: &[u8], path: &Path) -> Result<Model, UrdfError> {
+        let text = std::str::from_utf8(bytes).map_err(|e| UrdfError::Invalid {
             origin: path.display().to_string(),
             problem: Problem::Xml {
                 message: format!("not UTF-8: {e}"),
             },
         })?;
-        parse(&text).map_err(|problem| UrdfError::Invalid {
+        parse(text).map_err(|problem| UrdfError::Invalid {
             origin: path.display().to_string(),
             problem,
         })

@@ -4,7 +4,6 @@
 use super::Options;
 use super::data::{Simulation, simulations};
 use anyhow::Result;
-use kanguera_data::layout;
 use kanguera_model::Hand;
 use std::fmt::Write;
 use std::time::Instant;
@@ -65,7 +64,8 @@ pub(crate) struct Trained {
 pub(crate) fn training_set(sim: &Simulation) -> Result<TrainingSet> {
     let data = sim.data.clone().check(&Hand::kanguera())?;
     let rows: Vec<f64> = data.values();
-    Ok(TrainingSet::new(layout(), rows)?)
+    // The data set's layout records the hand, so the maps know their robot.
+    Ok(TrainingSet::new(data.layout().clone(), rows)?)
 }
 
 /// Trains, prunes and validates one map.

@@ -10,7 +10,7 @@ use kanguera_data::{ANGLES, MotorDrives, POSITIONS};
 use kanguera_model::{CamParams, Hand};
 use std::fmt::Write as _;
 use stragen_map::Map;
-use stragen_plan::{Criterion, DiffusionOptions, Method, PlanError, Planner, Query};
+use stragen_plan::{Criterion, DiffusionOptions, Method, PlanError, Query};
 
 /// One row of the summary table.
 struct Row {
@@ -41,7 +41,8 @@ pub(crate) fn run(
         let rows: Vec<_> = data.rows().collect();
         let closed = Query::full(&layout, &rows[0])?;
         let open = Query::full(&layout, rows.last().expect("rows"))?;
-        let planner = Planner::new(map.clone())?;
+        // With the hand the map records: every row a state of the hand.
+        let planner = stragen_robot::planner_for(map.clone(), None)?;
         let methods = [
             ("diffusion", Method::Diffusion(DiffusionOptions::default())),
             (

@@ -9,9 +9,8 @@ use std::fmt::Write;
 use stragen_groups::table::layout_path_for;
 use stragen_map::{MapParams, TrainingSet};
 use stragen_plan::metrics::{self, largest_normalized_step, normalized_rows, normalized_travel};
-use stragen_plan::{Criterion, DEFAULT_K, DiffusionOptions, Method, PlanOptions, Planner, Query};
+use stragen_plan::{Criterion, DEFAULT_K, DiffusionOptions, Method, PlanOptions, Query};
 use urdf_data::{ANGLES, DatasetParams, Mode};
-use urdf_model::Model;
 
 /// P for the angles group (8 columns).
 const P: f64 = 0.05;
@@ -20,11 +19,12 @@ const PERIOD: f64 = 300.0;
 
 pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) -> Result<String> {
     let urdf = workspace_root().join(URDF);
-    let model = Model::from_urdf_file(&urdf)?;
+    let (source, model) = urdf_data::UrdfSource::read(&urdf)?;
     let samples = if options.small { 600 } else { 4000 };
     let data = DatasetParams::new(Mode::Babble { period: PERIOD }, samples)
         .with_tips([TIP])
-        .check(&model)?;
+        .check(&model)?
+        .with_source(&source);
     let dir = options.out.join("panda");
     std::fs::create_dir_all(&dir)?;
     let csv = dir.join("panda.csv");
@@ -60,7 +60,8 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
     // From the first babbled state to the one half-way through the data.
     let from = Query::full(&layout, &rows[0])?;
     let to = Query::full(&layout, &rows[rows.len() / 2])?;
-    let planner = Planner::new(map.clone())?;
+    // With the Panda the map records: every row a state of the arm.
+    let planner = stragen_robot::planner_for(map.clone(), None)?;
     let mut table = String::from(
         "| planner | rows | hops | joint travel (normalized) | joint travel (rad, m) | tip travel (m) | tip displacement (m) | largest joint step (normalized) |\n\
          |---|---:|---:|---:|---:|---:|---:|---:|\n",
@@ -107,7 +108,7 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
     for (name, method, shortcut) in plans {
         let options = PlanOptions {
             shortcut,
-            strict: false,
+            ..PlanOptions::default()
         };
         let mut t = planner.plan_with(&from, &to, &method, options)?;
         t.time_by_max_speed(&map, angles, 1.0)?;
