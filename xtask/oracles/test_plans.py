@@ -26,6 +26,8 @@ from urdf_xml import mimic_map
 CASES = pathlib.Path(os.environ.get("STRAGEN_ORACLE_CASES", "target/oracles")) / "plans"
 POSITION_TOL = 1e-12  # m
 TORQUE_REL_TOL = 1e-9  # of the largest torque of the row
+# The largest differences found, per robot, written by the last test for the figures.
+MEASURED = {}
 
 
 def cases():
@@ -72,6 +74,10 @@ def test_every_row_is_a_state_inside_the_limits(case):
     col = {name: k for k, name in enumerate(header)}
     assert set(actuated) <= set(col), "every actuated joint has a column"
     frames = {tip: model.getFrameId(tip, pin.FrameType.BODY) for tip in case["tips"]}
+    robot = pathlib.Path(urdf).stem
+    seen = MEASURED.setdefault(robot, {"plans": 0, "rows": 0, "tip_m": 0.0, "torque_rel": 0.0, "outside": 0})
+    seen["plans"] += 1
+    seen["rows"] += len(rows)
     for r, row in enumerate(rows):
         assert row[col["values"]] == "model", f"row {r}: {row[col['values']]}"
         q_act = {a: float(row[col[a]]) for a in actuated}
@@ -93,6 +99,7 @@ def test_every_row_is_a_state_inside_the_limits(case):
             p = data.oMf[fid].translation
             ours = np.array([float(row[col[f"{tip}.{axis}"]]) for axis in "xyz"])
             err = np.abs(p - ours).max()
+            seen["tip_m"] = max(seen["tip_m"], float(err))
             assert err <= POSITION_TOL, f"row {r}: {tip} differs from Pinocchio by {err:.3e} m"
         g = np.atleast_1d(pin.computeGeneralizedGravity(model, data, q))
         tau = dict.fromkeys(actuated, 0.0)
@@ -102,6 +109,7 @@ def test_every_row_is_a_state_inside_the_limits(case):
         scale = max(max(abs(v) for v in tau.values()), 1e-12)
         for a in actuated:
             err = abs(tau[a] - float(row[col[f"{a}.tau"]]))
+            seen["torque_rel"] = max(seen["torque_rel"], err / scale)
             assert err <= TORQUE_REL_TOL * scale, f"row {r}: {a}.tau differs by {err:.3e} (largest {scale:.3e})"
     ros = json.loads(pathlib.Path(case["ros"]).read_text())
     names = ros["joint_names"]
@@ -137,3 +145,9 @@ def test_the_ends_are_the_queries(case):
         assert value == expected, f"ROS last {name}: {value} != {expected}"
     if len(case["target"]["columns"]) == 1:
         assert sorted(case["kept"] + case["target"]["columns"]) == sorted(names)
+
+
+def test_zz_the_figures_are_written():
+    """Last in the file: the largest differences Pinocchio found, for docs/BENCHMARKS.md."""
+    assert MEASURED, "the row tests ran"
+    (CASES / "measured.json").write_text(json.dumps(MEASURED, indent=2))

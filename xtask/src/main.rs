@@ -13,6 +13,7 @@ mod release;
 mod roadmap;
 mod scale;
 mod shared;
+mod states;
 mod venv;
 
 use anyhow::{Result, bail};
@@ -29,14 +30,17 @@ Commands:
   fuzz       each fuzz target for --seconds N (cargo-fuzz, nightly)
   roadmap    roadmap planning and shortcutting measured on a babbled Panda (--help)
   scale      the thousand-fold run: 10^6 samples, train, prune, plan (--help)
+  states     plans a robot can execute: every row against the robot's model, the limits,
+             the ends, the known training rows, on the Panda, the UR5 and the hand
   oracles    urdf-model against Pinocchio and MuJoCo, the hand's URDF in pybullet, yourdfpy
              and urdfdom, map exports against networkx (a venv of pinned wheels in target/)
   python     the Python package: pip install ./crates/stragen-py in a venv, pytest (--bench:
              figures against the Rust calls)
   browser    the viewer in headless Chromium (installed with apt-get when missing): the
              pipeline's report.html and `stragen view` pages against Pinocchio's tips
-  ci         fmt check, unused dependencies (cargo machete), clippy (warnings denied), all
-             tests, release property tests, benches built, docs, the oracles, python, browser
+  ci         fmt check, unused dependencies (cargo machete), clippy (warnings denied, the
+             benches compiled), every test in release (property tests with 2048 cases),
+             the oracles, python, browser, docs
   help       this text
 ";
 
@@ -49,6 +53,7 @@ fn main() -> Result<()> {
         Some("fuzz") => fuzz::run(&args[1..]),
         Some("scale") => scale::run(&args[1..]),
         Some("roadmap") => roadmap::run(&args[1..]),
+        Some("states") => states::run(&args[1..]),
         Some("oracles") => oracles::run(&args[1..]),
         Some("python") => python::run_python(&args[1..]),
         Some("browser") => browser::run(&args[1..]),

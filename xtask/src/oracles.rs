@@ -108,6 +108,20 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     if !status.success() {
         bail!("the oracle tests failed ({status})");
     }
+    // What Pinocchio found on the plans' rows (test_plans.py writes it).
+    let measured: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("plans/measured.json"))
+            .context("test_plans.py writes plans/measured.json")?,
+    )?;
+    for (robot, m) in measured.as_object().into_iter().flatten() {
+        println!(
+            "    {robot}: {} plans, {} rows; against Pinocchio, tips within {:.1e} m, gravity torques within {:.1e} of the largest",
+            m["plans"],
+            m["rows"],
+            m["tip_m"].as_f64().unwrap_or(f64::NAN),
+            m["torque_rel"].as_f64().unwrap_or(f64::NAN)
+        );
+    }
     Ok(())
 }
 

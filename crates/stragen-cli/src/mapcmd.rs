@@ -123,7 +123,7 @@ pub(crate) struct PruneArgs {
     /// Where to write the pruned map [default: over --map].
     #[arg(long, short = 'o')]
     out: Option<PathBuf>,
-    /// I, Motor Babbling draws [default: the map's].
+    /// I, Motor Babbling draws [default: the map's I, or the data's row count if larger].
     #[arg(long)]
     iterations: Option<u64>,
     /// Keep unused nodes that bridge used ones [default: the map's setting, from
@@ -152,7 +152,7 @@ pub(crate) fn prune(args: PruneArgs, quiet: bool) -> Result<()> {
     } else if args.no_preserve_connectivity {
         options = options.with_preserve_connectivity(false);
     }
-    let progress = bar(options.resolve(&map).iterations, "draws", quiet);
+    let progress = bar(options.resolve(&map, data.len()).iterations, "draws", quiet);
     let report = prune_with_progress(&mut map, &data, options, |d| progress.set_position(d))?;
     progress.finish_and_clear();
     let out = args.out.unwrap_or(args.map);

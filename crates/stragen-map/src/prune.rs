@@ -29,11 +29,16 @@ impl PruneOptions {
         self
     }
 
-    /// The options for `map`: those set here, the map's parameters for the rest.
-    pub fn resolve(&self, map: &Map) -> Pruning {
+    /// The options for `map` pruned on `rows` rows of data: those set here, the map's
+    /// parameters for the rest — with I at least `rows` unless set here, so that a data
+    /// set larger than the paper's I = 3000 is drawn as often as it has rows (with
+    /// I < L, nodes that only undrawn rows use are deleted, and the pruned map no longer
+    /// knows those rows: measured, 2.2 % of a 20 000-row UR5 set at I = 3000, none at
+    /// I = L). The paper's sets (L ≤ 3000) are pruned exactly as before.
+    pub fn resolve(&self, map: &Map, rows: usize) -> Pruning {
         let p = map.params().given();
         Pruning {
-            iterations: self.iterations.unwrap_or(p.iterations),
+            iterations: self.iterations.unwrap_or(p.iterations.max(rows as u64)),
             preserve_connectivity: self
                 .preserve_connectivity
                 .unwrap_or(p.preserve_connectivity),
@@ -151,7 +156,7 @@ pub fn prune_with_progress(
         return Err(MapError::LayoutMismatch);
     }
     map.require_nodes(2)?;
-    let options = options.resolve(map);
+    let options = options.resolve(map, data.len());
     if options.iterations == 0 {
         return Err(crate::ParamError::PruneIterations(0).into());
     }

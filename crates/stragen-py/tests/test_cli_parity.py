@@ -60,7 +60,14 @@ def test_plans_and_completions_equal_the_cli(sim1, pruned, tmp_path):
 def test_a_full_row_query_and_plan_batch(pruned, sim1):
     _, data, _ = sim1
     t = pruned.plan(data[0], data[-1])
-    assert t.hops > 100 and t.rows.shape == (t.hops + 1, 55)
+    # Full data rows give every joint: the trajectory begins and ends at them exactly,
+    # each joined to its node; between, one row per node. Every row is the hand's model.
+    kinds = t.row_kinds
+    assert t.hops > 100 and kinds.count("node") == t.hops + 1 and t.rows.shape == (len(kinds), 55)
+    assert kinds[0] == "start" and kinds[-1] == "target"
+    assert np.array_equal(t.rows[0], data[0]) and np.array_equal(t.rows[-1], data[-1])
+    assert t.robot == "the Kanguera hand" and len(t.computed_columns) == 55 - 16
+    assert t.start["exact"] and t.start["known"]["known"]
     pairs = [(data[i], data[j]) for i, j in [(0, 999), (10, 500), (700, 20), (3, 4)]]
     batch = pruned.plan_batch(pairs, planner="optimal", criterion="torques")
     one = [pruned.plan(a, b, planner="optimal", criterion="torques") for a, b in pairs]
