@@ -362,7 +362,7 @@ impl Planner {
                 Some(state) => state.clone(),
                 None => self.node_state(start.node)?,
             };
-            keep_rest(map, to, &start_row)
+            keep_rest(map, &self.states, to, &start_row)
         } else {
             (to.clone(), Vec::new())
         };
@@ -466,11 +466,7 @@ impl Planner {
                 state[c] = given[c];
             }
         }
-        let node_row = if exact {
-            Some(self.node_state(matched.node)?)
-        } else {
-            None
-        };
+        let mut matched = matched;
         let mut known = map.known();
         let check = known.check(&state)?;
         if !check.known {
@@ -482,7 +478,38 @@ impl Planner {
             }
             warnings.push(format!("the {which} is not a state the map knows: {check}"));
         }
-        if matched.ties > TIES_WORTH_A_WARNING {
+        // An exact end is joined to its node by a straight segment: to the node it
+        // matched, or — when that segment leaves the known states — to the node training
+        // would take for it (its best match on η), whose segment is known when the state
+        // is (with ζ = η every point of it is nearer that node than the state is).
+        let joined_known = if exact {
+            let mut joined = known.segment(&state, &self.node_state(matched.node)?)?;
+            if !joined && check.node != matched.node {
+                let other = self.node_state(check.node)?;
+                if known.segment(&state, &other)? {
+                    joined = true;
+                    matched.distance = query_distance(map, query, check.node);
+                    matched.node = check.node;
+                }
+            }
+            if !joined {
+                if options.strict {
+                    return Err(PlanError::UnknownJoin {
+                        which,
+                        node: matched.node,
+                    });
+                }
+                warnings.push(format!(
+                    "the {which} is joined to its node {} by a straight segment that leaves the states the map knows (a bridge)",
+                    matched.node.0
+                ));
+            }
+            Some(joined)
+        } else {
+            None
+        };
+        // Ties matter where the match decides the state: an exact end fixes its own.
+        if !exact && matched.ties > TIES_WORTH_A_WARNING {
             warnings.push(format!(
                 "the {which} matches {} nodes about as well on the {} column(s) it gives (within a tenth of the map's threshold {:.6} of the best): node {} was taken; give more columns to choose",
                 matched.ties,
@@ -491,25 +518,6 @@ impl Planner {
                 matched.node.0
             ));
         }
-        let joined_known = match &node_row {
-            Some(node_row) => {
-                let joined = known.segment(&state, node_row)?;
-                if !joined {
-                    if options.strict {
-                        return Err(PlanError::UnknownJoin {
-                            which,
-                            node: matched.node,
-                        });
-                    }
-                    warnings.push(format!(
-                        "the {which} is joined to its node {} by a straight segment that leaves the states the map knows (a bridge)",
-                        matched.node.0
-                    ));
-                }
-                Some(joined)
-            }
-            None => None,
-        };
         let end = End {
             node: matched.node,
             distance: matched.distance,
@@ -554,10 +562,23 @@ impl Planner {
     }
 }
 
+/// A query's distance to `node` on the query's columns, normalized units.
+fn query_distance(map: &Map, query: &Query, node: stragen_map::NodeId) -> f64 {
+    let w = map.weight(node);
+    query
+        .columns()
+        .iter()
+        .zip(query.normalized(map.normalization()))
+        .map(|(&c, t)| (w[c] - t) * (w[c] - t))
+        .sum::<f64>()
+        .sqrt()
+}
+
 /// The target with keep-rest: in every group whose columns it names some of, the
-/// columns it leaves unnamed take the start's values (`start`, a whole row). Returns the
-/// query and the names of the columns kept.
-fn keep_rest(map: &Map, to: &Query, start: &[f64]) -> (Query, Vec<String>) {
+/// columns it leaves unnamed take the start's values (`start`, a whole row) — those the
+/// robot's model computes excepted, which follow from the rest. Returns the query and
+/// the names of the columns kept.
+fn keep_rest(map: &Map, states: &States, to: &Query, start: &[f64]) -> (Query, Vec<String>) {
     let layout = map.layout();
     let named = to.columns();
     let mut pairs: Vec<(usize, f64)> = named
@@ -571,7 +592,8 @@ fn keep_rest(map: &Map, to: &Query, start: &[f64]) -> (Query, Vec<String>) {
         if !named.iter().any(|c| range.contains(c)) {
             continue;
         }
-        for c in range.filter(|c| !named.contains(c)) {
+        let computed: Vec<usize> = states.computed().collect();
+        for c in range.filter(|c| !named.contains(c) && !computed.contains(c)) {
             pairs.push((c, start[c]));
             kept.push(layout.columns()[c].name.clone());
         }
