@@ -11,17 +11,40 @@ fn cargo() -> Command {
     cmd
 }
 
-fn step(name: &str, mut cmd: Command) -> Result<()> {
+/// Each step's name and seconds, for the table `ci` prints at the end.
+type Timings = Vec<(String, f64)>;
+
+fn step(timings: &mut Timings, name: &str, mut cmd: Command) -> Result<()> {
+    timed(timings, name, || {
+        let status = cmd
+            .status()
+            .with_context(|| format!("could not start `{name}`"))?;
+        if !status.success() {
+            bail!("`{name}` failed ({status})");
+        }
+        Ok(())
+    })
+}
+
+/// Runs `work` as the step `name`: announced, timed, its time kept (also when it fails).
+fn timed(timings: &mut Timings, name: &str, work: impl FnOnce() -> Result<()>) -> Result<()> {
     println!("==> {name}");
     let started = Instant::now();
-    let status = cmd
-        .status()
-        .with_context(|| format!("could not start `{name}`"))?;
-    println!("    {name}: {:.1} s", started.elapsed().as_secs_f64());
-    if !status.success() {
-        bail!("`{name}` failed ({status})");
+    let result = work();
+    let seconds = started.elapsed().as_secs_f64();
+    println!("    {name}: {seconds:.1} s");
+    timings.push((name.to_owned(), seconds));
+    result
+}
+
+/// The steps' times as a Markdown table, the total last.
+fn table(timings: &Timings, total: f64) -> String {
+    let mut out = String::from("| step | s |\n|---|---:|\n");
+    for (name, seconds) in timings {
+        out.push_str(&format!("| {name} | {seconds:.1} |\n"));
     }
-    Ok(())
+    out.push_str(&format!("| **cargo xtask ci** | **{total:.1}** |\n"));
+    out
 }
 
 pub(crate) fn run(args: &[String]) -> Result<()> {
@@ -29,10 +52,19 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         bail!("`cargo xtask ci` takes no arguments, got `{extra}`");
     }
     let started = Instant::now();
+    let mut timings = Timings::new();
+    let result = steps(&mut timings);
+    let total = started.elapsed().as_secs_f64();
+    println!("\n{}", table(&timings, total));
+    result?;
+    println!("ci passed in {total:.1} s");
+    Ok(())
+}
 
+fn steps(timings: &mut Timings) -> Result<()> {
     let mut fmt = cargo();
     fmt.args(["fmt", "--all", "--check"]);
-    step("cargo fmt --check", fmt)?;
+    step(timings, "cargo fmt --check", fmt)?;
 
     // Unused dependencies (cargo-machete, installed once at a pinned version; 0.10
     // needs a newer toolchain than this workspace's). Run as its own binary with the
@@ -53,24 +85,29 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         let mut install = cargo();
         install.args(["install", "--locked", "cargo-machete@0.9.1"]);
         step(
+            timings,
             "cargo install cargo-machete (once, about 2 minutes)",
             install,
         )?;
     }
     let mut unused = machete();
     unused.arg(workspace_root());
-    step("cargo-machete (unused dependencies)", unused)?;
+    step(timings, "cargo-machete (unused dependencies)", unused)?;
 
+    // In the release profile, as everything after it: the proc macros and build scripts
+    // xtask's own release build compiled are reused (the dev profile's would be built
+    // again, at the opt-level its dependencies get).
     let mut clippy = cargo();
     clippy.args([
         "clippy",
+        "--release",
         "--workspace",
         "--all-targets",
         "--",
         "-D",
         "warnings",
     ]);
-    step("cargo clippy", clippy)?;
+    step(timings, "cargo clippy", clippy)?;
 
     // Benchmarks are not run in CI; clippy's `--all-targets` above compiles them (a
     // release build of them only to link would cost minutes on 2 cores).
@@ -83,40 +120,19 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     let mut test = cargo();
     test.args(["test", "--release", "--workspace"])
         .env("PROPTEST_CASES", "2048");
-    step("cargo test --release (PROPTEST_CASES=2048)", test)?;
+    step(timings, "cargo test --release (PROPTEST_CASES=2048)", test)?;
 
     // The outside oracles: urdf-model against Pinocchio (a venv with pinned wheels).
-    println!("==> cargo xtask oracles");
-    let oracles = Instant::now();
-    crate::oracles::run(&[])?;
-    println!(
-        "    cargo xtask oracles: {:.1} s",
-        oracles.elapsed().as_secs_f64()
-    );
-
+    timed(timings, "cargo xtask oracles", || crate::oracles::run(&[]))?;
     // The Python package, installed as a user installs it, and its tests.
-    println!("==> cargo xtask python");
-    let python = Instant::now();
-    crate::python::run_python(&[])?;
-    println!(
-        "    cargo xtask python: {:.1} s",
-        python.elapsed().as_secs_f64()
-    );
-
+    timed(timings, "cargo xtask python", || {
+        crate::python::run_python(&[])
+    })?;
     // The viewer in a real browser (headless Chromium, installed when missing).
-    println!("==> cargo xtask browser");
-    let browser = Instant::now();
-    crate::browser::run(&[])?;
-    println!(
-        "    cargo xtask browser: {:.1} s",
-        browser.elapsed().as_secs_f64()
-    );
+    timed(timings, "cargo xtask browser", || crate::browser::run(&[]))?;
 
     let mut doc = cargo();
-    doc.args(["doc", "--workspace", "--no-deps"])
+    doc.args(["doc", "--release", "--workspace", "--no-deps"])
         .env("RUSTDOCFLAGS", "-D warnings");
-    step("cargo doc", doc)?;
-
-    println!("ci passed in {:.1} s", started.elapsed().as_secs_f64());
-    Ok(())
+    step(timings, "cargo doc", doc)
 }

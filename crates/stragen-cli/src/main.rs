@@ -124,8 +124,16 @@ fn closed_pipe(err: &anyhow::Error) -> bool {
 
 /// The error and its causes on one line.
 fn one_line(err: &anyhow::Error) -> String {
-    err.chain()
-        .map(ToString::to_string)
-        .collect::<Vec<_>>()
-        .join(": ")
+    let mut line = String::new();
+    for cause in err.chain().map(ToString::to_string) {
+        // Many errors already say their cause ("cannot read x: No such file…"): say it once.
+        if line.ends_with(&cause) || line.contains(&format!("{cause}:")) {
+            continue;
+        }
+        if !line.is_empty() {
+            line.push_str(": ");
+        }
+        line.push_str(&cause);
+    }
+    line
 }

@@ -241,6 +241,16 @@ pub(crate) fn validate_cmd(args: ValidateArgs) -> Result<()> {
         v.max_column_percent,
         v.max_column
     )?;
+    if let Some(robot) = map.layout().robot() {
+        match stragen_robot::robot_model(map.layout(), None) {
+            Ok(Some(model)) => outln!("robot: {} (the map's record; found)", model.name())?,
+            Ok(None) => {}
+            Err(e) => errln!(
+                "warning: the map records the robot {}, which cannot be opened: {e}",
+                robot.describe()
+            ),
+        }
+    }
     // Spec section 13's "known": training on the row would insert no node.
     let known = map.known_rows_normalized(data.data());
     outln!(

@@ -8,9 +8,7 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use stragen_groups::Layout;
 use stragen_map::Map;
-use stragen_plan::{
-    JointLimit, Method, PlanOptions, Planner, PlannerKind, Query, QueryRow, complete,
-};
+use stragen_plan::{JointLimit, Method, PlanOptions, Planner, PlannerKind, Query, QueryRow};
 
 /// A query given as a CSV file (header + the row `row` chooses, any subset of the
 /// columns) or as `name=value,…`.
@@ -436,6 +434,11 @@ pub(crate) struct CompleteArgs {
     /// Write the completed row (CSV with header) here instead of standard output.
     #[arg(long, short = 'o')]
     out: Option<PathBuf>,
+    /// The robot's URDF, when it is not where the map records it (checked against the
+    /// recorded SHA-256). With the map's robot, the row is a state of it: the node's
+    /// joints inside their limits, the other columns the model's at them.
+    #[arg(long)]
+    urdf: Option<PathBuf>,
 }
 
 pub(crate) fn complete_cmd(args: CompleteArgs) -> Result<()> {
@@ -445,12 +448,16 @@ pub(crate) fn complete_cmd(args: CompleteArgs) -> Result<()> {
         if query.is_file() {
             inputs.push(("--query", query));
         }
+        if let Some(urdf) = &args.urdf {
+            inputs.push(("--urdf", urdf));
+        }
         refuse_overwrite(&[("-o", out)], &inputs)?;
     }
-    let map = Map::load(&args.map)?;
+    let planner = stragen_robot::planner_for(Map::load(&args.map)?, args.urdf.as_deref())?;
+    let map = planner.map();
     let layout = map.layout();
     let query = parse_query(layout, &args.query, args.query_row)?;
-    let c = complete(&map, &query)?;
+    let c = planner.complete(&query)?;
     for w in c.warnings() {
         errln!("warning: {w}");
     }

@@ -109,8 +109,10 @@ pub(crate) fn view(args: ViewArgs) -> Result<()> {
     } else {
         Played::Urdf(&model)
     };
+    let mut frames = 0;
     for path in &args.trajectories {
         let t = Trajectory::read_json(path)?;
+        frames += t.rows().len();
         if let Some((map, map_path)) = &map {
             let names = map.layout().columns().iter().map(|c| &c.name);
             if t.columns().iter().ne(names) {
@@ -133,5 +135,11 @@ pub(crate) fn view(args: ViewArgs) -> Result<()> {
     for note in view.notes() {
         errln!("note: {note}");
     }
+    outln!(
+        "{} trajectories, {frames} frames → {} ({:.2} MB)",
+        args.trajectories.len(),
+        args.out.display(),
+        html.len() as f64 / 1e6
+    )?;
     Ok(())
 }

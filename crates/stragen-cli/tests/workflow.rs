@@ -202,6 +202,21 @@ fn usage_and_input_errors() {
     );
     // A CSV that does not match the layout names the file, line and column.
     ok(dir, &["generate", "-n", "20", "-o", "d.csv"]);
+    // The OS's cause, said once (the read error names it, and is its source too).
+    let out = stragen(
+        dir,
+        &[
+            "train",
+            "--data",
+            "nope.csv",
+            "--layout",
+            "d.layout.json",
+            "-o",
+            "n.stragen",
+        ],
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.matches("No such file or directory").count(), 1, "{err}");
     let text = std::fs::read_to_string(dir.join("d.csv")).unwrap();
     let broken = text
         .replacen("\n", "\nnot-a-number,", 2)

@@ -389,6 +389,20 @@ impl Planner {
         Ok(t)
     }
 
+    /// Pattern completion on this planner's map ([`crate::complete`]) giving a state of
+    /// the robot: the matched node's joints clamped into their limits and every column
+    /// the model computes the model's at them (without a model, the node's values
+    /// clamped into the data's range). The node's learned vector is the
+    /// [`crate::complete`] of the map alone.
+    ///
+    /// # Errors
+    /// As [`crate::complete`], and [`PlanError::Model`].
+    pub fn complete(&self, query: &Query) -> Result<crate::Completion, PlanError> {
+        let mut c = crate::complete(&self.map, query)?;
+        c.values = self.node_state(c.matched.node)?;
+        Ok(c)
+    }
+
     /// A node as a row: its learned values clamped into the limits, the computed
     /// columns the model's.
     fn node_state(&self, node: stragen_map::NodeId) -> Result<Vec<f64>, PlanError> {

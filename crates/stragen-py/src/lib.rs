@@ -435,14 +435,17 @@ impl PyMap {
     }
 
     /// Completes a partial state with its best-matching node's whole vector: a dict
-    /// column → value (physical units).
+    /// column → value (physical units). With the robot the map records, a state of it
+    /// (the node's joints inside their limits, the other columns the model's at them);
+    /// a query the map does not know, or one that matches many nodes as well, warns.
     fn complete<'py>(
         &self,
         py: Python<'py>,
         partial: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let q = query(self.inner.layout(), partial)?;
-        let c = stragen_plan::complete(&self.inner, &q).map_err(plan_error)?;
+        // With the map's robot: the node's joints in their limits, the rest the model's.
+        let c = self.planner()?.complete(&q).map_err(plan_error)?;
         for w in c.warnings() {
             let message = std::ffi::CString::new(w).unwrap_or_default();
             PyErr::warn(
