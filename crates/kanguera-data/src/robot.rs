@@ -52,17 +52,9 @@ impl HandRobot {
     /// # Errors
     /// [`DataError::RobotRecord`] for a record of another kind or without settings.
     pub fn from_record(record: &RobotRecord) -> Result<HandRobot, DataError> {
-        let bad = |problem: String| DataError::RobotRecord { problem };
-        if record.kind != HandRobot::KIND {
-            return Err(bad(format!(
-                "kind `{}`, not `{}`",
-                record.kind,
-                HandRobot::KIND
-            )));
-        }
-        let s: Settings =
-            serde_json::from_value(serde_json::Value::Object(record.settings.clone()))
-                .map_err(|e| bad(format!("settings: {e}")))?;
+        let s: Settings = record
+            .settings_of(HandRobot::KIND)
+            .map_err(|problem| DataError::RobotRecord { problem })?;
         Ok(HandRobot {
             palm_rpy: s.palm_rpy,
             grip_force: s.grip_force,

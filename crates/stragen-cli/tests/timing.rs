@@ -25,18 +25,7 @@ fn max_speed_times_the_angles_group_by_default() {
     assert!(a.starts_with("step,node,time_s,"), "{}", &a[..40]);
     assert_eq!(a, b, "the default is the group named angles");
     // The largest angle step over its time is the speed, never more.
-    let rows: Vec<Vec<f64>> = a
-        .lines()
-        .skip(1)
-        .map(|l| {
-            let cells: Vec<&str> = l.split(',').collect();
-            // step, node, then time_s; row and values are words.
-            std::iter::once(cells[2])
-                .chain(cells[5..].iter().copied())
-                .map(|v| v.parse().unwrap())
-                .collect()
-        })
-        .collect();
+    let rows = timed_rows(&a);
     let cells: Vec<&str> = a.lines().next().unwrap().split(',').collect();
     assert_eq!(cells[2..5], ["time_s", "row", "values"]);
     let header: Vec<&str> = std::iter::once(cells[2])
@@ -84,17 +73,7 @@ fn max_speed_times_the_angles_group_by_default() {
         .map(|(k, _)| k)
         .collect();
     assert_eq!(positions.len(), 15, "{header:?}");
-    let rows: Vec<Vec<f64>> = c
-        .lines()
-        .skip(1)
-        .map(|l| {
-            let cells: Vec<&str> = l.split(',').collect();
-            std::iter::once(cells[2])
-                .chain(cells[5..].iter().copied())
-                .map(|v| v.parse().unwrap())
-                .collect()
-        })
-        .collect();
+    let rows = timed_rows(&c);
     let mut fastest = 0.0f64;
     for w in rows.windows(2) {
         let dt = w[1][0] - w[0][0];
@@ -120,4 +99,19 @@ fn max_speed_times_the_angles_group_by_default() {
         &plan_args(&["--speed-group", "angles"]),
         "--speed-group applies to --max-speed only",
     );
+}
+
+/// A timed trajectory CSV's rows as numbers: `time_s`, then the layout's columns (`step`,
+/// `node`, `row` and `values` left out).
+fn timed_rows(csv: &str) -> Vec<Vec<f64>> {
+    csv.lines()
+        .skip(1)
+        .map(|l| {
+            let cells: Vec<&str> = l.split(',').collect();
+            std::iter::once(cells[2])
+                .chain(cells[5..].iter().copied())
+                .map(|v| v.parse().unwrap())
+                .collect()
+        })
+        .collect()
 }

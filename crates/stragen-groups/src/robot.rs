@@ -45,6 +45,17 @@ impl RobotRecord {
         }
     }
 
+    /// The settings as the robot crate's type `T`, for a record of `kind`: the one
+    /// reading both robot crates share. The error says what is wrong (another kind, a
+    /// setting missing or of the wrong type).
+    pub fn settings_of<T: serde::de::DeserializeOwned>(&self, kind: &str) -> Result<T, String> {
+        if self.kind != kind {
+            return Err(format!("kind `{}`, not `{kind}`", self.kind));
+        }
+        serde_json::from_value(serde_json::Value::Object(self.settings.clone()))
+            .map_err(|e| format!("settings: {e}"))
+    }
+
     /// One line for messages: the kind and the file.
     pub fn describe(&self) -> String {
         match &self.file {

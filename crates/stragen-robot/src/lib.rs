@@ -40,7 +40,9 @@
 mod model;
 pub mod view;
 
-pub use model::{HandStates, UrdfStates, planner_for, robot_model, urdf_of, with_robot};
+pub use model::{
+    HandStates, RobotStates, RowFunction, UrdfStates, planner_for, robot_model, urdf_of, with_robot,
+};
 
 use kanguera_data::{DataError, MotorDrives};
 use kanguera_model::{CamParams, Hand};

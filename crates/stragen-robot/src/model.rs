@@ -12,35 +12,111 @@ use stragen_groups::Layout;
 use stragen_plan::{ModelError, StateModel};
 use urdf_data::{RowModel, UrdfRobot};
 
-/// A URDF robot's rows as a planner's model.
+/// How a robot crate makes a whole row from its joint columns: what [`RobotStates`]
+/// wraps as a planner's model.
+pub trait RowFunction: std::fmt::Debug + Send + Sync {
+    /// The joint columns (layout indices).
+    fn joint_columns(&self) -> Vec<usize>;
+    /// Their `(lower, upper)` limits.
+    fn joint_limits(&self) -> Vec<(f64, f64)>;
+    /// The columns it computes.
+    fn computed_columns(&self) -> Vec<usize>;
+    /// Writes each row's computed columns from its joints.
+    ///
+    /// # Errors
+    /// What the robot's model refuses.
+    fn complete_rows(&self, rows: &mut [Vec<f64>]) -> Result<(), ModelError>;
+}
+
+/// A URDF robot's rows ([`RowModel`]: tips by forward kinematics, gravity torques).
+impl RowFunction for RowModel {
+    fn joint_columns(&self) -> Vec<usize> {
+        RowModel::joint_columns(self).collect()
+    }
+
+    fn joint_limits(&self) -> Vec<(f64, f64)> {
+        RowModel::joint_limits(self)
+    }
+
+    fn computed_columns(&self) -> Vec<usize> {
+        RowModel::computed_columns(self)
+    }
+
+    fn complete_rows(&self, rows: &mut [Vec<f64>]) -> Result<(), ModelError> {
+        let mut ws = self.workspace();
+        let joints = RowModel::joint_columns(self);
+        for row in rows {
+            if let Some(c) = joints.clone().find(|&c| !row[c].is_finite()) {
+                return Err(format!(
+                    "joint `{}` = {} is not a number",
+                    self.layout().columns()[c].name,
+                    row[c]
+                )
+                .into());
+            }
+            self.complete_row(&mut ws, row);
+        }
+        Ok(())
+    }
+}
+
+/// The Kanguera hand's rows ([`HandRowModel`]: from its 16 actuated angles).
+impl RowFunction for HandRowModel {
+    fn joint_columns(&self) -> Vec<usize> {
+        HandRowModel::joint_columns(self)
+    }
+
+    fn joint_limits(&self) -> Vec<(f64, f64)> {
+        HandRowModel::joint_limits(self)
+    }
+
+    fn computed_columns(&self) -> Vec<usize> {
+        HandRowModel::computed_columns(self)
+    }
+
+    fn complete_rows(&self, rows: &mut [Vec<f64>]) -> Result<(), ModelError> {
+        for row in rows {
+            self.complete_row(row)?;
+        }
+        Ok(())
+    }
+}
+
+/// A robot's rows as a planner's model: its name and columns, fixed once, beside the
+/// function that makes the rows.
 #[derive(Debug)]
-pub struct UrdfStates {
+pub struct RobotStates<R> {
     name: String,
-    rows: RowModel,
     joints: Vec<usize>,
     limits: Vec<(f64, f64)>,
     computed: Vec<usize>,
+    rows: R,
 }
 
-impl UrdfStates {
-    /// The model of `rows` (whose layout is the map's), named `name` in messages.
-    pub fn new(name: impl Into<String>, rows: RowModel) -> UrdfStates {
-        UrdfStates {
+/// A URDF robot's rows as a planner's model.
+pub type UrdfStates = RobotStates<RowModel>;
+/// The Kanguera hand's rows as a planner's model.
+pub type HandStates = RobotStates<HandRowModel>;
+
+impl<R: RowFunction> RobotStates<R> {
+    /// The model of `rows` (whose columns are the map's), named `name` in messages.
+    pub fn new(name: impl Into<String>, rows: R) -> RobotStates<R> {
+        RobotStates {
             name: name.into(),
-            joints: rows.joint_columns().collect(),
+            joints: rows.joint_columns(),
             limits: rows.joint_limits(),
             computed: rows.computed_columns(),
             rows,
         }
     }
 
-    /// The rows' model.
-    pub fn rows(&self) -> &RowModel {
+    /// The rows' function.
+    pub fn rows(&self) -> &R {
         &self.rows
     }
 }
 
-impl StateModel for UrdfStates {
+impl<R: RowFunction> StateModel for RobotStates<R> {
     fn name(&self) -> &str {
         &self.name
     }
@@ -58,65 +134,7 @@ impl StateModel for UrdfStates {
     }
 
     fn compute(&self, rows: &mut [Vec<f64>]) -> Result<(), ModelError> {
-        let mut ws = self.rows.workspace();
-        for row in rows {
-            if let Some(&c) = self.joints.iter().find(|&&c| !row[c].is_finite()) {
-                return Err(format!(
-                    "joint `{}` = {} is not a number",
-                    self.rows.layout().columns()[c].name,
-                    row[c]
-                )
-                .into());
-            }
-            self.rows.complete_row(&mut ws, row);
-        }
-        Ok(())
-    }
-}
-
-/// The Kanguera hand's rows as a planner's model.
-#[derive(Debug)]
-pub struct HandStates {
-    rows: HandRowModel,
-    joints: Vec<usize>,
-    limits: Vec<(f64, f64)>,
-    computed: Vec<usize>,
-}
-
-impl HandStates {
-    /// The model of `rows`.
-    pub fn new(rows: HandRowModel) -> HandStates {
-        HandStates {
-            joints: rows.joint_columns(),
-            limits: rows.joint_limits(),
-            computed: rows.computed_columns(),
-            rows,
-        }
-    }
-}
-
-impl StateModel for HandStates {
-    fn name(&self) -> &str {
-        "the Kanguera hand"
-    }
-
-    fn joint_columns(&self) -> &[usize] {
-        &self.joints
-    }
-
-    fn joint_limits(&self) -> &[(f64, f64)] {
-        &self.limits
-    }
-
-    fn computed_columns(&self) -> &[usize] {
-        &self.computed
-    }
-
-    fn compute(&self, rows: &mut [Vec<f64>]) -> Result<(), ModelError> {
-        for row in rows {
-            self.rows.complete_row(row)?;
-        }
-        Ok(())
+        self.rows.complete_rows(rows)
     }
 }
 
@@ -173,6 +191,7 @@ pub fn robot_model(
                 });
             }
             Ok(Some(Arc::new(HandStates::new(
+                "the Kanguera hand",
                 hand.rows(&Hand::kanguera())?,
             ))))
         }

@@ -97,19 +97,10 @@ impl UrdfRobot {
     /// hash or settings.
     pub fn from_record(record: &RobotRecord) -> Result<UrdfRobot, DataError> {
         let bad = |problem: String| DataError::RobotRecord { problem };
-        if record.kind != UrdfRobot::KIND {
-            return Err(bad(format!(
-                "kind `{}`, not `{}`",
-                record.kind,
-                UrdfRobot::KIND
-            )));
-        }
+        let settings: Settings = record.settings_of(UrdfRobot::KIND).map_err(bad)?;
         let (Some(file), Some(sha256)) = (&record.file, &record.sha256) else {
             return Err(bad("a `urdf` record needs `file` and `sha256`".into()));
         };
-        let settings: Settings =
-            serde_json::from_value(serde_json::Value::Object(record.settings.clone()))
-                .map_err(|e| bad(format!("settings: {e}")))?;
         Ok(UrdfRobot {
             source: UrdfSource {
                 file: PathBuf::from(file),
