@@ -41,26 +41,18 @@ struct StoredParams {
     sigma_f: f64,
 }
 
+/// The payload: format version 1's fields and, since version 2, the robot. bincode
+/// writes a nested struct field by field, so a version 1 file is exactly a `Body`.
 #[derive(Serialize, Deserialize)]
 struct Payload {
-    layout: LayoutSpec,
-    normalization: Normalization,
-    params: StoredParams,
-    dim: u32,
-    weights: Vec<f64>,
-    firings: Vec<u64>,
-    edges: Vec<(u32, u32)>,
-    rng: RngState,
-    stats: TrainStats,
-    prune: Option<PruneReport>,
+    body: Body,
     /// The layout's robot record as JSON (format version 2).
     robot: Option<String>,
 }
 
-/// The payload of format version 1: version 2's without the robot.
-#[derive(Deserialize)]
-#[cfg_attr(test, derive(Serialize))]
-struct PayloadV1 {
+/// Everything a map file held in format version 1.
+#[derive(Serialize, Deserialize)]
+struct Body {
     layout: LayoutSpec,
     normalization: Normalization,
     params: StoredParams,
@@ -71,24 +63,6 @@ struct PayloadV1 {
     rng: RngState,
     stats: TrainStats,
     prune: Option<PruneReport>,
-}
-
-impl From<PayloadV1> for Payload {
-    fn from(v1: PayloadV1) -> Payload {
-        Payload {
-            layout: v1.layout,
-            normalization: v1.normalization,
-            params: v1.params,
-            dim: v1.dim,
-            weights: v1.weights,
-            firings: v1.firings,
-            edges: v1.edges,
-            rng: v1.rng,
-            stats: v1.stats,
-            prune: v1.prune,
-            robot: None,
-        }
-    }
 }
 
 /// Checks a map file's header (its first [`HEADER`] bytes, or fewer for a short file):
@@ -148,7 +122,7 @@ fn config() -> impl bincode::config::Config {
 impl Map {
     /// The map as the bytes of a map file.
     pub fn to_bytes(&self) -> Vec<u8> {
-        let payload = Payload {
+        let body = Body {
             layout: self.layout.spec(),
             normalization: self.normalization.clone(),
             params: StoredParams {
@@ -163,6 +137,9 @@ impl Map {
             rng: self.rng,
             stats: self.stats.clone(),
             prune: self.prune.clone(),
+        };
+        let payload = Payload {
+            body,
             robot: self
                 .layout
                 .robot()
@@ -229,9 +206,9 @@ impl Map {
         let undecodable =
             |e: bincode::error::DecodeError| corrupted(Corruption::Undecodable(e.to_string()));
         let (payload, used): (Payload, usize) = if version == 1 {
-            let (v1, used): (PayloadV1, usize) =
+            let (body, used): (Body, usize) =
                 bincode::serde::decode_from_slice(body, config()).map_err(undecodable)?;
-            (v1.into(), used)
+            (Payload { body, robot: None }, used)
         } else {
             bincode::serde::decode_from_slice(body, config()).map_err(undecodable)?
         };
@@ -258,50 +235,50 @@ impl Payload {
 
     /// Rebuilds the map, checking every invariant a decoded file could break.
     fn into_map(self) -> Result<Map, Inconsistency> {
-        let robot = self
-            .robot
+        let Payload { body, robot } = self;
+        let robot = robot
             .map(|json| serde_json::from_str(&json))
             .transpose()
             .map_err(|e| Inconsistency::RobotRecord(e.to_string()))?;
-        let layout = Layout::new(self.layout)?.with_robot(robot);
+        let layout = Layout::new(body.layout)?.with_robot(robot);
         let dim = layout.dim();
-        if self.dim as usize != dim {
+        if body.dim as usize != dim {
             return Err(Inconsistency::Dimension {
-                dim: self.dim as usize,
+                dim: body.dim as usize,
                 columns: dim,
             });
         }
         Normalization::from_bounds(
-            self.normalization.min().to_vec(),
-            self.normalization.max().to_vec(),
+            body.normalization.min().to_vec(),
+            body.normalization.max().to_vec(),
         )?;
-        let params = self.params.given.check(&layout)?;
-        let schedule = Schedule::new(self.params.t_max, self.params.sigma_f)?;
+        let params = body.params.given.check(&layout)?;
+        let schedule = Schedule::new(body.params.t_max, body.params.sigma_f)?;
         let mut map = Map::assemble(
             layout,
-            self.normalization,
+            body.normalization,
             params,
             schedule,
-            self.weights,
-            &self.edges,
+            body.weights,
+            &body.edges,
         )?;
         let nodes = map.node_count();
-        if self.firings.len() != nodes {
+        if body.firings.len() != nodes {
             return Err(Inconsistency::FiringCounts {
-                got: self.firings.len(),
+                got: body.firings.len(),
                 nodes,
             });
         }
-        if let Some(report) = self.prune.as_ref().filter(|r| r.old_ids.len() != nodes) {
+        if let Some(report) = body.prune.as_ref().filter(|r| r.old_ids.len() != nodes) {
             return Err(Inconsistency::PruneReportNodes {
                 got: report.old_ids.len(),
                 nodes,
             });
         }
-        map.store.set_firings(self.firings);
-        map.rng = self.rng;
-        map.stats = self.stats;
-        map.prune = self.prune;
+        map.store.set_firings(body.firings);
+        map.rng = body.rng;
+        map.stats = body.stats;
+        map.prune = body.prune;
         Ok(map)
     }
 }
@@ -405,19 +382,7 @@ mod tests {
     #[test]
     fn version_1_files_load_and_robot_records_round_trip() {
         let m = map();
-        let p = Payload::of(&m);
-        let v1 = PayloadV1 {
-            layout: p.layout,
-            normalization: p.normalization,
-            params: p.params,
-            dim: p.dim,
-            weights: p.weights,
-            firings: p.firings,
-            edges: p.edges,
-            rng: p.rng,
-            stats: p.stats,
-            prune: p.prune,
-        };
+        let v1 = Payload::of(&m).body;
         let mut bytes = framed(&bincode::serde::encode_to_vec(&v1, config()).unwrap());
         bytes[8..12].copy_from_slice(&1u32.to_le_bytes());
         let old = Map::from_bytes(&bytes, Path::new("v1.stragen")).unwrap();
@@ -452,23 +417,23 @@ mod tests {
         assert!(Map::from_bytes(&Payload::of(&map).signed(), Path::new("ok")).is_ok());
         let n = map.node_count() as u32;
         let mut p = Payload::of(&map);
-        p.edges.push((0, n));
+        p.body.edges.push((0, n));
         rejects(&p, "edge");
         let mut p = Payload::of(&map);
-        let e = p.edges[0];
-        p.edges.push(e);
+        let e = p.body.edges[0];
+        p.body.edges.push(e);
         rejects(&p, "twice");
         let mut p = Payload::of(&map);
-        p.firings.pop();
+        p.body.firings.pop();
         rejects(&p, "firing counts");
         let mut p = Payload::of(&map);
-        p.weights[0] = f64::NAN;
+        p.body.weights[0] = f64::NAN;
         rejects(&p, "not finite");
         let mut p = Payload::of(&map);
-        p.dim += 1;
+        p.body.dim += 1;
         rejects(&p, "dimension");
         let mut p = Payload::of(&map);
-        p.layout.groups.clear();
+        p.body.layout.groups.clear();
         rejects(&p, "layout");
     }
 }
