@@ -151,12 +151,25 @@ impl<'m> Known<'m> {
     /// Why a whole normalized vector (`D` values) is known or not: its best-matching
     /// node on η and, on the subgroup of ζ farthest from that node relative to its
     /// threshold, the distance and the threshold. `known` is exactly
-    /// [`Known::normalized`]'s answer.
+    /// [`Known::normalized`]'s answer. A vector with a non-finite value (a state far
+    /// outside the map's range) is unknown, at an infinite distance from the node nearest
+    /// to it clamped into the unit box.
     ///
     /// # Panics
     /// As [`Known::normalized`].
     pub fn check_normalized(&self, x: &[f64]) -> KnownCheck {
         assert_eq!(x.len(), self.map.layout.dim(), "a whole normalized vector");
+        if !x.iter().all(|v| v.is_finite()) {
+            let inside: Vec<f64> = x
+                .iter()
+                .map(|v| if v.is_nan() { 0.5 } else { v.clamp(0.0, 1.0) })
+                .collect();
+            return KnownCheck {
+                known: false,
+                distance: f64::INFINITY,
+                ..self.check_normalized(&inside)
+            };
+        }
         let best = self.map.store.best_two(&x[self.eta.clone()], Search::Auto);
         let zeta = self.map.params.given().zeta;
         let group = self.map.layout.group(zeta);
@@ -200,15 +213,7 @@ impl<'m> Known<'m> {
         self.check_input(state)?;
         let mut point = std::mem::take(&mut self.point);
         self.map.normalization.normalize_row(state, &mut point);
-        let check = if point.iter().all(|v| v.is_finite()) {
-            self.check_normalized(&point)
-        } else {
-            KnownCheck {
-                known: false,
-                distance: f64::INFINITY,
-                ..self.check_normalized(&vec![0.5; point.len()])
-            }
-        };
+        let check = self.check_normalized(&point);
         self.point = point;
         Ok(check)
     }
@@ -396,20 +401,7 @@ impl Map {
         assert!(rows.len().is_multiple_of(dim), "whole rows");
         let checks: Vec<KnownCheck> = rows
             .par_chunks(dim)
-            .map_init(
-                || self.known(),
-                |known, row| {
-                    if row.iter().all(|v| v.is_finite()) {
-                        known.check_normalized(row)
-                    } else {
-                        KnownCheck {
-                            known: false,
-                            distance: f64::INFINITY,
-                            ..known.check_normalized(&vec![0.5; dim])
-                        }
-                    }
-                },
-            )
+            .map_init(|| self.known(), |known, row| known.check_normalized(row))
             .collect();
         let worst = checks
             .iter()
@@ -463,6 +455,37 @@ fn bisection_order(steps: usize) -> impl Iterator<Item = usize> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A state beyond f64's range once normalized is unknown, infinitely far, and its
+    /// node is the one nearest to it clamped into the unit box (here the last one).
+    #[test]
+    fn a_state_beyond_the_range_is_unknown_at_an_infinite_distance() {
+        let layout = stragen_groups::Layout::builder()
+            .group("p")
+            .subgroup("a", ["x"], "m")
+            .build()
+            .unwrap();
+        // A range of 0.099: f64::MAX normalizes to infinity.
+        let rows = (0..100).map(|i| f64::from(i) * 1e-3).collect();
+        let data = crate::TrainingSet::new(layout.clone(), rows).unwrap();
+        let params = crate::MapParams::default()
+            .with_p(0.05)
+            .check(&layout)
+            .unwrap();
+        let map = crate::train(&data, &params).unwrap();
+        let mut known = map.known();
+        let inside = known.check(&[0.05]).unwrap();
+        assert!(inside.known && inside.distance.is_finite(), "{inside}");
+        let beyond = known.check(&[f64::MAX]).unwrap();
+        assert!(
+            !beyond.known && beyond.distance == f64::INFINITY,
+            "{beyond}"
+        );
+        assert_eq!(beyond.node, known.check(&[0.099]).unwrap().node);
+        let rows = map.known_rows(&[0.05, f64::MAX]).unwrap();
+        assert_eq!((rows.known, rows.rows), (1, 2));
+        assert_eq!(rows.worst.unwrap().0, 1);
+    }
 
     #[test]
     fn bisection_order_visits_every_index_once() {
