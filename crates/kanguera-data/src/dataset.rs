@@ -107,16 +107,18 @@ pub fn parse_order(s: &str) -> Result<[Digit; 5], DataError> {
 /// Checks a parallel mode's variation (finite, not negative); the CLI checks it in every
 /// mode, so that a bad value is never silently ignored.
 pub fn check_variation(variation: f64) -> Result<(), DataError> {
-    if !variation.is_finite() {
-        return Err(DataError::NotFinite {
-            what: "variation",
-            value: variation,
-        });
+    check_non_negative("variation", variation)
+}
+
+/// `value` finite and not negative, else the error naming `what`.
+pub(crate) fn check_non_negative(what: &'static str, value: f64) -> Result<(), DataError> {
+    if !value.is_finite() {
+        return Err(DataError::NotFinite { what, value });
     }
-    if variation < 0.0 {
+    if value < 0.0 {
         return Err(DataError::InvalidParameter {
-            what: "variation",
-            value: variation,
+            what,
+            value,
             reason: "must not be negative",
         });
     }

@@ -92,19 +92,7 @@ impl HandRowModel {
         palm_rpy: [f64; 3],
         grip_force: f64,
     ) -> Result<HandRowModel, DataError> {
-        if !grip_force.is_finite() {
-            return Err(DataError::NotFinite {
-                what: "grip force",
-                value: grip_force,
-            });
-        }
-        if grip_force < 0.0 {
-            return Err(DataError::InvalidParameter {
-                what: "grip force",
-                value: grip_force,
-                reason: "must not be negative",
-            });
-        }
+        crate::dataset::check_non_negative("grip force", grip_force)?;
         if let Some(&bad) = palm_rpy.iter().find(|v| !v.is_finite()) {
             return Err(DataError::NotFinite {
                 what: "palm orientation",

@@ -425,7 +425,7 @@ impl Planner {
     ) -> Result<(End, Option<Vec<f64>>), PlanError> {
         let map = &*self.map;
         let layout = map.layout();
-        let matched = match_query(map, query)?;
+        let mut matched = match_query(map, query)?;
         let mut learned = vec![0.0; layout.dim()];
         map.weight_physical(matched.node, &mut learned);
         let exact = self.states.determined_by(map, query.columns());
@@ -480,7 +480,6 @@ impl Planner {
                 state[c] = given[c];
             }
         }
-        let mut matched = matched;
         let mut known = map.known();
         let check = known.check(&state)?;
         if !check.known {
@@ -601,12 +600,12 @@ fn keep_rest(map: &Map, states: &States, to: &Query, start: &[f64]) -> (Query, V
         .zip(to.values().iter().copied())
         .collect();
     let mut kept = Vec::new();
+    let computed: Vec<usize> = states.computed().collect();
     for g in layout.groups() {
         let range = g.range();
         if !named.iter().any(|c| range.contains(c)) {
             continue;
         }
-        let computed: Vec<usize> = states.computed().collect();
         for c in range.filter(|c| !named.contains(c) && !computed.contains(c)) {
             pairs.push((c, start[c]));
             kept.push(layout.columns()[c].name.clone());
