@@ -46,8 +46,8 @@ mod statics;
 pub use error::{Problem, UrdfError};
 pub use kinematics::Data;
 pub use model::{
-    Coordinate, Geometry, Inertial, Joint, JointId, JointKind, Limits, Link, LinkId, Mimic, Model,
-    Visual,
+    Collision, Coordinate, Geometry, Inertial, Joint, JointId, JointKind, Limits, Link, LinkId,
+    Mimic, Model, Visual,
 };
 pub use parse::{MAX_URDF_BYTES, read_urdf_bytes};
 pub use statics::{STANDARD_GRAVITY, TipForce};

@@ -159,6 +159,20 @@ pub struct Link {
     /// Its `<visual>` shapes, in document order (drawn by viewers; no effect on
     /// kinematics or statics).
     pub visuals: Vec<Visual>,
+    /// Its `<collision>` shapes, in document order (read by collision checkers; no
+    /// effect on kinematics or statics).
+    pub collisions: Vec<Collision>,
+}
+
+/// A link's shape for collision checking: a `<collision>` element.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Collision {
+    /// The shape's frame in the link's frame (`<origin>`).
+    pub origin: Isometry3<f64>,
+    /// The shape, in its own frame.
+    pub geometry: Geometry,
+    /// The 1-based line of the `<collision>` element in the URDF (0 when not found).
+    pub line: usize,
 }
 
 /// A shape drawn for a link: a `<visual>` element.
@@ -173,7 +187,7 @@ pub struct Visual {
     pub rgba: Option<[f64; 4]>,
 }
 
-/// A `<visual>`'s `<geometry>`, in metres (URDF conventions: a box centred on its
+/// A `<visual>`'s or `<collision>`'s `<geometry>`, in metres (URDF conventions: a box centred on its
 /// frame; a cylinder or capsule along its frame's z axis, centred; a sphere centred).
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]

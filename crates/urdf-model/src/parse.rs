@@ -4,8 +4,8 @@
 
 use crate::error::{Problem, UrdfError};
 use crate::model::{
-    Coordinate, Geometry, Inertial, Joint, JointId, JointKind, Limits, Link, LinkId, Mimic, Model,
-    Visual,
+    Collision, Coordinate, Geometry, Inertial, Joint, JointId, JointKind, Limits, Link, LinkId,
+    Mimic, Model, Visual,
 };
 use nalgebra::{Isometry3, Matrix3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
 use std::collections::HashMap;
@@ -114,6 +114,56 @@ fn lines_of(text: &str, tag: &str, name: &str) -> Vec<usize> {
         }
     }
     found
+}
+
+/// The 1-based lines of the `<inner` elements inside the first `<tag name="name">`
+/// element, in order (none when it is not found or is empty).
+fn element_lines_within(text: &str, tag: &str, name: &str, inner: &str) -> Vec<usize> {
+    let Some(&first) = lines_of(text, tag, name).first() else {
+        return Vec::new();
+    };
+    let start: usize = text
+        .split_inclusive('\n')
+        .take(first - 1)
+        .map(str::len)
+        .sum();
+    let body = &text[start..];
+    let close = format!("</{tag}>");
+    let body = &body[..body.find(&close).unwrap_or(body.len())];
+    let open = format!("<{inner}");
+    let line0 = first;
+    let mut found = Vec::new();
+    let mut at = 0;
+    while let Some(k) = body[at..].find(&open) {
+        let here = at + k;
+        at = here + open.len();
+        if body[at..].starts_with(|c: char| c.is_whitespace() || c == '>' || c == '/') {
+            found.push(line0 + body[..here].bytes().filter(|&b| b == b'\n').count());
+        }
+    }
+    found
+}
+
+/// A URDF `<geometry>` in the model's terms.
+fn geometry(g: &urdf_rs::Geometry) -> Geometry {
+    match g {
+        urdf_rs::Geometry::Box { size } => Geometry::Box {
+            size: Vector3::from(size.0),
+        },
+        urdf_rs::Geometry::Cylinder { radius, length } => Geometry::Cylinder {
+            radius: *radius,
+            length: *length,
+        },
+        urdf_rs::Geometry::Capsule { radius, length } => Geometry::Capsule {
+            radius: *radius,
+            length: *length,
+        },
+        urdf_rs::Geometry::Sphere { radius } => Geometry::Sphere { radius: *radius },
+        urdf_rs::Geometry::Mesh { filename, scale } => Geometry::Mesh {
+            filename: filename.clone(),
+            scale: scale.map_or(Vector3::new(1.0, 1.0, 1.0), |s| Vector3::from(s.0)),
+        },
+    }
 }
 
 fn line_of(text: &str, tag: &str, name: &str) -> usize {
@@ -379,19 +429,46 @@ impl<'a> Document<'a> {
                 line,
             )?;
             for visual in &link.visual {
-                self.check_visual(&link.name, visual)?;
+                self.check_shape(&link.name, "<visual>", &visual.origin, &visual.geometry)?;
+                if let Some(rgba) = visual
+                    .material
+                    .as_ref()
+                    .and_then(|m| m.color.as_ref())
+                    .map(|c| c.rgba.0)
+                {
+                    finite(&rgba, element, "<visual><material><color rgba>", line)?;
+                }
+            }
+            for collision in &link.collision {
+                self.check_shape(
+                    &link.name,
+                    "<collision>",
+                    &collision.origin,
+                    &collision.geometry,
+                )?;
             }
         }
         Ok(())
     }
 
-    /// A `<visual>`: finite origin, finite non-negative sizes.
-    fn check_visual(&self, link: &str, visual: &urdf_rs::Visual) -> Result<(), Problem> {
+    /// A `<visual>` or `<collision>`: finite origin, finite non-negative sizes.
+    fn check_shape(
+        &self,
+        link: &str,
+        what: &'static str,
+        origin: &urdf_rs::Pose,
+        geometry: &urdf_rs::Geometry,
+    ) -> Result<(), Problem> {
         let line = || line_of(self.text, "link", link);
         let element = || format!("link `{link}`");
-        finite(&visual.origin.xyz.0, element, "<visual><origin xyz>", line)?;
-        finite(&visual.origin.rpy.0, element, "<visual><origin rpy>", line)?;
-        let sizes: Vec<(&'static str, f64)> = match &visual.geometry {
+        let (xyz, rpy) = if what == "<visual>" {
+            ("<visual><origin xyz>", "<visual><origin rpy>")
+        } else {
+            ("<collision><origin xyz>", "<collision><origin rpy>")
+        };
+        finite(&origin.xyz.0, element, xyz, line)?;
+        finite(&origin.rpy.0, element, rpy, line)?;
+        let sizes: Vec<(&'static str, f64)> = match geometry {
             urdf_rs::Geometry::Box { size } => size.0.iter().map(|&v| ("<box size>", v)).collect(),
             urdf_rs::Geometry::Cylinder { radius, length } => {
                 vec![
@@ -421,15 +498,21 @@ impl<'a> Document<'a> {
                 });
             }
         }
-        if let Some(rgba) = visual
-            .material
-            .as_ref()
-            .and_then(|m| m.color.as_ref())
-            .map(|c| c.rgba.0)
-        {
-            finite(&rgba, element, "<visual><material><color rgba>", line)?;
-        }
         Ok(())
+    }
+
+    /// A link's `<collision>`s, each with the line of its element.
+    fn collisions(&self, link: &urdf_rs::Link) -> Vec<Collision> {
+        let lines = element_lines_within(self.text, "link", &link.name, "collision");
+        link.collision
+            .iter()
+            .enumerate()
+            .map(|(k, c)| Collision {
+                origin: isometry(&c.origin),
+                geometry: geometry(&c.geometry),
+                line: lines.get(k).copied().unwrap_or(0),
+            })
+            .collect()
     }
 
     /// A link's `<visual>`s, the colours of named materials resolved.
@@ -446,24 +529,7 @@ impl<'a> Document<'a> {
             .iter()
             .map(|v| Visual {
                 origin: isometry(&v.origin),
-                geometry: match &v.geometry {
-                    urdf_rs::Geometry::Box { size } => Geometry::Box {
-                        size: Vector3::from(size.0),
-                    },
-                    urdf_rs::Geometry::Cylinder { radius, length } => Geometry::Cylinder {
-                        radius: *radius,
-                        length: *length,
-                    },
-                    urdf_rs::Geometry::Capsule { radius, length } => Geometry::Capsule {
-                        radius: *radius,
-                        length: *length,
-                    },
-                    urdf_rs::Geometry::Sphere { radius } => Geometry::Sphere { radius: *radius },
-                    urdf_rs::Geometry::Mesh { filename, scale } => Geometry::Mesh {
-                        filename: filename.clone(),
-                        scale: scale.map_or(Vector3::new(1.0, 1.0, 1.0), |s| Vector3::from(s.0)),
-                    },
-                },
+                geometry: geometry(&v.geometry),
                 rgba: v.material.as_ref().and_then(|m| {
                     m.color
                         .as_ref()
@@ -593,6 +659,7 @@ impl<'a> Document<'a> {
                         .map(|&j| JointId(tree.new_joint[j]))
                         .collect(),
                     visuals: self.visuals(link),
+                    collisions: self.collisions(link),
                 }
             })
             .collect()
