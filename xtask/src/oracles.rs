@@ -11,6 +11,7 @@
 //! (`oracles/plans.rs`): every row's tips and gravity torques recomputed by Pinocchio
 //! from its joints, every row and ROS point inside the limits, the ends exact.
 
+mod collisions;
 mod graphs;
 mod hand;
 mod plans;
@@ -47,6 +48,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     std::fs::create_dir_all(dir.join("graphs"))?;
     std::fs::create_dir_all(dir.join("mujoco"))?;
     std::fs::create_dir_all(dir.join("plans"))?;
+    std::fs::create_dir_all(dir.join("collisions"))?;
     let replays = hand::write(&root.join("fixtures/kanguera.urdf"), &dir.join("mujoco"))?;
     println!(
         "    {replays} simulation-1 trajectories for MuJoCo written to {}",
@@ -61,6 +63,12 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     println!(
         "    {planned} plans on maps of the URDF fixtures written to {}",
         dir.join("plans").display()
+    );
+    let configs = collisions::write(&dir.join("collisions"))?;
+    println!(
+        "    {configs} configurations of {} robots with meshes, with our collision verdicts, written to {}",
+        collisions::ROBOTS.len(),
+        dir.join("collisions").display()
     );
     let mut robots: Vec<PathBuf> = vec![root.join("fixtures/kanguera.urdf")];
     for entry in std::fs::read_dir(root.join("fixtures/robots"))? {
@@ -107,6 +115,27 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         .context("could not start pytest in the oracle venv")?;
     if !status.success() {
         bail!("the oracle tests failed ({status})");
+    }
+    for (robot, _) in collisions::ROBOTS {
+        let path = dir.join(format!("collisions/{robot}-measured.json"));
+        let m: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(&path)
+                .context("test_collisions.py writes <robot>-measured.json")?,
+        )?;
+        println!(
+            "    {robot}: {} configurations × {} pairs against pybullet: both colliding {}, both free {}, ours only {}, pybullet's only {}, within 2 mm of contact {}; distances pybullet − ours {:.2e} … {:.2e} m, depths ours − pybullet {:.2e} … {:.2e} m (Bullet's 1 mm hull rounding)",
+            m["configurations"],
+            m["pairs"],
+            m["confusion"]["both"],
+            m["confusion"]["neither"],
+            m["confusion"]["ours_only"],
+            m["confusion"]["theirs_only"],
+            m["within_tolerance"],
+            m["distance_difference_m"][0].as_f64().unwrap_or(f64::NAN),
+            m["distance_difference_m"][1].as_f64().unwrap_or(f64::NAN),
+            m["depth_difference_m"][0].as_f64().unwrap_or(f64::NAN),
+            m["depth_difference_m"][1].as_f64().unwrap_or(f64::NAN),
+        );
     }
     // What Pinocchio found on the plans' rows (test_plans.py writes it).
     let measured: serde_json::Value = serde_json::from_str(

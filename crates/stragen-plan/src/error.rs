@@ -164,6 +164,31 @@ pub enum PlanError {
         /// The node it is joined to.
         node: NodeId,
     },
+    /// A start, target or row that the planner's validity refuses (in collision).
+    #[error("the {which} is refused by the {validity} check: {blocked}")]
+    Blocked {
+        /// `start`, `target`, or the trajectory's row.
+        which: String,
+        /// The check ([`crate::Validity::name`]).
+        validity: String,
+        /// Why.
+        blocked: Box<crate::Blocked>,
+    },
+    /// The nodes are connected on the map, but not by valid (collision-free) nodes and
+    /// segments.
+    #[error(
+        "no route free of {validity} from node {start} to node {target}: the map joins them, but {summary}"
+    )]
+    NoValidRoute {
+        /// The start node.
+        start: NodeId,
+        /// The target node.
+        target: NodeId,
+        /// The check.
+        validity: String,
+        /// What blocked the map.
+        summary: Box<crate::BlockedSummary>,
+    },
     /// An exact start or target outside a joint's limit (or, without a robot, outside
     /// the data's range): no state of the robot.
     #[error("the {which}'s `{column}` = {value} is outside {what} [{lower}, {upper}]")]

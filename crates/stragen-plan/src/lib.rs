@@ -54,6 +54,7 @@ mod shortcut;
 mod state;
 mod timing;
 mod trajectory;
+mod validity;
 
 pub use criterion::Criterion;
 pub use diffusion::{DiffusionEngine, DiffusionOptions, diffusion_path};
@@ -73,6 +74,7 @@ pub use trajectory::{
     ColumnTiming, End, GroupDifference, LearnedRow, MAX_TRAJECTORY_JSON_BYTES, RowKind,
     TIES_WORTH_A_WARNING, Trajectory, trajectory_csv_prefix,
 };
+pub use validity::{Blocked, BlockedSummary, Validity};
 
 // The common path in one crate: layouts, training, pruning and validation re-exported.
 pub use stragen_groups::{GroupId, Layout, LayoutBuilder, LayoutError};

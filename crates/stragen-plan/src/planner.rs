@@ -7,6 +7,7 @@
 
 use crate::state::{StateModel, States};
 use crate::trajectory::{End, TIES_WORTH_A_WARNING};
+use crate::validity::{Blocked, BlockedSummary, Validity};
 use crate::{
     Criterion, DiffusionOptions, Path, PlanError, Query, Roadmap, Trajectory, diffusion_path,
     match_query, roadmap_path, shortcut,
@@ -232,7 +233,38 @@ pub struct Planner {
     states: States,
     /// The roadmaps built so far, by their k (at most N − 1); few, so a list.
     roadmaps: Mutex<Vec<Arc<Roadmap>>>,
+    /// With a validity (collisions): the map as planners may search it.
+    valid: Option<Valid>,
 }
+
+/// A map under a [`Validity`]: what was checked once and is reused by every query.
+#[derive(Debug)]
+struct Valid {
+    test: Arc<dyn Validity>,
+    /// The map keeping only valid nodes' valid edges (same nodes, same ids).
+    graph: Arc<Map>,
+    /// Component labels of `graph`.
+    components: Vec<u32>,
+    /// Per node, whether its row is valid.
+    node_ok: Vec<bool>,
+    /// What was blocked.
+    summary: BlockedSummary,
+    /// The roadmaps without their invalid edges, by k.
+    roadmaps: Mutex<Vec<Arc<Roadmap>>>,
+}
+
+impl Valid {
+    fn refused(&self, e: crate::ModelError) -> PlanError {
+        PlanError::Model {
+            robot: self.test.name().to_owned(),
+            problem: e.to_string(),
+        }
+    }
+}
+
+/// Nodes a query's end may be moved to when its own node is invalid or cannot be
+/// joined: the nearest this many valid nodes on the query's columns.
+const END_CANDIDATES: usize = 32;
 
 impl Planner {
     /// A planner on `map` (which must have at least two nodes).
@@ -247,7 +279,138 @@ impl Planner {
             states: States::of_data(&map),
             map,
             roadmaps: Mutex::new(Vec::new()),
+            valid: None,
         })
+    }
+
+    /// This planner with a validity test (collisions): every node's row and every map
+    /// edge's segment is checked now, in parallel, and planners search only the valid
+    /// ones; roadmap edges are checked when a roadmap is first used; ends, their joins
+    /// and every segment of a trajectory are checked before it is returned (see
+    /// [`Validity`]). Set the robot model first ([`Planner::with_model`]): the rows
+    /// checked are the rows planned.
+    ///
+    /// # Errors
+    /// [`PlanError::Model`] for a test that cannot judge a row.
+    pub fn with_validity(mut self, test: Arc<dyn Validity>) -> Result<Planner, PlanError> {
+        let map = &*self.map;
+        let n = map.node_count();
+        let refused = |e: crate::ModelError| PlanError::Model {
+            robot: test.name().to_owned(),
+            problem: e.to_string(),
+        };
+        let rows: Vec<Vec<f64>> = (0..n)
+            .into_par_iter()
+            .map(|k| self.node_state(NodeId(k as u32)))
+            .collect::<Result<_, _>>()?;
+        let nodes: Vec<Option<Blocked>> = rows
+            .par_iter()
+            .map(|r| test.row(r))
+            .collect::<Result<_, _>>()
+            .map_err(refused)?;
+        let edges: Vec<(NodeId, NodeId)> = map.edges().collect();
+        let checked: Vec<Option<Blocked>> = edges
+            .par_iter()
+            .map(|&(a, b)| {
+                if nodes[a.index()].is_some() || nodes[b.index()].is_some() {
+                    return Ok(None);
+                }
+                test.segment(&rows[a.index()], &rows[b.index()])
+            })
+            .collect::<Result<_, _>>()
+            .map_err(refused)?;
+        let node_ok: Vec<bool> = nodes.iter().map(Option::is_none).collect();
+        let kept: Vec<(u32, u32)> = edges
+            .iter()
+            .zip(&checked)
+            .filter(|((a, b), c)| node_ok[a.index()] && node_ok[b.index()] && c.is_none())
+            .map(|((a, b), _)| (a.0, b.0))
+            .collect();
+        let mut summary = BlockedSummary {
+            nodes: nodes.iter().flatten().count(),
+            edges: checked.iter().flatten().count(),
+            of_nodes: n,
+            of_edges: edges.len(),
+            causes: Vec::new(),
+        };
+        summary.count(nodes.iter().chain(&checked).flatten());
+        let weights: Vec<f64> = map
+            .node_ids()
+            .flat_map(|k| map.weight(k).iter().copied())
+            .collect();
+        let graph = Map::from_parts(
+            map.layout().clone(),
+            map.normalization().clone(),
+            map.params().clone(),
+            weights,
+            &kept,
+        )?;
+        self.valid = Some(Valid {
+            test,
+            components: graph.components().0,
+            graph: Arc::new(graph),
+            node_ok,
+            summary,
+            roadmaps: Mutex::new(Vec::new()),
+        });
+        Ok(self)
+    }
+
+    /// The validity test, if the planner has one.
+    pub fn validity(&self) -> Option<&Arc<dyn Validity>> {
+        self.valid.as_ref().map(|v| &v.test)
+    }
+
+    /// What the validity test blocked of the map's nodes and edges (`None` without one).
+    pub fn blocked(&self) -> Option<&BlockedSummary> {
+        self.valid.as_ref().map(|v| &v.summary)
+    }
+
+    /// The roadmap of `k` without its invalid edges (kept per k).
+    fn valid_roadmap(&self, valid: &Valid, k: usize) -> Result<Arc<Roadmap>, PlanError> {
+        let roadmap = self.roadmap(k)?;
+        let mut kept = valid
+            .roadmaps
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner);
+        if let Some(r) = kept.iter().find(|r| r.k() == roadmap.k()) {
+            return Ok(Arc::clone(r));
+        }
+        let graph = &valid.graph;
+        let edges = roadmap.joined_edges();
+        let ok: Vec<bool> = edges
+            .par_iter()
+            .map(|&(a, b)| -> Result<bool, PlanError> {
+                let (na, nb) = (NodeId(a), NodeId(b));
+                if !valid.node_ok[a as usize] || !valid.node_ok[b as usize] {
+                    return Ok(false);
+                }
+                if graph.neighbor_indices(na).contains(&b) {
+                    return Ok(true);
+                }
+                if self.map.neighbor_indices(na).contains(&b) {
+                    // A map edge the check refused.
+                    return Ok(false);
+                }
+                let blocked = valid
+                    .test
+                    .segment(&self.node_state(na)?, &self.node_state(nb)?)
+                    .map_err(|e| PlanError::Model {
+                        robot: valid.test.name().to_owned(),
+                        problem: e.to_string(),
+                    })?;
+                Ok(blocked.is_none())
+            })
+            .collect::<Result<_, _>>()?;
+        let keep: std::collections::HashSet<(u32, u32)> = edges
+            .iter()
+            .zip(&ok)
+            .filter(|(_, ok)| **ok)
+            .map(|(e, _)| *e)
+            .collect();
+        let filtered = Arc::new(roadmap.retain(|a, b| keep.contains(&(a.min(b), a.max(b)))));
+        kept.push(Arc::clone(&filtered));
+        Ok(filtered)
     }
 
     /// This planner with the map's robot: every row it plans is then a state of the
@@ -317,17 +480,52 @@ impl Planner {
     }
 
     /// The path between two nodes.
+    ///
+    /// With a validity ([`Planner::with_validity`]), only valid nodes and segments.
+    ///
+    /// # Errors
+    /// [`PlanError::NoRoute`] for nodes the map does not join;
+    /// [`PlanError::NoValidRoute`] for nodes it joins only through invalid ones.
     pub fn path(&self, start: NodeId, target: NodeId, method: &Method) -> Result<Path, PlanError> {
-        if let Method::Roadmap(options) = method {
-            let roadmap = self.roadmap(options.k)?;
-            return roadmap_path(&self.map, &roadmap, start, target, &options.criterion);
-        }
-        crate::check_route(&self.map, start, target, Some(&self.components))?;
-        Ok(match method {
-            Method::Diffusion(options) => diffusion_path(&self.map, start, target, *options)?,
-            Method::Optimal(criterion) => {
-                crate::optimal::found(&self.map, start, target, criterion)
+        let no_valid_route = |e: PlanError, valid: &Valid| match e {
+            PlanError::NoRoute { .. }
+                if self.components.get(start.index()) == self.components.get(target.index()) =>
+            {
+                PlanError::NoValidRoute {
+                    start,
+                    target,
+                    validity: valid.test.name().to_owned(),
+                    summary: Box::new(valid.summary.clone()),
+                }
             }
+            other => other,
+        };
+        if let Method::Roadmap(options) = method {
+            return match &self.valid {
+                None => {
+                    let roadmap = self.roadmap(options.k)?;
+                    roadmap_path(&self.map, &roadmap, start, target, &options.criterion)
+                }
+                Some(valid) => {
+                    let roadmap = self.valid_roadmap(valid, options.k)?;
+                    roadmap_path(&self.map, &roadmap, start, target, &options.criterion)
+                        .map_err(|e| no_valid_route(e, valid))
+                }
+            };
+        }
+        let (graph, components) = match &self.valid {
+            Some(v) => (&*v.graph, &v.components),
+            None => (&*self.map, &self.components),
+        };
+        if let Err(e) = crate::check_route(graph, start, target, Some(components)) {
+            return Err(match &self.valid {
+                Some(valid) => no_valid_route(e, valid),
+                None => e,
+            });
+        }
+        Ok(match method {
+            Method::Diffusion(options) => diffusion_path(graph, start, target, *options)?,
+            Method::Optimal(criterion) => crate::optimal::found(graph, start, target, criterion),
             Method::Roadmap(_) => unreachable!("planned above"),
         })
     }
@@ -367,10 +565,13 @@ impl Planner {
             (to.clone(), Vec::new())
         };
         let (target, target_state) = self.end("target", &to.0, to.1, options, &mut warnings)?;
-        let mut path = self.path(start.node, target.node, method)?;
-        if options.shortcut {
-            path = shortcut(map, &path);
-        }
+        let path = self.path(start.node, target.node, method)?;
+        let plain = path.clone();
+        let path = if options.shortcut {
+            shortcut(map, &path)
+        } else {
+            path
+        };
         if matches!(method, Method::Roadmap(_)) && path.map_edges() > 0 {
             warnings.push(format!(
                 "the roadmap's known segments do not join the start to the target: the path \
@@ -378,15 +579,73 @@ impl Planner {
                 path.map_edges()
             ));
         }
-        let mut t = Trajectory::build(
-            map,
-            path,
-            &self.states,
-            Some((start, start_state)),
-            Some((target, target_state)),
-        )?;
+        let build = |path: Path| {
+            Trajectory::build(
+                map,
+                path,
+                &self.states,
+                Some((start.clone(), start_state.clone())),
+                Some((target.clone(), target_state.clone())),
+            )
+        };
+        let shortcut_taken = path.nodes != plain.nodes || path.straight != plain.straight;
+        let mut t = build(path)?;
+        if let Some(valid) = &self.valid {
+            // Every segment between consecutive rows, checked; a shortcut that leaves the
+            // valid states is given up for the path it shortened.
+            if let Some(blocked) = self.first_blocked(valid, t.rows())? {
+                if !shortcut_taken {
+                    return Err(blocked);
+                }
+                t = build(plain)?;
+                if let Some(blocked) = self.first_blocked(valid, t.rows())? {
+                    return Err(blocked);
+                }
+                warnings.push(
+                    "shortcutting was given up: a shortcut's segment is not collision-free"
+                        .to_owned(),
+                );
+            }
+        }
         t.warnings = warnings;
         Ok(t)
+    }
+
+    /// The first row or segment of `rows` the validity refuses, as the error to return.
+    fn first_blocked(
+        &self,
+        valid: &Valid,
+        rows: &[Vec<f64>],
+    ) -> Result<Option<PlanError>, PlanError> {
+        let refused = |e: crate::ModelError| PlanError::Model {
+            robot: valid.test.name().to_owned(),
+            problem: e.to_string(),
+        };
+        let blocked = |which: String, b: Blocked| PlanError::Blocked {
+            which,
+            validity: valid.test.name().to_owned(),
+            blocked: Box::new(b),
+        };
+        if rows.len() == 1
+            && let Some(b) = valid.test.row(&rows[0]).map_err(refused)?
+        {
+            return Ok(Some(blocked("trajectory's row 0".to_owned(), b)));
+        }
+        let found = rows
+            .par_windows(2)
+            .enumerate()
+            .map(|(k, w)| valid.test.segment(&w[0], &w[1]).map(|b| b.map(|b| (k, b))))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(refused)?
+            .into_iter()
+            .flatten()
+            .next();
+        Ok(found.map(|(k, b)| {
+            blocked(
+                format!("trajectory's segment from row {k} to row {}", k + 1),
+                b,
+            )
+        }))
     }
 
     /// Pattern completion on this planner's map ([`crate::complete`]) giving a state of
@@ -480,6 +739,16 @@ impl Planner {
                 state[c] = given[c];
             }
         }
+        if let Some(valid) = &self.valid {
+            if exact && let Some(b) = valid.test.row(&state).map_err(|e| valid.refused(e))? {
+                return Err(PlanError::Blocked {
+                    which: which.to_owned(),
+                    validity: valid.test.name().to_owned(),
+                    blocked: Box::new(b),
+                });
+            }
+            matched = self.valid_match(valid, query, exact.then_some(&state), matched, which)?;
+        }
         let mut known = map.known();
         let check = known.check(&state)?;
         if !check.known {
@@ -497,7 +766,7 @@ impl Planner {
         // is (with ζ = η every point of it is nearer that node than the state is).
         let joined_known = if exact {
             let mut joined = known.segment(&state, &self.node_state(matched.node)?)?;
-            if !joined && check.node != matched.node {
+            if !joined && check.node != matched.node && self.joins_validly(check.node, &state)? {
                 let other = self.node_state(check.node)?;
                 if known.segment(&state, &other)? {
                     joined = true;
@@ -542,6 +811,89 @@ impl Planner {
             kept,
         };
         Ok((end, exact.then_some(state)))
+    }
+
+    /// Whether `node` may be an end's node for `state` under the validity (always
+    /// without one): its row valid, the segment joining them too.
+    fn joins_validly(&self, node: NodeId, state: &[f64]) -> Result<bool, PlanError> {
+        let Some(valid) = &self.valid else {
+            return Ok(true);
+        };
+        if !valid.node_ok[node.index()] {
+            return Ok(false);
+        }
+        Ok(valid
+            .test
+            .segment(state, &self.node_state(node)?)
+            .map_err(|e| valid.refused(e))?
+            .is_none())
+    }
+
+    /// The match moved, when its node is invalid or cannot be joined validly to the
+    /// end's `state`, to the nearest of the [`END_CANDIDATES`] valid nodes nearest the
+    /// query that can.
+    fn valid_match(
+        &self,
+        valid: &Valid,
+        query: &Query,
+        state: Option<&[f64]>,
+        matched: crate::Match,
+        which: &'static str,
+    ) -> Result<crate::Match, PlanError> {
+        let ok = |n: NodeId| -> Result<Option<Blocked>, PlanError> {
+            if !valid.node_ok[n.index()] {
+                return Ok(Some(Blocked {
+                    at: 0.0,
+                    by: "node".to_owned(),
+                    reason: format!("node {} is not valid", n.0),
+                }));
+            }
+            match state {
+                None => Ok(None),
+                Some(s) => valid
+                    .test
+                    .segment(s, &self.node_state(n)?)
+                    .map_err(|e| valid.refused(e)),
+            }
+        };
+        let Some(first) = ok(matched.node)? else {
+            return Ok(matched);
+        };
+        let map = &*self.map;
+        let mut order: Vec<(f64, u32)> = map
+            .node_ids()
+            .filter(|n| valid.node_ok[n.index()] && *n != matched.node)
+            .map(|n| (query_distance(map, query, n), n.0))
+            .collect();
+        let take = END_CANDIDATES.min(order.len());
+        if take < order.len() {
+            order.select_nth_unstable_by(take, |a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            order.truncate(take);
+        }
+        order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        for &(distance, n) in &order {
+            if ok(NodeId(n))?.is_none() {
+                return Ok(crate::Match {
+                    node: NodeId(n),
+                    distance,
+                    ..matched
+                });
+            }
+        }
+        Err(PlanError::Blocked {
+            which: which.to_owned(),
+            validity: valid.test.name().to_owned(),
+            blocked: Box::new(Blocked {
+                at: first.at,
+                by: first.by.clone(),
+                reason: format!(
+                    "its node {}: {}; and none of the {} valid nodes nearest it can be joined to it",
+                    matched.node.0,
+                    first.reason,
+                    order.len()
+                ),
+            }),
+        })
     }
 
     /// Plans every pair, in parallel on all cores; results in input order.

@@ -154,6 +154,34 @@ impl Roadmap {
         })
     }
 
+    /// Every edge of the roadmap joined with the map's, once (`a < b`).
+    pub(crate) fn joined_edges(&self) -> Vec<(u32, u32)> {
+        self.joined.edges()
+    }
+
+    /// This roadmap without the edges `keep` refuses (known and joined alike).
+    pub(crate) fn retain(&self, keep: impl Fn(u32, u32) -> bool) -> Roadmap {
+        let n = self.known.components.len();
+        let known: Vec<(u32, u32)> = self
+            .known
+            .edges()
+            .into_iter()
+            .filter(|&(a, b)| keep(a, b))
+            .collect();
+        let joined: Vec<(u32, u32)> = self
+            .joined
+            .edges()
+            .into_iter()
+            .filter(|&(a, b)| keep(a, b))
+            .collect();
+        Roadmap {
+            k: self.k,
+            known: Adjacency::from_edges(n, &known),
+            joined: Adjacency::from_edges(n, &joined),
+            candidates: self.candidates,
+        }
+    }
+
     /// The neighbours of a node on the roadmap, increasing.
     pub fn neighbors(&self, n: NodeId) -> &[u32] {
         self.known.neighbors(n)
@@ -334,6 +362,19 @@ pub(crate) fn check_k(k: usize) -> Result<(), PlanError> {
 }
 
 impl Adjacency {
+    /// Every edge once, `a < b`.
+    fn edges(&self) -> Vec<(u32, u32)> {
+        let n = self.offsets.len() - 1;
+        (0..n)
+            .flat_map(|a| {
+                self.targets[self.offsets[a] as usize..self.offsets[a + 1] as usize]
+                    .iter()
+                    .filter(move |&&b| b as usize > a)
+                    .map(move |&b| (a as u32, b))
+            })
+            .collect()
+    }
+
     fn from_edges(n: usize, edges: &[(u32, u32)]) -> Adjacency {
         let mut degree = vec![0u32; n + 1];
         for &(a, b) in edges {

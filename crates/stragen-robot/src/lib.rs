@@ -11,6 +11,8 @@
 //!   the cams ([`kanguera_data::MotorDrives`]).
 //! * [`robot_model`] — the robot a map records, as its planner's model
 //!   ([`stragen_plan::StateModel`]): every planned row a state of the robot.
+//! * [`collision`] — a URDF robot's collision checks as a planner's
+//!   [`stragen_plan::Validity`]: plans free of self-collisions and obstacles.
 //! * [`view`] — the viewer's bridge: a map as a graph, a trajectory as a playback.
 //!
 //! # Example
@@ -37,6 +39,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod collision;
 mod model;
 pub mod view;
 
@@ -80,6 +83,17 @@ pub enum RobotError {
     UnknownRobot {
         /// The record's kind.
         kind: String,
+    },
+    /// Collision geometry, an SRDF or a scene that cannot be read.
+    #[error(transparent)]
+    Collision(#[from] robot_collision::CollisionError),
+    /// Collision checking asked of a map whose robot has no collision model here.
+    #[error(
+        "collision checking needs the URDF robot a map records (or --urdf): this map records {robot}"
+    )]
+    NoCollisionModel {
+        /// What the map records.
+        robot: String,
     },
     /// A group chosen to draw a map's nodes has no subgroup of three columns.
     #[error("group `{group}`: no subgroup of three columns (x, y, z) to draw the nodes at")]
