@@ -240,6 +240,7 @@ fn dependencies_point_one_way() {
         "kanguera-data",
         "urdf-model",
         "urdf-data",
+        "robot-collision",
         "robot-view",
     ];
     let joins = ["stragen-robot", "stragen-cli", "stragen-py", "xtask"];

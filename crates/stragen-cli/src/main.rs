@@ -32,6 +32,7 @@ macro_rules! errln {
     }};
 }
 
+mod collidecmd;
 mod common;
 mod generate;
 mod mapcmd;
@@ -66,7 +67,7 @@ enum Command {
     /// Counts, parameters, components and degree histogram of a map.
     Inspect(mapcmd::InspectArgs),
     /// Plan a trajectory between two (possibly partial) states.
-    Plan(plancmd::PlanArgs),
+    Plan(Box<plancmd::PlanArgs>),
     /// Build a map's roadmap of known segments once, for `plan --roadmap` to reuse.
     Roadmap(plancmd::RoadmapArgs),
     /// Pattern completion: the whole vector of the node best matching a partial state.
@@ -75,6 +76,11 @@ enum Command {
     Export(plancmd::ExportArgs),
     /// Write a self-contained HTML page of the robot playing trajectories.
     View(viewcmd::ViewArgs),
+    /// Collisions of every row and segment of a trajectory or data set (exit 1 if any).
+    Check(collidecmd::CheckArgs),
+    /// Compute a URDF robot's allowed-collision matrix (as MoveIt's setup assistant) and
+    /// write it as SRDF.
+    Srdf(collidecmd::SrdfArgs),
 }
 
 fn main() -> ExitCode {
@@ -91,11 +97,13 @@ fn main() -> ExitCode {
         Command::Prune(args) => mapcmd::prune(args, cli.quiet),
         Command::Validate(args) => mapcmd::validate_cmd(args),
         Command::Inspect(args) => mapcmd::inspect(args),
-        Command::Plan(args) => plancmd::plan(args),
+        Command::Plan(args) => plancmd::plan(*args),
         Command::Roadmap(args) => plancmd::roadmap_cmd(args),
         Command::Complete(args) => plancmd::complete_cmd(args),
         Command::Export(args) => plancmd::export(args),
         Command::View(args) => viewcmd::view(args),
+        Command::Check(args) => collidecmd::check(args),
+        Command::Srdf(args) => collidecmd::srdf(args),
     };
     // What is still buffered must reach standard output too (a full disk shows here).
     let result = result.and_then(|()| {

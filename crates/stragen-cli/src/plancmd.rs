@@ -136,6 +136,13 @@ pub(crate) struct PlanArgs {
     /// Trajectory JSON to write.
     #[arg(long)]
     json: Option<PathBuf>,
+    /// Plan free of collisions: self-collisions of the robot the map records (or
+    /// --urdf), and obstacles of --scene. Nodes and segments in collision are not used;
+    /// every row and every segment between rows is checked (to --collision-margin).
+    #[arg(long)]
+    collisions: bool,
+    #[command(flatten)]
+    collision: crate::collidecmd::CollisionArgs,
     /// Kanguera hand maps: the motor angle of each of the 16 flexor cams at every row
     /// (CSV `step[,time_s],A.theta1.motor_rad,…`), the joint angles driven through the
     /// cams.
@@ -245,6 +252,10 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
     if let Some(roadmap) = &args.roadmap {
         inputs.push(("--roadmap", roadmap));
     }
+    inputs.extend(args.collision.inputs());
+    if let (false, Some(flag)) = (args.collisions, args.collision.given()) {
+        bail!("{flag} needs --collisions");
+    }
     refuse_overwrite(&outputs, &inputs)?;
     let map = Map::load(&args.map)?;
     let layout = map.layout();
@@ -288,7 +299,16 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
             Planner::with_roadmap(map, roadmap)?
         }
     };
-    let planner = stragen_robot::with_robot(planner, args.urdf.as_deref())?;
+    let mut planner = stragen_robot::with_robot(planner, args.urdf.as_deref())?;
+    if args.collisions {
+        let check = args
+            .collision
+            .check(planner.map().layout(), args.urdf.as_deref())?;
+        planner = planner.with_validity(std::sync::Arc::new(check))?;
+        if let Some(blocked) = planner.blocked() {
+            errln!("collisions: {blocked}");
+        }
+    }
     let map = planner.map();
     let layout = map.layout();
     let options = PlanOptions {
@@ -359,7 +379,7 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
         None => "–".to_owned(),
     };
     outln!(
-        "{}: {} rows ({} hops), nodes {} → {}; costs (normalized): {}; start {}, target {}{}{}",
+        "{}: {} rows ({} hops), nodes {} → {}; costs (normalized): {}; start {}, target {}{}{}{}",
         t.path().planner,
         t.rows().len(),
         t.path().hops,
@@ -372,6 +392,14 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
             "; {} column(s) computed at every row by the model of {r}",
             t.computed_columns().len()
         )),
+        if args.collisions {
+            format!(
+                "; every row and segment collision-free (margin {} mm)",
+                args.collision.margin() * 1e3
+            )
+        } else {
+            String::new()
+        },
         t.times().map_or(String::new(), |ts| format!(
             "; duration {:.3} s{}",
             ts[ts.len() - 1],

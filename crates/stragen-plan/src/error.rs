@@ -177,7 +177,8 @@ pub enum PlanError {
     /// The nodes are connected on the map, but not by valid (collision-free) nodes and
     /// segments.
     #[error(
-        "no route free of {validity} from node {start} to node {target}: the map joins them, but {summary}"
+        "no route free of {validity} from node {start} to node {target}: the map joins them, but {summary}{}",
+        on_path.as_ref().map_or(String::new(), |w| format!("; the map's shortest path is blocked at {w}"))
     )]
     NoValidRoute {
         /// The start node.
@@ -188,6 +189,8 @@ pub enum PlanError {
         validity: String,
         /// What blocked the map.
         summary: Box<crate::BlockedSummary>,
+        /// Where the map's own shortest path (by hops) is blocked first.
+        on_path: Option<String>,
     },
     /// An exact start or target outside a joint's limit (or, without a robot, outside
     /// the data's range): no state of the robot.

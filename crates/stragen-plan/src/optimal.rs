@@ -146,3 +146,30 @@ pub(crate) fn dijkstra<'a>(
     path.reverse();
     Some((path, cost))
 }
+
+/// The path of fewest hops between two nodes (breadth-first, lower ids first); `None`
+/// when they are not connected.
+pub(crate) fn hops_path(map: &Map, start: NodeId, target: NodeId) -> Option<Vec<NodeId>> {
+    let mut parent = vec![u32::MAX; map.node_count()];
+    parent[start.index()] = start.0;
+    let mut queue = std::collections::VecDeque::from([start.0]);
+    while let Some(n) = queue.pop_front() {
+        if n == target.0 {
+            let mut path = vec![target];
+            let mut at = target.0;
+            while at != start.0 {
+                at = parent[at as usize];
+                path.push(NodeId(at));
+            }
+            path.reverse();
+            return Some(path);
+        }
+        for &m in map.neighbor_indices(NodeId(n)) {
+            if parent[m as usize] == u32::MAX {
+                parent[m as usize] = n;
+                queue.push_back(m);
+            }
+        }
+    }
+    None
+}

@@ -247,6 +247,9 @@ struct Valid {
     components: Vec<u32>,
     /// Per node, whether its row is valid.
     node_ok: Vec<bool>,
+    /// Why each invalid node is, and each blocked map edge (`a < b`).
+    node_blocked: Vec<Option<Blocked>>,
+    edge_blocked: std::collections::HashMap<(u32, u32), Blocked>,
     /// What was blocked.
     summary: BlockedSummary,
     /// The roadmaps without their invalid edges, by k.
@@ -334,6 +337,11 @@ impl Planner {
             causes: Vec::new(),
         };
         summary.count(nodes.iter().chain(&checked).flatten());
+        let edge_blocked = edges
+            .iter()
+            .zip(checked)
+            .filter_map(|((a, b), c)| c.map(|c| ((a.0.min(b.0), a.0.max(b.0)), c)))
+            .collect();
         let weights: Vec<f64> = map
             .node_ids()
             .flat_map(|k| map.weight(k).iter().copied())
@@ -350,10 +358,32 @@ impl Planner {
             components: graph.components().0,
             graph: Arc::new(graph),
             node_ok,
+            node_blocked: nodes,
+            edge_blocked,
             summary,
             roadmaps: Mutex::new(Vec::new()),
         });
         Ok(self)
+    }
+
+    /// Where the map's own shortest path (by hops) between two nodes is blocked: its
+    /// first invalid node or edge, with why.
+    fn blocked_on_map_path(&self, valid: &Valid, start: NodeId, target: NodeId) -> Option<String> {
+        let path = crate::optimal::hops_path(&self.map, start, target)?;
+        for (k, &n) in path.iter().enumerate() {
+            if let Some(b) = &valid.node_blocked[n.index()] {
+                return Some(format!("node {} ({b})", n.0));
+            }
+            if let Some(&m) = path.get(k + 1)
+                && let Some(b) = valid.edge_blocked.get(&(n.0.min(m.0), n.0.max(m.0)))
+            {
+                return Some(format!(
+                    "the segment from node {} to node {} ({b})",
+                    n.0, m.0
+                ));
+            }
+        }
+        None
     }
 
     /// The validity test, if the planner has one.
@@ -496,6 +526,7 @@ impl Planner {
                     target,
                     validity: valid.test.name().to_owned(),
                     summary: Box::new(valid.summary.clone()),
+                    on_path: self.blocked_on_map_path(valid, start, target),
                 }
             }
             other => other,
