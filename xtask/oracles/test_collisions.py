@@ -1,4 +1,4 @@
-"""Collision verdicts checked with pybullet (issue 33).
+"""Collision verdicts and collision-free plans checked with pybullet (issue 33).
 
 `cargo xtask oracles` writes into $STRAGEN_ORACLE_CASES/collisions/ one file per URDF
 fixture with meshes (`xtask/src/oracles/collisions.rs`): the pairs of links that
@@ -8,6 +8,12 @@ pybullet loads the same URDF with the same meshes (as convex hulls, its default 
 meshes) and measures each pair with getClosestPoints. Where pybullet's signed distance
 is farther than TOL from contact, both must give the same verdict; the confusion
 matrix and the largest differences are printed and written to measured.json.
+
+The same folder holds plans-<robot>.json: plans on a map of each robot made with
+collisions on, and the same queries planned without. pybullet replays every plan 20×
+finer than its rows (joint positions interpolated linearly between rows): a plan called
+collision-free has no contact deeper than the margin (plus Bullet's rounding) anywhere,
+and some of the plans made without collisions do collide.
 """
 
 import json
@@ -32,7 +38,11 @@ REACH = 0.05
 
 def cases():
     found = sorted(CASES.glob("*.json")) if CASES.exists() else []
-    return [c for c in found if not c.stem.endswith("-measured")]
+    return [c for c in found if not c.stem.endswith("-measured") and not c.stem.startswith("plans-")]
+
+
+def plan_cases():
+    return sorted(CASES.glob("plans-*.json")) if CASES.exists() else []
 
 
 def load(case, client):
@@ -117,5 +127,66 @@ def test_pybullet_agrees_on_every_pair_beyond_the_tolerance(path):
         assert max(depth_differences) <= SLACK, summary
         # The configurations are not all free nor all colliding: the check means something.
         assert confusion["both"] > 0 and confusion["neither"] > 0
+    finally:
+        p.disconnect(client)
+
+
+FINER = 20
+
+
+def deepest_contact(body, pairs, rows, joints, client):
+    """The most negative distance of any checked pair over the rows, sampled FINER× finer
+    than the rows; with the sample where it is."""
+    worst = (REACH, None)
+    for k in range(len(rows)):
+        steps = 1 if k == len(rows) - 1 else FINER
+        for s in range(steps):
+            t = s / FINER
+            q = rows[k] if steps == 1 else [a + t * (b - a) for a, b in zip(rows[k], rows[k + 1])]
+            for j, v in zip(joints, q):
+                p.resetJointState(body, j, v, physicsClientId=client)
+            for la, lb in pairs:
+                for point in p.getClosestPoints(
+                    body, body, 0.0, linkIndexA=la, linkIndexB=lb, physicsClientId=client
+                ):
+                    if point[8] < worst[0]:
+                        worst = (point[8], (k, t))
+    return worst
+
+
+@pytest.mark.parametrize("path", plan_cases(), ids=lambda c: c.stem)
+def test_plans_called_collision_free_have_no_contact_deeper_than_the_margin(path):
+    case = json.loads(path.read_text())
+    client = p.connect(p.DIRECT)
+    try:
+        body, links, joints = load(case, client)
+        pairs = [(links[a], links[b]) for a, b in case["pairs"]]
+        order = [joints[name] for name in case["joints"]]
+        floor = -(case["margin"] + TOL + SLACK)
+        free = [c for c in case["plans"] if c["collision_free"] is not None]
+        deepest_free = 0.0
+        colliding_without = 0
+        for c in case["plans"]:
+            if c["collision_free"] is not None:
+                d, at = deepest_contact(body, pairs, c["collision_free"], order, client)
+                assert d >= floor, (c["label"], d, at)
+                deepest_free = min(deepest_free, d)
+            d, _ = deepest_contact(body, pairs, c["without_collisions"], order, client)
+            colliding_without += d < -TOL
+        summary = {
+            "plans": len(case["plans"]),
+            "collision_free": len(free),
+            "deepest_contact_replayed_m": deepest_free,
+            "without_collisions_colliding": colliding_without,
+            "blocked": case["blocked"],
+        }
+        print(case["robot"], json.dumps(summary))
+        (CASES / (case["robot"] + "-plans-measured.json")).write_text(json.dumps(summary))
+        # The UR5's joints turn ±2π: a map of 2 000 babbled rows joins its nodes by
+        # segments of radians, many through the arm (see the summary), and may have no
+        # collision-free route at all. The others' maps must have routes.
+        if case["robot"] != "ur5":
+            assert len(free) >= len(case["plans"]) // 2, summary
+        assert colliding_without > 0, summary
     finally:
         p.disconnect(client)

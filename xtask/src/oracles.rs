@@ -70,6 +70,12 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         collisions::ROBOTS.len(),
         dir.join("collisions").display()
     );
+    let collision_plans = collisions::write_plans(&dir.join("collisions"))?;
+    println!(
+        "    {collision_plans} plans with collisions on (and the same without) on maps of {} robots, written to {}",
+        collisions::PLAN_ROBOTS.len(),
+        dir.join("collisions").display()
+    );
     let mut robots: Vec<PathBuf> = vec![root.join("fixtures/kanguera.urdf")];
     for entry in std::fs::read_dir(root.join("fixtures/robots"))? {
         for file in std::fs::read_dir(entry?.path()).into_iter().flatten() {
@@ -135,6 +141,23 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             m["distance_difference_m"][1].as_f64().unwrap_or(f64::NAN),
             m["depth_difference_m"][0].as_f64().unwrap_or(f64::NAN),
             m["depth_difference_m"][1].as_f64().unwrap_or(f64::NAN),
+        );
+    }
+    for (robot, _) in collisions::PLAN_ROBOTS {
+        let path = dir.join(format!("collisions/{robot}-plans-measured.json"));
+        let m: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(&path)
+                .context("test_collisions.py writes <robot>-plans-measured.json")?,
+        )?;
+        println!(
+            "    {robot}: {} of {} plans collision-free, replayed in pybullet {}× finer than their rows: deepest contact {:.2e} m; the same {} planned without collisions: {} collide; the map: {}",
+            m["collision_free"],
+            m["plans"],
+            20,
+            m["deepest_contact_replayed_m"].as_f64().unwrap_or(f64::NAN),
+            m["plans"],
+            m["without_collisions_colliding"],
+            m["blocked"].as_str().unwrap_or("–")
         );
     }
     // What Pinocchio found on the plans' rows (test_plans.py writes it).

@@ -81,6 +81,41 @@ impl CollisionArgs {
         }
     }
 
+    /// The collision model of `model` (read from `urdf`), as these options say, what it
+    /// checks said on standard error.
+    pub(crate) fn checker(
+        &self,
+        model: &urdf_model::Model,
+        urdf: &Path,
+    ) -> Result<robot_collision::CollisionModel> {
+        let geometry = RobotGeometry::from_urdf(model, urdf, &self.packages(), self.missing())?;
+        for s in geometry.skipped() {
+            errln!("warning: skipped: {s}");
+        }
+        let (allowed, matrix) = match &self.srdf {
+            Some(srdf) => (
+                AllowedCollisions::read_srdf(srdf, model)?,
+                srdf.display().to_string(),
+            ),
+            None => (
+                AllowedCollisions::compute(model, &geometry, &AcmOptions::default())?,
+                "computed (10000 samples, seed 0)".to_owned(),
+            ),
+        };
+        let scene = match &self.scene {
+            Some(s) => robot_collision::Scene::read(s)?,
+            None => robot_collision::Scene::empty(),
+        };
+        let checker = robot_collision::CollisionModel::new(model, geometry, allowed, &scene)?;
+        errln!(
+            "collisions: {} pairs checked ({} allowed: {matrix}), {} obstacle(s)",
+            checker.pair_count(),
+            checker.allowed().len(),
+            scene.len()
+        );
+        Ok(checker)
+    }
+
     /// The collision check of the robot `layout` records (or `urdf`), its warnings and
     /// what it checks said on standard error.
     pub(crate) fn check(&self, layout: &Layout, urdf: Option<&Path>) -> Result<CollisionCheck> {

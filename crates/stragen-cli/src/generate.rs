@@ -74,6 +74,14 @@ pub(crate) struct Args {
     /// Print rows per second and peak memory when done.
     #[arg(long)]
     stats: bool,
+    /// Only states the robot can be in (with --urdf, modes workspace and babble): rows in
+    /// which two links (or a link and a --scene obstacle) overlap are left out — a
+    /// workspace draw is redrawn, a babbling walk goes on and its rows in contact are
+    /// skipped.
+    #[arg(long)]
+    collision_free: bool,
+    #[command(flatten)]
+    collision: crate::collidecmd::CollisionArgs,
 }
 
 /// Parses three comma-separated numbers (`roll,pitch,yaw`, `gx,gy,gz`).
@@ -155,9 +163,22 @@ fn run_urdf(args: &Args, urdf: &Path, quiet: bool) -> Result<(&'static str, u64)
         .with_tips(args.tips.iter().cloned())
         .check(&model)?
         .with_source(&source);
-    write_with_progress(args, quiet, |csv, layout, progress| {
-        data.write_csv(csv, layout, progress)
-    })?;
+    if args.collision_free {
+        let checker = args.collision.checker(&model, urdf)?;
+        let free = urdf_data::CollisionFree::new(data, &checker)?;
+        errln!(
+            "collision-free: {} rows drawn, {} in collision left out",
+            free.drawn(),
+            free.drawn() - args.samples
+        );
+        write_with_progress(args, quiet, |csv, layout, progress| {
+            stragen_groups::table::RowSource::write_csv(&free, csv, layout, progress)
+        })?;
+    } else {
+        write_with_progress(args, quiet, |csv, layout, progress| {
+            data.write_csv(csv, layout, progress)
+        })?;
+    }
     Ok((mode.name(), args.samples))
 }
 
@@ -176,7 +197,17 @@ pub(crate) fn run(args: Args, quiet: bool) -> Result<()> {
         .layout
         .clone()
         .unwrap_or_else(|| layout_path_for(&args.out));
-    let inputs: Vec<(&str, &Path)> = args.urdf.iter().map(|u| ("--urdf", u.as_path())).collect();
+    let mut inputs: Vec<(&str, &Path)> =
+        args.urdf.iter().map(|u| ("--urdf", u.as_path())).collect();
+    inputs.extend(args.collision.inputs());
+    if let (false, Some(flag)) = (args.collision_free, args.collision.given()) {
+        anyhow::bail!("{flag} needs --collision-free");
+    }
+    if args.collision_free && args.urdf.is_none() {
+        anyhow::bail!(
+            "--collision-free needs --urdf (the Kanguera hand's data sets are of its own model)"
+        );
+    }
     refuse_overwrite(&[("-o", &args.out), ("--layout", &layout)], &inputs)?;
     let started = Instant::now();
     let (mode_name, samples) = match &args.urdf {

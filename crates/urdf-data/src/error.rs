@@ -46,6 +46,21 @@ pub enum DataError {
         /// The file's.
         found: String,
     },
+    /// Too few collision-free rows among those drawn.
+    #[error(
+        "only {free} of {drawn} rows drawn are free of collisions, {wanted} wanted: the robot is (almost) always in collision; check its allowed pairs (--srdf) and meshes"
+    )]
+    TooFewFree {
+        /// Free rows found.
+        free: u64,
+        /// Rows drawn.
+        drawn: u64,
+        /// Rows wanted.
+        wanted: u64,
+    },
+    /// The collision checker refused (another robot's, or a configuration).
+    #[error(transparent)]
+    Collision(#[from] robot_collision::CollisionError),
     /// A data-set output could not be written (the old file, if any, is untouched).
     #[error(transparent)]
     Write(#[from] stragen_groups::fsio::WriteError),

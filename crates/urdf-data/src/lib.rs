@@ -21,10 +21,12 @@
 //! ```
 
 mod error;
+mod free;
 mod robot;
 mod rows;
 
 pub use error::DataError;
+pub use free::{CollisionFree, MAX_DRAWS_PER_ROW};
 pub use robot::{UrdfRobot, UrdfSource, sha256_hex};
 pub use rows::{RowModel, RowWorkspace};
 pub use stragen_groups::table::RowSource;
