@@ -7,6 +7,7 @@
 //! robot from its URDF (the Panda: babble, train, prune, plan, plots) → the viewer
 //! (every trajectory in self-contained HTML pages) → `report.md` and `report.html`.
 
+mod collisions;
 mod data;
 mod hand;
 mod maps;
@@ -97,6 +98,9 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             plans::run(&options, &built, &mut planned, &mut viewed)
         })?,
         timed("The hand in MuJoCo", || simulator::run(&options, &planned))?,
+        timed("Collisions: the fist and the open hand", || {
+            collisions::run(&options, &built)
+        })?,
         timed("Plots", || plots::run(&options, &planned, &built))?,
         timed(
             "A second robot: the Franka Emika Panda, from its URDF",

@@ -48,12 +48,26 @@ impl Default for CollisionOptions {
     }
 }
 
+/// How a row becomes the robot's configuration.
+#[derive(Debug, Clone)]
+enum Joints {
+    /// `(layout column, actuated coordinate)` of every joint column of a URDF robot.
+    Urdf(Vec<(usize, usize)>),
+    /// The Kanguera hand: its 16 actuated angles (clamped to its limits) as its exported
+    /// URDF's independent joints ([`kanguera_data::urdf_rows`]), each at its actuated
+    /// coordinate in `order`.
+    Hand {
+        hand: Box<kanguera_model::Hand>,
+        columns: Vec<String>,
+        order: Vec<usize>,
+    },
+}
+
 /// A map's rows checked for self-collisions and collisions with a scene.
 #[derive(Debug, Clone)]
 pub struct CollisionCheck {
     checker: Arc<CollisionModel>,
-    /// `(layout column, actuated coordinate)` of every joint column.
-    columns: Vec<(usize, usize)>,
+    joints: Joints,
     margin: f64,
     /// Where the allowed-collision matrix came from, for messages.
     matrix: String,
@@ -72,6 +86,9 @@ impl CollisionCheck {
         urdf: Option<&Path>,
         options: &CollisionOptions,
     ) -> Result<CollisionCheck, RobotError> {
+        if urdf.is_none() && crate::is_hand_layout(layout) {
+            return CollisionCheck::for_hand(layout, options);
+        }
         let record = layout.robot().filter(|r| r.kind == UrdfRobot::KIND);
         let rows = match (record, urdf) {
             (Some(record), _) => UrdfRobot::from_record(record)?.open(urdf)?,
@@ -111,7 +128,58 @@ impl CollisionCheck {
             (None, None) => unreachable!("refused above"),
         };
         let model = rows.model();
-        let geometry = RobotGeometry::from_urdf(model, &file, &options.packages, options.missing)?;
+        let columns = rows
+            .joint_columns()
+            .zip(rows.joint_order().iter().copied())
+            .collect();
+        CollisionCheck::build(model, &file, Joints::Urdf(columns), options)
+    }
+
+    /// The Kanguera hand's check: its exported URDF's collision primitives (each
+    /// phalanx's cylinder, the palm's box), the rolling contacts' links adjacent.
+    fn for_hand(layout: &Layout, options: &CollisionOptions) -> Result<CollisionCheck, RobotError> {
+        let hand = kanguera_model::Hand::kanguera();
+        let text = hand.urdf_string().map_err(|source| {
+            RobotError::Hand(kanguera_data::DataError::Model {
+                context: "the hand's URDF".into(),
+                source,
+            })
+        })?;
+        let model = urdf_model::Model::from_urdf_str(&text)?;
+        let columns: Vec<String> = layout.columns().iter().map(|c| c.name.clone()).collect();
+        let names = kanguera_data::urdf_rows(&hand, &columns, &[vec![0.0; columns.len()]])?.joints;
+        let order = names
+            .iter()
+            .map(|n| {
+                model
+                    .actuated()
+                    .iter()
+                    .position(|&j| model.joint(j).name == *n)
+                    .ok_or_else(|| RobotError::Columns {
+                        robot: "the Kanguera hand".into(),
+                        problem: format!("its URDF has no independent joint `{n}`"),
+                    })
+            })
+            .collect::<Result<_, _>>()?;
+        CollisionCheck::build(
+            &model,
+            Path::new("kanguera.urdf (the hand's exported URDF)"),
+            Joints::Hand {
+                hand: Box::new(hand),
+                columns,
+                order,
+            },
+            options,
+        )
+    }
+
+    fn build(
+        model: &urdf_model::Model,
+        file: &Path,
+        joints: Joints,
+        options: &CollisionOptions,
+    ) -> Result<CollisionCheck, RobotError> {
+        let geometry = RobotGeometry::from_urdf(model, file, &options.packages, options.missing)?;
         let (allowed, matrix) = match &options.srdf {
             Some(srdf) => (
                 AllowedCollisions::read_srdf(srdf, model)?,
@@ -130,10 +198,6 @@ impl CollisionCheck {
             None => Scene::empty(),
         };
         let checker = CollisionModel::new(model, geometry, allowed, &scene)?;
-        let columns = rows
-            .joint_columns()
-            .zip(rows.joint_order().iter().copied())
-            .collect();
         if !(options.margin > 0.0 && options.margin.is_finite()) {
             return Err(RobotError::Collision(
                 robot_collision::CollisionError::Options {
@@ -146,10 +210,10 @@ impl CollisionCheck {
         }
         Ok(CollisionCheck {
             checker: Arc::new(checker),
-            columns,
+            joints,
             margin: options.margin,
             matrix,
-            urdf: file,
+            urdf: file.to_path_buf(),
         })
     }
 
@@ -174,12 +238,29 @@ impl CollisionCheck {
     }
 
     /// The robot's configuration in a row (joints the layout has no column for at 0).
-    pub fn configuration(&self, row: &[f64]) -> Vec<f64> {
+    ///
+    /// # Errors
+    /// A hand row the hand's model refuses (a row of another width).
+    pub fn configuration(&self, row: &[f64]) -> Result<Vec<f64>, RobotError> {
         let mut q = vec![0.0; self.checker.model().dof()];
-        for &(c, a) in &self.columns {
-            q[a] = row[c];
+        match &self.joints {
+            Joints::Urdf(columns) => {
+                for &(c, a) in columns {
+                    q[a] = row[c];
+                }
+            }
+            Joints::Hand {
+                hand,
+                columns,
+                order,
+            } => {
+                let rows = kanguera_data::urdf_rows(hand, columns, &[row.to_vec()])?;
+                for (&a, &v) in order.iter().zip(&rows.q[0]) {
+                    q[a] = v;
+                }
+            }
         }
-        q
+        Ok(q)
     }
 
     /// Every contact at a row, deepest first.
@@ -188,7 +269,9 @@ impl CollisionCheck {
     /// A row the robot cannot take (a joint not a number).
     pub fn contacts(&self, row: &[f64]) -> Result<Vec<Contact>, RobotError> {
         let mut data = self.checker.data();
-        Ok(self.checker.contacts(&mut data, &self.configuration(row))?)
+        Ok(self
+            .checker
+            .contacts(&mut data, &self.configuration(row)?)?)
     }
 
     /// The straight segment between two rows.
@@ -199,8 +282,8 @@ impl CollisionCheck {
         let mut data = self.checker.data();
         Ok(self.checker.check_segment(
             &mut data,
-            &self.configuration(from),
-            &self.configuration(to),
+            &self.configuration(from)?,
+            &self.configuration(to)?,
             self.margin,
         )?)
     }

@@ -159,7 +159,7 @@ pub(super) fn write_plans(dir: &Path) -> Result<usize> {
         let as_joints = |rows: &[Vec<f64>]| -> Result<Vec<Vec<f64>>> {
             rows.iter()
                 .map(|r| {
-                    let q = check.configuration(r);
+                    let q = check.configuration(r)?;
                     Ok(model
                         .joints()
                         .iter()

@@ -1,0 +1,165 @@
+//! Stage: the fist and the open hand with collisions on — the paper's plans with their
+//! contacts (the hand's own links inside each other), and the collision-free plans, or
+//! the honest statement that the map has none, with the blocking pair.
+
+use super::Options;
+use super::data::simulations;
+use super::maps::Built;
+use anyhow::Result;
+use kanguera_data::POSITIONS;
+use kanguera_model::Hand;
+use std::fmt::Write as _;
+use std::sync::Arc;
+use stragen_map::Map;
+use stragen_plan::{Criterion, DiffusionOptions, Method, Query};
+use stragen_robot::collision::{CollisionCheck, CollisionOptions};
+
+/// Rows in contact, segments in contact, and the deepest contact of a trajectory's rows.
+fn contacts(check: &CollisionCheck, rows: &[Vec<f64>]) -> Result<String> {
+    let mut hit = 0;
+    let mut deepest: Option<robot_collision::Contact> = None;
+    for row in rows {
+        let c = check.contacts(row)?;
+        if let Some(first) = c.into_iter().next() {
+            hit += 1;
+            if deepest.as_ref().is_none_or(|d| first.depth > d.depth) {
+                deepest = Some(first);
+            }
+        }
+    }
+    let segments = rows
+        .windows(2)
+        .map(|w| check.segment(&w[0], &w[1]).map(|s| !s.is_free()))
+        .collect::<Result<Vec<bool>, _>>()?
+        .into_iter()
+        .filter(|b| *b)
+        .count();
+    Ok(match deepest {
+        None => format!(
+            "no contact in its {} rows and {} segments",
+            rows.len(),
+            rows.len().saturating_sub(1)
+        ),
+        Some(d) => format!(
+            "{hit} of {} rows, {segments} of {} segments; deepest {} × {} {:.1} mm",
+            rows.len(),
+            rows.len() - 1,
+            d.a,
+            d.b,
+            d.depth * 1e3
+        ),
+    })
+}
+
+pub(crate) fn run(options: &Options, built: &[Built]) -> Result<String> {
+    let hand = Hand::kanguera();
+    let sims = simulations(options);
+    let dir = options.out.join("trajectories");
+    std::fs::create_dir_all(&dir)?;
+    let mut out = String::from(
+        "The hand's collision geometry is its URDF's (`kanguera-model`'s export: a cylinder \
+         per phalanx, the palm's box), its allowed pairs computed as MoveIt's setup assistant \
+         does (the rolling contacts' links adjacent); `stragen plan --collisions` on a hand \
+         map plans with it. In the training data:\n\n",
+    );
+    let check = {
+        let first = Map::load(&built[0].path)?;
+        CollisionCheck::for_layout(first.layout(), None, &CollisionOptions::default())?
+    };
+    for (k, sim) in sims.iter().enumerate() {
+        let data = sim.data.clone().check(&hand)?;
+        let rows: Vec<Vec<f64>> = data.rows().collect();
+        let hit = rows
+            .iter()
+            .map(|r| check.contacts(r).map(|c| !c.is_empty()))
+            .collect::<Result<Vec<bool>, _>>()?
+            .into_iter()
+            .filter(|b| *b)
+            .count();
+        writeln!(
+            out,
+            "* simulation {}: {hit} of {} rows put two links inside each other; the fist (row 0): {}.",
+            k + 1,
+            rows.len(),
+            match check.contacts(&rows[0])?.first() {
+                Some(c) => c.to_string(),
+                None => "free".to_owned(),
+            }
+        )?;
+    }
+    out.push_str(
+        "\nThe paper's plans (as in *Trajectories*) with their contacts, and with collisions \
+         on: from the exact fist, and from the collision-free node nearest the fist's \
+         fingertips (a query on the positions alone, which the planner matches to a \
+         collision-free node):\n\n\
+         The paper's fist is itself in collision (the thumb's second phalanx through the \
+         fingers), so an exact fist is refused; the nearest collision-free node to its \
+         fingertips is far from it: the map has no collision-free closed fist.\n\n\
+         | map | direction | planner | the paper's plan: in contact | collisions on, exact ends | collisions on, the fist by its fingertips |\n\
+         |---|---|---|---|---|---|\n",
+    );
+    for b in built {
+        let map = Arc::new(Map::load(&b.path)?);
+        let layout = map.layout().clone();
+        let data = sims[b.sim].data.clone().check(&hand)?;
+        let rows: Vec<Vec<f64>> = data.rows().collect();
+        let positions = layout
+            .group(layout.group_id(POSITIONS).expect("positions"))
+            .range();
+        let fist = Query::full(&layout, &rows[0])?;
+        let tips = &rows[0][positions];
+        let open = Query::full(&layout, rows.last().expect("rows"))?;
+        let fist_tips = Query::group(&layout, POSITIONS, tips)?;
+        let plain = stragen_robot::planner_for(Arc::clone(&map), None)?;
+        let free = stragen_robot::planner_for(map, None)?.with_validity(Arc::new(check.clone()))?;
+        let label = format!("{}{}", b.name, if b.preserve { "-preserve" } else { "" });
+        let methods = [
+            ("diffusion", Method::Diffusion(DiffusionOptions::default())),
+            (
+                "optimal",
+                Method::Optimal(Criterion::named(&layout, POSITIONS)?),
+            ),
+        ];
+        for (direction, fist_first) in [("fist-to-open", true), ("open-to-fist", false)] {
+            for (name, method) in &methods {
+                let ends = |fist: &Query| {
+                    if fist_first {
+                        (fist.clone(), open.clone())
+                    } else {
+                        (open.clone(), fist.clone())
+                    }
+                };
+                let (a, b2) = ends(&fist);
+                let paper = match plain.plan(&a, &b2, method) {
+                    Ok(t) => contacts(&check, t.rows())?,
+                    Err(e) => format!("no plan: {e}"),
+                };
+                let exact = match free.plan(&a, &b2, method) {
+                    Ok(t) => contacts(&check, t.rows())?,
+                    Err(e) => e.to_string(),
+                };
+                let (a, b2) = ends(&fist_tips);
+                let stem = format!("{label}-{direction}-{name}-collision-free");
+                let by_tips = match free.plan(&a, &b2, method) {
+                    Ok(t) => {
+                        t.write_csv(dir.join(format!("{stem}.csv")))?;
+                        t.write_json(dir.join(format!("{stem}.json")))?;
+                        let fist_end = if fist_first { t.start() } else { t.target() };
+                        format!(
+                            "{} (the fist end at node {}, {:.3} from the fist's fingertips, normalized); `trajectories/{stem}.csv`",
+                            contacts(&check, t.rows())?,
+                            fist_end.map_or(0, |e| e.node.0),
+                            fist_end.map_or(f64::NAN, |e| e.distance)
+                        )
+                    }
+                    Err(e) => e.to_string(),
+                };
+                writeln!(
+                    out,
+                    "| {label} | {direction} | {name} | {paper} | {exact} | {by_tips} |"
+                )?;
+            }
+        }
+    }
+    Ok(out)
+}
