@@ -84,17 +84,19 @@ def replay(model, mimics, case):
         mujoco.mj_fwdPosition(model, data)
         for b, p in zip(tips, want):
             deviation = max(deviation, float(np.abs(data.xpos[b] - np.array(p)).max()))
-        hit = False
+        # A pair may touch at several contacts in one row: its row counts once.
+        in_row = set()
         for c in data.contact[: data.ncon]:
             b1, b2 = model.geom_bodyid[c.geom[0]], model.geom_bodyid[c.geom[1]]
             if solid[b1] == b2 or solid[b2] == b1 or c.dist >= 0:
                 continue
-            hit = True
             key = tuple(sorted((model.body(b1).name, model.body(b2).name)))
             entry = pairs.setdefault(key, {"bodies": list(key), "rows": 0, "first_row": r, "depth": 0.0})
-            entry["rows"] += 1
+            if key not in in_row:
+                entry["rows"] += 1
+                in_row.add(key)
             entry["depth"] = max(entry["depth"], -float(c.dist))
-        colliding_rows += hit
+        colliding_rows += bool(in_row)
     return {
         "name": case["name"],
         "rows": len(case["q"]),

@@ -51,6 +51,92 @@ fn contacts(check: &CollisionCheck, rows: &[Vec<f64>]) -> Result<String> {
     })
 }
 
+/// Per pair of bodies (names in order), the rows in contact and the deepest contact.
+fn pairs(
+    check: &CollisionCheck,
+    rows: &[Vec<f64>],
+) -> Result<std::collections::BTreeMap<(String, String), (usize, f64)>> {
+    let mut out = std::collections::BTreeMap::new();
+    for row in rows {
+        for c in check.contacts(row)? {
+            let key = if c.a <= c.b { (c.a, c.b) } else { (c.b, c.a) };
+            let e = out.entry(key).or_insert((0, 0.0_f64));
+            e.0 += 1;
+            e.1 = e.1.max(c.depth);
+        }
+    }
+    Ok(out)
+}
+
+/// Our contacts on the trajectories MuJoCo replayed (`hand/mujoco-replay.json`, the
+/// fist → open diffusion plans), pair by pair against MuJoCo's.
+fn against_mujoco(
+    options: &Options,
+    check: &CollisionCheck,
+    planned: &[(String, Vec<Vec<f64>>)],
+) -> Result<String> {
+    let path = options.out.join("hand/mujoco-replay.json");
+    let report: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path)?)?;
+    let mut out = String::from(
+        "\nThe same contacts as MuJoCo's replay (*The hand in MuJoCo*), pair by pair, on the \
+         trajectories it played:\n\n\
+         | trajectory | pairs: both | ours only | MuJoCo's only | rows per pair: largest difference | deepest per pair within 0.01 mm | largest difference (mm) |\n\
+         |---|---:|---:|---:|---:|---:|---:|\n",
+    );
+    for case in report["cases"].as_array().into_iter().flatten() {
+        let name = case["name"].as_str().unwrap_or("?");
+        let Some((_, rows)) = planned.iter().find(|(n, _)| n == name) else {
+            continue;
+        };
+        let ours = pairs(check, rows)?;
+        let theirs: std::collections::BTreeMap<(String, String), (usize, f64)> = case["collisions"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .map(|c| {
+                let a = c["bodies"][0].as_str().unwrap_or("?").to_owned();
+                let b = c["bodies"][1].as_str().unwrap_or("?").to_owned();
+                let key = if a <= b { (a, b) } else { (b, a) };
+                (
+                    key,
+                    (
+                        c["rows"].as_u64().unwrap_or(0) as usize,
+                        c["depth"].as_f64().unwrap_or(f64::NAN),
+                    ),
+                )
+            })
+            .collect();
+        let both: Vec<_> = ours.keys().filter(|k| theirs.contains_key(*k)).collect();
+        let rows_diff = both
+            .iter()
+            .map(|k| ours[*k].0.abs_diff(theirs[*k].0))
+            .max()
+            .unwrap_or(0);
+        let depth_diff = both
+            .iter()
+            .map(|k| (ours[*k].1 - theirs[*k].1).abs())
+            .fold(0.0, f64::max);
+        let close = both
+            .iter()
+            .filter(|k| (ours[**k].1 - theirs[**k].1).abs() <= 1e-5)
+            .count();
+        writeln!(
+            out,
+            "| {name} | {} | {} | {} | {rows_diff} | {close} | {:.3} |",
+            both.len(),
+            ours.len() - both.len(),
+            theirs.len() - both.len(),
+            depth_diff * 1e3
+        )?;
+    }
+    out.push_str(
+        "\nA pair's rows are the rows in which it overlaps, in both engines. Where the deepest \
+         overlaps differ, MuJoCo's depth is measured along its own contact normal; ours is \
+         parry's smallest translation that separates the two cylinders.\n",
+    );
+    Ok(out)
+}
+
 pub(crate) fn run(options: &Options, built: &[Built]) -> Result<String> {
     let hand = Hand::kanguera();
     let sims = simulations(options);
@@ -98,6 +184,7 @@ pub(crate) fn run(options: &Options, built: &[Built]) -> Result<String> {
          | map | direction | planner | the paper's plan: in contact | collisions on, exact ends | collisions on, the fist by its fingertips |\n\
          |---|---|---|---|---|---|\n",
     );
+    let mut replayed = Vec::new();
     for b in built {
         let map = Arc::new(Map::load(&b.path)?);
         let layout = map.layout().clone();
@@ -131,7 +218,12 @@ pub(crate) fn run(options: &Options, built: &[Built]) -> Result<String> {
                 };
                 let (a, b2) = ends(&fist);
                 let paper = match plain.plan(&a, &b2, method) {
-                    Ok(t) => contacts(&check, t.rows())?,
+                    Ok(t) => {
+                        if fist_first && *name == "diffusion" {
+                            replayed.push((label.clone(), t.rows().to_vec()));
+                        }
+                        contacts(&check, t.rows())?
+                    }
                     Err(e) => format!("no plan: {e}"),
                 };
                 let exact = match free.plan(&a, &b2, method) {
@@ -161,5 +253,6 @@ pub(crate) fn run(options: &Options, built: &[Built]) -> Result<String> {
             }
         }
     }
+    out.push_str(&against_mujoco(options, &check, &replayed)?);
     Ok(out)
 }
