@@ -3,7 +3,8 @@
 //! `StragenError` is the base of all; `DataError` (bad data: `path`, `line`, `row`,
 //! `column`, each `None` where it does not apply), `ParameterError` (`parameter`),
 //! `NoRouteError` (`start`, `target`, `start_component`, `target_component`) and
-//! `MapFileError` (an unreadable or corrupt map file, `path`) derive from it.
+//! `MapFileError` (an unreadable or corrupt map file, `path`) and `CollisionError`
+//! (`which`, `pair`, `start`, `target`) derive from it.
 //! Ctrl-C during training raises Python's own `KeyboardInterrupt`.
 
 use pyo3::create_exception;
@@ -40,6 +41,12 @@ create_exception!(
 );
 create_exception!(
     stragen,
+    CollisionError,
+    StragenError,
+    "A start, target or row in collision, or no collision-free route: attributes which (the end, or None), pair (the first blocking pair, or None), start and target (nodes, or None)."
+);
+create_exception!(
+    stragen,
     MapFileError,
     StragenError,
     "A map file that cannot be read, or is not a valid map: attribute path."
@@ -52,6 +59,7 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ParameterError", py.get_type::<ParameterError>())?;
     m.add("NoRouteError", py.get_type::<NoRouteError>())?;
     m.add("MapFileError", py.get_type::<MapFileError>())?;
+    m.add("CollisionError", py.get_type::<CollisionError>())?;
     Ok(())
 }
 
@@ -167,6 +175,30 @@ pub(crate) fn plan_error(e: PlanError) -> PyErr {
                 ("target", Some(u64::from(target.0))),
                 ("start_component", Some(u64::from(*start_component))),
                 ("target_component", Some(u64::from(*target_component))),
+            ],
+        ),
+        PlanError::Blocked { which, blocked, .. } => with_attrs(
+            CollisionError::new_err(message),
+            &[
+                ("which", Some(which.clone())),
+                ("pair", Some(blocked.by.clone())),
+            ],
+            &[("start", None), ("target", None)],
+        ),
+        PlanError::NoValidRoute {
+            start,
+            target,
+            summary,
+            ..
+        } => with_attrs(
+            CollisionError::new_err(message),
+            &[
+                ("which", None),
+                ("pair", summary.causes.first().map(|c| c.0.clone())),
+            ],
+            &[
+                ("start", Some(u64::from(start.0))),
+                ("target", Some(u64::from(target.0))),
             ],
         ),
         PlanError::UnknownColumn { name } | PlanError::DuplicateColumn { name } => {

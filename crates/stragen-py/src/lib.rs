@@ -190,8 +190,45 @@ fn group_of(layout: &Layout, group: &Bound<'_, PyAny>, parameter: &str) -> PyRes
 pub(crate) struct PyMap {
     inner: Arc<Map>,
     planner: OnceLock<Planner>,
+    /// The planner with collisions on, for the collision options it was made with.
+    collision_planner: std::sync::Mutex<Option<(CollisionKey, Arc<Planner>)>>,
     /// The robot's URDF when it is not where the map records it (`load(..., urdf=)`).
     urdf: Option<PathBuf>,
+}
+
+/// The collision options a planner with collisions on was made with.
+#[derive(Clone, Debug, PartialEq)]
+struct CollisionKey {
+    scene: Option<PathBuf>,
+    srdf: Option<PathBuf>,
+    packages: Vec<PathBuf>,
+    margin: f64,
+}
+
+impl CollisionKey {
+    fn new(
+        scene: Option<PathBuf>,
+        srdf: Option<PathBuf>,
+        package_paths: Vec<PathBuf>,
+        margin: f64,
+    ) -> CollisionKey {
+        CollisionKey {
+            scene,
+            srdf,
+            packages: package_paths,
+            margin,
+        }
+    }
+
+    fn options(&self) -> stragen_robot::collision::CollisionOptions {
+        stragen_robot::collision::CollisionOptions {
+            packages: robot_collision::PackagePaths::new(&self.packages).with_ros_package_path(),
+            srdf: self.srdf.clone(),
+            scene: self.scene.clone(),
+            margin: self.margin,
+            ..Default::default()
+        }
+    }
 }
 
 /// A planned trajectory.
@@ -304,6 +341,10 @@ impl PyMap {
         // The planner shares the map: drop it (and its roadmaps), then prune the map in
         // place, or a copy of it while another holder (a pickled-away clone) shares it.
         self.planner = OnceLock::new();
+        *self
+            .collision_planner
+            .get_mut()
+            .unwrap_or_else(std::sync::PoisonError::into_inner) = None;
         let map = Arc::make_mut(&mut self.inner);
         py.detach(|| stragen_map::prune(map, &set, options))
             .map_err(map_error)?;
@@ -359,7 +400,14 @@ impl PyMap {
     /// urdf=)`), every row is a state of the robot. A target naming some columns of a
     /// group keeps the start's values for the group's others (`keep_rest`); a start or
     /// target giving every joint column is the trajectory's first or last row itself.
-    #[pyo3(signature = (start, target, *, planner = "diffusion", criterion = None, k = None, shortcut = false, strict = false, keep_rest = true))]
+    ///
+    /// With `collisions=True`, the plan avoids the robot's own links and the obstacles
+    /// of `scene` (a scene JSON file): every row and every segment between rows is free
+    /// to `collision_margin` (m); `srdf` gives the allowed pairs (else computed as
+    /// MoveIt's setup assistant does), `package_paths` the folders of `package://`
+    /// meshes. Raises `CollisionError` for an end in collision or no collision-free
+    /// route.
+    #[pyo3(signature = (start, target, *, planner = "diffusion", criterion = None, k = None, shortcut = false, strict = false, keep_rest = true, collisions = false, scene = None, srdf = None, package_paths = Vec::new(), collision_margin = 1e-3))]
     #[allow(clippy::too_many_arguments)]
     fn plan(
         &self,
@@ -372,6 +420,11 @@ impl PyMap {
         shortcut: bool,
         strict: bool,
         keep_rest: bool,
+        collisions: bool,
+        scene: Option<PathBuf>,
+        srdf: Option<PathBuf>,
+        package_paths: Vec<PathBuf>,
+        collision_margin: f64,
     ) -> PyResult<PyTrajectory> {
         let layout = self.inner.layout();
         let method = self.method(planner, criterion, k)?;
@@ -381,7 +434,8 @@ impl PyMap {
             strict,
             keep_rest,
         };
-        let planner = self.planner()?;
+        let key = CollisionKey::new(scene, srdf, package_paths, collision_margin);
+        let planner = self.planner_with(py, collisions, key)?;
         let t = py
             .detach(|| planner.plan_with(&from, &to, &method, options))
             .map_err(plan_error)?;
@@ -389,7 +443,8 @@ impl PyMap {
     }
 
     /// Plans every (start, target) pair on all cores; raises the first pair's error.
-    #[pyo3(signature = (pairs, *, planner = "diffusion", criterion = None, k = None, shortcut = false, strict = false, keep_rest = true))]
+    /// The collision options are `plan`'s.
+    #[pyo3(signature = (pairs, *, planner = "diffusion", criterion = None, k = None, shortcut = false, strict = false, keep_rest = true, collisions = false, scene = None, srdf = None, package_paths = Vec::new(), collision_margin = 1e-3))]
     #[allow(clippy::too_many_arguments)]
     fn plan_batch(
         &self,
@@ -401,6 +456,11 @@ impl PyMap {
         shortcut: bool,
         strict: bool,
         keep_rest: bool,
+        collisions: bool,
+        scene: Option<PathBuf>,
+        srdf: Option<PathBuf>,
+        package_paths: Vec<PathBuf>,
+        collision_margin: f64,
     ) -> PyResult<Vec<PyTrajectory>> {
         let layout = self.inner.layout();
         let method = self.method(planner, criterion, k)?;
@@ -414,7 +474,8 @@ impl PyMap {
             strict,
             keep_rest,
         };
-        let planner = self.planner()?;
+        let key = CollisionKey::new(scene, srdf, package_paths, collision_margin);
+        let planner = self.planner_with(py, collisions, key)?;
         let results = py
             .detach(|| planner.plan_batch_with(&queries, &method, options))
             .map_err(plan_error)?;
@@ -461,6 +522,51 @@ impl PyMap {
         }
         Ok(out)
     }
+
+    /// Every contact of each row (N × D array, or a list of full rows): per row a list
+    /// of dicts `a`, `b` (the bodies), `depth` (m), `point` (root frame), deepest
+    /// first, empty when the row is free. The options are `plan`'s.
+    #[pyo3(signature = (rows, *, scene = None, srdf = None, package_paths = Vec::new()))]
+    fn collisions<'py>(
+        &self,
+        py: Python<'py>,
+        rows: &Bound<'py, PyAny>,
+        scene: Option<PathBuf>,
+        srdf: Option<PathBuf>,
+        package_paths: Vec<PathBuf>,
+    ) -> PyResult<Vec<Vec<Bound<'py, PyDict>>>> {
+        let dim = self.inner.layout().dim();
+        let flat: Vec<f64> = match convert::rows_from(py, rows, self.inner.layout())? {
+            convert::Rows::Borrowed(a) => a.as_slice().expect("C-contiguous").to_vec(),
+            convert::Rows::Owned(v) => v,
+        };
+        let values: Vec<Vec<f64>> = flat.chunks_exact(dim.max(1)).map(<[f64]>::to_vec).collect();
+        let check = self.collision_check(&CollisionKey::new(scene, srdf, package_paths, 1e-3))?;
+        let found = py
+            .detach(|| {
+                values
+                    .iter()
+                    .map(|r| check.contacts(r))
+                    .collect::<Result<Vec<_>, _>>()
+            })
+            .map_err(errors::robot_error)?;
+        found
+            .into_iter()
+            .map(|contacts| {
+                contacts
+                    .into_iter()
+                    .map(|c| {
+                        let d = PyDict::new(py);
+                        d.set_item("a", c.a)?;
+                        d.set_item("b", c.b)?;
+                        d.set_item("depth", c.depth)?;
+                        d.set_item("point", c.point.to_vec())?;
+                        Ok(d)
+                    })
+                    .collect()
+            })
+            .collect()
+    }
 }
 
 impl PyMap {
@@ -468,8 +574,62 @@ impl PyMap {
         PyMap {
             inner: Arc::new(map),
             planner: OnceLock::new(),
+            collision_planner: std::sync::Mutex::new(None),
             urdf: None,
         }
+    }
+
+    /// The collision check of the map's robot under `key`'s options.
+    fn collision_check(
+        &self,
+        key: &CollisionKey,
+    ) -> PyResult<stragen_robot::collision::CollisionCheck> {
+        stragen_robot::collision::CollisionCheck::for_layout(
+            self.inner.layout(),
+            self.urdf.as_deref(),
+            &key.options(),
+        )
+        .map_err(errors::robot_error)
+    }
+
+    /// The planner without collisions, or the one with them for these options (made
+    /// once per set of options, then kept).
+    fn planner_with(
+        &self,
+        py: Python<'_>,
+        collisions: bool,
+        key: CollisionKey,
+    ) -> PyResult<PlannerRef<'_>> {
+        if !collisions {
+            if key != CollisionKey::new(None, None, Vec::new(), 1e-3) {
+                return Err(errors::param_error(
+                    "scene, srdf, package_paths and collision_margin need collisions=True"
+                        .to_owned(),
+                    "collisions",
+                ));
+            }
+            return Ok(PlannerRef::Plain(self.planner()?));
+        }
+        let mut kept = self
+            .collision_planner
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        if let Some((k, p)) = kept.as_ref()
+            && *k == key
+        {
+            return Ok(PlannerRef::Shared(Arc::clone(p)));
+        }
+        let check = self.collision_check(&key)?;
+        let map = Arc::clone(&self.inner);
+        let urdf = self.urdf.clone();
+        let made = py.detach(|| -> Result<Planner, PyErr> {
+            let p = Planner::new(map).map_err(plan_error)?;
+            let p = stragen_robot::with_robot(p, urdf.as_deref()).map_err(errors::robot_error)?;
+            p.with_validity(Arc::new(check)).map_err(plan_error)
+        })?;
+        let made = Arc::new(made);
+        *kept = Some((key, Arc::clone(&made)));
+        Ok(PlannerRef::Shared(made))
     }
 
     fn method(
@@ -491,6 +651,22 @@ impl PyMap {
         let made =
             stragen_robot::with_robot(made, self.urdf.as_deref()).map_err(errors::robot_error)?;
         Ok(self.planner.get_or_init(|| made))
+    }
+}
+
+/// A planner borrowed from the map, or shared with its cache.
+enum PlannerRef<'a> {
+    Plain(&'a Planner),
+    Shared(Arc<Planner>),
+}
+
+impl std::ops::Deref for PlannerRef<'_> {
+    type Target = Planner;
+    fn deref(&self) -> &Planner {
+        match self {
+            PlannerRef::Plain(p) => p,
+            PlannerRef::Shared(p) => p,
+        }
     }
 }
 

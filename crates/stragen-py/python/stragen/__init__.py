@@ -14,6 +14,7 @@ interrupts a training.
 """
 
 from stragen._stragen import (
+    CollisionError,
     DataError,
     Layout,
     Map,
@@ -30,6 +31,7 @@ from stragen._stragen import (
 )
 
 __all__ = [
+    "CollisionError",
     "DataError",
     "Layout",
     "Map",

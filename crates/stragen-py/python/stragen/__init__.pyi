@@ -34,6 +34,12 @@ class NoRouteError(StragenError):
 class MapFileError(StragenError):
     path: str | None
 
+class CollisionError(StragenError):
+    which: str | None
+    pair: str | None
+    start: int | None
+    target: int | None
+
 class Layout:
     def __init__(self, groups: Mapping[str, Mapping[str, Sequence[_Column]]]) -> None: ...
     @staticmethod
@@ -113,6 +119,11 @@ class Map:
         shortcut: bool = False,
         strict: bool = False,
         keep_rest: bool = True,
+        collisions: bool = False,
+        scene: _Path | None = None,
+        srdf: _Path | None = None,
+        package_paths: Sequence[_Path] = (),
+        collision_margin: float = 1e-3,
     ) -> Trajectory: ...
     def plan_batch(
         self,
@@ -124,7 +135,20 @@ class Map:
         shortcut: bool = False,
         strict: bool = False,
         keep_rest: bool = True,
+        collisions: bool = False,
+        scene: _Path | None = None,
+        srdf: _Path | None = None,
+        package_paths: Sequence[_Path] = (),
+        collision_margin: float = 1e-3,
     ) -> list[Trajectory]: ...
+    def collisions(
+        self,
+        rows: npt.NDArray[np.float64] | Sequence[Sequence[float]],
+        *,
+        scene: _Path | None = None,
+        srdf: _Path | None = None,
+        package_paths: Sequence[_Path] = (),
+    ) -> list[list[dict[str, Any]]]: ...
     def complete(self, partial: _Query) -> dict[str, float]: ...
     @property
     def roadmaps(self) -> list[int]: ...
