@@ -2,6 +2,7 @@
 
 mod browser;
 mod ci;
+mod collisions;
 mod fuzz;
 mod generate;
 mod mujoco;
@@ -32,6 +33,8 @@ Commands:
   scale      the thousand-fold run: 10^6 samples, train, prune, plan (--help)
   states     plans a robot can execute: every row against the robot's model, the limits,
              the ends, the known training rows, on the Panda, the UR5 and the hand
+  collisions collision checking measured on a babbled Panda: the matrix, a 10^4-node map
+             and its roadmap prepared with collisions, plan times with against without
   oracles    urdf-model against Pinocchio and MuJoCo, the hand's URDF in pybullet, yourdfpy
              and urdfdom, map exports against networkx (a venv of pinned wheels in target/)
   python     the Python package: pip install ./crates/stragen-py in a venv, pytest (--bench:
@@ -54,6 +57,7 @@ fn main() -> Result<()> {
         Some("scale") => scale::run(&args[1..]),
         Some("roadmap") => roadmap::run(&args[1..]),
         Some("states") => states::run(&args[1..]),
+        Some("collisions") => collisions::run(&args[1..]),
         Some("oracles") => oracles::run(&args[1..]),
         Some("python") => python::run_python(&args[1..]),
         Some("browser") => browser::run(&args[1..]),

@@ -13,10 +13,12 @@
 //! `L` moves farther than `μ_L = Σ_j |Δq_j|·R_j(L)` (times the segment's length in t),
 //! where the sum runs over the movable joints from the root to `L`, `R_j(L)` bounds
 //! the distance from joint `j`'s axis to any point of `L`'s shapes (a revolute joint;
-//! 1 for a prismatic one) and mimic joints count with their multiplier. At a checked
-//! `t` where a pair is `d` apart, the next check of the pair is at most
-//! `(d + margin)/(μ_A + μ_B)` later: between two checks the two bodies close by at most
-//! `d + margin`, so **no point of one body lies deeper than `margin` inside the other
+//! 1 for a prismatic one) and mimic joints count with their multiplier. Two links move
+//! relative to each other only by the joints between their common ancestor and each
+//! (those above it move both rigidly), so a pair's bound `μ_AB` sums those joints'
+//! terms alone (an obstacle does not move: `μ_A`). At a checked `t` where a pair is `d`
+//! apart, the next check of the pair is at most `(d + margin)/μ_AB` later: between two
+//! checks the two bodies close by at most `d + margin`, so **no point of one body lies deeper than `margin` inside the other
 //! anywhere on a segment called free**. Both ends are checked exactly.
 
 use crate::CollisionError;
@@ -85,6 +87,8 @@ impl SegmentCheck {
 /// most `|Δq_k|·factor`.
 #[derive(Debug, Clone, Copy)]
 struct Term {
+    /// The joint (index into the model's joints).
+    joint: usize,
     k: usize,
     factor: f64,
 }
@@ -99,8 +103,9 @@ pub struct CollisionModel {
     link_ids: Vec<LinkId>,
     /// Bodies `(a, b)`, `a` a link, checked for contact.
     pairs: Vec<(u32, u32)>,
-    /// Per link: its motion bound's terms.
-    motion: Vec<Vec<Term>>,
+    /// Per pair: the terms of its relative motion bound — the joints between the two
+    /// bodies' common ancestor and each (joints above it move both rigidly).
+    pair_terms: Vec<Vec<Term>>,
     /// The allowed pairs (names in order).
     allowed: AllowedCollisions,
 }
@@ -157,15 +162,31 @@ impl CollisionModel {
                 pairs.push((a as u32, b as u32));
             }
         }
-        let motion = (0..links)
+        let motion: Vec<Vec<Term>> = (0..links)
             .map(|l| motion_terms(model, &link_ids, &bodies[l], l))
+            .collect();
+        let pair_terms = pairs
+            .iter()
+            .map(|&(a, b)| {
+                let (a, b) = (a as usize, b as usize);
+                let Some(theirs) = motion.get(b) else {
+                    return motion[a].clone();
+                };
+                let shared = |t: &Term, other: &[Term]| other.iter().any(|o| o.joint == t.joint);
+                motion[a]
+                    .iter()
+                    .filter(|t| !shared(t, theirs))
+                    .chain(theirs.iter().filter(|t| !shared(t, &motion[a])))
+                    .copied()
+                    .collect()
+            })
             .collect();
         Ok(CollisionModel {
             model: model.clone(),
             bodies,
             link_ids,
             pairs,
-            motion,
+            pair_terms,
             allowed,
         })
     }
@@ -329,15 +350,15 @@ impl CollisionModel {
                 ),
             });
         }
-        // Each body's bound per unit t.
-        let reach: Vec<f64> = (0..self.bodies.len())
-            .map(|b| {
-                self.motion.get(b).map_or(0.0, |terms| {
-                    terms
-                        .iter()
-                        .map(|t| (q1[t.k] - q0[t.k]).abs() * t.factor)
-                        .sum()
-                })
+        // Each pair's bound on how far their points close per unit t.
+        let reach: Vec<f64> = self
+            .pair_terms
+            .iter()
+            .map(|terms| {
+                terms
+                    .iter()
+                    .map(|t| (q1[t.k] - q0[t.k]).abs() * t.factor)
+                    .sum()
             })
             .collect();
         let mut t = 0.0_f64;
@@ -364,7 +385,7 @@ impl CollisionModel {
                 if next[p] > t && t > 0.0 && t < 1.0 {
                     continue;
                 }
-                let mu = reach[a as usize] + reach[b as usize];
+                let mu = reach[p];
                 // Far enough that this pair cannot reach contact before t = 1: its
                 // bodies' spheres tell, no exact distance needed.
                 let need = mu * (1.0 - t) - margin;
@@ -477,6 +498,7 @@ fn motion_terms(model: &Model, link_ids: &[LinkId], body: &Body, l: usize) -> Ve
                 _ => reach,
             };
             terms.push(Term {
+                joint: j.index(),
                 k: c.actuated,
                 factor: factor * c.multiplier.abs(),
             });
