@@ -260,7 +260,7 @@ fn bad_collision_input_is_a_clear_error() {
         &with(&[
             "--collisions",
             "--package-path",
-            &pp,
+            pp,
             "--scene",
             "wall.json",
         ]),
