@@ -257,13 +257,7 @@ fn bad_collision_input_is_a_clear_error() {
     .unwrap();
     fails(
         dir,
-        &with(&[
-            "--collisions",
-            "--package-path",
-            pp,
-            "--scene",
-            "wall.json",
-        ]),
+        &with(&["--collisions", "--package-path", pp, "--scene", "wall.json"]),
         "the start is refused by the collisions check",
     );
     // Nothing was written by the failures.
