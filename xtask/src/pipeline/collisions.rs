@@ -140,7 +140,7 @@ fn against_mujoco(
 pub(crate) fn run(options: &Options, built: &[Built]) -> Result<String> {
     let hand = Hand::kanguera();
     let sims = simulations(options);
-    let dir = options.out.join("trajectories");
+    let dir = options.out.join("trajectories/collision-free");
     std::fs::create_dir_all(&dir)?;
     let mut out = String::from(
         "The hand's collision geometry is its URDF's (`kanguera-model`'s export: a cylinder \
@@ -238,7 +238,7 @@ pub(crate) fn run(options: &Options, built: &[Built]) -> Result<String> {
                         t.write_json(dir.join(format!("{stem}.json")))?;
                         let fist_end = if fist_first { t.start() } else { t.target() };
                         format!(
-                            "{} (the fist end at node {}, {:.3} from the fist's fingertips, normalized); `trajectories/{stem}.csv`",
+                            "{} (the fist end at node {}, {:.3} from the fist's fingertips, normalized); `trajectories/collision-free/{stem}.csv`",
                             contacts(&check, t.rows())?,
                             fist_end.map_or(0, |e| e.node.0),
                             fist_end.map_or(f64::NAN, |e| e.distance)
