@@ -219,3 +219,38 @@ def test_the_controls_change_the_frame(browser, spec):
         assert page.errors == [], page.errors
     finally:
         page.close()
+
+
+@pytest.mark.parametrize("spec", MANIFEST["pages"], ids=lambda s: pathlib.Path(s["file"]).name)
+def test_collision_geometry_and_contacts_are_drawn(browser, spec):
+    """The collision-geometry box swaps the links' drawing for their collision shapes;
+    a frame in contact names its pairs and is drawn (screenshots kept for the README)."""
+    page = Page(browser, spec["file"])
+    try:
+        for k in range(spec["viewers"]):
+            canvas = page.page.locator(".sv-canvas").nth(k)
+            canvas.scroll_into_view_if_needed()
+            if not page.viewer(k, "v.showCollision(true)"):
+                continue  # no collision geometry on this page
+            page.viewer(k, "v.showCollision(false)")
+            visual = page.viewer(k, "v.facesDrawn()")
+            assert page.viewer(k, "v.showCollision(true)")
+            collision = page.viewer(k, "v.facesDrawn()")
+            assert collision > 0 and collision != visual, (visual, collision)
+            frames = page.viewer(k, "v.contactFrames()")
+            FIGURES.setdefault(page.path.name, {})[f"viewer{k}_frames_in_contact"] = len(frames)
+            if frames:
+                page.viewer(k, f"v.seek({frames[len(frames) // 2]})")
+                pairs = page.viewer(k, "v.contacts()")
+                assert pairs and all(len(p) == 2 for p in pairs), pairs
+                label = page.page.locator(".sv-contact").nth(k).inner_text()
+                assert label.startswith("contact: ") and " × ".join(pairs[0]) in label, label
+                canvas.screenshot(path=str(SHOTS / f"{page.path.stem}-viewer{k}-contact.png"))
+            free = next((f for f in range(page.viewer(k, "v.frameCount()")) if f not in set(frames)), None)
+            if free is not None:
+                page.viewer(k, f"v.seek({free})")
+                assert page.viewer(k, "v.contacts()") == []
+                assert page.page.locator(".sv-contact").nth(k).inner_text() == ""
+        assert page.errors == [], page.errors
+    finally:
+        page.close()

@@ -171,6 +171,8 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             &panda_files[1],
             &"--map",
             &panda_dir.join("panda.stragen"),
+            &"--package-path",
+            &root.join("fixtures/robots/packages"),
             &"-o",
             &panda_page,
         ],

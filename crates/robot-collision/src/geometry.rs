@@ -44,6 +44,43 @@ pub struct BodyShape {
     pub sphere: (Vector, f64),
 }
 
+impl BodyShape {
+    /// The shape as triangles in its body's frame (what a viewer draws): the vertices
+    /// (m), and each triangle's three vertex indices. Balls, cylinders and capsules are
+    /// subdivided; a hull is its own faces.
+    pub fn triangles(&self) -> Triangles {
+        let s = &*self.shape;
+        let (vertices, triangles) = if let Some(c) = s.as_cuboid() {
+            c.to_trimesh()
+        } else if let Some(b) = s.as_ball() {
+            b.to_trimesh(16, 10)
+        } else if let Some(c) = s.as_cylinder() {
+            c.to_trimesh(20)
+        } else if let Some(c) = s.as_capsule() {
+            // parry's capsule mesh lies along y about the origin: laid on the segment.
+            let (v, t) = c.to_trimesh(16, 6);
+            let (a, b) = (c.segment.a, c.segment.b);
+            let turn = Rotation::from_rotation_arc(Vector::Y, (b - a).normalize_or(Vector::Y));
+            let mid = (a + b) * 0.5;
+            (v.into_iter().map(|p| mid + turn * p).collect(), t)
+        } else if let Some(p) = s.as_convex_polyhedron() {
+            p.to_trimesh()
+        } else {
+            (Vec::new(), Vec::new())
+        };
+        (
+            vertices
+                .into_iter()
+                .map(|p| {
+                    let w = self.local.transform_point(p);
+                    [w.x, w.y, w.z]
+                })
+                .collect(),
+            triangles,
+        )
+    }
+}
+
 impl std::fmt::Debug for BodyShape {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("BodyShape")
@@ -260,8 +297,50 @@ impl MeshCache {
     }
 }
 
-/// Every vertex of an STL, COLLADA or OBJ file.
-fn read_vertices(path: &Path) -> Result<Vec<[f32; 3]>, String> {
+/// A triangle mesh: vertices (m), and each triangle's three vertex indices.
+pub type Triangles = (Vec<[f64; 3]>, Vec<[u32; 3]>);
+
+/// The triangles of an STL, COLLADA or OBJ file (every mesh of it), scaled per axis:
+/// vertices (m) and each triangle's vertex indices. Bounded as collision meshes are
+/// ([`MAX_MESH_BYTES`]).
+///
+/// # Errors
+/// The problem, as text: a missing or unreadable file, another format, no triangles.
+pub fn read_triangles(path: &Path, scale: [f64; 3]) -> Result<Triangles, String> {
+    let scene = read_scene(path)?;
+    let mut vertices = Vec::new();
+    let mut triangles = Vec::new();
+    for mesh in &scene.meshes {
+        let base = u32::try_from(vertices.len()).map_err(|_| "too many vertices".to_owned())?;
+        vertices.extend(mesh.vertices.iter().map(|v| {
+            [
+                f64::from(v[0]) * scale[0],
+                f64::from(v[1]) * scale[1],
+                f64::from(v[2]) * scale[2],
+            ]
+        }));
+        let count = mesh.vertices.len() as u32;
+        for f in &mesh.faces {
+            if f.iter().any(|&i| i >= count) {
+                return Err(format!(
+                    "a face names vertex {} of {count}",
+                    f.iter().max().unwrap_or(&0)
+                ));
+            }
+            triangles.push([f[0] + base, f[1] + base, f[2] + base]);
+        }
+    }
+    if triangles.is_empty() {
+        return Err("it has no triangles".to_owned());
+    }
+    if vertices.iter().flatten().any(|v| !v.is_finite()) {
+        return Err("a vertex is not finite".to_owned());
+    }
+    Ok((vertices, triangles))
+}
+
+/// An STL, COLLADA or OBJ file, size and format checked.
+fn read_scene(path: &Path) -> Result<mesh_loader::Scene, String> {
     let size = std::fs::metadata(path).map_err(|e| e.to_string())?.len();
     if size > MAX_MESH_BYTES {
         return Err(format!(
@@ -277,9 +356,14 @@ fn read_vertices(path: &Path) -> Result<Vec<[f32; 3]>, String> {
             "`.{ext}` is not a mesh format read here (STL, COLLADA .dae, OBJ)"
         ));
     }
-    let scene = mesh_loader::Loader::default()
+    mesh_loader::Loader::default()
         .load(path)
-        .map_err(|e| e.to_string())?;
+        .map_err(|e| e.to_string())
+}
+
+/// Every vertex of an STL, COLLADA or OBJ file.
+fn read_vertices(path: &Path) -> Result<Vec<[f32; 3]>, String> {
+    let scene = read_scene(path)?;
     let points: Vec<[f32; 3]> = scene
         .meshes
         .iter()

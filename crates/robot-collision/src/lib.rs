@@ -40,6 +40,8 @@ pub mod scene;
 pub use acm::{AcmOptions, AllowedCollisions, Reason};
 pub use checker::{Clearance, CollisionData, CollisionModel, Contact, SegmentCheck};
 pub use error::CollisionError;
-pub use geometry::{Body, BodyShape, MAX_MESH_BYTES, MissingMeshes, RobotGeometry};
+pub use geometry::{
+    Body, BodyShape, MAX_MESH_BYTES, MissingMeshes, RobotGeometry, Triangles, read_triangles,
+};
 pub use package::PackagePaths;
 pub use scene::{Obstacle, Scene};

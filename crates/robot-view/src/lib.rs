@@ -10,8 +10,11 @@
 //! graph is points and edges.
 //!
 //! What the page shows: the links' `<visual>` boxes, cylinders, capsules and spheres
-//! (flat-shaded, depth-sorted on a 2-D canvas), a mesh shape as its frame's three axes
-//! with a note saying so, a line from parent to child where a parent has no drawn
+//! (flat-shaded, depth-sorted on a 2-D canvas), their meshes when
+//! [`View::with_visual_meshes`] read them (else a mesh shape as its frame's three axes,
+//! with a note saying so), the links' collision geometry instead when the page's box is
+//! ticked ([`View::with_collision_geometry`]), the links in contact at a frame in red
+//! ([`Playback::with_contacts`]), a line from parent to child where a parent has no drawn
 //! shape (a skeleton for mesh-only robots), the tips' traces, the graph with the
 //! current node highlighted. Controls: play/pause, frame slider, speed, trajectory
 //! chooser, orbit (drag), pan (shift-drag or right-drag), zoom (wheel), keys (space,
@@ -26,7 +29,10 @@
 //! them): `seek(k)` shows frame `k` (0-based, clamped) and returns it, `frameCount()`,
 //! `frame()`, `linkPosition(name)` the world position of a carried link's origin at the
 //! current frame (m, `null` for a link not carried), `links()`, `tips()`,
-//! `trajectories()`, `current()`, `select(i)`, `play()`, `pause()`, `isPlaying()`.
+//! `trajectories()`, `current()`, `select(i)`, `play()`, `pause()`, `isPlaying()`,
+//! `contacts()` (the pairs in contact at the current frame), `contactFrames()`,
+//! `showCollision(on)` (returns whether the collision geometry is shown),
+//! `collisionShown()`, `facesDrawn()`.
 //! The page carries the links with a shape, the tips, and the root.
 //!
 //! # Example
@@ -123,6 +129,12 @@ pub enum ViewError {
     /// A tip named that the robot does not have.
     #[error(transparent)]
     Urdf(#[from] UrdfError),
+    /// Collision geometry of another robot, or contacts that do not fit a trajectory.
+    #[error("{problem}")]
+    Collisions {
+        /// What is wrong.
+        problem: String,
+    },
     /// More data than [`MAX_EMBEDDED_BYTES`].
     #[error("the view would embed {bytes} bytes of poses and graphs, more than {limit}")]
     TooLarge {
@@ -166,6 +178,7 @@ pub struct Playback {
     q: Vec<Vec<f64>>,
     times: Option<Vec<f64>>,
     graph: Option<(GraphId, Vec<Option<u32>>)>,
+    contacts: Option<Vec<Vec<[String; 2]>>>,
 }
 
 impl Playback {
@@ -178,7 +191,15 @@ impl Playback {
             q,
             times: None,
             graph: None,
+            contacts: None,
         }
+    }
+
+    /// The pairs of links (or a link and an obstacle) in contact at each frame: the page
+    /// marks those frames and colours the links.
+    pub fn with_contacts(mut self, contacts: Vec<Vec<[String; 2]>>) -> Playback {
+        self.contacts = Some(contacts);
+        self
     }
 
     /// The time of each frame, s (non-decreasing): played in real time.
@@ -207,6 +228,86 @@ pub struct View<'m> {
     graph_nodes: Vec<usize>,
     playbacks: Vec<Playback>,
     graph_bytes: usize,
+    /// Per link of the model, its collision shapes as triangle meshes (JSON), when given.
+    collision: Option<Vec<Vec<Value>>>,
+    /// Visual meshes read from their files: (link of the model, visual) → triangles (JSON).
+    meshes: std::collections::HashMap<(usize, usize), Value>,
+    /// Bytes of the meshes embedded (collision and visual).
+    mesh_bytes: usize,
+}
+
+/// The most triangles a visual mesh is drawn with: larger ones are simplified by vertex
+/// clustering (Rossignac and Borrel, 1993) to at most this many.
+pub const MAX_MESH_TRIANGLES: usize = 2000;
+
+/// Vertices rounded to 10 µm and triangles, as the page reads a mesh.
+fn mesh_json(vertices: &[[f64; 3]], triangles: &[[u32; 3]]) -> Value {
+    let flat: Vec<f64> = vertices
+        .iter()
+        .flatten()
+        .map(|v| (v * 1e5).round() / 1e5)
+        .collect();
+    let idx: Vec<u32> = triangles.iter().flatten().copied().collect();
+    json!({"vertices": flat, "triangles": idx})
+}
+
+/// The mesh simplified to at most `budget` triangles by vertex clustering: vertices in
+/// one cell of a grid become their mean, triangles whose corners fall in fewer than
+/// three cells are dropped; the grid coarsens until the budget is met.
+fn simplify(
+    vertices: &[[f64; 3]],
+    triangles: &[[u32; 3]],
+    budget: usize,
+) -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
+    if triangles.len() <= budget {
+        return (vertices.to_vec(), triangles.to_vec());
+    }
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for v in vertices {
+        for a in 0..3 {
+            lo[a] = lo[a].min(v[a]);
+            hi[a] = hi[a].max(v[a]);
+        }
+    }
+    let diagonal = (0..3)
+        .map(|a| (hi[a] - lo[a]).powi(2))
+        .sum::<f64>()
+        .sqrt()
+        .max(1e-9);
+    let mut cell = diagonal / 256.0;
+    loop {
+        let mut index: std::collections::HashMap<[i64; 3], u32> = Default::default();
+        let mut sums: Vec<([f64; 3], f64)> = Vec::new();
+        let remap: Vec<u32> = vertices
+            .iter()
+            .map(|v| {
+                let key = [0, 1, 2].map(|a| ((v[a] - lo[a]) / cell).floor() as i64);
+                let k = *index.entry(key).or_insert_with(|| {
+                    sums.push(([0.0; 3], 0.0));
+                    (sums.len() - 1) as u32
+                });
+                let s = &mut sums[k as usize];
+                for (sum, x) in s.0.iter_mut().zip(v) {
+                    *sum += x;
+                }
+                s.1 += 1.0;
+                k
+            })
+            .collect();
+        let mut kept: Vec<[u32; 3]> = triangles
+            .iter()
+            .map(|t| t.map(|i| remap[i as usize]))
+            .filter(|t| t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
+            .collect();
+        kept.sort_unstable();
+        kept.dedup();
+        if kept.len() <= budget {
+            let merged = sums.iter().map(|(s, n)| s.map(|x| x / n)).collect();
+            return (merged, kept);
+        }
+        cell *= 1.5;
+    }
 }
 
 /// Little-endian bytes of `values`, in base 64.
@@ -265,7 +366,109 @@ impl<'m> View<'m> {
             graph_nodes: Vec::new(),
             playbacks: Vec::new(),
             graph_bytes: 0,
+            collision: None,
+            meshes: std::collections::HashMap::new(),
+            mesh_bytes: 0,
         }
+    }
+
+    /// Draws each carried link's collision geometry (a robot-collision
+    /// [`RobotGeometry`](robot_collision::RobotGeometry): primitives and mesh hulls) when
+    /// the page's *collision geometry* box is ticked — ticked at first when some link's
+    /// visuals are meshes the page has no triangles for.
+    ///
+    /// # Errors
+    /// [`ViewError::Collisions`] for geometry of another robot; [`ViewError::TooLarge`].
+    pub fn with_collision_geometry(
+        mut self,
+        geometry: &robot_collision::RobotGeometry,
+    ) -> Result<View<'m>, ViewError> {
+        let bodies = geometry.links();
+        if bodies.len() != self.model.links().len()
+            || bodies
+                .iter()
+                .zip(self.model.links())
+                .any(|(b, l)| b.name != l.name)
+        {
+            return Err(ViewError::Collisions {
+                problem: "the collision geometry is of another robot".to_owned(),
+            });
+        }
+        let mut bytes = 0;
+        let shapes: Vec<Vec<Value>> = bodies
+            .iter()
+            .map(|body| {
+                body.shapes
+                    .iter()
+                    .map(|shape| {
+                        let (v, t) = shape.triangles();
+                        bytes += v.len() * 30 + t.len() * 18;
+                        let mut j = mesh_json(&v, &t);
+                        j["type"] = json!("trimesh");
+                        j["convex"] = json!(true);
+                        j["what"] = json!(shape.what);
+                        j
+                    })
+                    .collect()
+            })
+            .collect();
+        self.check_size(bytes)?;
+        self.mesh_bytes += bytes;
+        self.collision = Some(shapes);
+        Ok(self)
+    }
+
+    /// Reads every carried link's visual meshes (STL, COLLADA, OBJ; `package://` names
+    /// through `packages`, relative ones from the URDF's folder), each simplified to at
+    /// most [`MAX_MESH_TRIANGLES`] triangles, to draw them as themselves. Returns one
+    /// warning per mesh that could not be read (it stays drawn as its frame's axes).
+    pub fn with_visual_meshes(
+        &mut self,
+        urdf: &std::path::Path,
+        packages: &robot_collision::PackagePaths,
+    ) -> Vec<String> {
+        let base = urdf.parent().unwrap_or(std::path::Path::new("."));
+        let mut warnings = Vec::new();
+        for &l in &self.carried {
+            let link = self.model.link(l);
+            for (k, visual) in link.visuals.iter().enumerate() {
+                let Geometry::Mesh { filename, scale } = &visual.geometry else {
+                    continue;
+                };
+                let read = packages
+                    .resolve(filename, base)
+                    .map_err(|tried| {
+                        format!(
+                            "not found (tried {})",
+                            tried
+                                .iter()
+                                .map(|p| p.display().to_string())
+                                .collect::<Vec<_>>()
+                                .join(", ")
+                        )
+                    })
+                    .and_then(|path| {
+                        robot_collision::read_triangles(&path, [scale.x, scale.y, scale.z])
+                    });
+                match read {
+                    Ok((v, t)) => {
+                        let (v, t) = simplify(&v, &t, MAX_MESH_TRIANGLES);
+                        let bytes = v.len() * 30 + t.len() * 18;
+                        if let Err(e) = self.check_size(bytes) {
+                            warnings.push(format!("link `{}`: mesh `{filename}`: {e}", link.name));
+                            continue;
+                        }
+                        self.mesh_bytes += bytes;
+                        self.meshes.insert((l.index(), k), mesh_json(&v, &t));
+                    }
+                    Err(problem) => warnings.push(format!(
+                        "link `{}`: visual mesh `{filename}`: {problem} (drawn as its frame's axes)",
+                        link.name
+                    )),
+                }
+            }
+        }
+        warnings
     }
 
     /// The page's title (the robot's name by default).
@@ -365,6 +568,7 @@ impl<'m> View<'m> {
             .saturating_mul(self.carried.len())
             .saturating_mul(56)
             .saturating_add(self.graph_bytes)
+            .saturating_add(self.mesh_bytes)
     }
 
     /// Refuses `extra` more bytes beyond [`MAX_EMBEDDED_BYTES`].
@@ -464,6 +668,16 @@ impl<'m> View<'m> {
                 )));
             }
         }
+        if let Some(contacts) = &playback.contacts
+            && contacts.len() != frames
+        {
+            return Err(ViewError::Collisions {
+                problem: format!(
+                    "trajectory `{name}`: contacts for {} frames, {frames} frames",
+                    contacts.len()
+                ),
+            });
+        }
         self.check_size(frames.saturating_mul(self.carried.len()).saturating_mul(56))?;
         self.playbacks.push(playback);
         Ok(())
@@ -487,6 +701,7 @@ impl<'m> View<'m> {
             "times": playback.times,
             "graph": playback.graph.as_ref().map(|(g, _)| g.0),
             "nodes": playback.graph.as_ref().map(|(_, n)| n),
+            "contacts": playback.contacts,
             "poses": base64_f64(&poses),
         })
     }
@@ -508,21 +723,25 @@ impl<'m> View<'m> {
             .iter()
             .flat_map(|&l| {
                 let link = self.model.link(l);
-                link.visuals.iter().filter_map(move |v| match &v.geometry {
-                    Geometry::Mesh { filename, .. } => {
-                        let file = filename.rsplit('/').next().unwrap_or(filename);
-                        Some(format!("{} ({file})", link.name))
-                    }
-                    _ => None,
-                })
+                link.visuals
+                    .iter()
+                    .enumerate()
+                    .filter_map(move |(k, v)| match &v.geometry {
+                        Geometry::Mesh { .. } if self.meshes.contains_key(&(l.index(), k)) => None,
+                        Geometry::Mesh { filename, .. } => {
+                            let file = filename.rsplit('/').next().unwrap_or(filename);
+                            Some(format!("{} ({file})", link.name))
+                        }
+                        _ => None,
+                    })
             })
             .collect();
         if meshes.is_empty() {
             return Vec::new();
         }
         vec![format!(
-            "{} drawn as {} axes (the viewer draws boxes, cylinders, capsules and spheres, \
-             not mesh files): {}",
+            "{} drawn as {} axes (their files were not read: `stragen view --package-path` \
+             finds them; the collision geometry box shows the links' collision shapes): {}",
             if meshes.len() == 1 {
                 "one mesh shape is"
             } else {
@@ -564,7 +783,8 @@ impl<'m> View<'m> {
                 let shapes: Vec<Value> = link
                     .visuals
                     .iter()
-                    .map(|v| {
+                    .enumerate()
+                    .map(|(k, v)| {
                         let mut shape = match &v.geometry {
                             Geometry::Box { size } => {
                                 json!({"type": "box", "size": [size.x, size.y, size.z]})
@@ -578,9 +798,16 @@ impl<'m> View<'m> {
                             Geometry::Sphere { radius } => {
                                 json!({"type": "sphere", "radius": radius})
                             }
-                            Geometry::Mesh { filename, .. } => {
-                                json!({"type": "mesh", "filename": filename})
-                            }
+                            Geometry::Mesh { filename, .. } => match self.meshes.get(&(l.index(), k)) {
+                                Some(mesh) => {
+                                    let mut m = mesh.clone();
+                                    m["type"] = json!("trimesh");
+                                    m["convex"] = json!(false);
+                                    m["filename"] = json!(filename);
+                                    m
+                                }
+                                None => json!({"type": "mesh", "filename": filename}),
+                            },
                             _ => json!({"type": "unknown"}),
                         };
                         shape["origin"] = json!(pose7(&v.origin));
@@ -588,12 +815,24 @@ impl<'m> View<'m> {
                         shape
                     })
                     .collect();
-                json!({"name": link.name, "parent": parent, "bone": bone, "shapes": shapes})
+                let collision = self
+                    .collision
+                    .as_ref()
+                    .map_or_else(Vec::new, |c| c[l.index()].clone());
+                json!({"name": link.name, "parent": parent, "bone": bone, "shapes": shapes, "collision": collision})
             })
             .collect();
+        // Collision geometry shown at first where visual meshes have no triangles here.
+        let undrawn = self.carried.iter().any(|&l| {
+            self.model.link(l).visuals.iter().enumerate().any(|(k, v)| {
+                matches!(v.geometry, Geometry::Mesh { .. })
+                    && !self.meshes.contains_key(&(l.index(), k))
+            })
+        });
         json!({
             "title": self.title,
             "links": links,
+            "collisionShown": self.collision.is_some() && undrawn,
             "tips": self.tips,
             "notes": self.notes(),
             "graphs": self.graphs,
@@ -618,8 +857,10 @@ impl<'m> View<'m> {
 <label>speed <select class="sv-speed" aria-label="speed"></select></label>
 <label><input class="sv-traces" type="checkbox" checked> tip traces</label>
 <label><input class="sv-graph" type="checkbox" checked> map</label>
+<label class="sv-collision-label"><input class="sv-collision" type="checkbox"> collision geometry</label>
 <button class="sv-reset" type="button">reset view</button>
 <span class="sv-frame"></span>
+<span class="sv-contact"></span>
 </div>
 <canvas class="sv-canvas" tabindex="0"></canvas>
 <div class="sv-help">drag: orbit · shift-drag or right-drag: pan · wheel: zoom · space: play/pause · ←/→: one frame (shift: ten) · Home/End</div>

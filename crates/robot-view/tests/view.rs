@@ -103,7 +103,7 @@ fn the_page_is_self_contained_and_escapes_names() {
     assert_eq!(
         view.notes(),
         [
-            "one mesh shape is drawn as its frame's axes (the viewer draws boxes, cylinders, capsules and spheres, not mesh files): fore (fore.dae)"
+            "one mesh shape is drawn as its frame's axes (their files were not read: `stragen view --package-path` finds them; the collision geometry box shows the links' collision shapes): fore (fore.dae)"
         ]
     );
 }
@@ -290,4 +290,107 @@ fn a_view_beyond_the_size_limit_is_refused_before_any_pose_is_computed() {
         .add_playback(Playback::new("big", vec![vec![0.0, 0.0]; frames]))
         .unwrap_err();
     assert!(matches!(err, ViewError::TooLarge { .. }), "{err}");
+}
+
+/// The arm with `fore`'s mesh a real file (the Panda's link4 collision STL, scaled).
+fn arm_with_mesh(dir: &std::path::Path) -> std::path::PathBuf {
+    let stl = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(
+        "../../fixtures/robots/packages/example-robot-data/robots/panda_description/meshes/collision/link4.stl",
+    );
+    std::fs::create_dir_all(dir.join("arm")).unwrap();
+    std::fs::copy(stl, dir.join("arm/fore.stl")).unwrap();
+    let urdf = dir.join("arm.urdf");
+    std::fs::write(
+        &urdf,
+        ARM.replace(
+            r#"<mesh filename="package://arm/fore.dae"/>"#,
+            r#"<mesh filename="package://arm/fore.stl" scale="0.5 0.5 0.5"/>"#,
+        )
+        .replace(
+            r#"<link name="upper">"#,
+            r#"<link name="upper"><collision><origin xyz="0.25 0 0" rpy="0 1.5707963 0"/><geometry><cylinder radius="0.02" length="0.5"/></geometry></collision>"#,
+        ),
+    )
+    .unwrap();
+    urdf
+}
+
+#[test]
+fn visual_meshes_are_read_simplified_and_drawn() {
+    let dir = tempfile::tempdir().unwrap();
+    let urdf = arm_with_mesh(dir.path());
+    let model = Model::from_urdf_file(&urdf).unwrap();
+    let mut view = View::new(&model);
+    let packages = robot_collision::PackagePaths::new([dir.path()]);
+    assert!(view.with_visual_meshes(&urdf, &packages).is_empty());
+    assert!(view.notes().is_empty(), "{:?}", view.notes());
+    view.add_playback(Playback::new("s", swing(2))).unwrap();
+    let page = data(&view.to_html());
+    let fore = &page["links"][2]["shapes"][0];
+    assert_eq!(fore["type"], "trimesh");
+    let triangles = fore["triangles"].as_array().unwrap().len() / 3;
+    assert!(
+        triangles > 100 && triangles <= robot_view::MAX_MESH_TRIANGLES,
+        "{triangles}"
+    );
+    // Scaled by the URDF's 0.5: every vertex within half the STL's extent (< 0.2 m).
+    let largest = fore["vertices"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap().abs())
+        .fold(0.0, f64::max);
+    assert!(largest > 0.01 && largest < 0.2, "{largest}");
+    // A missing file is a warning, and the shape stays drawn as its axes.
+    let mut other = View::new(&model);
+    let warnings = other.with_visual_meshes(&urdf, &robot_collision::PackagePaths::default());
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert!(warnings[0].contains("fore.stl") && warnings[0].contains("not found"));
+}
+
+#[test]
+fn collision_geometry_and_contacts_are_embedded_and_checked() {
+    let dir = tempfile::tempdir().unwrap();
+    let urdf = arm_with_mesh(dir.path());
+    let model = Model::from_urdf_file(&urdf).unwrap();
+    let geometry = robot_collision::RobotGeometry::from_urdf(
+        &model,
+        &urdf,
+        &robot_collision::PackagePaths::default(),
+        robot_collision::MissingMeshes::Error,
+    )
+    .unwrap();
+    let mut view = View::new(&model)
+        .with_collision_geometry(&geometry)
+        .unwrap();
+    // One contact list per frame, or refused.
+    let wrong = Playback::new("s", swing(3)).with_contacts(vec![vec![]]);
+    assert!(matches!(
+        view.add_playback(wrong),
+        Err(ViewError::Collisions { .. })
+    ));
+    let contacts = vec![
+        vec![],
+        vec![["upper".to_owned(), "fore".to_owned()]],
+        vec![],
+    ];
+    view.add_playback(Playback::new("s", swing(3)).with_contacts(contacts))
+        .unwrap();
+    let page = data(&view.to_html());
+    let upper = &page["links"][1]["collision"][0];
+    assert_eq!(upper["type"], "trimesh");
+    assert_eq!(upper["convex"], true);
+    assert!(upper["triangles"].as_array().unwrap().len() >= 3 * 20);
+    // The arm's `fore` mesh is not read for the page: the collision geometry is shown.
+    assert_eq!(page["collisionShown"], true);
+    assert_eq!(page["trajectories"][0]["contacts"][1][0][1], "fore");
+    // Another robot's geometry is refused.
+    let other = Model::from_urdf_str(
+        r#"<robot name="x"><link name="a"/><link name="b"/><joint name="j" type="continuous"><parent link="a"/><child link="b"/></joint></robot>"#,
+    )
+    .unwrap();
+    assert!(matches!(
+        View::new(&other).with_collision_geometry(&geometry),
+        Err(ViewError::Collisions { .. })
+    ));
 }

@@ -32,6 +32,11 @@ pub(crate) struct ViewArgs {
     /// The links whose traces are drawn, comma-separated [default: the leaf links].
     #[arg(long, value_delimiter = ',')]
     tips: Vec<String>,
+    /// A folder searched for `package://` meshes (visual meshes drawn as themselves,
+    /// collision meshes for the collision geometry and the contacts); repeatable, then
+    /// ROS_PACKAGE_PATH.
+    #[arg(long = "package-path", value_name = "DIR")]
+    package_path: Vec<PathBuf>,
     /// The page's title [default: the robot's name].
     #[arg(long)]
     title: Option<String>,
@@ -82,6 +87,17 @@ pub(crate) fn view(args: ViewArgs) -> Result<()> {
             urdf_model::Model::from_urdf_str(&text).context("the Kanguera hand's URDF")?
         }
     };
+    // The URDF's file: where meshes are found from.
+    let urdf_file: PathBuf = match (&args.urdf, &map) {
+        (Some(path), _) => path.clone(),
+        (None, Some((map, _))) if !hand => map
+            .layout()
+            .robot()
+            .and_then(|r| urdf_data::UrdfRobot::from_record(r).ok())
+            .map_or_else(|| PathBuf::from("robot.urdf"), |r| r.source.file),
+        _ => PathBuf::from("kanguera.urdf"),
+    };
+    let packages = robot_collision::PackagePaths::new(&args.package_path).with_ros_package_path();
     let mut view = View::new(&model);
     if let Some(title) = &args.title {
         view = view.titled(title.clone());
@@ -91,6 +107,29 @@ pub(crate) fn view(args: ViewArgs) -> Result<()> {
     if !args.tips.is_empty() {
         view = view.with_tips(&args.tips).context("--tips")?;
     }
+    if !hand {
+        let warnings = view.with_visual_meshes(&urdf_file, &packages);
+        match warnings.as_slice() {
+            [] => {}
+            [one] => errln!("note: {one}"),
+            [first, rest @ ..] => errln!(
+                "note: {first}; and {} more visual meshes not read (give their package's folder with --package-path)",
+                rest.len()
+            ),
+        }
+    }
+    // The collision geometry (a toggle in the page) and each frame's contacts, when the
+    // robot's collision meshes can be read.
+    let collisions = match stragen_robot::view::view_collisions(&model, &urdf_file, &packages) {
+        Ok(c) => {
+            view = view.with_collision_geometry(&c.geometry)?;
+            Some(c)
+        }
+        Err(e) => {
+            errln!("note: no collision geometry or contacts drawn: {e}");
+            None
+        }
+    };
     let graph: Option<GraphId> = match &map {
         Some((map, path)) => {
             let given = args
@@ -110,6 +149,7 @@ pub(crate) fn view(args: ViewArgs) -> Result<()> {
         Played::Urdf(&model)
     };
     let mut frames = 0;
+    let mut touching = 0;
     for path in &args.trajectories {
         let t = Trajectory::read_json(path)?;
         frames += t.rows().len();
@@ -123,8 +163,13 @@ pub(crate) fn view(args: ViewArgs) -> Result<()> {
                 );
             }
         }
-        let playback = playback(robot, &display_name(path), &t, graph)
+        let mut playback = playback(robot, &display_name(path), &t, graph)
             .with_context(|| format!("trajectory {}", path.display()))?;
+        if let Some(c) = &collisions {
+            let contacts = stragen_robot::view::frame_contacts(&c.checker, robot, &t)?;
+            touching += contacts.iter().filter(|c| !c.is_empty()).count();
+            playback = playback.with_contacts(contacts);
+        }
         view.add_playback(playback)
             .with_context(|| format!("trajectory {}", path.display()))?;
     }
@@ -136,8 +181,13 @@ pub(crate) fn view(args: ViewArgs) -> Result<()> {
         errln!("note: {note}");
     }
     outln!(
-        "{} trajectories, {frames} frames → {} ({:.2} MB)",
+        "{} trajectories, {frames} frames{} → {} ({:.2} MB)",
         args.trajectories.len(),
+        if collisions.is_some() {
+            format!(" ({touching} with a contact, marked)")
+        } else {
+            String::new()
+        },
         args.out.display(),
         html.len() as f64 / 1e6
     )?;

@@ -52,20 +52,7 @@ pub fn playback(
     t: &Trajectory,
     graph: Option<GraphId>,
 ) -> Result<Playback, RobotError> {
-    let (model, names, rows) = match robot {
-        Played::Hand(model) => {
-            let rows =
-                kanguera_data::urdf_rows(&kanguera_model::Hand::kanguera(), t.columns(), t.rows())?;
-            (model, rows.joints, rows.q)
-        }
-        Played::Urdf(model) => (model, t.columns().to_vec(), t.rows().to_vec()),
-    };
-    let index = model.actuated_columns(&names)?;
-    let q = rows
-        .iter()
-        .map(|row| index.iter().map(|&c| row[c]).collect())
-        .collect();
-    let mut p = Playback::new(name, q);
+    let mut p = Playback::new(name, configurations(robot, t)?);
     if let Some(times) = t.times() {
         p = p.timed(times.to_vec());
     }
@@ -82,4 +69,85 @@ pub fn playback(
         p = p.on_graph(id, nodes);
     }
     Ok(p)
+}
+
+/// Each row's actuated coordinates on the robot (the hand's through its exported URDF).
+fn configurations(robot: Played<'_>, t: &Trajectory) -> Result<Vec<Vec<f64>>, RobotError> {
+    let (model, names, rows) = match robot {
+        Played::Hand(model) => {
+            let rows =
+                kanguera_data::urdf_rows(&kanguera_model::Hand::kanguera(), t.columns(), t.rows())?;
+            (model, rows.joints, rows.q)
+        }
+        Played::Urdf(model) => (model, t.columns().to_vec(), t.rows().to_vec()),
+    };
+    let index = model.actuated_columns(&names)?;
+    Ok(rows
+        .iter()
+        .map(|row| index.iter().map(|&c| row[c]).collect())
+        .collect())
+}
+
+/// What a page draws of a robot's collisions: its collision geometry, and the checker
+/// of its frames (the pairs the allowed-collision matrix, computed as MoveIt's setup
+/// assistant does, leaves).
+#[derive(Debug, Clone)]
+pub struct ViewCollisions {
+    /// Every link's collision shapes.
+    pub geometry: robot_collision::RobotGeometry,
+    /// The frames' checker.
+    pub checker: robot_collision::CollisionModel,
+}
+
+/// The collision geometry of `model`, read from `urdf` (meshes through `packages`), and
+/// its checker.
+///
+/// # Errors
+/// [`RobotError::Collision`]: a mesh missing or unreadable.
+pub fn view_collisions(
+    model: &urdf_model::Model,
+    urdf: &std::path::Path,
+    packages: &robot_collision::PackagePaths,
+) -> Result<ViewCollisions, RobotError> {
+    let geometry = robot_collision::RobotGeometry::from_urdf(
+        model,
+        urdf,
+        packages,
+        robot_collision::MissingMeshes::Error,
+    )?;
+    let allowed = robot_collision::AllowedCollisions::compute(
+        model,
+        &geometry,
+        &robot_collision::AcmOptions::default(),
+    )?;
+    let checker = robot_collision::CollisionModel::new(
+        model,
+        geometry.clone(),
+        allowed,
+        &robot_collision::Scene::empty(),
+    )?;
+    Ok(ViewCollisions { geometry, checker })
+}
+
+/// The pairs in contact at each row of `t` played on `robot` (for
+/// [`Playback::with_contacts`]).
+///
+/// # Errors
+/// As [`playback`].
+pub fn frame_contacts(
+    checker: &robot_collision::CollisionModel,
+    robot: Played<'_>,
+    t: &Trajectory,
+) -> Result<Vec<Vec<[String; 2]>>, RobotError> {
+    let mut data = checker.data();
+    configurations(robot, t)?
+        .iter()
+        .map(|q| {
+            Ok(checker
+                .contacts(&mut data, q)?
+                .into_iter()
+                .map(|c| [c.a, c.b])
+                .collect())
+        })
+        .collect()
 }

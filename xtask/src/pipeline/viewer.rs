@@ -55,11 +55,29 @@ struct Page {
     html: String,
     fragment: String,
     notes: Vec<String>,
+    /// Frames in which two links overlap.
+    touching: usize,
 }
 
 /// One robot's page: every trajectory of `viewed` for it, each on its map's graph.
-fn page(model: &Model, title: &str, viewed: &[&Viewed], path: &Path, out: &Path) -> Result<Page> {
-    let mut view = View::new(model).titled(title);
+fn page(
+    model: &Model,
+    urdf: &Path,
+    title: &str,
+    viewed: &[&Viewed],
+    path: &Path,
+    out: &Path,
+) -> Result<Page> {
+    // The collision geometry (the fixtures' meshes) drawn with a toggle, and every frame
+    // in contact marked.
+    let packages = robot_collision::PackagePaths::new([
+        crate::shared::workspace_root().join("fixtures/robots/packages")
+    ]);
+    let collisions = stragen_robot::view::view_collisions(model, urdf, &packages)?;
+    let mut view = View::new(model)
+        .titled(title)
+        .with_collision_geometry(&collisions.geometry)?;
+    let mut touching = 0;
     let mut graphs: HashMap<&Path, GraphId> = HashMap::new();
     for v in viewed {
         let id = match graphs.get(v.map.as_path()) {
@@ -81,7 +99,14 @@ fn page(model: &Model, title: &str, viewed: &[&Viewed], path: &Path, out: &Path)
                 id
             }
         };
-        view.add_playback(playback(model, v, id)?)
+        let robot = match &v.robot {
+            Robot::Hand => Played::Hand(model),
+            Robot::Urdf(_) => Played::Urdf(model),
+        };
+        let contacts =
+            stragen_robot::view::frame_contacts(&collisions.checker, robot, &v.trajectory)?;
+        touching += contacts.iter().filter(|c| !c.is_empty()).count();
+        view.add_playback(playback(model, v, id)?.with_contacts(contacts))
             .with_context(|| v.name.clone())?;
     }
     let html = view.to_html();
@@ -90,6 +115,7 @@ fn page(model: &Model, title: &str, viewed: &[&Viewed], path: &Path, out: &Path)
         html,
         fragment: view.to_fragment(),
         notes: view.notes(),
+        touching,
     })
 }
 
@@ -122,10 +148,11 @@ pub(crate) fn run(
         .filter(|v| !skipped.iter().any(|(s, _)| *s == v.map))
         .collect();
     let hand_urdf = kanguera_model::Hand::kanguera().urdf_string()?;
-    let mut robots: Vec<(String, &str, Model, Vec<&Viewed>)> = vec![(
+    let mut robots: Vec<(String, &str, Model, PathBuf, Vec<&Viewed>)> = vec![(
         "hand".into(),
         "The Kanguera hand: every planned trajectory (sim 1 and sim 2)",
         Model::from_urdf_str(&hand_urdf)?,
+        PathBuf::from("kanguera.urdf"),
         viewed
             .iter()
             .copied()
@@ -148,6 +175,7 @@ pub(crate) fn run(
             name,
             "The Panda: its trajectories on its map",
             Model::from_urdf_file(urdf)?,
+            urdf.clone(),
             viewed
                 .iter()
                 .copied()
@@ -177,9 +205,15 @@ pub(crate) fn run(
             rel(first)
         )?;
     }
-    body.push_str("\n| page | trajectories | frames | size |\n|---|---:|---:|---:|\n");
+    body.push_str(
+        "\nThe links' collision geometry (the hand's cylinders and box; the Panda's mesh hulls) is \
+         drawn with the *collision geometry* box, and every frame in which two links overlap \
+         (the pairs the allowed-collision matrix, computed as MoveIt's setup assistant does, \
+         leaves) colours them red and names them.\n\
+         \n| page | trajectories | frames | frames with a contact | size |\n|---|---:|---:|---:|---:|\n",
+    );
     let mut viewers = String::new();
-    for (name, title, model, list) in &robots {
+    for (name, title, model, urdf, list) in &robots {
         if list.is_empty() {
             continue;
         }
@@ -188,11 +222,12 @@ pub(crate) fn run(
             html,
             fragment,
             notes,
-        } = page(model, title, list, &path, &options.out)?;
+            touching,
+        } = page(model, urdf, title, list, &path, &options.out)?;
         let frames: usize = list.iter().map(|v| v.trajectory.rows().len()).sum();
         writeln!(
             body,
-            "| [view/{name}.html](view/{name}.html) | {} | {frames} | {:.2} MB |",
+            "| [view/{name}.html](view/{name}.html) | {} | {frames} | {touching} | {:.2} MB |",
             list.len(),
             html.len() as f64 / 1e6
         )?;

@@ -110,8 +110,22 @@
     return [{ center, faces }];
   }
 
+  // A triangle mesh: convex (a collision hull: faces oriented away from its centre) or
+  // not (a visual mesh: faces oriented by their winding, drawn from both sides).
+  function trimeshPiece(shape) {
+    const v = shape.vertices, t = shape.triangles;
+    const pts = [];
+    for (let i = 0; i + 2 < v.length; i += 3) pts.push([v[i], v[i + 1], v[i + 2]]);
+    const faces = [];
+    for (let i = 0; i + 2 < t.length; i += 3) faces.push([pts[t[i]], pts[t[i + 1]], pts[t[i + 2]]]);
+    let c = [0, 0, 0];
+    for (const p of pts) c = add(c, p);
+    return { center: scale(c, 1 / Math.max(1, pts.length)), faces, winding: !shape.convex };
+  }
+
   function shapePieces(shape) {
     switch (shape.type) {
+      case "trimesh": return [trimeshPiece(shape)];
       case "box": return boxPieces(shape.size);
       case "cylinder": return cylinderPieces(shape.radius, shape.length, 20);
       case "sphere": return spherePieces(shape.radius, [0, 0, 0]);
@@ -127,10 +141,14 @@
     return {
       center: apply(origin, 0, piece.center),
       faces: piece.faces.map((f) => f.map((v) => apply(origin, 0, v))),
+      winding: piece.winding,
     };
   }
 
   const DEFAULT_RGBA = [0.72, 0.74, 0.78, 1];
+  const COLLISION_RGBA = [0.93, 0.64, 0.3, 0.92];
+  const CONTACT_RGBA = [0.86, 0.12, 0.12, 1];
+  const IDENTITY = [0, 0, 0, 0, 0, 0, 1];
   const TIP_COLOURS = ["#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2"];
   const SPEEDS = [0.1, 0.25, 0.5, 1, 2, 4];
 
@@ -150,6 +168,8 @@
       graph: root.querySelector(".sv-graph"),
       reset: root.querySelector(".sv-reset"),
       notes: root.querySelector(".sv-notes"),
+      collision: root.querySelector(".sv-collision"),
+      contact: root.querySelector(".sv-contact"),
     };
     const links = data.links;
     const linkIndex = new Map(links.map((l, i) => [l.name, i]));
@@ -160,6 +180,7 @@
       times: t.times,
       nodes: t.nodes,
       graph: t.graph,
+      contacts: t.contacts || null,
       poses: base64F64(t.poses),
     }));
     const graphs = (data.graphs || []).map((g) => ({
@@ -174,6 +195,19 @@
       return placed;
     })));
     const meshFrames = links.map((l) => l.shapes.filter((s) => s.type === "mesh").map((s) => s.origin));
+    // Each link's collision geometry (hulls and primitives as triangles, in its frame).
+    const collisionPieces = links.map((l) => (l.collision || []).flatMap((s) => shapePieces(s).map((p) => {
+      const placed = placePiece(p, s.origin || IDENTITY);
+      placed.rgba = COLLISION_RGBA;
+      return placed;
+    })));
+    const hasCollision = collisionPieces.some((p) => p.length > 0);
+    let facesDrawn = 0;
+
+    // The pairs in contact at frame f of trajectory t, and the links among them.
+    function contactPairs(t, f) {
+      return t.contacts && t.contacts[f] ? t.contacts[f] : [];
+    }
 
     let current = 0; // trajectory
     let frame = 0;
@@ -285,19 +319,27 @@
         ctx.globalAlpha = 1;
       }
 
-      // The robot: every face, bone and mesh frame, far to near.
+      // The robot: every face, bone and mesh frame, far to near; the links in contact
+      // at this frame in red.
       const items = [];
+      const showCollision = hasCollision && ui.collision.checked;
+      const drawnPieces = showCollision ? collisionPieces : pieces;
+      const touching = new Set(contactPairs(t, frame).flat().map((n) => linkIndex.get(n)));
       for (let l = 0; l < L; l++) {
         const k = poseIndex(frame, l);
-        for (const piece of pieces[l]) {
+        for (const piece of drawnPieces[l]) {
           const centre = apply(t.poses, k, piece.center);
-          const colour = piece.rgba;
+          const colour = touching.has(l) ? CONTACT_RGBA : piece.rgba;
           for (const face of piece.faces) {
             const world = face.map((v) => apply(t.poses, k, v));
             let n = unit(cross(sub(world[1], world[0]), sub(world[2], world[0])));
             const mid = scale(world.reduce(add, [0, 0, 0]), 1 / world.length);
-            if (dot(n, sub(mid, centre)) < 0) n = scale(n, -1);
-            if (dot(n, sub(mid, cam.eye)) >= 0) continue; // faces away
+            if (piece.winding) {
+              if (dot(n, sub(mid, cam.eye)) > 0) n = scale(n, -1); // seen from behind
+            } else {
+              if (dot(n, sub(mid, centre)) < 0) n = scale(n, -1);
+              if (dot(n, sub(mid, cam.eye)) >= 0) continue; // faces away
+            }
             const screen = world.map(project);
             if (screen.some((s) => s[2] < near)) continue;
             const shade = 0.45 + 0.6 * Math.max(0, dot(n, light));
@@ -313,7 +355,7 @@
             items.push({ depth: b[2] - 1e-9, dot: b, fill: "#222", radius: 4 * lw });
           }
         }
-        for (const origin of meshFrames[l]) {
+        for (const origin of showCollision ? [] : meshFrames[l]) {
           const o = apply(t.poses, k, apply(origin, 0, [0, 0, 0]));
           const size = 0.08 * (camera.fit || 0.1);
           [[1, 0, 0, "#d62728"], [0, 1, 0, "#2ca02c"], [0, 0, 1, "#1f77b4"]].forEach(([x, y, z, c]) => {
@@ -324,6 +366,7 @@
         }
       }
       items.sort((a, b) => b.depth - a.depth);
+      facesDrawn = items.filter((it) => it.face).length;
       ctx.lineJoin = "round";
       for (const it of items) {
         if (it.face) {
@@ -429,6 +472,10 @@
       if (t.times) text += ` · t = ${t.times[frame].toFixed(3)} s of ${t.times[t.frames - 1].toFixed(3)} s`;
       if (t.nodes && t.nodes[frame] !== null && t.nodes[frame] !== undefined) text += ` · node ${t.nodes[frame]}`;
       ui.frame.textContent = text;
+      const pairs = contactPairs(t, frame);
+      ui.contact.textContent = pairs.length
+        ? `contact: ${pairs.slice(0, 3).map((p) => p.join(" × ")).join(", ")}${pairs.length > 3 ? ` and ${pairs.length - 3} more` : ""}`
+        : "";
       ui.slider.max = String(t.frames - 1);
       ui.slider.value = String(frame);
       ui.play.textContent = playing ? "❚❚ Pause" : "▶ Play";
@@ -517,6 +564,9 @@
     ui.speed.addEventListener("change", () => { speed = Number(ui.speed.value); });
     ui.traces.addEventListener("change", draw);
     ui.graph.addEventListener("change", draw);
+    ui.collision.checked = Boolean(data.collisionShown);
+    ui.collision.addEventListener("change", draw);
+    if (!hasCollision) ui.collision.parentElement.style.display = "none";
     ui.reset.addEventListener("click", () => { fitCamera(); draw(); });
     if (!graphs.length) ui.graph.parentElement.style.display = "none";
 
@@ -561,6 +611,16 @@
       frame: () => frame,
       /** The world position (m) of link `name`'s origin at the current frame, or null
        *  for a link the view does not carry (it carries the drawn links and the tips). */
+      collisionShown: () => hasCollision && ui.collision.checked,
+      showCollision: (on) => { ui.collision.checked = Boolean(on); draw(); return hasCollision && ui.collision.checked; },
+      contacts: () => contactPairs(trajectories[current], frame),
+      contactFrames: () => {
+        const t = trajectories[current];
+        const out = [];
+        for (let f = 0; f < t.frames; f++) if (contactPairs(t, f).length) out.push(f);
+        return out;
+      },
+      facesDrawn: () => facesDrawn,
       linkPosition: (name) => {
         const l = linkIndex.get(name);
         if (l === undefined) return null;
