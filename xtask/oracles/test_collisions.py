@@ -171,8 +171,9 @@ def test_plans_called_collision_free_have_no_contact_deeper_than_the_margin(path
                 d, at = deepest_contact(body, pairs, c["collision_free"], order, client)
                 assert d >= floor, (c["label"], d, at)
                 deepest_free = min(deepest_free, d)
-            d, _ = deepest_contact(body, pairs, c["without_collisions"], order, client)
-            colliding_without += d < -TOL
+            if c["without_collisions"] is not None:
+                d, _ = deepest_contact(body, pairs, c["without_collisions"], order, client)
+                colliding_without += d < -TOL
         summary = {
             "plans": len(case["plans"]),
             "collision_free": len(free),
@@ -182,10 +183,12 @@ def test_plans_called_collision_free_have_no_contact_deeper_than_the_margin(path
         }
         print(case["robot"], json.dumps(summary))
         (CASES / (case["robot"] + "-plans-measured.json")).write_text(json.dumps(summary))
-        # The UR5's joints turn ±2π: a map of 2 000 babbled rows joins its nodes by
-        # segments of radians, many through the arm (see the summary), and may have no
-        # collision-free route at all. The others' maps must have routes.
-        if case["robot"] != "ur5":
+        # The UR5's joints turn ±2π: its map joins nodes by segments of radians, many
+        # through the arm (see the summary), and only some queries have a collision-free
+        # route (the roadmap's). The others' maps must have routes for most.
+        if case["robot"] == "ur5":
+            assert len(free) >= 3, summary
+        else:
             assert len(free) >= len(case["plans"]) // 2, summary
         assert colliding_without > 0, summary
     finally:

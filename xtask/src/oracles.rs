@@ -73,7 +73,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     let collision_plans = collisions::write_plans(&dir.join("collisions"))?;
     println!(
         "    {collision_plans} plans with collisions on (and the same without) on maps of {} robots, written to {}",
-        collisions::PLAN_ROBOTS.len(),
+        collisions::PLAN_ROBOTS.len() + 1,
         dir.join("collisions").display()
     );
     let mut robots: Vec<PathBuf> = vec![root.join("fixtures/kanguera.urdf")];
@@ -143,7 +143,11 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             m["depth_difference_m"][1].as_f64().unwrap_or(f64::NAN),
         );
     }
-    for (robot, _) in collisions::PLAN_ROBOTS {
+    for robot in collisions::PLAN_ROBOTS
+        .map(|r| r.0)
+        .into_iter()
+        .chain(["kanguera"])
+    {
         let path = dir.join(format!("collisions/{robot}-plans-measured.json"));
         let m: serde_json::Value = serde_json::from_str(
             &std::fs::read_to_string(&path)
