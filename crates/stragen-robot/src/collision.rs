@@ -92,21 +92,7 @@ impl CollisionCheck {
         let record = layout.robot().filter(|r| r.kind == UrdfRobot::KIND);
         let rows = match (record, urdf) {
             (Some(record), _) => UrdfRobot::from_record(record)?.open(urdf)?,
-            (None, Some(path)) => {
-                let (_, model) = urdf_data::UrdfSource::read(path)?;
-                let tips: Vec<String> = layout
-                    .group_id(stragen_groups::names::POSITIONS)
-                    .map(|g| {
-                        layout
-                            .group(g)
-                            .subgroups()
-                            .iter()
-                            .map(|s| s.name().to_owned())
-                            .collect()
-                    })
-                    .unwrap_or_default();
-                urdf_data::RowModel::new(&model, &tips, urdf_model::STANDARD_GRAVITY)?
-            }
+            (None, Some(path)) => crate::model::unrecorded_rows(layout, path)?.1,
             (None, None) => {
                 return Err(RobotError::NoCollisionModel {
                     robot: layout.robot().map_or_else(

@@ -160,19 +160,7 @@ pub fn robot_model(
         let Some(path) = urdf else {
             return Ok(None);
         };
-        let (source, model) = urdf_data::UrdfSource::read(path)?;
-        let tips: Vec<String> = layout
-            .group_id(stragen_groups::names::POSITIONS)
-            .map(|g| {
-                layout
-                    .group(g)
-                    .subgroups()
-                    .iter()
-                    .map(|s| s.name().to_owned())
-                    .collect()
-            })
-            .unwrap_or_default();
-        let rows = RowModel::new(&model, &tips, urdf_model::STANDARD_GRAVITY)?;
+        let (source, rows) = unrecorded_rows(layout, path)?;
         return Ok(Some(urdf_states(layout, &source.file, rows)?));
     };
     match record.kind.as_str() {
@@ -199,6 +187,28 @@ pub fn robot_model(
             kind: other.to_owned(),
         }),
     }
+}
+
+/// The rows of the URDF at `path` for a layout that records no robot: its tips the
+/// subgroups of the layout's positions group, standard gravity.
+pub(crate) fn unrecorded_rows(
+    layout: &Layout,
+    path: &Path,
+) -> Result<(urdf_data::UrdfSource, RowModel), RobotError> {
+    let (source, model) = urdf_data::UrdfSource::read(path)?;
+    let tips: Vec<String> = layout
+        .group_id(stragen_groups::names::POSITIONS)
+        .map(|g| {
+            layout
+                .group(g)
+                .subgroups()
+                .iter()
+                .map(|s| s.name().to_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    let rows = RowModel::new(&model, &tips, urdf_model::STANDARD_GRAVITY)?;
+    Ok((source, rows))
 }
 
 /// A planner on `map` with the robot the map records ([`robot_model`]; `urdf` as

@@ -111,7 +111,7 @@ struct Planned<'a> {
 /// pybullet to replay 20× finer than the rows. Returns how many plans.
 pub(super) fn write_plans(dir: &Path) -> Result<usize> {
     use stragen_map::{MapParams, TrainingSet, train};
-    use stragen_plan::{Criterion, Method};
+    use stragen_plan::Criterion;
     use stragen_robot::collision::{CollisionCheck, CollisionOptions};
     use urdf_data::{ANGLES, DatasetParams, Mode, UrdfSource};
 
@@ -156,15 +156,7 @@ pub(super) fn write_plans(dir: &Path) -> Result<usize> {
                 rows,
                 map,
                 check,
-                methods: vec![
-                    ("diffusion", Method::diffusion(), false),
-                    ("optimal", Method::optimal(criterion.clone()), false),
-                    (
-                        "roadmap",
-                        Method::roadmap(criterion, stragen_plan::DEFAULT_K),
-                        true,
-                    ),
-                ],
+                methods: methods(criterion),
             },
             json!({"drawn": data.drawn()}),
         )?;
@@ -197,19 +189,25 @@ pub(super) fn write_plans(dir: &Path) -> Result<usize> {
             rows,
             map,
             check,
-            methods: vec![
-                ("diffusion", Method::diffusion(), false),
-                ("optimal", Method::optimal(criterion.clone()), false),
-                (
-                    "roadmap",
-                    Method::roadmap(criterion, stragen_plan::DEFAULT_K),
-                    true,
-                ),
-            ],
+            methods: methods(criterion),
         },
         json!({}),
     )?;
     Ok(written)
+}
+
+/// Every planner, on `criterion`: diffusion, optimal, roadmap with shortcutting.
+fn methods(criterion: stragen_plan::Criterion) -> Vec<(&'static str, stragen_plan::Method, bool)> {
+    use stragen_plan::Method;
+    vec![
+        ("diffusion", Method::diffusion(), false),
+        ("optimal", Method::optimal(criterion.clone()), false),
+        (
+            "roadmap",
+            Method::roadmap(criterion, stragen_plan::DEFAULT_K),
+            true,
+        ),
+    ]
 }
 
 /// Plans between pairs of the robot's free rows, with collisions and without, written
