@@ -989,8 +989,12 @@ fn generate<'py>(
 }
 
 /// Data from any robot's URDF (`stragen generate --urdf`): (rows, layout).
+///
+/// With `collision_free=True` (modes workspace and babble), rows in which two links, or
+/// a link and an obstacle of `scene`, overlap are left out (`generate --collision-free`);
+/// `srdf`, `package_paths` as for `Map.plan`.
 #[pyfunction]
-#[pyo3(signature = (path, tips = None, mode = "babble", n = 1000, seed = 0, gravity = None, period = None))]
+#[pyo3(signature = (path, tips = None, mode = "babble", n = 1000, seed = 0, gravity = None, period = None, collision_free = false, scene = None, srdf = None, package_paths = Vec::new()))]
 #[allow(clippy::too_many_arguments)]
 fn generate_urdf<'py>(
     py: Python<'py>,
@@ -1001,6 +1005,10 @@ fn generate_urdf<'py>(
     seed: u64,
     gravity: Option<[f64; 3]>,
     period: Option<f64>,
+    collision_free: bool,
+    scene: Option<PathBuf>,
+    srdf: Option<PathBuf>,
+    package_paths: Vec<PathBuf>,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, PyLayout)> {
     use urdf_data::{DatasetParams, Mode};
     // The layout records the URDF (absolute path, SHA-256), its tips and gravity.
@@ -1041,7 +1049,29 @@ fn generate_urdf<'py>(
     })?;
     let data = data.with_source(&source);
     let layout = data.layout().clone();
-    let values: Vec<f64> = py.detach(|| data.values());
+    if !collision_free {
+        if scene.is_some() || srdf.is_some() || !package_paths.is_empty() {
+            return Err(param_error(
+                "scene, srdf and package_paths need collision_free=True".into(),
+                "collision_free",
+            ));
+        }
+        let values: Vec<f64> = py.detach(|| data.values());
+        return Ok((
+            array2(py, values, layout.dim())?,
+            PyLayout { inner: layout },
+        ));
+    }
+    let key = CollisionKey::new(scene, srdf, package_paths, 1e-3);
+    let check = stragen_robot::collision::CollisionCheck::for_layout(&layout, None, &key.options())
+        .map_err(errors::robot_error)?;
+    let free = py
+        .detach(|| urdf_data::CollisionFree::new(data, check.checker()))
+        .map_err(|e| match &e {
+            urdf_data::DataError::InvalidParameter { .. } => param_error(e.to_string(), "mode"),
+            _ => data_error(e.to_string(), Some(&path), None, None),
+        })?;
+    let values: Vec<f64> = py.detach(|| stragen_groups::table::RowSource::values(&free));
     Ok((
         array2(py, values, layout.dim())?,
         PyLayout { inner: layout },

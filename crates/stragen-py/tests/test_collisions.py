@@ -61,3 +61,16 @@ def test_the_hands_fist_is_in_collision(pruned, sim1):
     with pytest.raises(stragen.CollisionError) as e:
         pruned.plan(data[0], data[-1], collisions=True)
     assert e.value.which == "start"
+
+
+def test_collision_free_data_has_no_row_in_collision():
+    data, layout = stragen.generate_urdf(PANDA, mode="babble", n=400, seed=1, collision_free=True, package_paths=PACKAGES)
+    assert data.shape == (400, len(layout))
+    m = stragen.train(data, layout, p=0.05, zeta="angles", eta="angles")
+    assert not any(m.collisions(data, package_paths=PACKAGES))
+    with pytest.raises(stragen.ParameterError) as e:
+        stragen.generate_urdf(PANDA, mode="sweep", n=50, collision_free=True, package_paths=PACKAGES)
+    assert e.value.parameter == "mode"
+    with pytest.raises(stragen.ParameterError) as e:
+        stragen.generate_urdf(PANDA, n=50, package_paths=PACKAGES)
+    assert e.value.parameter == "collision_free"

@@ -184,4 +184,8 @@ def generate_urdf(
     seed: int = 0,
     gravity: Sequence[float] | None = None,
     period: float | None = None,
+    collision_free: bool = False,
+    scene: _Path | None = None,
+    srdf: _Path | None = None,
+    package_paths: Sequence[_Path] = (),
 ) -> tuple[npt.NDArray[np.float64], Layout]: ...
