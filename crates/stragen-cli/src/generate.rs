@@ -74,10 +74,10 @@ pub(crate) struct Args {
     /// Print rows per second and peak memory when done.
     #[arg(long)]
     stats: bool,
-    /// Only states the robot can be in (with --urdf, modes workspace and babble): rows in
-    /// which two links (or a link and a --scene obstacle) overlap are left out — a
-    /// workspace draw is redrawn, a babbling walk goes on and its rows in contact are
-    /// skipped.
+    /// Only states the robot can be in (with --urdf): rows in which two links (or a link
+    /// and a --scene obstacle) overlap are left out — a workspace draw is redrawn, a
+    /// babbling walk goes on and its rows in contact are skipped, a sweep's joint stops
+    /// at contact (the next joints swept from there; fewer rows).
     #[arg(long)]
     collision_free: bool,
     #[command(flatten)]
@@ -166,14 +166,16 @@ fn run_urdf(args: &Args, urdf: &Path, quiet: bool) -> Result<(&'static str, u64)
     if args.collision_free {
         let checker = args.collision.checker(&model, urdf)?;
         let free = urdf_data::CollisionFree::new(data, &checker)?;
+        let kept = stragen_groups::table::RowSource::len(&free);
         errln!(
-            "collision-free: {} rows drawn, {} in collision left out",
+            "collision-free: {kept} rows kept of {} drawn, {} in collision left out",
             free.drawn(),
-            free.drawn() - args.samples
+            free.drawn().saturating_sub(kept)
         );
         write_with_progress(args, quiet, |csv, layout, progress| {
             stragen_groups::table::RowSource::write_csv(&free, csv, layout, progress)
         })?;
+        return Ok((mode.name(), kept));
     } else {
         write_with_progress(args, quiet, |csv, layout, progress| {
             data.write_csv(csv, layout, progress)

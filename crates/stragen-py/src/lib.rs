@@ -990,8 +990,9 @@ fn generate<'py>(
 
 /// Data from any robot's URDF (`stragen generate --urdf`): (rows, layout).
 ///
-/// With `collision_free=True` (modes workspace and babble), rows in which two links, or
-/// a link and an obstacle of `scene`, overlap are left out (`generate --collision-free`);
+/// With `collision_free=True`, rows in which two links, or a link and an obstacle of
+/// `scene`, overlap are left out (`generate --collision-free`; a sweep stops each joint at
+/// contact and has fewer rows);
 /// `srdf`, `package_paths` as for `Map.plan`.
 #[pyfunction]
 #[pyo3(signature = (path, tips = None, mode = "babble", n = 1000, seed = 0, gravity = None, period = None, collision_free = false, scene = None, srdf = None, package_paths = Vec::new()))]

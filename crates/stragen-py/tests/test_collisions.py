@@ -68,9 +68,15 @@ def test_collision_free_data_has_no_row_in_collision():
     assert data.shape == (400, len(layout))
     m = stragen.train(data, layout, p=0.05, zeta="angles", eta="angles")
     assert not any(m.collisions(data, package_paths=PACKAGES))
+    # A sweep starts with every joint at its lower limit: for the Panda, in collision.
     with pytest.raises(stragen.ParameterError) as e:
         stragen.generate_urdf(PANDA, mode="sweep", n=50, collision_free=True, package_paths=PACKAGES)
-    assert e.value.parameter == "mode"
+    assert e.value.parameter == "mode" and "lower limit" in str(e.value)
+    allegro = ROOT / "fixtures/robots/allegro/allegro_right_hand.urdf"
+    swept, hand_layout = stragen.generate_urdf(allegro, mode="sweep", n=300, collision_free=True)
+    assert 0 < len(swept) <= 300
+    hand_map = stragen.train(swept, hand_layout, p=0.05, zeta="angles", eta="angles")
+    assert not any(hand_map.collisions(swept))
     with pytest.raises(stragen.ParameterError) as e:
         stragen.generate_urdf(PANDA, n=50, package_paths=PACKAGES)
     assert e.value.parameter == "collision_free"

@@ -335,6 +335,26 @@ impl Dataset {
         }
     }
 
+    /// In a sweep, the angle column (index into [`Dataset::joint_order`]) that moves
+    /// from row `i − 1` to row `i`; `None` for row 0 and in the other modes.
+    pub fn sweeping(&self, i: u64) -> Option<usize> {
+        if !matches!(self.params.mode, Mode::Sweep) || i == 0 {
+            return None;
+        }
+        let n = self.rows.model().dof() as u64;
+        let steps = self.params.samples - 1;
+        let (base, extra) = (steps / n, steps % n);
+        let mut start = 0;
+        for c in 0..self.rows.joint_order().len() {
+            let len = base + u64::from((c as u64) < extra);
+            if i > start && i <= start + len {
+                return Some(c);
+            }
+            start += len;
+        }
+        None
+    }
+
     /// Writes row `i` into `out` (length: the layout's D): tip positions, joint
     /// positions, static torques. Every row is a pure function of the parameters and
     /// `i`, so rows can be made in any order or in parallel.
