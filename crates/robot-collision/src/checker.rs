@@ -193,14 +193,11 @@ impl CollisionModel {
 
     /// A workspace.
     pub fn data(&self) -> CollisionData {
-        let mut poses = vec![Pose::IDENTITY; self.bodies.len()];
-        // Obstacles are placed in the root frame once; their shapes carry their pose.
-        for p in poses.iter_mut().skip(self.link_ids.len()) {
-            *p = Pose::IDENTITY;
-        }
         CollisionData {
             kin: self.model.data(),
-            poses,
+            // Obstacles stay at the identity: their shapes carry their pose in the root
+            // frame.
+            poses: vec![Pose::IDENTITY; self.bodies.len()],
             q: vec![0.0; self.model.dof()],
         }
     }
