@@ -6,7 +6,7 @@
 //! its k and kept for every later query. Build one planner per map and reuse it.
 
 use crate::state::{StateModel, States};
-use crate::trajectory::{End, TIES_WORTH_A_WARNING};
+use crate::trajectory::{End, RowKind, TIES_WORTH_A_WARNING};
 use crate::validity::{Blocked, BlockedSummary, Validity};
 use crate::{
     Criterion, DiffusionOptions, Path, PlanError, Query, Roadmap, Trajectory, diffusion_path,
@@ -624,12 +624,12 @@ impl Planner {
         if let Some(valid) = &self.valid {
             // Every segment between consecutive rows, checked; a shortcut that leaves the
             // valid states is given up for the path it shortened.
-            if let Some(blocked) = self.first_blocked(valid, t.rows())? {
+            if let Some(blocked) = self.first_blocked(valid, &t)? {
                 if !shortcut_taken {
                     return Err(blocked);
                 }
                 t = build(plain)?;
-                if let Some(blocked) = self.first_blocked(valid, t.rows())? {
+                if let Some(blocked) = self.first_blocked(valid, &t)? {
                     return Err(blocked);
                 }
                 warnings.push(
@@ -642,12 +642,22 @@ impl Planner {
         Ok(t)
     }
 
-    /// The first row or segment of `rows` the validity refuses, as the error to return.
-    fn first_blocked(
-        &self,
-        valid: &Valid,
-        rows: &[Vec<f64>],
-    ) -> Result<Option<PlanError>, PlanError> {
+    /// The first row or segment of `t` the validity refuses, as the error to return.
+    ///
+    /// A segment between two node rows joined by an edge of the valid graph was checked
+    /// when the planner was prepared (a node row is the node's state, as checked then):
+    /// it is not checked again.
+    fn first_blocked(&self, valid: &Valid, t: &Trajectory) -> Result<Option<PlanError>, PlanError> {
+        let rows = t.rows();
+        let checked = |k: usize| {
+            let (kinds, nodes) = (t.row_kinds(), t.row_nodes());
+            match (kinds[k], kinds[k + 1], nodes[k], nodes[k + 1]) {
+                (RowKind::Node, RowKind::Node, Some(a), Some(b)) => {
+                    valid.graph.neighbor_indices(a).contains(&b.0)
+                }
+                _ => false,
+            }
+        };
         let refused = |e: crate::ModelError| PlanError::Model {
             robot: valid.test.name().to_owned(),
             problem: e.to_string(),
@@ -665,6 +675,7 @@ impl Planner {
         let found = rows
             .par_windows(2)
             .enumerate()
+            .filter(|(k, _)| !checked(*k))
             .map(|(k, w)| valid.test.segment(&w[0], &w[1]).map(|b| b.map(|b| (k, b))))
             .collect::<Result<Vec<_>, _>>()
             .map_err(refused)?

@@ -7,8 +7,8 @@
 //! between two valid nodes' rows), and searches a copy of the map that keeps only the
 //! valid nodes' valid edges — diffusion, optimal and roadmap planners alike. Roadmap
 //! edges are checked when the roadmap is first used. The ends, their joins to nodes and
-//! every segment between consecutive rows of the trajectory are checked before it is
-//! returned.
+//! every other segment between consecutive rows of the trajectory (a roadmap's or a
+//! shortcut's samples) are checked before it is returned.
 
 use crate::ModelError;
 use serde::{Deserialize, Serialize};

@@ -294,6 +294,11 @@ impl Validity for CollisionCheck {
     }
 
     fn row(&self, row: &[f64]) -> Result<Option<Blocked>, ModelError> {
+        // The cheap test first (bounding spheres, no penetration depths): most rows pass.
+        let mut data = self.checker.data();
+        if self.checker.is_free(&mut data, &self.configuration(row)?)? {
+            return Ok(None);
+        }
         let contacts = self.contacts(row)?;
         Ok((!contacts.is_empty()).then(|| blocked(0.0, &contacts)))
     }
