@@ -230,8 +230,8 @@ def test_collision_geometry_and_contacts_are_drawn(browser, spec):
         for k in range(spec["viewers"]):
             canvas = page.page.locator(".sv-canvas").nth(k)
             canvas.scroll_into_view_if_needed()
-            if not page.viewer(k, "v.showCollision(true)"):
-                continue  # no collision geometry on this page
+            # Every page written here carries its robot's collision geometry.
+            assert page.viewer(k, "v.showCollision(true)"), f"viewer {k}: no collision geometry"
             page.viewer(k, "v.showCollision(false)")
             visual = page.viewer(k, "v.facesDrawn()")
             assert page.viewer(k, "v.showCollision(true)")
