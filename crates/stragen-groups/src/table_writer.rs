@@ -35,6 +35,43 @@ fn format_rows<S>(
     out.into_inner().map_err(|e| e.into_error())
 }
 
+/// The CSV header line of `names`, exactly as [`write_rows`] writes it.
+pub fn csv_header(names: &[String]) -> Vec<u8> {
+    let mut head = csv::Writer::from_writer(Vec::new());
+    head.write_record(names)
+        .expect("writing to memory does not fail");
+    head.into_inner().expect("writing to memory does not fail")
+}
+
+/// Row-major `values` of `dim` columns as CSV lines, byte for byte as [`write_rows`]
+/// writes the same rows: a file cut into parts (say, rows made on several machines) is
+/// the concatenation of [`csv_header`] and each part's lines, in order.
+///
+/// # Panics
+/// If `dim` is 0 or does not divide `values.len()`.
+///
+/// # Example
+/// ```
+/// use stragen_groups::table::{csv_header, csv_lines};
+/// let mut file = csv_header(&["a".to_string(), "b".to_string()]);
+/// file.extend(csv_lines(&[0.5, 1e-7], 2));
+/// file.extend(csv_lines(&[2.0, -3.25], 2));
+/// assert_eq!(String::from_utf8(file).unwrap(), "a,b\n0.5,1e-7\n2.0,-3.25\n");
+/// ```
+pub fn csv_lines(values: &[f64], dim: usize) -> Vec<u8> {
+    assert!(
+        dim > 0 && values.len().is_multiple_of(dim),
+        "{} values are not rows of {dim}",
+        values.len()
+    );
+    let rows = (values.len() / dim) as u64;
+    format_rows(dim, 0, rows, &|| (), &|(), i, row: &mut [f64]| {
+        let at = i as usize * dim;
+        row.copy_from_slice(&values[at..at + dim]);
+    })
+    .expect("writing to memory does not fail")
+}
+
 /// Writes `path`: the `header` row, then `rows` rows of `header.len()` values, row `i`
 /// filled by `fill(i, row)`. Floats are printed in the shortest form that reads back
 /// exactly.
@@ -87,9 +124,7 @@ pub fn write_rows_with<S>(
 ) -> Result<(), WriteError> {
     let dim = header.len();
     write_atomic(path, |w| {
-        let mut head = csv::Writer::from_writer(Vec::new());
-        head.write_record(header).map_err(to_io)?;
-        w.write_all(&head.into_inner().map_err(|e| e.into_error())?)?;
+        w.write_all(&csv_header(header))?;
         let batch = CHUNK_ROWS * 2 * rayon::current_num_threads() as u64;
         let mut done = 0;
         while done < rows {

@@ -60,6 +60,17 @@ impl MotorBabbling {
 
     /// Draws the next sample's index.
     pub fn next(&mut self, rng: &mut ChaCha8Rng, data: &TrainingSet, eta: Range<usize>) -> usize {
+        self.next_by(rng, |i| &data.row(i)[eta.clone()])
+    }
+
+    /// [`MotorBabbling::next`] on any rows: `eta_of(i)` is sample `i`'s group η
+    /// (normalized), so the draws can be made from the η columns alone (say, where the
+    /// rest of a large data set lies elsewhere). The same rows give the same draws.
+    pub fn next_by<'a>(
+        &mut self,
+        rng: &mut ChaCha8Rng,
+        eta_of: impl Fn(usize) -> &'a [f64],
+    ) -> usize {
         if self.pool.is_empty() {
             self.pool.extend(0..self.samples as u32);
             self.epochs += 1;
@@ -67,13 +78,13 @@ impl MotorBabbling {
         let chosen = match self.last {
             None => rng.random_range(0..self.pool.len()),
             Some(last) => {
-                let target = &data.row(last as usize)[eta.clone()];
+                let target = eta_of(last as usize);
                 let k = self.q.min(self.pool.len());
                 let mut best = (f64::INFINITY, 0);
                 for c in 0..k {
                     let j = rng.random_range(c..self.pool.len());
                     self.pool.swap(c, j);
-                    let d = squared_distance(&data.row(self.pool[c] as usize)[eta.clone()], target);
+                    let d = squared_distance(eta_of(self.pool[c] as usize), target);
                     if d < best.0 {
                         best = (d, c);
                     }

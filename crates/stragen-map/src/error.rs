@@ -69,6 +69,15 @@ pub enum MapError {
         /// Nodes needed.
         needed: usize,
     },
+    /// A row index beyond the data set (validation draws given by a caller).
+    #[error("row {row} is beyond the data set's {rows} rows")]
+    RowOutOfRange {
+        /// The index given.
+        row: usize,
+        /// The data set's rows.
+        rows: usize,
+    },
+
     /// No two samples differ, so the map cannot start.
     #[error("all {0} samples are equal: the map needs two different samples to start")]
     AllSamplesEqual(usize),

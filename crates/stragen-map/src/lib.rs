@@ -66,7 +66,9 @@ pub use samples::{MAX_NORMALIZED, TrainingSet};
 pub use stats::{EpochStats, HistoryPoint, TrainStats};
 pub use store::INDEX_MIN_NODES;
 pub use train::{Learned, train, train_with_control, train_with_progress};
-pub use validate::{ColumnValidation, GroupValidation, Validation, validate};
+pub use validate::{
+    ColumnValidation, GroupValidation, Validation, ValidationSums, validate, validation_draws,
+};
 
 pub use search::BestTwo;
 // The benchmarks' handle on the scan: not part of the documented API.

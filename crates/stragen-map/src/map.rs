@@ -72,6 +72,12 @@ impl Map {
         }
     }
 
+    /// The columns of group η, the group best matches are found on (a range of the
+    /// layout's columns).
+    pub fn eta_columns(&self) -> std::ops::Range<usize> {
+        self.store.eta_range()
+    }
+
     /// [`Map::best_two`] by the plain exact scan, whatever the map's size: the
     /// brute-force side of the benchmarks and tests; not part of the documented API.
     #[doc(hidden)]

@@ -40,6 +40,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod bytes;
 mod criterion;
 mod diffusion;
 mod error;
@@ -56,6 +57,7 @@ mod timing;
 mod trajectory;
 mod validity;
 
+pub use bytes::{TRAJECTORY_MAGIC, TrajectoryBytesError};
 pub use criterion::Criterion;
 pub use diffusion::{DiffusionEngine, DiffusionOptions, diffusion_path};
 pub use error::PlanError;

@@ -132,9 +132,9 @@ pub struct Trajectory {
     /// The path (planner, nodes, hops, costs, details); flattened into the JSON.
     #[serde(flatten)]
     path: Path,
-    columns: Vec<String>,
+    pub(crate) columns: Vec<String>,
     units: Vec<String>,
-    rows: Vec<Vec<f64>>,
+    pub(crate) rows: Vec<Vec<f64>>,
     row_nodes: Vec<Option<NodeId>>,
     #[serde(default)]
     row_kinds: Vec<RowKind>,
@@ -143,7 +143,7 @@ pub struct Trajectory {
     #[serde(default)]
     computed_columns: Vec<String>,
     #[serde(default)]
-    learned: Vec<LearnedRow>,
+    pub(crate) learned: Vec<LearnedRow>,
     #[serde(default)]
     learned_differences: Vec<GroupDifference>,
     pub(crate) start_distance: f64,
@@ -459,7 +459,7 @@ impl Trajectory {
     }
 
     /// Whether the parts agree (see the type's documentation): the problem if not.
-    fn check(&self) -> Result<(), String> {
+    pub(crate) fn check(&self) -> Result<(), String> {
         let d = self.columns.len();
         if self.units.len() != d {
             return Err(format!(

@@ -133,7 +133,7 @@ pub(crate) fn rows_from<'py>(
         ));
     }
     // (`as_slice` also takes Fortran order, whose slice is not row-major.)
-    let (true, Ok(values)) = (array.is_c_contiguous(), array.as_slice()) else {
+    if !array.is_c_contiguous() {
         return Err(data_error(
             "data is not C-contiguous (a slice or a transpose): pass numpy.ascontiguousarray(data)"
                 .into(),
@@ -141,6 +141,19 @@ pub(crate) fn rows_from<'py>(
             None,
             None,
         ));
+    }
+    let Ok(values) = array.as_slice() else {
+        // C order but not aligned (say, unpickled from a buffer received over the
+        // network, as Dask's workers do): an aligned copy.
+        let numpy = py.import("numpy")?;
+        let copy = numpy.call_method1("require", (data, numpy.getattr("float64")?, "CA"))?;
+        let copy: PyReadonlyArray2<'py, f64> = copy.extract()?;
+        let values = copy
+            .as_slice()
+            .expect("required aligned and C-contiguous")
+            .to_vec();
+        check_finite(&values, layout)?;
+        return Ok(Rows::Owned(values));
     };
     check_finite(values, layout)?;
     Ok(Rows::Borrowed(array))

@@ -9,6 +9,7 @@
 
 mod convert;
 mod errors;
+mod parts;
 
 use convert::{Rows, array2, json_to_py, query, rows_from};
 use errors::{data_error, map_error, param_error, plan_error};
@@ -142,6 +143,12 @@ impl PyLayout {
         self.inner.dim()
     }
 
+    /// Pickling goes through the layout's JSON.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        let json = pyo3::types::PyString::new(py, &self.inner.to_json());
+        parts::reduce(py, "_layout_from_json", json.into_any())
+    }
+
     fn __repr__(&self) -> String {
         let groups: Vec<String> = self
             .inner
@@ -232,7 +239,8 @@ impl CollisionKey {
 }
 
 /// A planned trajectory.
-#[pyclass(module = "stragen", name = "Trajectory", frozen)]
+#[pyclass(module = "stragen", name = "Trajectory", frozen, eq)]
+#[derive(PartialEq)]
 pub(crate) struct PyTrajectory {
     inner: Trajectory,
 }
@@ -370,6 +378,28 @@ impl PyMap {
         json_to_py(py, &value)
     }
 
+    /// How many of `rows` (physical units, any number) the map knows (spec section
+    /// 13's test on each row): a dict of `known`, `rows` and `fraction`.
+    fn known_rows<'py>(
+        &self,
+        py: Python<'py>,
+        rows: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let layout = self.inner.layout();
+        let rows = rows_from(py, rows, layout)?;
+        let values: &[f64] = match &rows {
+            Rows::Borrowed(a) => a.as_slice().expect("checked contiguous"),
+            Rows::Owned(v) => v,
+        };
+        let map = &self.inner;
+        let k = py.detach(|| map.known_rows(values)).map_err(map_error)?;
+        let d = PyDict::new(py);
+        d.set_item("known", k.known)?;
+        d.set_item("rows", k.rows)?;
+        d.set_item("fraction", k.fraction())?;
+        Ok(d)
+    }
+
     /// Writes the map file (atomically).
     fn save(&self, path: PathBuf) -> PyResult<()> {
         self.inner.save(&path).map_err(map_error)
@@ -388,9 +418,7 @@ impl PyMap {
 
     /// Pickling goes through the map file's bytes.
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        let from_bytes = py.import("stragen._stragen")?.getattr("_map_from_bytes")?;
-        let args = PyTuple::new(py, [self.to_bytes(py)])?;
-        PyTuple::new(py, [from_bytes.into_any(), args.into_any()])
+        parts::reduce(py, "_map_from_bytes", self.to_bytes(py).into_any())
     }
 
     /// Plans from `start` to `target` (each a dict column → value, any subset, or a
@@ -770,6 +798,30 @@ impl PyTrajectory {
         self.inner.rows().len()
     }
 
+    /// The trajectory's bytes (`stragen_plan::bytes`: raw floats, about 8 bytes a
+    /// value, exact); `Trajectory.from_bytes` reads them back.
+    fn to_bytes<'py>(&self, py: Python<'py>) -> Bound<'py, PyBytes> {
+        PyBytes::new(py, &self.inner.to_bytes())
+    }
+
+    /// A trajectory from `to_bytes`'s bytes.
+    #[staticmethod]
+    fn from_bytes(bytes: &[u8]) -> PyResult<PyTrajectory> {
+        Trajectory::from_bytes(bytes)
+            .map(|inner| PyTrajectory { inner })
+            .map_err(|e| param_error(e.to_string(), "bytes"))
+    }
+
+    /// Pickling goes through the trajectory's bytes (floats copied, read back exactly).
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        let bytes = self.inner.to_bytes();
+        parts::reduce(
+            py,
+            "_trajectory_from_bytes",
+            PyBytes::new(py, &bytes).into_any(),
+        )
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "Trajectory({}: {} rows, {} hops)",
@@ -925,16 +977,19 @@ fn read_csv<'py>(
     array2(py, table.into_values(), layout.inner.dim())
 }
 
-/// The Kanguera hand's data sets (`stragen generate --mode …`): (rows, layout).
+/// The Kanguera hand's data sets (`stragen generate --mode …`): (rows, layout);
+/// `start`, `stop`: only rows `start..stop` of the `n` (a part of the set, bit for bit).
 /// Options: `order` (sequential, e.g. "BCDEA"), `variation` (parallel),
 /// `palm_rpy` (3 floats, rad), `grip_force` (N).
 #[pyfunction]
-#[pyo3(signature = (mode = "sequential", n = 1000, seed = 0, **options))]
+#[pyo3(signature = (mode = "sequential", n = 1000, seed = 0, *, start = 0, stop = None, **options))]
 fn generate<'py>(
     py: Python<'py>,
     mode: &str,
     n: u64,
     seed: u64,
+    start: u64,
+    stop: Option<u64>,
     options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, PyLayout)> {
     use kanguera_data::{DatasetParams, Mode};
@@ -979,7 +1034,7 @@ fn generate<'py>(
         };
         param_error(e.to_string(), parameter)
     })?;
-    let values: Vec<f64> = py.detach(|| data.values());
+    let values = range_values(py, &data, start, stop)?;
     // The layout records the hand (palm, grip), so maps trained on it know their robot.
     let layout = data.layout().clone();
     Ok((
@@ -993,9 +1048,10 @@ fn generate<'py>(
 /// With `collision_free=True`, rows in which two links, or a link and an obstacle of
 /// `scene`, overlap are left out (`generate --collision-free`; a sweep stops each joint at
 /// contact and has fewer rows);
-/// `srdf`, `package_paths` as for `Map.plan`.
+/// `srdf`, `package_paths` as for `Map.plan`; `start`, `stop`: only rows `start..stop`
+/// of the `n` (a part of the set, bit for bit).
 #[pyfunction]
-#[pyo3(signature = (path, tips = None, mode = "babble", n = 1000, seed = 0, gravity = None, period = None, collision_free = false, scene = None, srdf = None, package_paths = Vec::new()))]
+#[pyo3(signature = (path, tips = None, mode = "babble", n = 1000, seed = 0, gravity = None, period = None, collision_free = false, scene = None, srdf = None, package_paths = Vec::new(), *, start = 0, stop = None))]
 #[allow(clippy::too_many_arguments)]
 fn generate_urdf<'py>(
     py: Python<'py>,
@@ -1010,6 +1066,8 @@ fn generate_urdf<'py>(
     scene: Option<PathBuf>,
     srdf: Option<PathBuf>,
     package_paths: Vec<PathBuf>,
+    start: u64,
+    stop: Option<u64>,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, PyLayout)> {
     use urdf_data::{DatasetParams, Mode};
     // The layout records the URDF (absolute path, SHA-256), its tips and gravity.
@@ -1057,7 +1115,7 @@ fn generate_urdf<'py>(
                 "collision_free",
             ));
         }
-        let values: Vec<f64> = py.detach(|| data.values());
+        let values = range_values(py, &data, start, stop)?;
         return Ok((
             array2(py, values, layout.dim())?,
             PyLayout { inner: layout },
@@ -1072,11 +1130,44 @@ fn generate_urdf<'py>(
             urdf_data::DataError::InvalidParameter { .. } => param_error(e.to_string(), "mode"),
             _ => data_error(e.to_string(), Some(&path), None, None),
         })?;
-    let values: Vec<f64> = py.detach(|| stragen_groups::table::RowSource::values(&free));
+    let values = range_values(py, &free, start, stop)?;
     Ok((
         array2(py, values, layout.dim())?,
         PyLayout { inner: layout },
     ))
+}
+
+/// Rows `start..stop` (`stop` defaults to every row) of `source`, row-major: rows are a
+/// pure function of their index, so a data set made in parts is the whole one's rows.
+fn range_values<S: stragen_groups::table::RowSource>(
+    py: Python<'_>,
+    source: &S,
+    start: u64,
+    stop: Option<u64>,
+) -> PyResult<Vec<f64>> {
+    let len = source.len();
+    let stop = stop.unwrap_or(len);
+    if stop > len {
+        return Err(param_error(
+            format!("stop={stop} is beyond the data set's {len} rows"),
+            "stop",
+        ));
+    }
+    if start > stop {
+        return Err(param_error(
+            format!("start={start} is after stop={stop}"),
+            "start",
+        ));
+    }
+    let d = source.layout().dim();
+    Ok(py.detach(|| {
+        let mut out = vec![0.0; (stop - start) as usize * d];
+        let mut ws = source.workspace();
+        for (row, i) in out.chunks_exact_mut(d).zip(start..stop) {
+            source.row_into(&mut ws, i, row);
+        }
+        out
+    }))
 }
 
 /// Benchmark reference: seconds of each of `repeats` pure-Rust trainings of `data` —
@@ -1166,6 +1257,7 @@ fn _stragen(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(generate_urdf, m)?)?;
     m.add_function(wrap_pyfunction!(_rust_train_seconds, m)?)?;
     m.add_function(wrap_pyfunction!(_rust_plan_seconds, m)?)?;
+    parts::register(m)?;
     errors::register(m)?;
     Ok(())
 }

@@ -20,7 +20,7 @@ def run_blocks(path, tmp_path):
         scope = {}
         for code in found:
             # Files the examples write go to the test's folder, not the clone.
-            for name in ['"sim1.stragen"', '"angles.png"']:
+            for name in ['"sim1.stragen"', '"angles.png"', '"sim1-5000.csv"']:
                 code = code.replace(name, repr(str(tmp_path / name.strip('"'))))
             exec(compile(code, path, "exec"), scope)
     finally:
@@ -42,3 +42,7 @@ def test_the_readme_example_runs(tmp_path):
     scope = run_blocks("README.md", tmp_path)
     assert scope["same"].to_bytes() == scope["m"].to_bytes()
     assert len(scope["plans"]) == 2
+    # The cluster example: the paper's map among the sweep's, and the plans of its best.
+    table = scope["result"].table
+    assert (table["nodes"][0], round(table["e"][0], 6)) == (418, 0.012654)
+    assert scope["on_cluster"] == scope["best"].plan_batch([(scope["data"][0], scope["data"][-1])] * 4)
