@@ -161,9 +161,19 @@ pub fn read_csv(
     read_csv_from(file, path, layout, min_rows)
 }
 
+/// Records read and parsed one at a time on the calling thread before any other thread
+/// is asked to help: a table this short is read fastest so (measured: a 10³-row,
+/// 55-column file 1–2 ms slower through the batches below, which start the pool).
+const FIRST_ROWS: usize = 2048;
+
 /// [`read_csv`] from any reader; `path` names the source in errors.
+///
+/// The records are split by the CSV reader in order, a batch at a time, and each
+/// batch's fields are parsed on every core while the next batch is read; errors are
+/// those of reading line by line (the first bad line's, whatever the thread that met
+/// it), and memory is the values plus two batches.
 pub fn read_csv_from(
-    reader: impl Read,
+    reader: impl Read + Send,
     path: &Path,
     layout: &Layout,
     min_rows: usize,
@@ -175,19 +185,53 @@ pub fn read_csv_from(
     let header = csv.headers().map_err(|e| malformed(path, e, 1))?.clone();
     let position = header_positions(&header, layout, path)?;
     let dim = layout.dim();
+    // The first rows one at a time, here: a short table is read fastest so.
     let mut values = Vec::new();
     let mut record = csv::StringRecord::new();
     let mut row = vec![0.0; dim];
     let mut line = 1;
-    loop {
+    let mut more = true;
+    for _ in 0..FIRST_ROWS {
         match csv.read_record(&mut record) {
             Ok(true) => {}
-            Ok(false) => break,
+            Ok(false) => {
+                more = false;
+                break;
+            }
             Err(e) => return Err(malformed(path, e, line + 1)),
         }
         line = record.position().map_or(line + 1, |pos| pos.line());
         parse_record(&record, &position, layout, path, line, &mut row)?;
         values.extend_from_slice(&row);
+    }
+    if more {
+        // The rest a batch at a time, on a pool thread from here: each batch's `join`
+        // is then a cheap hand-off inside the pool, not a wake-up from outside it.
+        rayon::scope(|_| -> Result<(), TableError> {
+            let mut current = Batch::default();
+            let mut next = Batch::default();
+            current.read(&mut csv, path, line);
+            loop {
+                let last_line = current.lines.last().copied().unwrap_or(current.after_line);
+                let more = current.error.is_none() && current.len == BATCH_ROWS;
+                let (parsed, ()) = rayon::join(
+                    || current.parse(&position, layout, path, dim),
+                    || {
+                        if more {
+                            next.read(&mut csv, path, last_line);
+                        }
+                    },
+                );
+                values.extend(parsed?);
+                if let Some(e) = current.error.take() {
+                    return Err(e);
+                }
+                if !more {
+                    return Ok(());
+                }
+                std::mem::swap(&mut current, &mut next);
+            }
+        })?;
     }
     let rows = values.len() / dim;
     if rows < min_rows {
@@ -198,6 +242,84 @@ pub fn read_csv_from(
         });
     }
     Ok(Table { dim, values })
+}
+
+/// Records read after the first [`FIRST_ROWS`], a batch at a time, their fields parsed
+/// on every core while the next batch is read.
+const BATCH_ROWS: usize = 128;
+
+/// Records parsed by one task of a batch.
+const PARSE_ROWS: usize = 64;
+
+/// Records read in order (up to `wanted`), their lines, and the reader's error that
+/// ended the batch early, if any (reported after the batch's own fields, which come
+/// first in the file).
+#[derive(Default)]
+struct Batch {
+    records: Vec<csv::StringRecord>,
+    lines: Vec<u64>,
+    len: usize,
+    /// The line before the batch's first record.
+    after_line: u64,
+    error: Option<TableError>,
+}
+
+impl Batch {
+    fn read<R: Read>(&mut self, csv: &mut csv::Reader<R>, path: &Path, after_line: u64) {
+        self.len = 0;
+        self.lines.clear();
+        self.after_line = after_line;
+        self.error = None;
+        let mut line = after_line;
+        while self.len < BATCH_ROWS {
+            if self.records.len() == self.len {
+                self.records.push(csv::StringRecord::new());
+            }
+            match csv.read_record(&mut self.records[self.len]) {
+                Ok(true) => {}
+                Ok(false) => break,
+                Err(e) => {
+                    self.error = Some(malformed(path, e, line + 1));
+                    break;
+                }
+            }
+            line = self.records[self.len]
+                .position()
+                .map_or(line + 1, |pos| pos.line());
+            self.lines.push(line);
+            self.len += 1;
+        }
+    }
+
+    /// The batch's values, row-major, parsed on every core; the first bad field's
+    /// error.
+    fn parse(
+        &self,
+        position: &[usize],
+        layout: &Layout,
+        path: &Path,
+        dim: usize,
+    ) -> Result<Vec<f64>, TableError> {
+        use rayon::prelude::*;
+        let part = |(records, lines): (&[csv::StringRecord], &[u64])| {
+            let mut out = vec![0.0; records.len() * dim];
+            for ((record, &line), row) in records.iter().zip(lines).zip(out.chunks_exact_mut(dim)) {
+                parse_record(record, position, layout, path, line, row)?;
+            }
+            Ok(out)
+        };
+        let records = &self.records[..self.len];
+        let parts: Vec<Result<Vec<f64>, TableError>> = records
+            .par_chunks(PARSE_ROWS)
+            .zip(self.lines.par_chunks(PARSE_ROWS))
+            .map(part)
+            .collect();
+        let mut values = Vec::with_capacity(self.len * dim);
+        for part in parts {
+            values.extend(part?);
+        }
+        Ok(values)
+    }
 }
 
 /// The CSV reader's error as ours, at `fallback_line` when it names none.
@@ -343,6 +465,8 @@ struct LineTooLong {
 /// `\r` (every line ending the CSV reader accepts: `\n`, `\r\n`, `\r`).
 struct LineLimit<R> {
     inner: R,
+    /// The longest line accepted, bytes ([`MAX_LINE_BYTES`]; smaller in tests).
+    limit: usize,
     /// Bytes of the current line so far.
     current: usize,
     /// Lines ended so far.
@@ -353,19 +477,31 @@ struct LineLimit<R> {
 
 impl<R> LineLimit<R> {
     fn new(inner: R) -> Self {
+        LineLimit::with_limit(inner, MAX_LINE_BYTES)
+    }
+
+    fn with_limit(inner: R, limit: usize) -> Self {
         LineLimit {
             inner,
+            limit,
             current: 0,
             ended: 0,
             after_cr: false,
         }
     }
-}
 
-impl<R: Read> Read for LineLimit<R> {
-    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
-        let n = self.inner.read(buf)?;
-        for &b in &buf[..n] {
+    fn too_long(&self) -> std::io::Error {
+        std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            LineTooLong {
+                line: self.ended + 1,
+            },
+        )
+    }
+
+    /// Counts `data`'s lines byte by byte (any mix of `\n`, `\r` and `\r\n`).
+    fn count_bytes(&mut self, data: &[u8]) -> std::io::Result<()> {
+        for &b in data {
             match b {
                 b'\n' if self.after_cr => self.after_cr = false,
                 b'\n' | b'\r' => {
@@ -376,17 +512,91 @@ impl<R: Read> Read for LineLimit<R> {
                 _ => {
                     self.after_cr = false;
                     self.current += 1;
-                    if self.current > MAX_LINE_BYTES {
-                        return Err(std::io::Error::new(
-                            std::io::ErrorKind::InvalidData,
-                            LineTooLong {
-                                line: self.ended + 1,
-                            },
-                        ));
+                    if self.current > self.limit {
+                        return Err(self.too_long());
                     }
                 }
             }
         }
+        Ok(())
+    }
+
+    /// [`LineLimit::count_bytes`] for `data` without `\r`: from one `\n` to the next
+    /// (found by `memchr`, many bytes at a time), the same counts and the same error.
+    fn count_lines(&mut self, data: &[u8]) -> std::io::Result<()> {
+        let mut start = 0;
+        for at in memchr::memchr_iter(b'\n', data) {
+            if at == 0 && self.after_cr {
+                // The `\n` of a `\r\n` split between two reads.
+                self.after_cr = false;
+                start = 1;
+                continue;
+            }
+            self.current += at - start;
+            if self.current > self.limit {
+                return Err(self.too_long());
+            }
+            self.current = 0;
+            self.ended += 1;
+            start = at + 1;
+        }
+        // No `\r` here: whatever the last byte was, it was not one.
+        if !data.is_empty() {
+            self.after_cr = false;
+        }
+        if start < data.len() {
+            self.current += data.len() - start;
+            if self.current > self.limit {
+                return Err(self.too_long());
+            }
+        }
+        Ok(())
+    }
+}
+
+impl<R: Read> Read for LineLimit<R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        let data = &buf[..n];
+        if memchr::memchr(b'\r', data).is_some() {
+            self.count_bytes(data)?;
+        } else {
+            self.count_lines(data)?;
+        }
         Ok(n)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{LineLimit, LineTooLong};
+    use proptest::collection::vec;
+    use proptest::prelude::*;
+
+    /// Lines ended, bytes of the open line, a `\r` last — or the line an error names.
+    fn count(chunks: &[Vec<u8>], limit: usize, by_memchr: bool) -> Result<(u64, usize, bool), u64> {
+        let mut l = LineLimit::with_limit(std::io::empty(), limit);
+        for c in chunks {
+            let counted = if by_memchr && !c.contains(&b'\r') {
+                l.count_lines(c)
+            } else {
+                l.count_bytes(c)
+            };
+            if let Err(e) = counted {
+                let too_long = e.get_ref().and_then(|i| i.downcast_ref::<LineTooLong>());
+                return Err(too_long.expect("a line too long").line);
+            }
+        }
+        Ok((l.ended, l.current, l.after_cr))
+    }
+
+    proptest! {
+        #[test]
+        fn line_ends_found_by_memchr_count_as_byte_by_byte(
+            chunks in vec(vec(prop_oneof![Just(b'\n'), Just(b'\r'), Just(b'a')], 0..40), 0..8),
+            limit in 1usize..12,
+        ) {
+            prop_assert_eq!(count(&chunks, limit, true), count(&chunks, limit, false));
+        }
     }
 }

@@ -167,3 +167,61 @@ fn a_wide_header_is_matched_by_name_lookup() {
     let e = read_csv_from(text.as_bytes(), Path::new("wide.csv"), &layout, 1).unwrap_err();
     says(&e, &["wide.csv", "line 1", "`c77777`", "`typo`"]);
 }
+
+/// Long tables are read a batch of records at a time, the fields parsed on every core
+/// while the next batch is read: the values are those of the file in order, and of two
+/// bad lines the first is reported wherever the batches fall (issue 32).
+#[test]
+fn a_long_table_reads_in_order_and_reports_its_first_bad_line() {
+    let row = |i: usize| format!("{},{},{}\n", i, 0.5 * i as f64, -(i as f64) / 3.0);
+    let table = |bad: &[(usize, &str)]| {
+        let mut text = String::from("t,x,y\n");
+        for i in 0..3000 {
+            match bad.iter().find(|(k, _)| *k == i) {
+                Some((_, line)) => text.push_str(line),
+                None => text.push_str(&row(i)),
+            }
+        }
+        text
+    };
+    let t = read(&table(&[]), 1).unwrap();
+    assert_eq!(t.len(), 3000);
+    for i in [0, 1, 127, 128, 129, 255, 256, 1999, 2999] {
+        // Columns in the layout's order: x, y, t.
+        assert_eq!(t.row(i), [0.5 * i as f64, -(i as f64) / 3.0, i as f64]);
+    }
+    for k in [
+        0usize, 5, 127, 300, 2040, 2047, 2048, 2100, 2175, 2176, 2990,
+    ] {
+        let e = err(&table(&[
+            (k, "1,two,3\n"),
+            (k + 3, "1,2\n"),
+            (k + 200, "1,\"2\n"),
+        ]));
+        assert!(
+            matches!(&e, TableError::NotANumber { line, column, .. } if *line == k as u64 + 2 && column == "x"),
+            "row {k}: {e}"
+        );
+        let e = err(&table(&[(k, "1,2\n"), (k + 1, "1,two,3\n")]));
+        assert!(
+            matches!(&e, TableError::FieldCount { line, .. } if *line == k as u64 + 2),
+            "row {k}: {e}"
+        );
+    }
+    // A reader's error (bytes that are not UTF-8) after a bad field: the field's line.
+    let mut bytes = table(&[(2600, "1,nope,3\n")]).into_bytes();
+    let at = bytes.len() - 10;
+    bytes[at] = 0xFF;
+    let e = read_csv_from(&bytes[..], Path::new("data.csv"), &layout(), 1).unwrap_err();
+    assert!(
+        matches!(&e, TableError::NotANumber { line: 2602, .. }),
+        "{e}"
+    );
+    let mut bytes = table(&[]).into_bytes();
+    bytes[at] = 0xFF;
+    let e = read_csv_from(&bytes[..], Path::new("data.csv"), &layout(), 1).unwrap_err();
+    assert!(
+        matches!(&e, TableError::Malformed { line: 3001, .. }),
+        "{e}"
+    );
+}

@@ -144,6 +144,33 @@ fn training(c: &mut Criterion) {
     group.finish();
 }
 
+/// A whole training at 10³ rows on maps of 17 and 43 nodes (the sizes at which the fixed
+/// costs of a run — its thread pool, its buffers, its look-ahead — would show), on the
+/// paper's simulation-1 schedule (t_max = 3·L).
+fn training_small(c: &mut Criterion) {
+    let mut group = c.benchmark_group("train-small");
+    group.sample_size(50);
+    let samples = 1_000usize;
+    let rows: Vec<f64> = (0..samples)
+        .flat_map(|i| {
+            let s = i as f64 / samples as f64 * std::f64::consts::TAU;
+            (0..15).map(move |k| (s * (1.0 + k as f64 / 7.0)).sin())
+        })
+        .collect();
+    let data = TrainingSet::new(positions_layout(), rows).unwrap();
+    for (nodes, p) in [(17, SMALL_P[0]), (43, SMALL_P[1])] {
+        let params = MapParams::default().with_p(p).check(data.layout()).unwrap();
+        assert_eq!(train(&data, &params).unwrap().node_count(), nodes);
+        group.bench_with_input(BenchmarkId::new("nodes", nodes), &data, |b, data| {
+            b.iter(|| black_box(train(data, &params).unwrap().node_count()))
+        });
+    }
+    group.finish();
+}
+
+/// P for 17 and 43 nodes on [`training_small`]'s curve.
+const SMALL_P: [f64; 2] = [0.3, 0.115];
+
 /// One training step (`Map::learn`) on maps of 10³–10⁵ random nodes of the 15-D cube,
 /// samples next to existing nodes, so each step moves a winner and the map keeps its
 /// size.
@@ -290,5 +317,13 @@ fn bmu_parallel(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bmu, bmu_parallel, training, training_step, pruning);
+criterion_group!(
+    benches,
+    bmu,
+    bmu_parallel,
+    training,
+    training_small,
+    training_step,
+    pruning
+);
 criterion_main!(benches);
