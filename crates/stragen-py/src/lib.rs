@@ -1227,9 +1227,10 @@ fn _rust_plan_seconds(
         let (a, b): (Bound<'_, PyAny>, Bound<'_, PyAny>) = pair?.extract()?;
         queries.push((query(layout, &a)?, query(layout, &b)?));
     }
-    let inner = Arc::clone(&map.inner);
+    // The planner `Map.plan` uses (with the map's robot, whose model computes the rows),
+    // made once, so that only the Python call's own costs differ.
+    let planner = map.planner()?;
     py.detach(|| {
-        let planner = Planner::new(inner)?;
         queries
             .iter()
             .map(|(a, b)| {
