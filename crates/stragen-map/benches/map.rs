@@ -120,19 +120,24 @@ fn bmu(c: &mut Criterion) {
     }
 }
 
+/// `samples` points along a closed 1-D curve through the 15-D cube.
+fn curve_set(samples: usize) -> TrainingSet {
+    let rows: Vec<f64> = (0..samples)
+        .flat_map(|i| {
+            let s = i as f64 / samples as f64 * std::f64::consts::TAU;
+            (0..15).map(move |k| (s * (1.0 + k as f64 / 7.0)).sin())
+        })
+        .collect();
+    TrainingSet::new(positions_layout(), rows).unwrap()
+}
+
 /// Training on a closed 1-D curve through the 15-D cube, sized like the paper's
 /// simulation 1 (L = 1000, t_max = 3000); per-iteration time via the throughput.
 fn training(c: &mut Criterion) {
     let mut group = c.benchmark_group("train");
     group.sample_size(20);
     for samples in [1_000usize, 4_000] {
-        let rows: Vec<f64> = (0..samples)
-            .flat_map(|i| {
-                let s = i as f64 / samples as f64 * std::f64::consts::TAU;
-                (0..15).map(move |k| (s * (1.0 + k as f64 / 7.0)).sin())
-            })
-            .collect();
-        let data = TrainingSet::new(positions_layout(), rows).unwrap();
+        let data = curve_set(samples);
         let params = MapParams::default().check(data.layout()).unwrap();
         group.throughput(Throughput::Elements(
             params.fit(data.len()).unwrap().t_max(),
@@ -150,14 +155,7 @@ fn training(c: &mut Criterion) {
 fn training_small(c: &mut Criterion) {
     let mut group = c.benchmark_group("train-small");
     group.sample_size(50);
-    let samples = 1_000usize;
-    let rows: Vec<f64> = (0..samples)
-        .flat_map(|i| {
-            let s = i as f64 / samples as f64 * std::f64::consts::TAU;
-            (0..15).map(move |k| (s * (1.0 + k as f64 / 7.0)).sin())
-        })
-        .collect();
-    let data = TrainingSet::new(positions_layout(), rows).unwrap();
+    let data = curve_set(1_000);
     for (nodes, p) in [(17, SMALL_P[0]), (43, SMALL_P[1])] {
         let params = MapParams::default().with_p(p).check(data.layout()).unwrap();
         assert_eq!(train(&data, &params).unwrap().node_count(), nodes);

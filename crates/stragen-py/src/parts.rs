@@ -68,19 +68,20 @@ fn normalization(map: &PyMap, mins: Vec<f64>, maxs: Vec<f64>) -> PyResult<Normal
 fn _validation_draws<'py>(
     py: Python<'py>,
     map: &PyMap,
-    eta_rows: PyReadonlyArray2<'py, f64>,
+    eta_rows: &Bound<'py, PyAny>,
     mins: Vec<f64>,
     maxs: Vec<f64>,
     iterations: Option<u64>,
 ) -> PyResult<Bound<'py, PyArray1<u64>>> {
     let norm = normalization(map, mins, maxs)?;
     let eta = map.inner.eta_columns();
-    let values = eta_rows.as_slice().map_err(|_| {
-        param_error(
-            "the η rows must be a C-contiguous float64 array".into(),
-            "eta_rows",
-        )
-    })?;
+    // Any 2-D float array: copied only if it is not C-ordered and aligned already.
+    let numpy = py.import("numpy")?;
+    let eta_rows = numpy.call_method1("require", (eta_rows, numpy.getattr("float64")?, "CA"))?;
+    let eta_rows: PyReadonlyArray2<'py, f64> = eta_rows
+        .extract()
+        .map_err(|_| param_error("the η rows must be a 2-D float array".into(), "eta_rows"))?;
+    let values = eta_rows.as_slice().expect("required C-ordered and aligned");
     if eta_rows.shape()[1] != eta.len() {
         return Err(param_error(
             format!(

@@ -146,6 +146,11 @@ def test_validate_in_parts_equals_the_local_figures(client, pruned, sim1):
     for a, b in zip(ours["groups"], local["groups"]):
         assert a["mean_error"] == pytest.approx(b["mean_error"], rel=1e-12)
         assert a["max_column_percent"] == b["max_column_percent"]
+    # Data made on the workers (its parts arrive over the network, possibly unaligned).
+    rows, _ = sd.generate(client, "sequential", n=1000, chunk_rows=300)
+    again = sd.validate(client, pruned, rows, iterations=4000)
+    assert again["max_column_percent"] == local["max_column_percent"]
+    assert again["error"] == pytest.approx(local["error"], rel=1e-12)
 
 
 def test_sweep_maps_equal_local_trainings(client, sim1):
@@ -214,3 +219,15 @@ def test_an_unaligned_array_is_read_as_any_other(sim1):
     a = stragen.train(unaligned, layout, p=0.01)
     assert a.to_bytes() == stragen.train(data, layout, p=0.01).to_bytes()
     assert a.validate(unaligned, iterations=500) == a.validate(data, iterations=500)
+    # The validation's draws from unaligned η columns are those of the aligned ones.
+    from stragen import _stragen
+
+    first, end = _stragen._eta_columns(a)
+    lo, hi = list(data.min(axis=0)), list(data.max(axis=0))
+    eta = np.ascontiguousarray(data[:, first:end])
+    raw = bytearray(eta.nbytes + 1)
+    odd = np.frombuffer(raw, dtype=np.float64, offset=1, count=eta.size).reshape(eta.shape)
+    odd[:] = eta
+    assert not odd.flags["ALIGNED"]
+    assert np.array_equal(_stragen._validation_draws(a, odd, lo, hi, 700),
+                          _stragen._validation_draws(a, eta, lo, hi, 700))

@@ -49,6 +49,13 @@ __all__ = ["SweepResult", "generate", "plan_batch", "sweep", "validate", "write_
 _SWEEP_KEYS = {"prune"}
 
 
+def _aligned(rows) -> np.ndarray:
+    """C-ordered, aligned float64: what the extension reads in place. An array received
+    from another process may be C-ordered but not aligned (its buffer came over the
+    network); this copies it then, and only then."""
+    return np.require(rows, dtype=np.float64, requirements="CA")
+
+
 def _dask():
     try:
         import dask  # noqa: F401
@@ -159,7 +166,7 @@ def generate(client, source="sequential", n: int = 1000, seed: int = 0, *,
 
 
 def _csv_lines(block, layout) -> bytes:
-    return _stragen._csv_lines(np.ascontiguousarray(block, dtype=np.float64), layout)
+    return _stragen._csv_lines(_aligned(block), layout)
 
 
 def _layout_path(path: str) -> str:
@@ -181,7 +188,7 @@ def write_csv(rows, layout: stragen.Layout, path, *, client=None, ahead: int | N
 
     client = client or distributed.get_client()
     if not isinstance(rows, da.Array):
-        rows = da.from_array(np.ascontiguousarray(rows, dtype=np.float64), chunks=(100_000, -1))
+        rows = da.from_array(_aligned(rows), chunks=(100_000, -1))
     if rows.ndim != 2 or rows.shape[1] != len(layout):
         raise stragen.DataError(
             f"rows of shape {rows.shape} are not rows of the layout's {len(layout)} columns"
@@ -231,7 +238,7 @@ def write_csv(rows, layout: stragen.Layout, path, *, client=None, ahead: int | N
 
 
 def _validation_sums(m, block, lo, hi, rows) -> bytes:
-    return _stragen._validation_sums(m, np.ascontiguousarray(block, dtype=np.float64), lo, hi, rows)
+    return _stragen._validation_sums(m, _aligned(block), lo, hi, rows)
 
 
 def validate(client, m: stragen.Map, data, *, iterations: int | None = None,
@@ -247,7 +254,7 @@ def validate(client, m: stragen.Map, data, *, iterations: int | None = None,
     import dask.array as da
 
     if not isinstance(data, da.Array):
-        data = da.from_array(np.ascontiguousarray(data, dtype=np.float64), chunks=(chunk_rows, -1))
+        data = da.from_array(_aligned(data), chunks=(chunk_rows, -1))
     if data.ndim != 2 or data.shape[1] != len(m.layout):
         raise stragen.DataError(
             f"data of shape {data.shape} is not rows of the map's {len(m.layout)} columns"
@@ -255,7 +262,7 @@ def validate(client, m: stragen.Map, data, *, iterations: int | None = None,
     data = data.rechunk({1: -1})
     first, end = _stragen._eta_columns(m)
     lo, hi, eta = dask.compute(data.min(axis=0), data.max(axis=0), data[:, first:end])
-    draws = _stragen._validation_draws(m, np.ascontiguousarray(eta), list(lo), list(hi), iterations)
+    draws = _stragen._validation_draws(m, _aligned(eta), list(lo), list(hi), iterations)
     shared = client.scatter(m, broadcast=True, hash=False)
     sums = dask.delayed(_validation_sums, pure=True)
     parts, at = [], 0
@@ -346,7 +353,7 @@ def sweep(client, data, layout: stragen.Layout, grid, *, queries: Iterable = (),
     points = _points(grid)
     if not points:
         raise stragen.ParameterError("the grid has no point")
-    data = np.ascontiguousarray(data, dtype=np.float64)
+    data = _aligned(data)
     shared = client.scatter(data, broadcast=True, hash=False)
     queries = list(queries)
     futures = [
