@@ -1,8 +1,9 @@
 //! A trajectory as bytes ([`Trajectory::to_bytes`], [`Trajectory::from_bytes`]): what
 //! pickling (the Python package, a cluster's workers) sends, exact and compact.
 //!
-//! Layout: the magic `STRJ`, a format version (u32), then the trajectory without its
-//! rows and learned values as CBOR (u64 length first), then the rows as raw f64 (u64
+//! Layout: the magic `STRJ`, a format version (u32, 2: version 1 flattened the path
+//! into the fields, which made reading them back buffer every field), then the
+//! trajectory's other fields, borrowed, as CBOR (u64 length first), then the rows as raw f64 (u64
 //! count, u64 width, the values), then the learned rows (u64 count; each its row index,
 //! its length, its values). Integers and floats are little-endian: floats are copied,
 //! never formatted, so the bytes are about 8 per value and read back bit for bit.
@@ -13,7 +14,7 @@ use crate::trajectory::Trajectory;
 pub const TRAJECTORY_MAGIC: [u8; 4] = *b"STRJ";
 
 /// The format version [`Trajectory::to_bytes`] writes.
-const VERSION: u32 = 1;
+const VERSION: u32 = 2;
 
 /// Why bytes are not a trajectory ([`Trajectory::from_bytes`]).
 #[derive(Debug, thiserror::Error)]
@@ -110,12 +111,10 @@ impl Trajectory {
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn to_bytes(&self) -> Vec<u8> {
-        let mut fields = self.clone();
-        let rows = std::mem::take(&mut fields.rows);
-        let learned = std::mem::take(&mut fields.learned);
+        let (rows, learned) = (self.rows(), self.learned());
         let mut cbor = Vec::new();
-        ciborium::into_writer(&fields, &mut cbor).expect("a trajectory's fields serialize");
-        let width = self.columns.len();
+        ciborium::into_writer(&self.fields(), &mut cbor).expect("a trajectory's fields serialize");
+        let width = self.columns().len();
         let mut out =
             Vec::with_capacity(32 + cbor.len() + 8 * width * (rows.len() + learned.len()));
         out.extend_from_slice(&TRAJECTORY_MAGIC);
@@ -124,11 +123,11 @@ impl Trajectory {
         out.extend_from_slice(&cbor);
         out.extend_from_slice(&(rows.len() as u64).to_le_bytes());
         out.extend_from_slice(&(width as u64).to_le_bytes());
-        for row in &rows {
+        for row in rows {
             put_floats(&mut out, row);
         }
         out.extend_from_slice(&(learned.len() as u64).to_le_bytes());
-        for l in &learned {
+        for l in learned {
             out.extend_from_slice(&(l.row as u64).to_le_bytes());
             out.extend_from_slice(&(l.values.len() as u64).to_le_bytes());
             put_floats(&mut out, &l.values);
@@ -155,18 +154,19 @@ impl Trajectory {
         }
         let len = r.u64("the fields' length")?;
         let cbor = r.take(len, "the fields")?;
-        let mut t: Trajectory =
+        let fields: crate::trajectory::Fields =
             ciborium::from_reader(cbor).map_err(|e| TrajectoryBytesError::Fields(e.to_string()))?;
+        let mut t = Trajectory::from_fields(fields, Vec::new(), Vec::new());
         let count = r.u64("the row count")?;
         let width = r.u64("the row width")?;
-        if width != t.columns.len() as u64 {
+        if width != t.columns().len() as u64 {
             return Err(TrajectoryBytesError::Inconsistent(format!(
                 "rows of {width} values for {} columns",
-                t.columns.len()
+                t.columns().len()
             )));
         }
         let values = r.floats(count.saturating_mul(width), "the rows")?;
-        t.rows = if width == 0 {
+        let rows: Vec<Vec<f64>> = if width == 0 {
             vec![Vec::new(); usize::try_from(count).unwrap_or(0).min(bytes.len())]
         } else {
             values
@@ -175,6 +175,7 @@ impl Trajectory {
                 .collect()
         };
         let learned = r.u64("the learned rows' count")?;
+        let n_rows = rows.len();
         // Each learned row takes at least 16 bytes: a count beyond that is a truncation.
         if learned.saturating_mul(16) > r.bytes.len() as u64 {
             return Err(TrajectoryBytesError::Truncated {
@@ -183,18 +184,17 @@ impl Trajectory {
                 left: r.bytes.len(),
             });
         }
-        t.learned = Vec::with_capacity(learned as usize);
+        let mut learned_rows = Vec::with_capacity(learned as usize);
         for _ in 0..learned {
             let row = r.u64("a learned row's index")?;
             let n = r.u64("a learned row's length")?;
             let values = r.floats(n, "a learned row's values")?;
-            if row >= t.rows.len() as u64 {
+            if row >= n_rows as u64 {
                 return Err(TrajectoryBytesError::Inconsistent(format!(
-                    "learned values for row {row} of {}",
-                    t.rows.len()
+                    "learned values for row {row} of {n_rows}"
                 )));
             }
-            t.learned.push(crate::trajectory::LearnedRow {
+            learned_rows.push(crate::trajectory::LearnedRow {
                 row: row as usize,
                 values,
             });
@@ -205,6 +205,7 @@ impl Trajectory {
                 r.bytes.len()
             )));
         }
+        t.set_rows(rows, learned_rows);
         // The invariants a trajectory read from JSON is held to (one node entry, kind
         // and time per row, …).
         t.check().map_err(TrajectoryBytesError::Inconsistent)?;

@@ -132,9 +132,9 @@ pub struct Trajectory {
     /// The path (planner, nodes, hops, costs, details); flattened into the JSON.
     #[serde(flatten)]
     path: Path,
-    pub(crate) columns: Vec<String>,
+    columns: Vec<String>,
     units: Vec<String>,
-    pub(crate) rows: Vec<Vec<f64>>,
+    rows: Vec<Vec<f64>>,
     row_nodes: Vec<Option<NodeId>>,
     #[serde(default)]
     row_kinds: Vec<RowKind>,
@@ -143,7 +143,7 @@ pub struct Trajectory {
     #[serde(default)]
     computed_columns: Vec<String>,
     #[serde(default)]
-    pub(crate) learned: Vec<LearnedRow>,
+    learned: Vec<LearnedRow>,
     #[serde(default)]
     learned_differences: Vec<GroupDifference>,
     pub(crate) start_distance: f64,
@@ -155,6 +155,105 @@ pub struct Trajectory {
     times: Option<Vec<f64>>,
     timing: Option<ColumnTiming>,
     pub(crate) warnings: Vec<String>,
+}
+
+/// A trajectory's fields but its rows and learned values, borrowed, for
+/// [`Trajectory::to_bytes`]: the path not flattened (so that reading it back needs no
+/// buffering of every field), nothing cloned.
+#[derive(Serialize)]
+pub(crate) struct FieldsRef<'a> {
+    path: &'a Path,
+    columns: &'a [String],
+    units: &'a [String],
+    row_nodes: &'a [Option<NodeId>],
+    row_kinds: &'a [RowKind],
+    robot: &'a Option<String>,
+    computed_columns: &'a [String],
+    learned_differences: &'a [GroupDifference],
+    start_distance: f64,
+    target_distance: f64,
+    start: &'a Option<End>,
+    target: &'a Option<End>,
+    times: &'a Option<Vec<f64>>,
+    timing: &'a Option<ColumnTiming>,
+    warnings: &'a [String],
+}
+
+/// [`FieldsRef`] read back.
+#[derive(Deserialize)]
+pub(crate) struct Fields {
+    path: Path,
+    columns: Vec<String>,
+    units: Vec<String>,
+    row_nodes: Vec<Option<NodeId>>,
+    row_kinds: Vec<RowKind>,
+    robot: Option<String>,
+    computed_columns: Vec<String>,
+    learned_differences: Vec<GroupDifference>,
+    start_distance: f64,
+    target_distance: f64,
+    start: Option<End>,
+    target: Option<End>,
+    times: Option<Vec<f64>>,
+    timing: Option<ColumnTiming>,
+    warnings: Vec<String>,
+}
+
+impl Trajectory {
+    /// Every field but the rows and the learned values, borrowed.
+    pub(crate) fn fields(&self) -> FieldsRef<'_> {
+        FieldsRef {
+            path: &self.path,
+            columns: &self.columns,
+            units: &self.units,
+            row_nodes: &self.row_nodes,
+            row_kinds: &self.row_kinds,
+            robot: &self.robot,
+            computed_columns: &self.computed_columns,
+            learned_differences: &self.learned_differences,
+            start_distance: self.start_distance,
+            target_distance: self.target_distance,
+            start: &self.start,
+            target: &self.target,
+            times: &self.times,
+            timing: &self.timing,
+            warnings: &self.warnings,
+        }
+    }
+
+    /// Sets the rows and the learned values (not checked: see [`Trajectory::check`]).
+    pub(crate) fn set_rows(&mut self, rows: Vec<Vec<f64>>, learned: Vec<LearnedRow>) {
+        self.rows = rows;
+        self.learned = learned;
+    }
+
+    /// The trajectory of `fields`, `rows` and `learned` (not checked: see
+    /// [`Trajectory::check`]).
+    pub(crate) fn from_fields(
+        f: Fields,
+        rows: Vec<Vec<f64>>,
+        learned: Vec<LearnedRow>,
+    ) -> Trajectory {
+        Trajectory {
+            path: f.path,
+            columns: f.columns,
+            units: f.units,
+            rows,
+            row_nodes: f.row_nodes,
+            row_kinds: f.row_kinds,
+            robot: f.robot,
+            computed_columns: f.computed_columns,
+            learned,
+            learned_differences: f.learned_differences,
+            start_distance: f.start_distance,
+            target_distance: f.target_distance,
+            start: f.start,
+            target: f.target,
+            times: f.times,
+            timing: f.timing,
+            warnings: f.warnings,
+        }
+    }
 }
 
 /// A trajectory's exact end: its report and its state (physical units, complete).
