@@ -94,6 +94,11 @@ def test_generate_is_the_local_data_set_bit_for_bit(client):
     assert rows.compute().tobytes() == local.tobytes()
 
 
+def test_collision_free_sets_are_not_made_in_parts(client):
+    with pytest.raises(stragen.ParameterError, match="cannot make collision_free data in parts"):
+        sd.generate(client, PANDA, n=100, collision_free=True)
+
+
 def test_parts_of_a_data_set_are_its_rows():
     whole, _ = stragen.generate("parallel", n=900, seed=1)
     part, _ = stragen.generate("parallel", n=900, seed=1, start=250, stop=610)

@@ -144,12 +144,20 @@ def generate(client, source="sequential", n: int = 1000, seed: int = 0, *,
     (``chunk_rows`` rows to a chunk) equal bit for bit to ``stragen.generate(source, n,
     seed, **options)`` — or, for ``source`` a URDF path, ``stragen.generate_urdf`` — and
     ``layout`` its layout. Nothing is computed until the array is (``rows.compute()``,
-    :func:`write_csv`). A URDF (and its meshes, for ``collision_free``) must be at the
-    same path on every worker."""
+    :func:`write_csv`). A URDF must be at the same path on every worker.
+    ``collision_free`` sets are refused: the rows they keep depend on every row before
+    them, so they are made in one pass by ``stragen.generate_urdf``."""
     _dask()
     import dask
     import dask.array as da
 
+    if options.get("collision_free"):
+        # Rows in contact are left out, so which row a worker's chunk starts at depends on
+        # every row before it: such a set is made in one pass (stragen.generate_urdf).
+        raise stragen.ParameterError(
+            "stragen.dask.generate cannot make collision_free data in parts: the rows kept "
+            "depend on every row before them; use stragen.generate_urdf(collision_free=True)"
+        )
     if _is_urdf(source):
         source = os.fspath(source)
         # The layout (and every parameter's check) from an empty part, here.
