@@ -33,6 +33,26 @@ pub(crate) enum Rows<'py> {
     Owned(Vec<f64>),
 }
 
+impl Rows<'_> {
+    /// The values, row-major (in place when borrowed).
+    pub(crate) fn values(&self) -> &[f64] {
+        match self {
+            Rows::Borrowed(a) => a
+                .as_slice()
+                .expect("rows_from checked C order and alignment"),
+            Rows::Owned(v) => v,
+        }
+    }
+
+    /// The values, row-major, owned (a copy when borrowed).
+    pub(crate) fn into_values(self) -> Vec<f64> {
+        match self {
+            Rows::Owned(v) => v,
+            borrowed => borrowed.values().to_vec(),
+        }
+    }
+}
+
 fn describe(data: &Bound<'_, PyAny>) -> String {
     let ty = data
         .get_type()

@@ -11,7 +11,7 @@ mod convert;
 mod errors;
 mod parts;
 
-use convert::{Rows, array2, json_to_py, query, rows_from};
+use convert::{array2, json_to_py, query, rows_from};
 use errors::{data_error, map_error, param_error, plan_error};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
@@ -387,10 +387,7 @@ impl PyMap {
     ) -> PyResult<Bound<'py, PyDict>> {
         let layout = self.inner.layout();
         let rows = rows_from(py, rows, layout)?;
-        let values: &[f64] = match &rows {
-            Rows::Borrowed(a) => a.as_slice().expect("checked contiguous"),
-            Rows::Owned(v) => v,
-        };
+        let values = rows.values();
         let map = &self.inner;
         let k = py.detach(|| map.known_rows(values)).map_err(map_error)?;
         let d = PyDict::new(py);
@@ -564,11 +561,12 @@ impl PyMap {
         package_paths: Vec<PathBuf>,
     ) -> PyResult<Vec<Vec<Bound<'py, PyDict>>>> {
         let dim = self.inner.layout().dim();
-        let flat: Vec<f64> = match convert::rows_from(py, rows, self.inner.layout())? {
-            convert::Rows::Borrowed(a) => a.as_slice().expect("C-contiguous").to_vec(),
-            convert::Rows::Owned(v) => v,
-        };
-        let values: Vec<Vec<f64>> = flat.chunks_exact(dim.max(1)).map(<[f64]>::to_vec).collect();
+        let rows = convert::rows_from(py, rows, self.inner.layout())?;
+        let values: Vec<Vec<f64>> = rows
+            .values()
+            .chunks_exact(dim.max(1))
+            .map(<[f64]>::to_vec)
+            .collect();
         let check = self.collision_check(&CollisionKey::new(scene, srdf, package_paths, 1e-3))?;
         let found = py
             .detach(|| {
@@ -866,11 +864,7 @@ impl PyTrajectory {
 /// The training set of `data` (array or DataFrame) in `layout`: its one copy is the
 /// normalized set itself.
 fn training_set(py: Python<'_>, data: &Bound<'_, PyAny>, layout: &Layout) -> PyResult<TrainingSet> {
-    let rows = rows_from(py, data, layout)?;
-    let values = match rows {
-        Rows::Borrowed(array) => array.as_slice().expect("checked contiguous").to_vec(),
-        Rows::Owned(values) => values,
-    };
+    let values = rows_from(py, data, layout)?.into_values();
     TrainingSet::new(layout.clone(), values).map_err(map_error)
 }
 
@@ -1187,10 +1181,7 @@ fn _rust_train_seconds(
         .check(layout)
         .map_err(param_error_of)?;
     let rows = training_set(py, data, layout)?.len();
-    let values: Vec<f64> = match rows_from(py, data, layout)? {
-        Rows::Borrowed(array) => array.as_slice().expect("checked contiguous").to_vec(),
-        Rows::Owned(values) => values,
-    };
+    let values = rows_from(py, data, layout)?.into_values();
     debug_assert_eq!(values.len(), rows * layout.dim());
     py.detach(|| {
         (0..repeats)

@@ -6,7 +6,7 @@
 //! them together again; the parts are these functions, so the files and figures are
 //! those of the local calls (validation: up to the order of summation).
 
-use crate::convert::{Rows, rows_from};
+use crate::convert::rows_from;
 use crate::errors::{map_error, param_error};
 use crate::{PyLayout, PyMap, PyTrajectory};
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
@@ -36,13 +36,8 @@ fn _csv_lines<'py>(
 ) -> PyResult<Bound<'py, PyBytes>> {
     let d = layout.inner.dim();
     let rows = rows_from(py, rows, &layout.inner)?;
-    let bytes = match &rows {
-        Rows::Borrowed(a) => {
-            let values = a.as_slice().expect("checked contiguous");
-            py.detach(|| stragen_groups::table::csv_lines(values, d))
-        }
-        Rows::Owned(values) => py.detach(|| stragen_groups::table::csv_lines(values, d)),
-    };
+    let values = rows.values();
+    let bytes = py.detach(|| stragen_groups::table::csv_lines(values, d));
     Ok(PyBytes::new(py, &bytes))
 }
 
@@ -125,10 +120,7 @@ fn _validation_sums<'py>(
 ) -> PyResult<Bound<'py, PyBytes>> {
     let norm = normalization(map, mins, maxs)?;
     let layout = map.inner.layout().clone();
-    let values = match rows_from(py, block, &layout)? {
-        Rows::Borrowed(a) => a.as_slice().expect("checked contiguous").to_vec(),
-        Rows::Owned(v) => v,
-    };
+    let values = rows_from(py, block, &layout)?.into_values();
     let set = TrainingSet::with_normalization(layout, norm, values).map_err(map_error)?;
     let mut sums = ValidationSums::new(map.inner.layout());
     py.detach(|| sums.add_draws(&map.inner, &set, &rows))
