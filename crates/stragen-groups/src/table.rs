@@ -214,15 +214,18 @@ pub fn read_csv_from(
             loop {
                 let last_line = current.lines.last().copied().unwrap_or(current.after_line);
                 let more = current.error.is_none() && current.len == BATCH_ROWS;
+                let start = values.len();
+                values.resize(start + current.len * dim, 0.0);
+                let out = &mut values[start..];
                 let (parsed, ()) = rayon::join(
-                    || current.parse(&position, layout, path, dim),
+                    || current.parse_into(out, dim, &position, layout, path),
                     || {
                         if more {
                             next.read(&mut csv, path, last_line);
                         }
                     },
                 );
-                values.extend(parsed?);
+                parsed?;
                 if let Some(e) = current.error.take() {
                     return Err(e);
                 }
@@ -251,7 +254,7 @@ const BATCH_ROWS: usize = 128;
 /// Records parsed by one task of a batch.
 const PARSE_ROWS: usize = 64;
 
-/// Records read in order (up to `wanted`), their lines, and the reader's error that
+/// Up to [`BATCH_ROWS`] records read in order, their lines, and the reader's error that
 /// ended the batch early, if any (reported after the batch's own fields, which come
 /// first in the file).
 #[derive(Default)]
@@ -291,34 +294,31 @@ impl Batch {
         }
     }
 
-    /// The batch's values, row-major, parsed on every core; the first bad field's
-    /// error.
-    fn parse(
+    /// Parses the batch's fields into `out` (its rows, row-major) on every core; the
+    /// first bad field's error.
+    fn parse_into(
         &self,
+        out: &mut [f64],
+        dim: usize,
         position: &[usize],
         layout: &Layout,
         path: &Path,
-        dim: usize,
-    ) -> Result<Vec<f64>, TableError> {
+    ) -> Result<(), TableError> {
         use rayon::prelude::*;
-        let part = |(records, lines): (&[csv::StringRecord], &[u64])| {
-            let mut out = vec![0.0; records.len() * dim];
-            for ((record, &line), row) in records.iter().zip(lines).zip(out.chunks_exact_mut(dim)) {
-                parse_record(record, position, layout, path, line, row)?;
-            }
-            Ok(out)
-        };
-        let records = &self.records[..self.len];
-        let parts: Vec<Result<Vec<f64>, TableError>> = records
-            .par_chunks(PARSE_ROWS)
+        let parsed: Vec<Result<(), TableError>> = out
+            .par_chunks_mut(PARSE_ROWS * dim)
+            .zip(self.records[..self.len].par_chunks(PARSE_ROWS))
             .zip(self.lines.par_chunks(PARSE_ROWS))
-            .map(part)
+            .map(|((out, records), lines)| {
+                for ((record, &line), row) in
+                    records.iter().zip(lines).zip(out.chunks_exact_mut(dim))
+                {
+                    parse_record(record, position, layout, path, line, row)?;
+                }
+                Ok(())
+            })
             .collect();
-        let mut values = Vec::with_capacity(self.len * dim);
-        for part in parts {
-            values.extend(part?);
-        }
-        Ok(values)
+        parsed.into_iter().collect()
     }
 }
 
