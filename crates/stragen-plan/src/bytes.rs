@@ -156,7 +156,7 @@ impl Trajectory {
         let cbor = r.take(len, "the fields")?;
         let fields: crate::trajectory::Fields =
             ciborium::from_reader(cbor).map_err(|e| TrajectoryBytesError::Fields(e.to_string()))?;
-        let mut t = Trajectory::from_fields(fields, Vec::new(), Vec::new());
+        let mut t = Trajectory::from_fields(fields);
         let count = r.u64("the row count")?;
         let width = r.u64("the row width")?;
         if width != t.columns().len() as u64 {

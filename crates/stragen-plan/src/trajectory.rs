@@ -227,23 +227,19 @@ impl Trajectory {
         self.learned = learned;
     }
 
-    /// The trajectory of `fields`, `rows` and `learned` (not checked: see
-    /// [`Trajectory::check`]).
-    pub(crate) fn from_fields(
-        f: Fields,
-        rows: Vec<Vec<f64>>,
-        learned: Vec<LearnedRow>,
-    ) -> Trajectory {
+    /// The trajectory of `fields`, without rows or learned values yet
+    /// ([`Trajectory::set_rows`]; not checked: see [`Trajectory::check`]).
+    pub(crate) fn from_fields(f: Fields) -> Trajectory {
         Trajectory {
             path: f.path,
             columns: f.columns,
             units: f.units,
-            rows,
+            rows: Vec::new(),
             row_nodes: f.row_nodes,
             row_kinds: f.row_kinds,
             robot: f.robot,
             computed_columns: f.computed_columns,
-            learned,
+            learned: Vec::new(),
             learned_differences: f.learned_differences,
             start_distance: f.start_distance,
             target_distance: f.target_distance,
