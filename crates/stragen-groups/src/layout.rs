@@ -128,6 +128,20 @@ pub struct SubgroupSpec {
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[non_exhaustive]
 pub enum LayoutError {
+    /// A layout too large for the files it describes: its JSON beyond
+    /// [`MAX_LAYOUT_BYTES`], or a data table's header or rows beyond the readers' line
+    /// limit ([`crate::table::MAX_LINE_BYTES`]).
+    #[error(
+        "{what} would take up to {size} bytes, beyond the limit of {limit} bytes that `train`, `validate` and `read_csv` read: use fewer columns"
+    )]
+    TooLargeForFiles {
+        /// What would be too large.
+        what: String,
+        /// Its size (for rows: the longest a row of finite values can be).
+        size: u64,
+        /// The limit.
+        limit: u64,
+    },
     /// The layout has no group.
     #[error("the layout has no group")]
     NoGroups,
@@ -509,6 +523,33 @@ impl Layout {
             robot: self.robot.clone(),
         };
         serde_json::to_string_pretty(&json).expect("a layout always serializes")
+    }
+
+    /// Checks that what a writer makes of this layout, its readers read: the layout's
+    /// JSON within [`MAX_LAYOUT_BYTES`], and a data table's header line and its longest
+    /// possible row (25 bytes a value: the longest an `f64` prints, and a comma) within
+    /// [`crate::table::MAX_LINE_BYTES`]. A generator calls it before writing anything.
+    ///
+    /// # Errors
+    /// [`LayoutError::TooLargeForFiles`].
+    pub fn check_file_limits(&self) -> Result<(), LayoutError> {
+        let line = crate::table::MAX_LINE_BYTES as u64;
+        let too_large = |what: String, size: u64, limit: u64| {
+            if size > limit {
+                Err(LayoutError::TooLargeForFiles { what, size, limit })
+            } else {
+                Ok(())
+            }
+        };
+        let d = self.dim() as u64;
+        too_large(format!("a data row of {d} columns"), 25 * d, line)?;
+        let header: u64 = self.columns.iter().map(|c| c.name.len() as u64 + 3).sum();
+        too_large(format!("the header of {d} column names"), header, line)?;
+        too_large(
+            format!("the layout file of {d} columns"),
+            self.to_json().len() as u64,
+            MAX_LAYOUT_BYTES,
+        )
     }
 
     /// Number of columns D.

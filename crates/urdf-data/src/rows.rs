@@ -78,6 +78,8 @@ impl RowModel {
             }
         }
         let (order, layout) = layout_for(model, &tips)?;
+        // What `generate` writes, `train` must read: refused here, before any row.
+        layout.check_file_limits()?;
         Ok(RowModel {
             model: model.clone(),
             tips,

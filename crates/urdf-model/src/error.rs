@@ -14,6 +14,62 @@ pub enum Problem {
         /// What the XML reader said.
         message: String,
     },
+    /// The text is not well-formed XML, or not one `<robot>` document, or nests deeper
+    /// than [`crate::MAX_XML_DEPTH`].
+    #[error("line {line}: not a readable URDF: {message}")]
+    XmlAt {
+        /// What is wrong.
+        message: String,
+        /// Where.
+        line: usize,
+    },
+    /// More links, joints or elements than the reader takes.
+    #[error("line {line}: more {what} than the limit of {limit}")]
+    TooMany {
+        /// Links, joints, or URDF elements.
+        what: &'static str,
+        /// The limit.
+        limit: usize,
+        /// Line of the first one over it.
+        line: usize,
+    },
+    /// An element lacks an attribute the URDF specification requires.
+    #[error("line {line}: <{element}> needs the attribute `{attribute}`")]
+    MissingAttribute {
+        /// The element.
+        element: String,
+        /// The attribute.
+        attribute: &'static str,
+        /// Its line.
+        line: usize,
+    },
+    /// An attribute that holds numbers holds something else, or another count.
+    #[error("line {line}: <{element} {attribute}=\"{value}\">: expected {expected} number(s)")]
+    BadNumbers {
+        /// The element.
+        element: String,
+        /// The attribute.
+        attribute: String,
+        /// Its value (at most 80 characters).
+        value: String,
+        /// How many numbers it holds.
+        expected: usize,
+        /// Its line.
+        line: usize,
+    },
+    /// A revolute or prismatic joint without `<limit>` (the URDF specification requires
+    /// one; Pinocchio and urdfdom refuse it too).
+    #[error(
+        "line {line}: joint `{joint}` is {kind} but has no <limit> (required for revolute and prismatic joints; use type=\"continuous\" for a joint without limits)"
+    )]
+    NoLimit {
+        /// The joint.
+        joint: String,
+        /// `revolute` or `prismatic`.
+        kind: &'static str,
+        /// Its line.
+        line: usize,
+    },
     /// The robot has no `<link>`.
     #[error("the robot has no <link>")]
     NoLinks,
@@ -58,10 +114,12 @@ pub enum Problem {
         line: usize,
     },
     /// More than one link has no parent joint.
-    #[error("the robot has {} root links (links that are no joint's child): {}; a URDF has one", roots.len(), roots.join(", "))]
+    #[error("line {line}: link `{}` is a second root: the robot has {} root links (links that are no joint's child): {}; a URDF has one", roots[1], roots.len(), first_few(roots))]
     SeveralRoots {
-        /// The parentless links.
+        /// The parentless links (at least two).
         roots: Vec<String>,
+        /// Line of the second one.
+        line: usize,
     },
     /// The joints form a cycle (every link has a parent, or a set of links is cut off
     /// from the root in a loop).
@@ -237,4 +295,14 @@ pub enum UrdfError {
         /// The value.
         value: f64,
     },
+}
+
+/// The first five names, and how many more.
+fn first_few(names: &[String]) -> String {
+    let shown: Vec<&str> = names.iter().take(5).map(String::as_str).collect();
+    if names.len() > 5 {
+        format!("{} and {} more", shown.join(", "), names.len() - 5)
+    } else {
+        shown.join(", ")
+    }
 }

@@ -41,6 +41,7 @@ mod error;
 mod kinematics;
 pub mod model;
 mod parse;
+mod prescan;
 mod statics;
 
 pub use error::{Problem, UrdfError};
@@ -50,4 +51,5 @@ pub use model::{
     Mimic, Model, Visual,
 };
 pub use parse::{MAX_URDF_BYTES, read_urdf_bytes};
+pub use prescan::{MAX_ATTRIBUTE_BYTES, MAX_JOINTS, MAX_KEPT_ELEMENTS, MAX_LINKS, MAX_XML_DEPTH};
 pub use statics::{STANDARD_GRAVITY, TipForce};

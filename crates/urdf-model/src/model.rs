@@ -274,6 +274,34 @@ pub struct Model {
     pub(crate) links: Vec<Link>,
     pub(crate) joints: Vec<Joint>,
     pub(crate) actuated: Vec<JointId>,
+    /// Links and joints by name (look-ups in constant time: a robot of 10⁴ links is
+    /// looked up once per link when a viewer or a data set is made).
+    pub(crate) names: Names,
+}
+
+/// A model's links and joints by name.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub(crate) struct Names {
+    links: std::collections::HashMap<String, LinkId>,
+    joints: std::collections::HashMap<String, JointId>,
+}
+
+impl Names {
+    /// The index of `links` and `joints` (names are unique: the parser refuses twice).
+    pub(crate) fn new(links: &[Link], joints: &[Joint]) -> Names {
+        Names {
+            links: links
+                .iter()
+                .enumerate()
+                .map(|(i, l)| (l.name.clone(), LinkId(i as u32)))
+                .collect(),
+            joints: joints
+                .iter()
+                .enumerate()
+                .map(|(i, j)| (j.name.clone(), JointId(i as u32)))
+                .collect(),
+        }
+    }
 }
 
 impl Model {
@@ -332,10 +360,10 @@ impl Model {
 
     /// The link named `name`.
     pub fn link_id(&self, name: &str) -> Result<LinkId, crate::UrdfError> {
-        self.links
-            .iter()
-            .position(|l| l.name == name)
-            .map(|i| LinkId(i as u32))
+        self.names
+            .links
+            .get(name)
+            .copied()
             .ok_or_else(|| crate::UrdfError::UnknownLink {
                 name: name.to_owned(),
             })
@@ -343,10 +371,10 @@ impl Model {
 
     /// The joint named `name`.
     pub fn joint_id(&self, name: &str) -> Result<JointId, crate::UrdfError> {
-        self.joints
-            .iter()
-            .position(|j| j.name == name)
-            .map(|i| JointId(i as u32))
+        self.names
+            .joints
+            .get(name)
+            .copied()
             .ok_or_else(|| crate::UrdfError::UnknownJoint {
                 name: name.to_owned(),
             })
@@ -381,13 +409,19 @@ impl Model {
         &self,
         columns: &[S],
     ) -> Result<Vec<usize>, crate::UrdfError> {
+        // First column of each name (a column named twice is found at its first).
+        let mut by_name: std::collections::HashMap<&str, usize> =
+            std::collections::HashMap::with_capacity(columns.len());
+        for (k, c) in columns.iter().enumerate() {
+            by_name.entry(c.as_ref()).or_insert(k);
+        }
         self.actuated
             .iter()
             .map(|&j| {
                 let name = &self.joint(j).name;
-                columns
-                    .iter()
-                    .position(|c| c.as_ref() == name)
+                by_name
+                    .get(name.as_str())
+                    .copied()
                     .ok_or_else(|| crate::UrdfError::MissingColumn {
                         joint: name.clone(),
                         columns: columns.iter().map(|c| c.as_ref().to_owned()).collect(),

@@ -89,61 +89,6 @@ impl Model {
     }
 }
 
-/// The 1-based lines where `<tag … name="name"` elements start (in order).
-fn lines_of(text: &str, tag: &str, name: &str) -> Vec<usize> {
-    let open = format!("<{tag}");
-    let mut found = Vec::new();
-    let mut at = 0;
-    while let Some(k) = text[at..].find(&open) {
-        let start = at + k;
-        at = start + open.len();
-        // The tag name must end here (`<link` is not `<links`).
-        if !text[at..].starts_with(|c: char| c.is_whitespace()) {
-            continue;
-        }
-        let end = text[at..].find('>').map_or(text.len(), |e| at + e);
-        let head = &text[at..end];
-        if [format!("name=\"{name}\""), format!("name='{name}'")]
-            .iter()
-            .any(|p| {
-                head.split_whitespace()
-                    .any(|w| w.trim_end_matches('/') == p)
-            })
-        {
-            found.push(1 + text[..start].bytes().filter(|&b| b == b'\n').count());
-        }
-    }
-    found
-}
-
-/// The 1-based lines of the `<inner` elements inside the first `<tag name="name">`
-/// element, in order (none when it is not found or is empty).
-fn element_lines_within(text: &str, tag: &str, name: &str, inner: &str) -> Vec<usize> {
-    let Some(&first) = lines_of(text, tag, name).first() else {
-        return Vec::new();
-    };
-    let start: usize = text
-        .split_inclusive('\n')
-        .take(first - 1)
-        .map(str::len)
-        .sum();
-    let body = &text[start..];
-    let close = format!("</{tag}>");
-    let body = &body[..body.find(&close).unwrap_or(body.len())];
-    let open = format!("<{inner}");
-    let line0 = first;
-    let mut found = Vec::new();
-    let mut at = 0;
-    while let Some(k) = body[at..].find(&open) {
-        let here = at + k;
-        at = here + open.len();
-        if body[at..].starts_with(|c: char| c.is_whitespace() || c == '>' || c == '/') {
-            found.push(line0 + body[..here].bytes().filter(|&b| b == b'\n').count());
-        }
-    }
-    found
-}
-
 /// A URDF `<geometry>` in the model's terms.
 fn geometry(g: &urdf_rs::Geometry) -> Geometry {
     match g {
@@ -164,10 +109,6 @@ fn geometry(g: &urdf_rs::Geometry) -> Geometry {
             scale: scale.map_or(Vector3::new(1.0, 1.0, 1.0), |s| Vector3::from(s.0)),
         },
     }
-}
-
-fn line_of(text: &str, tag: &str, name: &str) -> usize {
-    lines_of(text, tag, name).first().copied().unwrap_or(0)
 }
 
 /// Checks that every value is finite.
@@ -198,13 +139,16 @@ fn isometry(pose: &urdf_rs::Pose) -> Isometry3<f64> {
 }
 
 fn parse(text: &str) -> Result<Model, Problem> {
-    let robot = urdf_rs::read_from_string(text).map_err(|e| Problem::Xml {
+    // Bounded first (depth, counts, attribute sizes), foreign elements dropped, lines
+    // noted; urdf-rs reads what is kept.
+    let scan = crate::prescan::prescan(text)?;
+    let robot = urdf_rs::read_from_string(&scan.text).map_err(|e| Problem::Xml {
         message: e.to_string(),
     })?;
     if robot.links.is_empty() {
         return Err(Problem::NoLinks);
     }
-    let mut doc = Document::index(&robot, text)?;
+    let mut doc = Document::index(&robot, &scan)?;
     let kinds = doc.check_joints()?;
     doc.check_links()?;
     let tree = doc.tree_order()?;
@@ -212,18 +156,21 @@ fn parse(text: &str) -> Result<Model, Problem> {
     let links = doc.links(&tree);
     let mut joints = doc.joints(&kinds, &tree, &mimics);
     let actuated = resolve_coordinates(&mut joints)?;
+    let names = crate::model::Names::new(&links, &joints);
     Ok(Model {
         name: robot.name,
         links,
         joints,
         actuated,
+        names,
     })
 }
 
 /// The URDF as read, its text (for line numbers) and its name indices.
 struct Document<'a> {
     robot: &'a urdf_rs::Robot,
-    text: &'a str,
+    /// Where each link, joint and collision was in the text.
+    scan: &'a crate::prescan::Prescan,
     link_index: HashMap<&'a str, usize>,
     joint_index: HashMap<&'a str, usize>,
     /// The joint whose child each link is (document indices).
@@ -246,14 +193,16 @@ struct Tree {
 
 impl<'a> Document<'a> {
     /// Name indices; duplicate names refused.
-    fn index(robot: &'a urdf_rs::Robot, text: &'a str) -> Result<Document<'a>, Problem> {
-        let second_line = |tag, name| lines_of(text, tag, name).get(1).copied().unwrap_or(0);
+    fn index(
+        robot: &'a urdf_rs::Robot,
+        scan: &'a crate::prescan::Prescan,
+    ) -> Result<Document<'a>, Problem> {
         let mut link_index = HashMap::with_capacity(robot.links.len());
         for (i, link) in robot.links.iter().enumerate() {
             if link_index.insert(link.name.as_str(), i).is_some() {
                 return Err(Problem::DuplicateLink {
                     link: link.name.clone(),
-                    line: second_line("link", &link.name),
+                    line: scan.link_lines.get(i).copied().unwrap_or(0),
                 });
             }
         }
@@ -262,13 +211,13 @@ impl<'a> Document<'a> {
             if joint_index.insert(joint.name.as_str(), i).is_some() {
                 return Err(Problem::DuplicateJoint {
                     joint: joint.name.clone(),
-                    line: second_line("joint", &joint.name),
+                    line: scan.joint_lines.get(i).copied().unwrap_or(0),
                 });
             }
         }
         Ok(Document {
             robot,
-            text,
+            scan,
             link_index,
             joint_index,
             parent_of: vec![None; robot.links.len()],
@@ -276,8 +225,22 @@ impl<'a> Document<'a> {
         })
     }
 
+    /// The line of the (first) joint named `name`.
     fn joint_line(&self, name: &str) -> usize {
-        line_of(self.text, "joint", name)
+        self.joint_index
+            .get(name)
+            .and_then(|&j| self.scan.joint_lines.get(j))
+            .copied()
+            .unwrap_or(0)
+    }
+
+    /// The line of the (first) link named `name`.
+    fn link_line(&self, name: &str) -> usize {
+        self.link_index
+            .get(name)
+            .and_then(|&l| self.scan.link_lines.get(l))
+            .copied()
+            .unwrap_or(0)
     }
 
     /// Every joint's type, ends and numbers; fills the parent and child lists.
@@ -357,6 +320,23 @@ impl<'a> Document<'a> {
             }
         }
         if matches!(kind, JointKind::Revolute | JointKind::Prismatic) {
+            let has_limit = self
+                .joint_index
+                .get(joint.name.as_str())
+                .and_then(|&j| self.scan.joint_has_limit.get(j))
+                .copied()
+                .unwrap_or(true);
+            if !has_limit {
+                return Err(Problem::NoLimit {
+                    joint: joint.name.clone(),
+                    kind: if kind == JointKind::Revolute {
+                        "revolute"
+                    } else {
+                        "prismatic"
+                    },
+                    line: line(),
+                });
+            }
             let l = &joint.limit;
             finite(&[l.lower], element, "<limit lower>", line)?;
             finite(&[l.upper], element, "<limit upper>", line)?;
@@ -398,7 +378,7 @@ impl<'a> Document<'a> {
     /// Every link's mass properties.
     fn check_links(&self) -> Result<(), Problem> {
         for link in &self.robot.links {
-            let line = || line_of(self.text, "link", &link.name);
+            let line = || self.link_line(&link.name);
             let element = || format!("link `{}`", link.name);
             let inertial = &link.inertial;
             finite(&[inertial.mass.value], element, "<mass value>", line)?;
@@ -459,7 +439,7 @@ impl<'a> Document<'a> {
         origin: &urdf_rs::Pose,
         geometry: &urdf_rs::Geometry,
     ) -> Result<(), Problem> {
-        let line = || line_of(self.text, "link", link);
+        let line = || self.link_line(link);
         let element = || format!("link `{link}`");
         let (xyz, rpy) = if what == "<visual>" {
             ("<visual><origin xyz>", "<visual><origin rpy>")
@@ -503,7 +483,11 @@ impl<'a> Document<'a> {
 
     /// A link's `<collision>`s, each with the line of its element.
     fn collisions(&self, link: &urdf_rs::Link) -> Vec<Collision> {
-        let lines = element_lines_within(self.text, "link", &link.name, "collision");
+        let lines = self
+            .link_index
+            .get(link.name.as_str())
+            .and_then(|&l| self.scan.collision_lines.get(l))
+            .map_or(&[][..], Vec::as_slice);
         link.collision
             .iter()
             .enumerate()
@@ -557,6 +541,7 @@ impl<'a> Document<'a> {
             _ => {
                 return Err(Problem::SeveralRoots {
                     roots: roots.iter().map(|&l| links[l].name.clone()).collect(),
+                    line: self.scan.link_lines.get(roots[1]).copied().unwrap_or(0),
                 });
             }
         };
@@ -755,17 +740,4 @@ fn resolve_coordinates(joints: &mut [Joint]) -> Result<Vec<JointId>, Problem> {
         }
     }
     Ok(actuated)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::lines_of;
-
-    #[test]
-    fn lines_of_finds_elements_by_name() {
-        let text = "<robot>\n<link name=\"a\"/>\n<links name=\"a\"/>\n<link  name='a'>\n</link>\n<joint name=\"a\"/>";
-        assert_eq!(lines_of(text, "link", "a"), vec![2, 4]);
-        assert_eq!(lines_of(text, "joint", "a"), vec![6]);
-        assert!(lines_of(text, "link", "b").is_empty());
-    }
 }

@@ -33,7 +33,7 @@ fn the_base_robot_loads() {
 fn not_xml() {
     assert!(matches!(
         problem("<robot name=\"r\"><link"),
-        Problem::Xml { .. }
+        Problem::XmlAt { line: 1, .. }
     ));
 }
 
@@ -71,7 +71,8 @@ fn two_roots() {
     assert_eq!(
         problem(&text),
         Problem::SeveralRoots {
-            roots: vec!["base".into(), "lost".into()]
+            roots: vec!["base".into(), "lost".into()],
+            line: 4,
         }
     );
 }
@@ -275,5 +276,125 @@ fn files_missing_and_too_large() {
     assert!(
         err.starts_with(&format!("{}: line 4: joint `hinge`", bad.display())),
         "{err}"
+    );
+}
+
+/// Issue 30, class 5: what real robots ship is read; what the specification forbids is
+/// refused naming the line.
+#[test]
+fn a_texture_without_filename_is_no_obstacle() {
+    let text = robot(&format!(
+        "<material name=\"skin\"><color rgba=\"1 0 0 1\"/><texture/></material>\n{HINGE}"
+    ));
+    let model = Model::from_urdf_str(&text).unwrap();
+    assert_eq!(model.dof(), 1);
+}
+
+#[test]
+fn foreign_elements_are_ignored_wherever_they_are() {
+    let text = robot(&format!(
+        "<gazebo reference=\"arm\"><plugin name=\"p\"><link name=\"x\"/></plugin></gazebo>\n\
+         <transmission name=\"t\"><joint name=\"hinge\"/></transmission>\n{}",
+        HINGE.replace("<axis", "<calibration rising=\"0\"/><foo bar=\"1\"/><axis")
+    ));
+    assert_eq!(Model::from_urdf_str(&text).unwrap().dof(), 1);
+}
+
+#[test]
+fn a_revolute_joint_without_limit_is_refused_with_its_line() {
+    let text = robot(&HINGE.replace(
+        "  <limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>\n",
+        "",
+    ));
+    assert_eq!(
+        problem(&text),
+        Problem::NoLimit {
+            joint: "hinge".into(),
+            kind: "revolute",
+            line: 4
+        }
+    );
+    // A continuous joint needs none.
+    let text = robot(&HINGE.replace("revolute", "continuous").replace(
+        "  <limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>\n",
+        "",
+    ));
+    assert_eq!(Model::from_urdf_str(&text).unwrap().dof(), 1);
+}
+
+#[test]
+fn parse_errors_name_their_line() {
+    let cases = [
+        (
+            HINGE.replace("velocity=\"1\"", ""),
+            "line 6: <limit> needs the attribute `velocity`",
+        ),
+        (
+            HINGE.replace("xyz=\"0 0 1\"", "xyz=\"0 0\""),
+            "line 5: <axis xyz=\"0 0\">: expected 3 number(s)",
+        ),
+        (
+            HINGE.replace("upper=\"1\"", "upper=\"1.0.0\""),
+            "line 6: <limit upper=\"1.0.0\">",
+        ),
+        (
+            HINGE.replace("<child link=\"arm\"/>", "<child/>"),
+            "line 5: <child> needs the attribute `link`",
+        ),
+        (
+            format!(
+                "<link name=\"m\"><visual><geometry><mesh/></geometry></visual></link>\n{HINGE}"
+            ),
+            "line 4: <mesh> needs the attribute `filename`",
+        ),
+        (
+            format!("{HINGE}\n<link name=\"open\">"),
+            "line 9: not a readable URDF: ill-formed document: expected `</link>`",
+        ),
+        (format!("{HINGE}\n<link name=\"x\"></joint>"), "line 8"),
+        (
+            HINGE.replace("<axis", "<axis xyz=\"1 0 0\"/><axis"),
+            "<joint> at line 4 has a second <axis>",
+        ),
+        (
+            format!(
+                "<link name=\"p\">\n<collision><geometry><plane normal=\"0 0 1\"/></geometry></collision></link>\n{HINGE}"
+            ),
+            "line 5: not a readable URDF: <geometry> holds <plane>, not a URDF shape",
+        ),
+        (
+            format!("<link name=\"p\"><visual><geometry/></visual></link>\n{HINGE}"),
+            "line 4: not a readable URDF: <geometry> holds no shape",
+        ),
+    ];
+    for (body, expected) in cases {
+        let text = robot(&body);
+        let message = problem(&text).to_string();
+        assert!(
+            message.contains(expected),
+            "{message} (expected {expected})"
+        );
+    }
+}
+
+#[test]
+fn deep_nesting_and_too_many_elements_are_refused_in_bounded_time() {
+    let deep = robot(&format!(
+        "{}{}",
+        "<a>".repeat(30_000),
+        "</a>".repeat(30_000)
+    ));
+    let message = problem(&deep).to_string();
+    assert!(
+        message.contains("line 4") && message.contains("deeper than 256"),
+        "{message}"
+    );
+    let many: String = (0..urdf_model::MAX_LINKS)
+        .map(|i| format!("<link name=\"l{i}\"/>\n"))
+        .collect();
+    let message = problem(&robot(&many)).to_string();
+    assert!(
+        message.contains("more links than the limit of 10000"),
+        "{message}"
     );
 }
