@@ -113,6 +113,21 @@ impl MotorDrives {
         rows: &[Vec<f64>],
         times: Option<&[f64]>,
     ) -> Result<(), DataError> {
+        let out = self.csv_text(columns, rows, times)?;
+        write_atomic(path, |w| w.write_all(out.as_bytes()))?;
+        Ok(())
+    }
+
+    /// The CSV text [`MotorDrives::write_csv`] writes.
+    ///
+    /// # Errors
+    /// As [`MotorDrives::write_csv`], but for the write.
+    pub fn csv_text(
+        &self,
+        columns: &[String],
+        rows: &[Vec<f64>],
+        times: Option<&[f64]>,
+    ) -> Result<String, DataError> {
         if let Some(times) = times
             && times.len() != rows.len()
         {
@@ -141,8 +156,7 @@ impl MotorDrives {
             }
             out.push('\n');
         }
-        write_atomic(path, |w| w.write_all(out.as_bytes()))?;
-        Ok(())
+        Ok(out)
     }
 }
 

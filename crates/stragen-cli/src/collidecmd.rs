@@ -1,6 +1,6 @@
 //! `stragen check | srdf`, and the collision options `stragen plan --collisions` shares.
 
-use crate::common::{load_layout, refuse_overwrite};
+use crate::common::{Files, load_layout};
 use anyhow::{Context, Result, bail};
 use robot_collision::{AcmOptions, AllowedCollisions, MissingMeshes, PackagePaths, RobotGeometry};
 use std::io::Write as _;
@@ -53,15 +53,11 @@ impl CollisionArgs {
     }
 
     /// The files read, for the overwrite check.
-    pub(crate) fn inputs(&self) -> Vec<(&'static str, &Path)> {
-        let mut inputs = Vec::new();
-        if let Some(s) = &self.scene {
-            inputs.push(("--scene", s.as_path()));
-        }
-        if let Some(s) = &self.srdf {
-            inputs.push(("--srdf", s.as_path()));
-        }
-        inputs
+    pub(crate) fn files(&self, files: Files) -> Files {
+        files
+            .input("--scene", self.scene.as_deref())
+            .input("--srdf", self.srdf.as_deref())
+            .inputs("--package-path", &self.package_path)
     }
 
     /// The segment margin, m.
@@ -219,12 +215,19 @@ fn read_rows(path: &Path, layout: &Layout) -> Result<Vec<Vec<f64>>> {
     Ok((0..table.len()).map(|i| table.row(i).to_vec()).collect())
 }
 
-pub(crate) fn check(args: CheckArgs) -> Result<()> {
-    let mut inputs = vec![("FILE", args.file.as_path())];
-    inputs.extend(args.collisions.inputs());
-    if let Some(json) = &args.json {
-        refuse_overwrite(&[("--json", json)], &inputs)?;
+impl CheckArgs {
+    pub(crate) fn files(&self) -> Files {
+        self.collisions
+            .files(Files::default())
+            .input("FILE", self.file.as_path())
+            .input("--map", self.map.as_deref())
+            .input("--layout", self.layout.as_deref())
+            .input("--urdf", self.urdf.as_deref())
+            .output("--json", self.json.as_deref())
     }
+}
+
+pub(crate) fn check(args: CheckArgs) -> Result<()> {
     let layout = match (&args.map, &args.layout) {
         (Some(map), _) => stragen_map::Map::load(map)?.layout().clone(),
         (None, Some(layout)) => load_layout(layout)?,
@@ -232,6 +235,7 @@ pub(crate) fn check(args: CheckArgs) -> Result<()> {
             bail!("give the file's layout: --map (a trajectory's) or --layout (a data set's)")
         }
     };
+    args.files().refuse_recorded_urdf(&layout)?;
     let check = args.collisions.check(&layout, args.urdf.as_deref())?;
     let rows = read_rows(&args.file, &layout)?;
     let mut report = Vec::new();
@@ -319,8 +323,16 @@ pub(crate) struct SrdfArgs {
     out: PathBuf,
 }
 
+impl SrdfArgs {
+    pub(crate) fn files(&self) -> Files {
+        Files::default()
+            .input("--urdf", self.urdf.as_path())
+            .inputs("--package-path", &self.package_path)
+            .output("-o", self.out.as_path())
+    }
+}
+
 pub(crate) fn srdf(args: SrdfArgs) -> Result<()> {
-    refuse_overwrite(&[("-o", &args.out)], &[("--urdf", &args.urdf)])?;
     let model = urdf_model::Model::from_urdf_file(&args.urdf)?;
     let packages = PackagePaths::new(&args.package_path).with_ros_package_path();
     let missing = if args.skip_missing_meshes {

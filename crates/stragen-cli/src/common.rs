@@ -1,7 +1,7 @@
 //! Loading what the commands share: layouts, data tables, maps, groups.
 
 use anyhow::{Context, Result, bail};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use stragen_groups::{GroupId, Layout, read_csv};
 use stragen_map::{Map, TrainingSet};
 
@@ -84,9 +84,96 @@ fn same_file(a: &Path, b: &Path) -> bool {
     }
 }
 
+/// The files a command reads and writes, by the flag that names each: `main` refuses,
+/// before any command runs, an output that is one of the inputs or another output
+/// ([`Files::refuse_overwrite`]). Every command's options list theirs
+/// (`files()`); a unit test checks that every path option of every command is listed.
+#[derive(Debug, Default)]
+pub(crate) struct Files {
+    /// What the command reads.
+    pub(crate) inputs: Vec<(&'static str, PathBuf)>,
+    /// What it writes.
+    pub(crate) outputs: Vec<(&'static str, PathBuf)>,
+    /// What it rewrites by design when no output is given (`prune` over its own
+    /// `--map`): an output may name it too.
+    pub(crate) in_place: Vec<(&'static str, PathBuf)>,
+}
+
+impl Files {
+    /// An input, if given.
+    pub(crate) fn input<'p>(
+        mut self,
+        flag: &'static str,
+        path: impl Into<Option<&'p Path>>,
+    ) -> Self {
+        self.inputs
+            .extend(path.into().map(|p| (flag, p.to_path_buf())));
+        self
+    }
+
+    /// Every input given to a repeatable option.
+    pub(crate) fn inputs(mut self, flag: &'static str, paths: &[PathBuf]) -> Self {
+        self.inputs.extend(paths.iter().map(|p| (flag, p.clone())));
+        self
+    }
+
+    /// A query option (`--from`, `--query`): an input when it names an existing file.
+    pub(crate) fn query(self, flag: &'static str, given: &str) -> Self {
+        let path = Path::new(given);
+        if path.is_file() {
+            self.input(flag, path)
+        } else {
+            self
+        }
+    }
+
+    /// An output, if given.
+    pub(crate) fn output<'p>(
+        mut self,
+        flag: &'static str,
+        path: impl Into<Option<&'p Path>>,
+    ) -> Self {
+        self.outputs
+            .extend(path.into().map(|p| (flag, p.to_path_buf())));
+        self
+    }
+
+    /// A file rewritten in place.
+    pub(crate) fn in_place(mut self, flag: &'static str, path: &Path) -> Self {
+        self.in_place.push((flag, path.to_path_buf()));
+        self
+    }
+
+    /// Refuses an output that is the same file as an input or as another output
+    /// (`train -o` over its data, `view -o` over its map, `generate --layout` = `-o`).
+    pub(crate) fn refuse_overwrite(&self) -> Result<()> {
+        let ins: Vec<(&str, &Path)> = self.inputs.iter().map(|(n, p)| (*n, p.as_path())).collect();
+        refuse_overwrite(&self.outputs_borrowed(), &ins)
+    }
+
+    /// Refuses an output that is the URDF a map's (or data set's) layout records: a
+    /// command that finds its robot there reads it, though no option names it.
+    pub(crate) fn refuse_recorded_urdf(&self, layout: &Layout) -> Result<()> {
+        let Some(recorded) = layout.robot().and_then(|r| r.file.as_deref()) else {
+            return Ok(());
+        };
+        refuse_overwrite(
+            &self.outputs_borrowed(),
+            &[("the URDF the layout records", Path::new(recorded))],
+        )
+    }
+
+    fn outputs_borrowed(&self) -> Vec<(&str, &Path)> {
+        self.outputs
+            .iter()
+            .map(|(n, p)| (*n, p.as_path()))
+            .collect()
+    }
+}
+
 /// Refuses, before any work, an output that is the same file as an input or as another
-/// output (`train -o` over its data, `export -o` over its map, `generate --layout` = `-o`).
-pub(crate) fn refuse_overwrite(outputs: &[(&str, &Path)], inputs: &[(&str, &Path)]) -> Result<()> {
+/// output.
+fn refuse_overwrite(outputs: &[(&str, &Path)], inputs: &[(&str, &Path)]) -> Result<()> {
     for (k, &(out_name, out)) in outputs.iter().enumerate() {
         let others = inputs
             .iter()

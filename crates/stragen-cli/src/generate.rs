@@ -1,6 +1,5 @@
 //! `stragen generate`: a Kanguera hand data set, or one of any robot from its URDF.
 
-use crate::common::refuse_overwrite;
 use crate::progress::{bar, mib, peak_rss_bytes};
 use anyhow::Result;
 use clap::ValueEnum;
@@ -184,6 +183,20 @@ fn run_urdf(args: &Args, urdf: &Path, quiet: bool) -> Result<(&'static str, u64)
     Ok((mode.name(), args.samples))
 }
 
+impl Args {
+    pub(crate) fn files(&self) -> crate::common::Files {
+        let layout = self
+            .layout
+            .clone()
+            .unwrap_or_else(|| layout_path_for(&self.out));
+        self.collision
+            .files(crate::common::Files::default())
+            .input("--urdf", self.urdf.as_deref())
+            .output("-o", self.out.as_path())
+            .output("--layout", layout.as_path())
+    }
+}
+
 pub(crate) fn run(args: Args, quiet: bool) -> Result<()> {
     if let Some(option) = misplaced(&args) {
         anyhow::bail!(
@@ -199,9 +212,6 @@ pub(crate) fn run(args: Args, quiet: bool) -> Result<()> {
         .layout
         .clone()
         .unwrap_or_else(|| layout_path_for(&args.out));
-    let mut inputs: Vec<(&str, &Path)> =
-        args.urdf.iter().map(|u| ("--urdf", u.as_path())).collect();
-    inputs.extend(args.collision.inputs());
     if let (false, Some(flag)) = (args.collision_free, args.collision.given()) {
         anyhow::bail!("{flag} needs --collision-free");
     }
@@ -210,7 +220,6 @@ pub(crate) fn run(args: Args, quiet: bool) -> Result<()> {
             "--collision-free needs --urdf (the Kanguera hand's data sets are of its own model)"
         );
     }
-    refuse_overwrite(&[("-o", &args.out), ("--layout", &layout)], &inputs)?;
     let started = Instant::now();
     let (mode_name, samples) = match &args.urdf {
         Some(urdf) => run_urdf(&args, urdf, quiet)?,

@@ -83,6 +83,26 @@ enum Command {
     Srdf(collidecmd::SrdfArgs),
 }
 
+impl Command {
+    /// The files the command reads and writes, by option ([`common::Files`]).
+    fn files(&self) -> common::Files {
+        match self {
+            Command::Generate(a) => a.files(),
+            Command::Train(a) => a.files(),
+            Command::Prune(a) => a.files(),
+            Command::Validate(a) => a.files(),
+            Command::Inspect(a) => a.files(),
+            Command::Plan(a) => a.files(),
+            Command::Roadmap(a) => a.files(),
+            Command::Complete(a) => a.files(),
+            Command::Export(a) => a.files(),
+            Command::View(a) => a.files(),
+            Command::Check(a) => a.files(),
+            Command::Srdf(a) => a.files(),
+        }
+    }
+}
+
 fn main() -> ExitCode {
     // SIGINT or SIGTERM during a write: remove the temporary file (the target keeps its
     // old content) and end as a shell expects, with 130.
@@ -91,6 +111,11 @@ fn main() -> ExitCode {
         std::process::exit(130);
     });
     let cli = Cli::parse();
+    // One check for every command, before any work: no output is one of its inputs.
+    if let Err(err) = cli.command.files().refuse_overwrite() {
+        errln!("stragen: error: {}", one_line(&err));
+        return ExitCode::from(1);
+    }
     let result = match cli.command {
         Command::Generate(args) => generate::run(args, cli.quiet),
         Command::Train(args) => mapcmd::train(args, cli.quiet),
@@ -144,4 +169,167 @@ fn one_line(err: &anyhow::Error) -> String {
         line.push_str(&cause);
     }
     line
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    /// A command line of each command that parses (its files need not exist).
+    const BASES: &[&[&str]] = &[
+        &["generate", "-o", "d.csv"],
+        &[
+            "train",
+            "--data",
+            "d.csv",
+            "--layout",
+            "d.layout.json",
+            "-o",
+            "m.stragen",
+        ],
+        &["prune", "--map", "m.stragen", "--data", "d.csv"],
+        &["validate", "--map", "m.stragen", "--data", "d.csv"],
+        &["inspect", "--map", "m.stragen"],
+        &["plan", "--map", "m.stragen", "--from", "a=1", "--to", "a=2"],
+        &["roadmap", "--map", "m.stragen", "-o", "r.roadmap"],
+        &["complete", "--map", "m.stragen", "--query", "a=1"],
+        &["export", "--map", "m.stragen", "-o", "m.json"],
+        &["view", "--trajectory", "t.json", "-o", "v.html"],
+        &["check", "t.json"],
+        &["srdf", "--urdf", "r.urdf", "-o", "r.srdf"],
+    ];
+
+    /// Options given as text that may name a file (a query: a file or `name=value,…`).
+    const QUERY_OPTIONS: &[(&str, &str)] = &[
+        ("plan", "--from"),
+        ("plan", "--to"),
+        ("complete", "--query"),
+    ];
+
+    /// `base` with `flag` given `value` (its value replaced if it is there); a
+    /// positional (`flag` None) replaces the first word after the command.
+    fn with(base: &[&str], flag: Option<&str>, value: &str) -> Vec<String> {
+        let mut argv: Vec<String> = std::iter::once("stragen")
+            .chain(base.iter().copied())
+            .map(str::to_owned)
+            .collect();
+        match flag {
+            None => argv[2] = value.to_owned(),
+            Some(flag) => match argv.iter().position(|a| a == flag) {
+                Some(k) => argv[k + 1] = value.to_owned(),
+                None => argv.extend([flag.to_owned(), value.to_owned()]),
+            },
+        }
+        argv
+    }
+
+    /// Where a path option lands in its command's files: `Some(true)` an output,
+    /// `Some(false)` an input or a file rewritten in place, `None` nowhere.
+    fn role(files: &common::Files, path: &std::path::Path) -> Option<bool> {
+        if files.outputs.iter().any(|(_, p)| p == path) {
+            Some(true)
+        } else if files
+            .inputs
+            .iter()
+            .chain(&files.in_place)
+            .any(|(_, p)| p == path)
+        {
+            Some(false)
+        } else {
+            None
+        }
+    }
+
+    /// Every path option of every command: (command, its base, the option's flag, and
+    /// whether it is an output), checking that each is listed by `files()`.
+    fn path_options() -> Vec<(String, &'static [&'static str], Option<String>, bool)> {
+        let path_type = clap::builder::ValueParser::path_buf().type_id();
+        let mut found = Vec::new();
+        for command in Cli::command().get_subcommands() {
+            let name = command.get_name();
+            let base = *BASES
+                .iter()
+                .find(|b| b[0] == name)
+                .unwrap_or_else(|| panic!("add a command line of `{name}` to BASES"));
+            for arg in command.get_arguments() {
+                if arg.get_value_parser().type_id() != path_type {
+                    continue;
+                }
+                // The short form when there is one, as the command lines give it.
+                let flag = arg
+                    .get_short()
+                    .map(|s| format!("-{s}"))
+                    .or_else(|| arg.get_long().map(|l| format!("--{l}")));
+                let value = format!("/nonexistent/{name}-{}", arg.get_id());
+                let argv = with(base, flag.as_deref(), &value);
+                let cli = Cli::try_parse_from(&argv)
+                    .unwrap_or_else(|e| panic!("{argv:?} does not parse: {e}"));
+                let role = role(&cli.command.files(), std::path::Path::new(&value));
+                let output = role.unwrap_or_else(|| {
+                    panic!(
+                        "`stragen {name}`: its option {} is neither an input nor an output of files()",
+                        flag.as_deref().unwrap_or("(positional)")
+                    )
+                });
+                found.push((name.to_owned(), base, flag, output));
+            }
+        }
+        found
+    }
+
+    /// Every path option of every command is one of its inputs or outputs, so `main`'s
+    /// overwrite check sees it: a new command or option cannot be left out.
+    #[test]
+    fn every_path_option_is_an_input_or_an_output() {
+        let found = path_options();
+        assert!(found.len() >= 30, "only {} path options found", found.len());
+        assert!(found.iter().filter(|o| o.3).count() >= 14);
+        // Queries that are files are inputs.
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("q.csv");
+        std::fs::write(&file, "a\n1\n").unwrap();
+        for (name, flag) in QUERY_OPTIONS {
+            let base = BASES.iter().find(|b| b[0] == *name).unwrap();
+            let argv = with(base, Some(flag), file.to_str().unwrap());
+            let cli = Cli::try_parse_from(&argv).unwrap();
+            assert!(
+                cli.command.files().inputs.iter().any(|(_, p)| p == &file),
+                "`stragen {name} {flag} FILE`: the file is not an input"
+            );
+        }
+    }
+
+    /// Every output of every command is refused over each of its inputs and other
+    /// outputs (one existing file given to both options), but for `prune -o` over its
+    /// own `--map`.
+    #[test]
+    fn every_output_over_every_input_is_refused() {
+        let options = path_options();
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("precious");
+        std::fs::write(&file, "x").unwrap();
+        let file = file.to_str().unwrap();
+        let mut refused = 0;
+        for (name, base, out_flag, _) in options.iter().filter(|o| o.3) {
+            for (_, _, other, _) in options.iter().filter(|o| &o.0 == name && o.2 != *out_flag) {
+                let argv = with(base, other.as_deref(), file);
+                let argv: Vec<&str> = argv.iter().map(String::as_str).skip(1).collect();
+                let argv = with(&argv, out_flag.as_deref(), file);
+                let cli = Cli::try_parse_from(&argv).unwrap();
+                let result = cli.command.files().refuse_overwrite();
+                if name == "prune" && other.as_deref() == Some("--map") {
+                    assert!(result.is_ok(), "{argv:?}");
+                    continue;
+                }
+                let err = result.expect_err(&format!("{argv:?} is not refused"));
+                assert!(
+                    err.to_string().contains("refusing to overwrite"),
+                    "{argv:?}: {err}"
+                );
+                refused += 1;
+            }
+        }
+        assert!(refused >= 40, "only {refused} pairs refused");
+    }
 }

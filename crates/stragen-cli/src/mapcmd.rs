@@ -1,6 +1,6 @@
 //! `stragen train | prune | validate | inspect`.
 
-use crate::common::{load_data_for, load_layout, load_training_set, parse_group, refuse_overwrite};
+use crate::common::{Files, load_data_for, load_layout, load_training_set, parse_group};
 use crate::progress::bar;
 use anyhow::Result;
 use std::path::PathBuf;
@@ -60,22 +60,36 @@ pub(crate) struct TrainArgs {
     preserve_connectivity: bool,
 }
 
+impl TrainArgs {
+    pub(crate) fn files(&self) -> Files {
+        Files::default()
+            .input("--data", self.data.as_path())
+            .input("--layout", self.layout.as_path())
+            .output("-o", self.out.as_path())
+    }
+}
+
 pub(crate) fn train(args: TrainArgs, quiet: bool) -> Result<()> {
-    refuse_overwrite(
-        &[("-o", &args.out)],
-        &[("--data", &args.data), ("--layout", &args.layout)],
-    )?;
     let layout = load_layout(&args.layout)?;
     let data = load_training_set(&args.data, &layout)?;
     let constant = data.normalization().constant_columns();
     if !constant.is_empty() {
+        // At most 20 names: a robot of thousands of joints has thousands of them.
         let names: Vec<&str> = constant
             .iter()
+            .take(20)
             .map(|&j| layout.columns()[j].name.as_str())
             .collect();
+        let more = constant.len().saturating_sub(names.len());
         errln!(
-            "note: constant columns (or with a range below 1e-9 of their group's largest) are held at 0.5, without training noise: {}",
-            names.join(", ")
+            "note: {} constant column(s) (or with a range below 1e-9 of their group's largest) are held at 0.5, without training noise: {}{}",
+            constant.len(),
+            names.join(", "),
+            if more > 0 {
+                format!(" and {more} more")
+            } else {
+                String::new()
+            }
         );
     }
     let params = MapParams {
@@ -136,11 +150,17 @@ pub(crate) struct PruneArgs {
     no_preserve_connectivity: bool,
 }
 
-pub(crate) fn prune(args: PruneArgs, quiet: bool) -> Result<()> {
-    // Pruning over its own --map stays allowed (the file is replaced atomically).
-    if let Some(out) = &args.out {
-        refuse_overwrite(&[("-o", out)], &[("--data", &args.data)])?;
+impl PruneArgs {
+    /// Pruning over its own --map stays allowed (the file is replaced atomically).
+    pub(crate) fn files(&self) -> Files {
+        Files::default()
+            .input("--data", self.data.as_path())
+            .in_place("--map", &self.map)
+            .output("-o", self.out.as_deref())
     }
+}
+
+pub(crate) fn prune(args: PruneArgs, quiet: bool) -> Result<()> {
     let mut map = Map::load(&args.map)?;
     let data = load_data_for(&args.data, &map)?;
     let mut options = PruneOptions::default();
@@ -218,6 +238,14 @@ pub(crate) struct ValidateArgs {
     columns: bool,
 }
 
+impl ValidateArgs {
+    pub(crate) fn files(&self) -> Files {
+        Files::default()
+            .input("--map", self.map.as_path())
+            .input("--data", self.data.as_path())
+    }
+}
+
 pub(crate) fn validate_cmd(args: ValidateArgs) -> Result<()> {
     let map = Map::load(&args.map)?;
     let data = load_data_for(&args.data, &map)?;
@@ -290,6 +318,12 @@ pub(crate) struct InspectArgs {
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
+}
+
+impl InspectArgs {
+    pub(crate) fn files(&self) -> Files {
+        Files::default().input("--map", self.map.as_path())
+    }
 }
 
 pub(crate) fn inspect(args: InspectArgs) -> Result<()> {

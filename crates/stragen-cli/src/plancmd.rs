@@ -1,6 +1,6 @@
 //! `stragen plan | complete | export`.
 
-use crate::common::{parse_group, refuse_overwrite};
+use crate::common::{Files, parse_group};
 use anyhow::{Context, Result, bail};
 use clap::ValueEnum;
 use std::fmt::Write as _;
@@ -150,6 +150,22 @@ pub(crate) struct PlanArgs {
     motors: Option<PathBuf>,
 }
 
+impl PlanArgs {
+    pub(crate) fn files(&self) -> Files {
+        self.collision
+            .files(Files::default())
+            .input("--map", self.map.as_path())
+            .query("--from", &self.from)
+            .query("--to", &self.to)
+            .input("--urdf", self.urdf.as_deref())
+            .input("--roadmap", self.roadmap.as_deref())
+            .output("-o", self.out.as_deref())
+            .output("--json", self.json.as_deref())
+            .output("--ros", self.ros.as_deref())
+            .output("--motors", self.motors.as_deref())
+    }
+}
+
 /// The format of a --ros file, from its extension.
 #[derive(Clone, Copy)]
 enum RosFormat {
@@ -230,34 +246,11 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
     } else if args.max_speed.is_some() {
         bail!("--max-speed and --max-acceleration time the trajectory two ways: give one");
     }
-    let outputs: Vec<(&str, &Path)> = [
-        ("-o", &args.out),
-        ("--json", &args.json),
-        ("--ros", &args.ros),
-        ("--motors", &args.motors),
-    ]
-    .into_iter()
-    .filter_map(|(n, p)| p.as_deref().map(|p| (n, p)))
-    .collect();
-    let query_files: Vec<(&str, &Path)> = [("--from", &args.from), ("--to", &args.to)]
-        .into_iter()
-        .map(|(n, q)| (n, Path::new(q.as_str())))
-        .filter(|(_, p)| p.is_file())
-        .collect();
-    let mut inputs = vec![("--map", args.map.as_path())];
-    inputs.extend(query_files);
-    if let Some(urdf) = &args.urdf {
-        inputs.push(("--urdf", urdf));
-    }
-    if let Some(roadmap) = &args.roadmap {
-        inputs.push(("--roadmap", roadmap));
-    }
-    inputs.extend(args.collision.inputs());
     if let (false, Some(flag)) = (args.collisions, args.collision.given()) {
         bail!("{flag} needs --collisions");
     }
-    refuse_overwrite(&outputs, &inputs)?;
     let map = Map::load(&args.map)?;
+    args.files().refuse_recorded_urdf(map.layout())?;
     let layout = map.layout();
     // A hand map's model is the hand's own: there --urdf gives velocity limits only.
     if args.urdf.is_some()
@@ -340,6 +333,9 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
             "--motors: the map's layout is not the Kanguera hand's (motor angles are the hand's cams)"
         );
     }
+    // Every output or none: each is written to a temporary beside it, and all are
+    // renamed into place together once every one is written.
+    let mut files = stragen_groups::fsio::Outputs::new();
     if let Some(acceleration) = args.max_acceleration {
         // A hand map is timed on the hand's own URDF joints (A_theta1, A_theta2_proximal,
         // …, the mimic joints following), unless the joints are named otherwise.
@@ -355,18 +351,21 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
                 RosFormat::Yaml => msg.to_yaml(),
                 RosFormat::Json => msg.to_json(),
             };
-            stragen_groups::fsio::write_atomic(path, |w| w.write_all(text.as_bytes()))?;
+            files.write(path, |w| w.write_all(text.as_bytes()))?;
         }
     }
     if let Some(path) = &args.motors {
-        stragen_robot::write_hand_motor_csv(&t, path)?;
+        let text = stragen_robot::hand_motor_csv(&t)?;
+        files.write(path, |w| w.write_all(text.as_bytes()))?;
     }
     if let Some(out) = &args.out {
-        t.write_csv(out)?;
+        files.write(out, |w| t.write_csv_into(w))?;
     }
     if let Some(json) = &args.json {
-        t.write_json(json)?;
+        let text = t.to_json();
+        files.write(json, |w| w.write_all(text.as_bytes()))?;
     }
+    files.commit()?;
     let costs: Vec<String> = t
         .path()
         .costs
@@ -427,8 +426,15 @@ pub(crate) struct RoadmapArgs {
     out: PathBuf,
 }
 
+impl RoadmapArgs {
+    pub(crate) fn files(&self) -> Files {
+        Files::default()
+            .input("--map", self.map.as_path())
+            .output("-o", self.out.as_path())
+    }
+}
+
 pub(crate) fn roadmap_cmd(args: RoadmapArgs) -> Result<()> {
-    refuse_overwrite(&[("-o", &args.out)], &[("--map", &args.map)])?;
     let map = Map::load(&args.map)?;
     let started = std::time::Instant::now();
     let roadmap = stragen_plan::Roadmap::build(&map, args.k)?;
@@ -469,19 +475,20 @@ pub(crate) struct CompleteArgs {
     urdf: Option<PathBuf>,
 }
 
-pub(crate) fn complete_cmd(args: CompleteArgs) -> Result<()> {
-    if let Some(out) = &args.out {
-        let mut inputs = vec![("--map", args.map.as_path())];
-        let query = Path::new(args.query.as_str());
-        if query.is_file() {
-            inputs.push(("--query", query));
-        }
-        if let Some(urdf) = &args.urdf {
-            inputs.push(("--urdf", urdf));
-        }
-        refuse_overwrite(&[("-o", out)], &inputs)?;
+impl CompleteArgs {
+    pub(crate) fn files(&self) -> Files {
+        Files::default()
+            .input("--map", self.map.as_path())
+            .query("--query", &self.query)
+            .input("--urdf", self.urdf.as_deref())
+            .output("-o", self.out.as_deref())
     }
-    let planner = stragen_robot::planner_for(Map::load(&args.map)?, args.urdf.as_deref())?;
+}
+
+pub(crate) fn complete_cmd(args: CompleteArgs) -> Result<()> {
+    let map = Map::load(&args.map)?;
+    args.files().refuse_recorded_urdf(map.layout())?;
+    let planner = stragen_robot::planner_for(map, args.urdf.as_deref())?;
     let map = planner.map();
     let layout = map.layout();
     let query = parse_query(layout, &args.query, args.query_row)?;
@@ -536,8 +543,15 @@ pub(crate) struct ExportArgs {
     out: PathBuf,
 }
 
+impl ExportArgs {
+    pub(crate) fn files(&self) -> Files {
+        Files::default()
+            .input("--map", self.map.as_path())
+            .output("-o", self.out.as_path())
+    }
+}
+
 pub(crate) fn export(args: ExportArgs) -> Result<()> {
-    refuse_overwrite(&[("-o", &args.out)], &[("--map", &args.map)])?;
     let map = Map::load(&args.map)?;
     if map.node_count() < 2 {
         bail!(

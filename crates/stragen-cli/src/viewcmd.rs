@@ -53,26 +53,31 @@ fn display_name(path: &Path) -> String {
     )
 }
 
+impl ViewArgs {
+    /// The page is never written over one of its inputs (the plan, the map, the URDF).
+    pub(crate) fn files(&self) -> crate::common::Files {
+        crate::common::Files::default()
+            .inputs("--trajectory", &self.trajectories)
+            .input("--map", self.map.as_deref())
+            .input("--urdf", self.urdf.as_deref())
+            .inputs("--package-path", &self.package_path)
+            .output("-o", self.out.as_path())
+    }
+}
+
 pub(crate) fn view(args: ViewArgs) -> Result<()> {
-    // The page is never written over one of its inputs (the plan, the map, the URDF).
-    let mut inputs: Vec<(&str, &Path)> = args
-        .trajectories
-        .iter()
-        .map(|t| ("--trajectory", t.as_path()))
-        .collect();
-    inputs.extend(args.map.as_deref().map(|m| ("--map", m)));
-    inputs.extend(args.urdf.as_deref().map(|u| ("--urdf", u)));
-    crate::common::refuse_overwrite(&[("-o", &args.out)], &inputs)?;
     let map = args
         .map
         .as_ref()
         .map(|path| {
-            Map::load(path)
-                .with_context(|| format!("--map {}", path.display()))
-                .map(|m| (m, path))
+            // Its errors name the file; the option is said once before.
+            Map::load(path).context("--map").map(|m| (m, path))
         })
         .transpose()?;
     // The robot: --urdf, else the URDF the map records, else the hand.
+    if let Some((map, _)) = &map {
+        args.files().refuse_recorded_urdf(map.layout())?;
+    }
     let recorded = match &map {
         Some((map, _)) => stragen_robot::urdf_of(map.layout(), args.urdf.as_deref())?,
         None => None,
@@ -80,8 +85,7 @@ pub(crate) fn view(args: ViewArgs) -> Result<()> {
     let hand = args.urdf.is_none() && recorded.is_none();
     let model = match (recorded, &args.urdf) {
         (Some(model), _) => model,
-        (None, Some(path)) => urdf_model::Model::from_urdf_file(path)
-            .with_context(|| format!("--urdf {}", path.display()))?,
+        (None, Some(path)) => urdf_model::Model::from_urdf_file(path).context("--urdf")?,
         (None, None) => {
             let text = kanguera_model::Hand::kanguera().urdf_string()?;
             urdf_model::Model::from_urdf_str(&text).context("the Kanguera hand's URDF")?

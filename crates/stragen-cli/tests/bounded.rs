@@ -266,8 +266,11 @@ fn a_huge_or_endless_trajectory_for_view_fails_at_its_limit() {
     for path in [sparse.to_str().unwrap(), "/dev/zero"] {
         let (code, stderr) = common::run(dir, &["view", "--trajectory", path, "-o", "v.html"]);
         assert_eq!(code, Some(1), "{stderr}");
+        // A file is refused by its size; a device is parsed as it is read (NUL bytes are
+        // no JSON: refused at the first).
         assert!(
-            stderr.contains("larger than the limit") || stderr.contains("not a regular file"),
+            stderr.contains("larger than the limit")
+                || stderr.contains("/dev/zero, line 1: expected value"),
             "{stderr}"
         );
         assert!(!dir.join("v.html").exists());

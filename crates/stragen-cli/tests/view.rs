@@ -233,7 +233,7 @@ fn bad_inputs_are_named_and_nothing_is_written() {
             "-o",
             "v.html",
         ],
-        "--map t.json",
+        "--map: t.json is not a STRAGEN map file",
     );
     fails(
         dir,

@@ -79,7 +79,8 @@ pub fn read_to_string_bounded(path: &Path, limit: u64) -> Result<String, ReadErr
 
 /// Writes `path` atomically: `write` fills a buffered temporary file in the same
 /// folder, which is synced and renamed over `path` only if `write` succeeds. On any
-/// error the temporary file is removed and `path` keeps its old content.
+/// error the temporary file is removed and `path` keeps its old content. (Several
+/// files that must all change or none: [`Outputs`].)
 ///
 /// # Example
 /// ```
@@ -99,55 +100,171 @@ pub fn write_atomic(
     path: &Path,
     write: impl FnOnce(&mut BufWriter<&mut File>) -> std::io::Result<()>,
 ) -> Result<(), WriteError> {
-    let err = |source| WriteError {
-        path: path.to_path_buf(),
-        source,
-    };
-    // Something that is not a regular file is never replaced by one: a character device
-    // (`/dev/null`, a terminal) is written into directly; a FIFO (which could block), a
-    // socket, a directory or a block device is refused.
-    if let Ok(meta) = std::fs::metadata(path)
-        && !meta.is_file()
-    {
-        let kind = special_kind(&meta);
-        if kind == "character device" {
-            let mut file = std::fs::OpenOptions::new()
-                .write(true)
-                .open(path)
-                .map_err(err)?;
-            let mut w = BufWriter::with_capacity(1 << 16, &mut file);
-            write(&mut w).map_err(err)?;
-            return w.flush().map_err(err);
+    let mut outputs = Outputs::new();
+    outputs.write(path, write)?;
+    outputs.commit()
+}
+
+/// Files written all or none: each [`Outputs::write`] fills and syncs a temporary file
+/// beside its target, and [`Outputs::commit`] renames them over their targets only when
+/// every one was written. Dropped without a commit (an error, a panic), the temporaries
+/// are removed and every target keeps its old content.
+///
+/// The renames in `commit` are the only step after which some targets may be new and
+/// others old: a rename within one folder fails only if the folder itself changes
+/// meanwhile (it is removed, or made read-only).
+///
+/// # Example
+/// ```
+/// use std::io::Write;
+/// let dir = tempfile::tempdir().unwrap();
+/// let (a, b) = (dir.path().join("a.csv"), dir.path().join("missing/b.json"));
+/// std::fs::write(&a, "old").unwrap();
+/// let mut outputs = stragen_groups::fsio::Outputs::new();
+/// outputs.write(&a, |w| w.write_all(b"new")).unwrap();
+/// // The second file cannot be written (its folder is missing): neither changes.
+/// assert!(outputs.write(&b, |w| w.write_all(b"{}")).is_err());
+/// drop(outputs);
+/// assert_eq!(std::fs::read(&a).unwrap(), b"old");
+/// assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+/// ```
+#[derive(Default)]
+pub struct Outputs {
+    staged: Vec<Staged>,
+}
+
+/// One written file waiting for [`Outputs::commit`].
+enum Staged {
+    /// A temporary file beside the target, renamed over it.
+    File {
+        target: PathBuf,
+        tmp: tempfile::NamedTempFile,
+        _active: Active,
+    },
+    /// The content for a character device (`/dev/null`, a terminal), which is written
+    /// into, never replaced: kept in an anonymous temporary file until the commit.
+    Device { target: PathBuf, content: File },
+}
+
+impl Outputs {
+    /// No files yet.
+    pub fn new() -> Outputs {
+        Outputs::default()
+    }
+
+    /// Writes what will become `path` at [`Outputs::commit`]: `write` fills a buffered
+    /// temporary file in the same folder, which is synced. `path` is not touched yet.
+    ///
+    /// # Errors
+    /// [`WriteError`] for `path`: its folder is missing or not writable, it is a FIFO,
+    /// socket, directory or block device (never replaced by a file), or `write` failed.
+    pub fn write(
+        &mut self,
+        path: &Path,
+        write: impl FnOnce(&mut BufWriter<&mut File>) -> std::io::Result<()>,
+    ) -> Result<(), WriteError> {
+        let err = |source| WriteError {
+            path: path.to_path_buf(),
+            source,
+        };
+        // Something that is not a regular file is never replaced by one: a character
+        // device (`/dev/null`, a terminal) is written into directly; a FIFO (which could
+        // block), a socket, a directory or a block device is refused.
+        if let Ok(meta) = std::fs::metadata(path)
+            && !meta.is_file()
+        {
+            let kind = special_kind(&meta);
+            if kind == "character device" {
+                let mut content = tempfile::tempfile().map_err(err)?;
+                {
+                    let mut w = BufWriter::with_capacity(1 << 16, &mut content);
+                    write(&mut w).map_err(err)?;
+                    w.flush().map_err(err)?;
+                }
+                self.staged.push(Staged::Device {
+                    target: path.to_path_buf(),
+                    content,
+                });
+                return Ok(());
+            }
+            return Err(err(std::io::Error::other(format!(
+                "it is a {kind}, not a regular file: refusing to replace it"
+            ))));
         }
-        return Err(err(std::io::Error::other(format!(
-            "it is a {kind}, not a regular file: refusing to replace it"
-        ))));
+        let dir = match path.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p,
+            _ => Path::new("."),
+        };
+        remove_stale_temporaries(dir);
+        let mut tmp = tempfile::Builder::new()
+            .prefix(&format!("{TEMP_PREFIX}{}-", std::process::id()))
+            .tempfile_in(dir)
+            .map_err(err)?;
+        let active = Active::register(tmp.path());
+        {
+            let mut w = BufWriter::with_capacity(1 << 16, tmp.as_file_mut());
+            write(&mut w).map_err(err)?;
+            w.flush().map_err(err)?;
+        }
+        // A temporary file is private (0600); the result gets the permissions of the
+        // file it replaces, or the usual 0644 for a new one.
+        let permissions = match std::fs::metadata(path) {
+            Ok(m) if m.is_file() => m.permissions(),
+            _ => default_permissions(tmp.as_file()).map_err(err)?,
+        };
+        tmp.as_file().set_permissions(permissions).map_err(err)?;
+        tmp.as_file().sync_all().map_err(err)?;
+        self.staged.push(Staged::File {
+            target: path.to_path_buf(),
+            tmp,
+            _active: active,
+        });
+        Ok(())
     }
-    let dir = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
-    };
-    remove_stale_temporaries(dir);
-    let mut tmp = tempfile::Builder::new()
-        .prefix(&format!("{TEMP_PREFIX}{}-", std::process::id()))
-        .tempfile_in(dir)
-        .map_err(err)?;
-    let _active = Active::register(tmp.path());
-    {
-        let mut w = BufWriter::with_capacity(1 << 16, tmp.as_file_mut());
-        write(&mut w).map_err(err)?;
-        w.flush().map_err(err)?;
+
+    /// The targets written so far, in order.
+    pub fn paths(&self) -> impl Iterator<Item = &Path> {
+        self.staged.iter().map(|s| match s {
+            Staged::File { target, .. } | Staged::Device { target, .. } => target.as_path(),
+        })
     }
-    // A temporary file is private (0600); the result gets the permissions of the file
-    // it replaces, or the usual 0644 for a new one.
-    let permissions = match std::fs::metadata(path) {
-        Ok(m) if m.is_file() => m.permissions(),
-        _ => default_permissions(tmp.as_file()).map_err(err)?,
-    };
-    tmp.as_file().set_permissions(permissions).map_err(err)?;
-    tmp.as_file().sync_all().map_err(err)?;
-    tmp.persist(path).map_err(|e| err(e.error))?;
-    Ok(())
+
+    /// Puts every written file in place: temporaries renamed over their targets, in the
+    /// order written; a device's content copied into it.
+    ///
+    /// # Errors
+    /// [`WriteError`] for the first target that could not be put in place (see the
+    /// type's note on renames).
+    pub fn commit(self) -> Result<(), WriteError> {
+        for staged in self.staged {
+            match staged {
+                Staged::File { target, tmp, .. } => {
+                    tmp.persist(&target).map_err(|e| WriteError {
+                        path: target.clone(),
+                        source: e.error,
+                    })?;
+                }
+                Staged::Device {
+                    target,
+                    mut content,
+                } => {
+                    let err = |source| WriteError {
+                        path: target.clone(),
+                        source,
+                    };
+                    use std::io::{Seek, SeekFrom};
+                    content.seek(SeekFrom::Start(0)).map_err(err)?;
+                    let mut device = std::fs::OpenOptions::new()
+                        .write(true)
+                        .open(&target)
+                        .map_err(err)?;
+                    std::io::copy(&mut content, &mut device).map_err(err)?;
+                    device.flush().map_err(err)?;
+                }
+            }
+        }
+        Ok(())
+    }
 }
 
 /// Temporary files are `.stragen-tmp-<pid>-<random>` in the target's folder.

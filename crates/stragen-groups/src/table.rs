@@ -3,8 +3,8 @@
 
 use crate::Layout;
 pub use crate::table_writer::{
-    PROGRESS_EVERY, RowSource, SourceRows, csv_header, csv_lines, layout_path_for, write_rows,
-    write_rows_with,
+    NonFiniteValue, PROGRESS_EVERY, RowSource, SourceRows, csv_header, csv_lines, layout_path_for,
+    write_rows, write_rows_with,
 };
 use std::io::Read;
 use std::path::{Path, PathBuf};

@@ -2,7 +2,7 @@
 //! parallel, in bounded memory, atomically.
 
 use crate::Layout;
-use crate::fsio::{WriteError, write_atomic};
+use crate::fsio::{Outputs, WriteError, write_atomic};
 use rayon::prelude::*;
 use std::io::Write;
 use std::path::Path;
@@ -17,9 +17,29 @@ fn to_io(e: csv::Error) -> std::io::Error {
     std::io::Error::other(e)
 }
 
-/// Rows `start..end` as CSV lines.
+/// A row made for a data table holds a value that is not a finite number: the table is
+/// not written (no reader of data tables would take it).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error(
+    "row {row} (0-based), column {}: {value} is not a finite number (a data table holds finite numbers only)",
+    name.as_ref().map_or_else(|| column.to_string(), |n| format!("`{n}`"))
+)]
+pub struct NonFiniteValue {
+    /// The row, 0-based.
+    pub row: u64,
+    /// The column, 0-based.
+    pub column: usize,
+    /// The column's name, where known.
+    pub name: Option<String>,
+    /// The value.
+    pub value: f64,
+}
+
+/// Rows `start..end` as CSV lines (`names`, when given, name a non-finite value's
+/// column).
 fn format_rows<S>(
     dim: usize,
+    names: Option<&[String]>,
     start: u64,
     end: u64,
     init: &(impl Fn() -> S + Sync),
@@ -30,6 +50,14 @@ fn format_rows<S>(
     let mut state = init();
     for i in start..end {
         fill(&mut state, i, &mut row);
+        if let Some(column) = row.iter().position(|v| !v.is_finite()) {
+            return Err(std::io::Error::other(NonFiniteValue {
+                row: i,
+                column,
+                name: names.and_then(|n| n.get(column)).cloned(),
+                value: row[column],
+            }));
+        }
         out.serialize(&row[..]).map_err(to_io)?;
     }
     out.into_inner().map_err(|e| e.into_error())
@@ -47,6 +75,9 @@ pub fn csv_header(names: &[String]) -> Vec<u8> {
 /// writes the same rows: a file cut into parts (say, rows made on several machines) is
 /// the concatenation of [`csv_header`] and each part's lines, in order.
 ///
+/// # Errors
+/// [`NonFiniteValue`] for the first value that is not a finite number.
+///
 /// # Panics
 /// If `dim` is 0 or does not divide `values.len()`.
 ///
@@ -54,22 +85,29 @@ pub fn csv_header(names: &[String]) -> Vec<u8> {
 /// ```
 /// use stragen_groups::table::{csv_header, csv_lines};
 /// let mut file = csv_header(&["a".to_string(), "b".to_string()]);
-/// file.extend(csv_lines(&[0.5, 1e-7], 2));
-/// file.extend(csv_lines(&[2.0, -3.25], 2));
+/// file.extend(csv_lines(&[0.5, 1e-7], 2)?);
+/// file.extend(csv_lines(&[2.0, -3.25], 2)?);
 /// assert_eq!(String::from_utf8(file).unwrap(), "a,b\n0.5,1e-7\n2.0,-3.25\n");
+/// assert!(csv_lines(&[1.0, f64::NAN], 2).is_err());
+/// # Ok::<(), stragen_groups::table::NonFiniteValue>(())
 /// ```
-pub fn csv_lines(values: &[f64], dim: usize) -> Vec<u8> {
+pub fn csv_lines(values: &[f64], dim: usize) -> Result<Vec<u8>, NonFiniteValue> {
     assert!(
         dim > 0 && values.len().is_multiple_of(dim),
         "{} values are not rows of {dim}",
         values.len()
     );
     let rows = (values.len() / dim) as u64;
-    format_rows(dim, 0, rows, &|| (), &|(), i, row: &mut [f64]| {
+    format_rows(dim, None, 0, rows, &|| (), &|(), i, row: &mut [f64]| {
         let at = i as usize * dim;
         row.copy_from_slice(&values[at..at + dim]);
     })
-    .expect("writing to memory does not fail")
+    .map_err(|e| {
+        e.into_inner()
+            .and_then(|e| e.downcast::<NonFiniteValue>().ok())
+            .map(|e| *e)
+            .expect("writing to memory fails only on a non-finite value")
+    })
 }
 
 /// Writes `path`: the `header` row, then `rows` rows of `header.len()` values, row `i`
@@ -122,30 +160,51 @@ pub fn write_rows_with<S>(
     fill: impl Fn(&mut S, u64, &mut [f64]) + Sync,
     mut progress: impl FnMut(u64),
 ) -> Result<(), WriteError> {
-    let dim = header.len();
     write_atomic(path, |w| {
-        w.write_all(&csv_header(header))?;
-        let batch = CHUNK_ROWS * 2 * rayon::current_num_threads() as u64;
-        let mut done = 0;
-        while done < rows {
-            let end = (done + batch).min(rows);
-            let chunks: Vec<std::io::Result<Vec<u8>>> = (done..end)
-                .step_by(CHUNK_ROWS as usize)
-                .collect::<Vec<_>>()
-                .into_par_iter()
-                .map(|start| format_rows(dim, start, (start + CHUNK_ROWS).min(end), &init, &fill))
-                .collect();
-            for chunk in chunks {
-                w.write_all(&chunk?)?;
-            }
-            let before = done;
-            done = end;
-            if done / PROGRESS_EVERY != before / PROGRESS_EVERY || done == rows {
-                progress(done);
-            }
-        }
-        Ok(())
+        write_rows_into(w, header, rows, &init, &fill, &mut progress)
     })
+}
+
+/// The lines [`write_rows_with`] writes, into any writer.
+fn write_rows_into<S>(
+    w: &mut impl Write,
+    header: &[String],
+    rows: u64,
+    init: &(impl Fn() -> S + Sync),
+    fill: &(impl Fn(&mut S, u64, &mut [f64]) + Sync),
+    progress: &mut impl FnMut(u64),
+) -> std::io::Result<()> {
+    let dim = header.len();
+    w.write_all(&csv_header(header))?;
+    let batch = CHUNK_ROWS * 2 * rayon::current_num_threads() as u64;
+    let mut done = 0;
+    while done < rows {
+        let end = (done + batch).min(rows);
+        let chunks: Vec<std::io::Result<Vec<u8>>> = (done..end)
+            .step_by(CHUNK_ROWS as usize)
+            .collect::<Vec<_>>()
+            .into_par_iter()
+            .map(|start| {
+                format_rows(
+                    dim,
+                    Some(header),
+                    start,
+                    (start + CHUNK_ROWS).min(end),
+                    init,
+                    fill,
+                )
+            })
+            .collect();
+        for chunk in chunks {
+            w.write_all(&chunk?)?;
+        }
+        let before = done;
+        done = end;
+        if done / PROGRESS_EVERY != before / PROGRESS_EVERY || done == rows {
+            progress(done);
+        }
+    }
+    Ok(())
 }
 
 /// The layout file that goes with a data table: `samples.csv` → `samples.layout.json`.
@@ -239,7 +298,7 @@ pub trait RowSource: Sync {
     /// and at the end. The bytes do not depend on the number of threads.
     ///
     /// # Errors
-    /// [`WriteError`] for either file (a failure leaves no partial file).
+    /// [`WriteError`] for either file (a failure leaves both files as they were).
     fn write_csv(
         &self,
         csv: &Path,
@@ -255,16 +314,23 @@ pub trait RowSource: Sync {
             .iter()
             .map(|c| c.name.clone())
             .collect();
-        write_rows_with(
-            csv,
-            &header,
-            self.len(),
-            || self.workspace(),
-            |ws, i, row| self.row_into(ws, i, row),
-            progress,
-        )?;
+        // Both files or neither: the CSV is renamed into place only once the layout is
+        // written too.
+        let mut outputs = Outputs::new();
+        let mut progress = progress;
+        outputs.write(csv, |w| {
+            write_rows_into(
+                w,
+                &header,
+                self.len(),
+                &|| self.workspace(),
+                &|ws: &mut Self::Workspace, i, row: &mut [f64]| self.row_into(ws, i, row),
+                &mut progress,
+            )
+        })?;
         let json = self.layout().to_json();
-        write_atomic(layout_json, |w| w.write_all(json.as_bytes()))
+        outputs.write(layout_json, |w| w.write_all(json.as_bytes()))?;
+        outputs.commit()
     }
 }
 

@@ -171,10 +171,43 @@ impl Map {
         let mut head = file.take(HEADER as u64);
         head.read_to_end(&mut bytes).map_err(io)?;
         let length = check_header(&bytes, path)?;
-        head.into_inner()
-            .take(length + 1)
-            .read_to_end(&mut bytes)
-            .map_err(io)?;
+        let mut file = head.into_inner();
+        // A regular file is checked before its payload is held: its size against the
+        // announced length, then its checksum in one streaming pass (bounded memory), so
+        // that a forged header announcing gigabytes costs a read, not the memory.
+        if let Ok(meta) = file.metadata()
+            && meta.is_file()
+        {
+            use std::io::{Seek, SeekFrom};
+            let found = meta.len().saturating_sub(HEADER as u64);
+            if found < length {
+                return Err(MapFileError::Truncated {
+                    path: path.to_path_buf(),
+                    expected: length,
+                    found,
+                }
+                .into());
+            }
+            let crc = u32::from_le_bytes(bytes[20..24].try_into().expect("4 bytes"));
+            let mut hasher = crc32fast::Hasher::new();
+            let mut chunk = vec![0u8; 1 << 20];
+            let mut left = length;
+            while left > 0 {
+                let n = (left as usize).min(chunk.len());
+                file.read_exact(&mut chunk[..n]).map_err(io)?;
+                hasher.update(&chunk[..n]);
+                left -= n as u64;
+            }
+            if hasher.finalize() != crc {
+                return Err(MapFileError::Corrupted {
+                    path: path.to_path_buf(),
+                    reason: Corruption::Checksum,
+                }
+                .into());
+            }
+            file.seek(SeekFrom::Start(HEADER as u64)).map_err(io)?;
+        }
+        file.take(length + 1).read_to_end(&mut bytes).map_err(io)?;
         Ok(Map::from_bytes(&bytes, path)?)
     }
 

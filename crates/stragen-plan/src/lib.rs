@@ -73,8 +73,8 @@ pub use shortcut::{is_known_path, shortcut};
 pub use state::{ModelError, StateModel};
 pub use timing::{COLLINEAR, JointLimit, REPEAT, TimedPoint, Timing, time_parameterize};
 pub use trajectory::{
-    ColumnTiming, End, GroupDifference, LearnedRow, MAX_TRAJECTORY_JSON_BYTES, RowKind,
-    TIES_WORTH_A_WARNING, Trajectory, trajectory_csv_prefix,
+    ColumnTiming, End, GroupDifference, LearnedRow, MAX_TRAJECTORY_JSON_BYTES, MAX_TRAJECTORY_ROWS,
+    RowKind, TIES_WORTH_A_WARNING, Trajectory, trajectory_csv_prefix,
 };
 pub use validity::{Blocked, BlockedSummary, Validity};
 

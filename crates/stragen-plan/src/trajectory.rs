@@ -128,6 +128,7 @@ pub const TIES_WORTH_A_WARNING: usize = 5;
 /// learned values stay in [`Trajectory::learned`]. Without a robot, rows stay inside
 /// the data's range and `segment` rows are interpolations.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(from = "TrajectoryJson")]
 pub struct Trajectory {
     /// The path (planner, nodes, hops, costs, details); flattened into the JSON.
     #[serde(flatten)]
@@ -155,6 +156,156 @@ pub struct Trajectory {
     times: Option<Vec<f64>>,
     timing: Option<ColumnTiming>,
     pub(crate) warnings: Vec<String>,
+}
+
+/// Most rows (and entries of every per-row or per-hop list) a trajectory JSON may hold:
+/// a million. With the file limit, this bounds the memory reading one takes to a few
+/// times the file.
+pub const MAX_TRAJECTORY_ROWS: usize = 1_000_000;
+
+/// A trajectory as its JSON holds it, read field by field: the path's fields at the top
+/// level as [`Trajectory`] writes them, but listed here rather than flattened (a
+/// flattened struct makes serde buffer every field of the document first, which took
+/// 20 times the file), and every list bounded by [`MAX_TRAJECTORY_ROWS`] as it is read.
+#[derive(Deserialize)]
+struct TrajectoryJson {
+    planner: String,
+    #[serde(deserialize_with = "bounded")]
+    nodes: Vec<NodeId>,
+    hops: usize,
+    #[serde(deserialize_with = "bounded")]
+    straight: Vec<bool>,
+    shortcut: bool,
+    #[serde(deserialize_with = "bounded")]
+    costs: Vec<crate::path::GroupCost>,
+    #[serde(deserialize_with = "bounded")]
+    hop_costs: Vec<Vec<f64>>,
+    details: crate::path::Details,
+    #[serde(deserialize_with = "bounded")]
+    columns: Vec<String>,
+    #[serde(deserialize_with = "bounded")]
+    units: Vec<String>,
+    #[serde(deserialize_with = "bounded_rows")]
+    rows: Vec<Vec<f64>>,
+    #[serde(deserialize_with = "bounded")]
+    row_nodes: Vec<Option<NodeId>>,
+    #[serde(default, deserialize_with = "bounded")]
+    row_kinds: Vec<RowKind>,
+    #[serde(default)]
+    robot: Option<String>,
+    #[serde(default, deserialize_with = "bounded")]
+    computed_columns: Vec<String>,
+    #[serde(default, deserialize_with = "bounded")]
+    learned: Vec<LearnedRow>,
+    #[serde(default, deserialize_with = "bounded")]
+    learned_differences: Vec<GroupDifference>,
+    start_distance: f64,
+    target_distance: f64,
+    #[serde(default)]
+    start: Option<End>,
+    #[serde(default)]
+    target: Option<End>,
+    #[serde(default, deserialize_with = "bounded_option")]
+    times: Option<Vec<f64>>,
+    timing: Option<ColumnTiming>,
+    #[serde(deserialize_with = "bounded")]
+    warnings: Vec<String>,
+}
+
+impl From<TrajectoryJson> for Trajectory {
+    fn from(j: TrajectoryJson) -> Trajectory {
+        Trajectory {
+            path: Path {
+                planner: j.planner,
+                nodes: j.nodes,
+                hops: j.hops,
+                straight: j.straight,
+                shortcut: j.shortcut,
+                costs: j.costs,
+                hop_costs: j.hop_costs,
+                details: j.details,
+            },
+            columns: j.columns,
+            units: j.units,
+            rows: j.rows,
+            row_nodes: j.row_nodes,
+            row_kinds: j.row_kinds,
+            robot: j.robot,
+            computed_columns: j.computed_columns,
+            learned: j.learned,
+            learned_differences: j.learned_differences,
+            start_distance: j.start_distance,
+            target_distance: j.target_distance,
+            start: j.start,
+            target: j.target,
+            times: j.times,
+            timing: j.timing,
+            warnings: j.warnings,
+        }
+    }
+}
+
+/// A list of at most [`MAX_TRAJECTORY_ROWS`] entries, refused as soon as it holds more.
+fn bounded<'de, D, T>(deserializer: D) -> Result<Vec<T>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    struct Bounded<T>(std::marker::PhantomData<T>);
+    impl<'de, T: Deserialize<'de>> serde::de::Visitor<'de> for Bounded<T> {
+        type Value = Vec<T>;
+        fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            write!(f, "a list of at most {MAX_TRAJECTORY_ROWS} entries")
+        }
+        fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Vec<T>, A::Error> {
+            let mut out = Vec::new();
+            while let Some(x) = seq.next_element()? {
+                if out.len() == MAX_TRAJECTORY_ROWS {
+                    return Err(serde::de::Error::custom(format!(
+                        "more than {MAX_TRAJECTORY_ROWS} entries (the limit of a trajectory's lists)"
+                    )));
+                }
+                out.push(x);
+            }
+            Ok(out)
+        }
+    }
+    deserializer.deserialize_seq(Bounded(std::marker::PhantomData))
+}
+
+/// [`bounded`] rows, each kept at its length (a row read grows by doubling: up to twice
+/// the memory its values need, otherwise).
+fn bounded_rows<'de, D>(deserializer: D) -> Result<Vec<Vec<f64>>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+{
+    struct Row(Vec<f64>);
+    impl<'de> Deserialize<'de> for Row {
+        fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            let mut row = Vec::<f64>::deserialize(d)?;
+            row.shrink_to_fit();
+            Ok(Row(row))
+        }
+    }
+    Ok(bounded::<D, Row>(deserializer)?
+        .into_iter()
+        .map(|r| r.0)
+        .collect())
+}
+
+/// [`bounded`] for a list that may be `null`.
+fn bounded_option<'de, D, T>(deserializer: D) -> Result<Option<Vec<T>>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    struct Wrap<T>(Vec<T>);
+    impl<'de, T: Deserialize<'de>> Deserialize<'de> for Wrap<T> {
+        fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            bounded(d).map(Wrap)
+        }
+    }
+    Ok(Option::<Wrap<T>>::deserialize(deserializer)?.map(|w| w.0))
 }
 
 /// A trajectory's fields but its rows and learned values, borrowed, for
@@ -525,19 +676,59 @@ impl Trajectory {
     /// [`PlanError::TrajectoryFile`] naming the file, the line and the field.
     pub fn read_json(path: impl AsRef<std::path::Path>) -> Result<Trajectory, PlanError> {
         let path = path.as_ref();
-        let text = stragen_groups::fsio::read_to_string_bounded(path, MAX_TRAJECTORY_JSON_BYTES)?;
-        Trajectory::from_json(&text, path)
+        // Parsed as it is read (the text is never held whole), at most the limit.
+        let io = |source| {
+            PlanError::Read(stragen_groups::fsio::ReadError::Io {
+                path: path.to_path_buf(),
+                source,
+            })
+        };
+        let file = std::fs::File::open(path).map_err(io)?;
+        if file.metadata().map_err(io)?.len() > MAX_TRAJECTORY_JSON_BYTES {
+            return Err(PlanError::Read(stragen_groups::fsio::ReadError::TooLarge {
+                path: path.to_path_buf(),
+                limit: MAX_TRAJECTORY_JSON_BYTES,
+            }));
+        }
+        let mut reader = std::io::BufReader::with_capacity(
+            1 << 16,
+            std::io::Read::take(file, MAX_TRAJECTORY_JSON_BYTES),
+        );
+        let mut de = serde_json::Deserializer::from_reader(&mut reader);
+        Trajectory::from_deserializer(&mut de, path).and_then(|t| {
+            de.end().map_err(|e| PlanError::TrajectoryFile {
+                path: path.to_path_buf(),
+                line: e.line() as u64,
+                problem: strip_position(&e.to_string()),
+            })?;
+            Ok(t)
+        })
     }
 
     /// [`Trajectory::read_json`] of a text; `path` names it in errors.
     pub fn from_json(text: &str, path: &std::path::Path) -> Result<Trajectory, PlanError> {
+        let mut de = serde_json::Deserializer::from_str(text);
+        let t = Trajectory::from_deserializer(&mut de, path)?;
+        de.end().map_err(|e| PlanError::TrajectoryFile {
+            path: path.to_path_buf(),
+            line: e.line() as u64,
+            problem: strip_position(&e.to_string()),
+        })?;
+        Ok(t)
+    }
+
+    /// A trajectory from a JSON deserializer, checked; errors name `path`, the line and
+    /// the field.
+    fn from_deserializer<'de, R: serde_json::de::Read<'de>>(
+        reader: &mut serde_json::Deserializer<R>,
+        path: &std::path::Path,
+    ) -> Result<Trajectory, PlanError> {
         let bad = |line: u64, problem: String| PlanError::TrajectoryFile {
             path: path.to_path_buf(),
             line,
             problem,
         };
-        let mut reader = serde_json::Deserializer::from_str(text);
-        let t: Trajectory = serde_path_to_error::deserialize(&mut reader).map_err(|e| {
+        let t: Trajectory = serde_path_to_error::deserialize(reader).map_err(|e| {
             let field = e.path().to_string();
             let inner = e.into_inner();
             let (line, column) = (inner.line() as u64, inner.column());
@@ -715,39 +906,49 @@ impl Trajectory {
     /// for a row that is no node; `row` the [`RowKind`]; `values` where they come from,
     /// [`Trajectory::values_source`]).
     pub fn write_csv(&self, path: impl AsRef<std::path::Path>) -> Result<(), PlanError> {
-        let path = path.as_ref();
-        write_atomic(path, |w| {
-            let mut out = csv::Writer::from_writer(w);
-            let io = std::io::Error::other;
-            let mut header: Vec<String> = trajectory_csv_prefix(self.times.is_some())
-                .iter()
-                .map(|&c| c.to_owned())
-                .collect();
-            header.extend(self.columns.iter().cloned());
-            out.write_record(&header).map_err(io)?;
-            for (k, (node, row)) in self.row_nodes.iter().zip(&self.rows).enumerate() {
-                let node = node.map_or(String::new(), |n| n.0.to_string());
-                let mut record = vec![k.to_string(), node];
-                if let Some(times) = &self.times {
-                    record.push(times[k].to_string());
-                }
-                let kind = self.row_kinds.get(k).copied().unwrap_or(RowKind::Node);
-                record.push(kind.name().to_owned());
-                record.push(self.values_source(k).to_owned());
-                record.extend(row.iter().map(|v| v.to_string()));
-                out.write_record(&record).map_err(io)?;
-            }
-            out.flush()
-        })?;
+        write_atomic(path.as_ref(), |w| self.write_csv_into(w))?;
         Ok(())
     }
 
-    /// Writes the trajectory as JSON (every field).
+    /// The CSV [`Trajectory::write_csv`] writes, into any writer (for a caller that
+    /// writes several files all or none, [`stragen_groups::fsio::Outputs`]).
+    ///
+    /// # Errors
+    /// The writer's.
+    pub fn write_csv_into(&self, w: &mut impl std::io::Write) -> std::io::Result<()> {
+        let mut out = csv::Writer::from_writer(w);
+        let io = std::io::Error::other;
+        let mut header: Vec<String> = trajectory_csv_prefix(self.times.is_some())
+            .iter()
+            .map(|&c| c.to_owned())
+            .collect();
+        header.extend(self.columns.iter().cloned());
+        out.write_record(&header).map_err(io)?;
+        for (k, (node, row)) in self.row_nodes.iter().zip(&self.rows).enumerate() {
+            let node = node.map_or(String::new(), |n| n.0.to_string());
+            let mut record = vec![k.to_string(), node];
+            if let Some(times) = &self.times {
+                record.push(times[k].to_string());
+            }
+            let kind = self.row_kinds.get(k).copied().unwrap_or(RowKind::Node);
+            record.push(kind.name().to_owned());
+            record.push(self.values_source(k).to_owned());
+            record.extend(row.iter().map(|v| v.to_string()));
+            out.write_record(&record).map_err(io)?;
+        }
+        out.flush()
+    }
+
+    /// Writes the trajectory as JSON (every field: [`Trajectory::to_json`]).
     pub fn write_json(&self, path: impl AsRef<std::path::Path>) -> Result<(), PlanError> {
-        let path = path.as_ref();
-        let text = serde_json::to_string_pretty(self).expect("a trajectory serializes");
-        write_atomic(path, |w| w.write_all(text.as_bytes()))?;
+        let text = self.to_json();
+        write_atomic(path.as_ref(), |w| w.write_all(text.as_bytes()))?;
         Ok(())
+    }
+
+    /// The trajectory as JSON, every field (what [`Trajectory::from_json`] reads).
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a trajectory serializes")
     }
 }
 

@@ -37,7 +37,9 @@ fn _csv_lines<'py>(
     let d = layout.inner.dim();
     let rows = rows_from(py, rows, &layout.inner)?;
     let values = rows.values();
-    let bytes = py.detach(|| stragen_groups::table::csv_lines(values, d));
+    let bytes = py
+        .detach(|| stragen_groups::table::csv_lines(values, d))
+        .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))?;
     Ok(PyBytes::new(py, &bytes))
 }
 

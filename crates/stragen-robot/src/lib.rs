@@ -178,6 +178,18 @@ pub fn write_hand_motor_csv(
     t: &Trajectory,
     path: impl AsRef<std::path::Path>,
 ) -> Result<(), RobotError> {
+    let text = hand_motor_csv(t)?;
+    stragen_groups::fsio::write_atomic(path.as_ref(), |w| {
+        std::io::Write::write_all(w, text.as_bytes())
+    })
+    .map_err(|e| RobotError::Hand(e.into()))
+}
+
+/// The CSV text [`write_hand_motor_csv`] writes.
+///
+/// # Errors
+/// [`RobotError::Hand`].
+pub fn hand_motor_csv(t: &Trajectory) -> Result<String, RobotError> {
     let drives = MotorDrives::flexors(&Hand::kanguera(), &CamParams::default())?;
-    Ok(drives.write_csv(path.as_ref(), t.columns(), t.rows(), t.times())?)
+    Ok(drives.csv_text(t.columns(), t.rows(), t.times())?)
 }
