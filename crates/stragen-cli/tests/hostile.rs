@@ -205,6 +205,21 @@ fn trajectory_and_map_readers_stop_at_their_limits() {
     );
 }
 
+/// `plan` from the data's first row to its last.
+const PLAN_FIRST_TO_LAST: &[&str] = &[
+    "plan",
+    "--map",
+    "m.stragen",
+    "--from",
+    "d.csv",
+    "--from-row",
+    "first",
+    "--to",
+    "d.csv",
+    "--to-row",
+    "last",
+];
+
 /// Class 1: the URDF a map records is an input of every command that finds its robot
 /// there, though no option names it: never replaced by an output.
 #[test]
@@ -234,24 +249,7 @@ fn the_recorded_urdf_is_never_an_output() {
             "0.05",
         ],
     );
-    ok(
-        dir,
-        &[
-            "plan",
-            "--map",
-            "m.stragen",
-            "--from",
-            "d.csv",
-            "--from-row",
-            "first",
-            "--to",
-            "d.csv",
-            "--to-row",
-            "last",
-            "--json",
-            "t.json",
-        ],
-    );
+    ok(dir, &[PLAN_FIRST_TO_LAST, &["--json", "t.json"]].concat());
     let before = std::fs::read(dir.join("ur5.urdf")).unwrap();
     let refused = "is the same file as the input the URDF the layout records";
     fails(
@@ -269,21 +267,7 @@ fn the_recorded_urdf_is_never_an_output() {
     );
     fails(
         dir,
-        &[
-            "plan",
-            "--map",
-            "m.stragen",
-            "--from",
-            "d.csv",
-            "--from-row",
-            "first",
-            "--to",
-            "d.csv",
-            "--to-row",
-            "last",
-            "-o",
-            "ur5.urdf",
-        ],
+        &[PLAN_FIRST_TO_LAST, &["-o", "ur5.urdf"]].concat(),
         refused,
     );
     fails(

@@ -694,33 +694,18 @@ impl Trajectory {
             1 << 16,
             std::io::Read::take(file, MAX_TRAJECTORY_JSON_BYTES),
         );
-        let mut de = serde_json::Deserializer::from_reader(&mut reader);
-        Trajectory::from_deserializer(&mut de, path).and_then(|t| {
-            de.end().map_err(|e| PlanError::TrajectoryFile {
-                path: path.to_path_buf(),
-                line: e.line() as u64,
-                problem: strip_position(&e.to_string()),
-            })?;
-            Ok(t)
-        })
+        Trajectory::from_deserializer(serde_json::Deserializer::from_reader(&mut reader), path)
     }
 
     /// [`Trajectory::read_json`] of a text; `path` names it in errors.
     pub fn from_json(text: &str, path: &std::path::Path) -> Result<Trajectory, PlanError> {
-        let mut de = serde_json::Deserializer::from_str(text);
-        let t = Trajectory::from_deserializer(&mut de, path)?;
-        de.end().map_err(|e| PlanError::TrajectoryFile {
-            path: path.to_path_buf(),
-            line: e.line() as u64,
-            problem: strip_position(&e.to_string()),
-        })?;
-        Ok(t)
+        Trajectory::from_deserializer(serde_json::Deserializer::from_str(text), path)
     }
 
-    /// A trajectory from a JSON deserializer, checked; errors name `path`, the line and
-    /// the field.
+    /// A trajectory from a JSON deserializer (nothing but white space after it),
+    /// checked; errors name `path`, the line and the field.
     fn from_deserializer<'de, R: serde_json::de::Read<'de>>(
-        reader: &mut serde_json::Deserializer<R>,
+        mut reader: serde_json::Deserializer<R>,
         path: &std::path::Path,
     ) -> Result<Trajectory, PlanError> {
         let bad = |line: u64, problem: String| PlanError::TrajectoryFile {
@@ -728,7 +713,7 @@ impl Trajectory {
             line,
             problem,
         };
-        let t: Trajectory = serde_path_to_error::deserialize(reader).map_err(|e| {
+        let t: Trajectory = serde_path_to_error::deserialize(&mut reader).map_err(|e| {
             let field = e.path().to_string();
             let inner = e.into_inner();
             let (line, column) = (inner.line() as u64, inner.column());
@@ -740,6 +725,9 @@ impl Trajectory {
             };
             bad(line, format!("{at}{message} (column {column})"))
         })?;
+        reader
+            .end()
+            .map_err(|e| bad(e.line() as u64, strip_position(&e.to_string())))?;
         t.check().map_err(|problem| bad(0, problem))?;
         Ok(t)
     }

@@ -7,27 +7,9 @@ use std::path::Path;
 #[path = "../../../fuzz/checks/mod.rs"]
 mod checks;
 
-/// Runs `check` on every file of the target's corpus; returns how many were accepted.
-fn replay(target: &str, check: fn(&[u8]) -> bool) -> usize {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../fuzz/corpus")
-        .join(target);
-    let mut files: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.is_file())
-        .collect();
-    files.sort();
-    assert!(!files.is_empty(), "empty corpus {}", dir.display());
-    let mut accepted = 0;
-    for path in files {
-        let data = std::fs::read(&path).unwrap();
-        let ok = std::panic::catch_unwind(|| check(&data))
-            .unwrap_or_else(|_| panic!("{} breaks a guarantee", path.display()));
-        accepted += usize::from(ok);
-    }
-    accepted
-}
+#[path = "../../../fuzz/checks/replay.rs"]
+mod replay;
+use replay::replay;
 
 #[test]
 fn every_target_has_a_corpus_and_a_binary() {
@@ -74,4 +56,17 @@ fn normalization_corpus() {
 #[test]
 fn query_corpus() {
     assert!(replay("query", checks::query::check) >= 1);
+}
+
+#[test]
+fn ros_timing_corpus() {
+    assert!(replay("ros_timing", checks::ros_timing::check) >= 1);
+}
+
+#[test]
+fn trajectory_json_corpus() {
+    assert!(
+        replay("trajectory_json", checks::trajectory_json::check) >= 1,
+        "the seed trajectories read"
+    );
 }

@@ -249,28 +249,23 @@ pub(crate) fn prescan(text: &str) -> Result<Prescan, Problem> {
                                 .is_some_and(|v| v >= (1, 2))
                         });
                     }
+                    let over = |what, count, limit| {
+                        if count > limit {
+                            Err(Problem::TooMany { what, limit, line })
+                        } else {
+                            Ok(())
+                        }
+                    };
                     match (parent, name.as_str()) {
                         ("robot", "link") => {
                             out.link_lines.push(line);
                             out.collision_lines.push(Vec::new());
-                            if out.link_lines.len() > MAX_LINKS {
-                                return Err(Problem::TooMany {
-                                    what: "links",
-                                    limit: MAX_LINKS,
-                                    line,
-                                });
-                            }
+                            over("links", out.link_lines.len(), MAX_LINKS)?;
                         }
                         ("robot", "joint") => {
                             out.joint_lines.push(line);
                             out.joint_has_limit.push(false);
-                            if out.joint_lines.len() > MAX_JOINTS {
-                                return Err(Problem::TooMany {
-                                    what: "joints",
-                                    limit: MAX_JOINTS,
-                                    line,
-                                });
-                            }
+                            over("joints", out.joint_lines.len(), MAX_JOINTS)?;
                         }
                         ("link", "collision") => {
                             if let Some(lines) = out.collision_lines.last_mut() {
