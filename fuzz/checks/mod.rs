@@ -11,6 +11,8 @@ pub(crate) mod layout_json;
 pub(crate) mod map_file;
 pub(crate) mod normalization;
 pub(crate) mod query;
+pub(crate) mod ros_timing;
+pub(crate) mod trajectory_json;
 
 /// The layout the CSV, query and normalization checks read against.
 pub(crate) const LAYOUT: &str = r#"{"groups": [
@@ -18,10 +20,12 @@ pub(crate) const LAYOUT: &str = r#"{"groups": [
   {"name": "q", "subgroups": [{"name": "b", "columns": [{"name": "t", "unit": "rad"}]}]}]}"#;
 
 /// The names of the targets, as in `fuzz/Cargo.toml` and `fuzz/corpus/`.
-pub(crate) const TARGETS: [&str; 5] = [
+pub(crate) const TARGETS: [&str; 7] = [
     "csv_table",
     "layout_json",
     "map_file",
     "normalization",
     "query",
+    "ros_timing",
+    "trajectory_json",
 ];

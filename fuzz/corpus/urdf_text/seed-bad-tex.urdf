@@ -1,0 +1,5 @@
+<robot name="r">
+  <material name="m"><texture/></material>
+  <link name="a"/><link name="b"/>
+  <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint>
+</robot>
