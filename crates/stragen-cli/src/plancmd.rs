@@ -203,7 +203,7 @@ fn joint_limits(
     };
     let urdf =
         stragen_robot::urdf_of(layout, args.urdf.as_deref()).with_context(|| match &args.urdf {
-            Some(path) => format!("--urdf {}", path.display()),
+            Some(_) => "--urdf".to_owned(),
             None => "the URDF the map records".to_owned(),
         })?;
     let columns: Vec<usize> = layout.group(group).range().collect();

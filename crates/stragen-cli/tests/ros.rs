@@ -237,7 +237,7 @@ fn options_that_need_an_acceleration_limit_or_conflict_are_errors() {
                 "--urdf",
                 "missing.urdf",
             ][..],
-            "--urdf missing.urdf",
+            "--urdf: cannot read missing.urdf: No such file or directory",
         ),
     ] {
         fails(dir, &plan_args(extra), message);
