@@ -16,6 +16,7 @@ mod graphs;
 mod hand;
 mod plans;
 mod trees;
+mod verdicts;
 
 use crate::shared::workspace_root;
 use anyhow::{Context, Result, bail};
@@ -49,6 +50,12 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     std::fs::create_dir_all(dir.join("mujoco"))?;
     std::fs::create_dir_all(dir.join("plans"))?;
     std::fs::create_dir_all(dir.join("collisions"))?;
+    std::fs::create_dir_all(dir.join("verdicts"))?;
+    let verdicts = verdicts::write(&dir.join("verdicts"))?;
+    println!(
+        "    {verdicts} URDFs (shipped by real robots, or malformed) with our verdicts, for Pinocchio's, written to {}",
+        dir.join("verdicts").display()
+    );
     let replays = hand::write(&root.join("fixtures/kanguera.urdf"), &dir.join("mujoco"))?;
     println!(
         "    {replays} simulation-1 trajectories for MuJoCo written to {}",

@@ -346,6 +346,15 @@ pub fn time_parameterize(rows: &[Vec<f64>], limits: &[JointLimit]) -> Result<Tim
         }
         start = end;
     }
+    // Limits so extreme (a subnormal acceleration, rows 1e59 apart) that a time inside a
+    // run overflows although the run's total does not: refused, never returned.
+    let times = row_times.iter().chain(points.iter().map(|p| &p.time));
+    if let Some(&bad) = times.clone().find(|t| !t.is_finite()) {
+        return Err(PlanError::DurationOverflow { seconds: bad });
+    }
+    if let Some(w) = row_times.windows(2).find(|w| w[1] < w[0]) {
+        return Err(PlanError::DurationOverflow { seconds: w[0] });
+    }
     Ok(Timing {
         row_times,
         points,
@@ -381,6 +390,27 @@ mod tests {
         v.iter()
             .map(|&(vel, acc)| JointLimit::new("j", vel, acc).unwrap())
             .collect()
+    }
+
+    /// Found by the `ros_timing` fuzz target: a subnormal acceleration and rows 1e59
+    /// apart gave infinite row times inside a run whose total was finite.
+    #[test]
+    fn extreme_limits_are_refused_not_timed_to_infinity() {
+        let rows = [
+            vec![4.8347552101353e-310],
+            vec![2.0005881264805794],
+            vec![2.2203708883603082e58],
+            vec![3.552594379186206e59],
+            vec![3.552594319323099e59],
+        ];
+        let r = time_parameterize(
+            &rows,
+            &limits(&[(2.7663594384119115e-148, 1.390671161043746e-309)]),
+        );
+        assert!(
+            matches!(r, Err(PlanError::DurationOverflow { .. })),
+            "{r:?}"
+        );
     }
 
     #[test]

@@ -43,6 +43,14 @@ pub enum Problem {
         /// Its line.
         line: usize,
     },
+    /// A `<collision>`'s `<geometry>` holds no URDF shape (a `<visual>`'s is skipped).
+    #[error("line {line}: not a readable URDF: <geometry> {}, not a URDF shape (box, cylinder, capsule, sphere or mesh); a collision shape cannot be left out", found.as_ref().map_or_else(|| "holds no shape".to_owned(), |f| format!("holds <{f}>")))]
+    NoShape {
+        /// The element it holds instead, if any.
+        found: Option<String>,
+        /// The line of the `<geometry>`.
+        line: usize,
+    },
     /// An attribute that holds numbers holds something else, or another count.
     #[error("line {line}: <{element} {attribute}=\"{value}\">: expected {expected} number(s)")]
     BadNumbers {

@@ -87,7 +87,7 @@ fn required(parent: &str, element: &str, version_1_2: bool) -> &'static [&'stati
         ("robot", "joint") => &["name", "type"],
         ("joint", "parent" | "child") => &["link"],
         ("joint", "mimic") => &["joint"],
-        ("joint", "limit") if !version_1_2 => &["velocity"],
+        ("joint", "limit") if !version_1_2 => &["effort", "velocity"],
         ("joint", "safety_controller") => &["k_velocity"],
         ("inertial", "mass") => &["value"],
         ("inertial", "inertia") => &["ixx", "ixy", "ixz", "iyy", "iyz", "izz"],
@@ -165,6 +165,8 @@ pub(crate) fn prescan(text: &str) -> Result<Prescan, Problem> {
     };
     // The open elements (a skipped one's children are skipped too).
     let mut open: Vec<Open> = Vec::new();
+    // The `<visual>` being read, if any.
+    let mut visual: Option<Visual> = None;
     let mut kept_count = 0usize;
     let mut version_1_2 = false;
     let mut roots = 0usize;
@@ -205,7 +207,7 @@ pub(crate) fn prescan(text: &str) -> Result<Prescan, Problem> {
                 let (parent, parent_kept) = open
                     .last()
                     .map_or(("", true), |o| (o.name.as_str(), o.kept));
-                let keep = parent_kept && kept(parent, &name);
+                let mut keep = parent_kept && kept(parent, &name);
                 if let (false, true, Some(o)) = (keep, parent_kept, open.last_mut()) {
                     o.skipped.get_or_insert_with(|| name.clone());
                 }
@@ -279,7 +281,24 @@ pub(crate) fn prescan(text: &str) -> Result<Prescan, Problem> {
                         }
                         _ => {}
                     }
-                    write_start(&mut out.text, parent, &name, e, empty, version_1_2, line)?;
+                    if (parent, name.as_str()) == ("link", "visual") {
+                        visual = Some(Visual {
+                            start: out.text.len(),
+                            incomplete: false,
+                        });
+                    }
+                    match write_start(&mut out.text, parent, &name, e, empty, version_1_2, line) {
+                        Ok(()) => {}
+                        // An incomplete visual is left out (it does not stop kinematics);
+                        // what it holds is skipped.
+                        Err(Problem::MissingAttribute { .. }) if visual.is_some() => {
+                            if let Some(v) = visual.as_mut() {
+                                v.incomplete = true;
+                            }
+                            keep = false;
+                        }
+                        Err(problem) => return Err(problem),
+                    }
                 } else {
                     // Skipped, but its attributes are still bounded.
                     for a in e.attributes() {
@@ -297,14 +316,14 @@ pub(crate) fn prescan(text: &str) -> Result<Prescan, Problem> {
                     skipped: None,
                 };
                 if empty {
-                    here.close(&mut out.text, false)?;
+                    close(here, &mut out.text, false, &mut visual)?;
                 } else {
                     open.push(here);
                 }
             }
             Event::End(_) => {
                 if let Some(o) = open.pop() {
-                    o.close(&mut out.text, true)?;
+                    close(o, &mut out.text, true, &mut visual)?;
                 }
             }
             Event::Eof => break,
@@ -328,6 +347,40 @@ pub(crate) fn prescan(text: &str) -> Result<Prescan, Problem> {
     Ok(out)
 }
 
+/// A `<visual>` being read: where its text starts in the output, and whether it lacks
+/// something (then it is cut out when it ends).
+struct Visual {
+    start: usize,
+    incomplete: bool,
+}
+
+/// Ends `o` ([`Open::close`]); a `<visual>` that lacked an attribute or a shape is cut
+/// from the output when it ends.
+fn close(
+    o: Open,
+    out: &mut String,
+    end_tag: bool,
+    visual: &mut Option<Visual>,
+) -> Result<(), Problem> {
+    let is_visual = o.kept && o.name == "visual";
+    match o.close(out, end_tag) {
+        Ok(()) => {}
+        Err(Problem::NoShape { .. }) if visual.is_some() => {
+            if let Some(v) = visual.as_mut() {
+                v.incomplete = true;
+            }
+        }
+        Err(problem) => return Err(problem),
+    }
+    if is_visual
+        && let Some(v) = visual.take()
+        && v.incomplete
+    {
+        out.truncate(v.start);
+    }
+    Ok(())
+}
+
 /// An element open in the first pass.
 struct Open {
     name: String,
@@ -349,16 +402,10 @@ impl Open {
             return Ok(());
         }
         if self.name == "geometry" && self.children.is_empty() {
-            return Err(xml_problem(
-                self.line,
-                &match self.skipped {
-                    Some(other) => format!(
-                        "<geometry> holds <{other}>, not a URDF shape (box, cylinder, capsule, sphere or mesh)"
-                    ),
-                    None => "<geometry> holds no shape (box, cylinder, capsule, sphere or mesh)"
-                        .to_owned(),
-                },
-            ));
+            return Err(Problem::NoShape {
+                found: self.skipped,
+                line: self.line,
+            });
         }
         if end_tag {
             let _ = write!(out, "</{}>", self.name);
@@ -414,8 +461,9 @@ fn write_start(
     line: usize,
 ) -> Result<(), Problem> {
     let mut present: Vec<String> = Vec::new();
-    out.push('<');
-    out.push_str(name);
+    let mut tag = String::with_capacity(e.len() + 2);
+    tag.push('<');
+    tag.push_str(name);
     for a in e.attributes() {
         let a = a.map_err(|err| xml_problem(line, &format!("<{name}>: {err}")))?;
         if a.value.len() > MAX_ATTRIBUTE_BYTES {
@@ -440,7 +488,7 @@ fn write_start(
             }
         }
         let _ = write!(
-            out,
+            tag,
             " {key}=\"{}\"",
             quick_xml::escape::escape(value.as_ref())
         );
@@ -455,7 +503,8 @@ fn write_start(
             });
         }
     }
-    out.push_str(if empty { "/>" } else { ">" });
+    tag.push_str(if empty { "/>" } else { ">" });
+    out.push_str(&tag);
     Ok(())
 }
 

@@ -343,7 +343,7 @@ fn parse_errors_name_their_line() {
         ),
         (
             format!(
-                "<link name=\"m\"><visual><geometry><mesh/></geometry></visual></link>\n{HINGE}"
+                "<link name=\"m\"><collision><geometry><mesh/></geometry></collision></link>\n{HINGE}"
             ),
             "line 4: <mesh> needs the attribute `filename`",
         ),
@@ -363,7 +363,7 @@ fn parse_errors_name_their_line() {
             "line 5: not a readable URDF: <geometry> holds <plane>, not a URDF shape",
         ),
         (
-            format!("<link name=\"p\"><visual><geometry/></visual></link>\n{HINGE}"),
+            format!("<link name=\"p\"><collision><geometry/></collision></link>\n{HINGE}"),
             "line 4: not a readable URDF: <geometry> holds no shape",
         ),
     ];
@@ -397,4 +397,22 @@ fn deep_nesting_and_too_many_elements_are_refused_in_bounded_time() {
         message.contains("more links than the limit of 10000"),
         "{message}"
     );
+}
+
+/// A visual without what it needs (a mesh without a file, a shape that is not a URDF
+/// shape) is left out, as Pinocchio leaves it: visuals do not stop kinematics. A
+/// collision without them is refused (leaving it out would make collision checks lie).
+#[test]
+fn incomplete_visuals_are_left_out() {
+    let text = robot(&format!(
+        "{}\n<link name=\"tool\">\n\
+         <visual><geometry><mesh/></geometry></visual>\n\
+         <visual><geometry><plane normal=\"0 0 1\"/></geometry><material name=\"x\"/></visual>\n\
+         <visual><geometry><box size=\"1 2 3\"/></geometry></visual>\n\
+         </link>\n<joint name=\"f\" type=\"fixed\"><parent link=\"arm\"/><child link=\"tool\"/></joint>",
+        HINGE
+    ));
+    let model = Model::from_urdf_str(&text).unwrap();
+    let tool = model.link(model.link_id("tool").unwrap());
+    assert_eq!(tool.visuals.len(), 1);
 }
