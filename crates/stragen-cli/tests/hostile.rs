@@ -121,17 +121,19 @@ fn urdfs_are_refused_with_their_line_or_read() {
 fn generate_never_writes_what_train_refuses() {
     let tmp = tempfile::tempdir().unwrap();
     let dir = tmp.path();
+    // Two fixed joints 1e308 m long end a link at infinity, whatever the joints.
+    let fixed = |j: &str, p: &str, c: &str| {
+        format!(
+            "<link name=\"{c}\"/><joint name=\"{j}\" type=\"fixed\"><origin xyz=\"1e308 0 0\"/><parent link=\"{p}\"/><child link=\"{c}\"/></joint>"
+        )
+    };
     let far = robot(
         dir,
         "far.urdf",
         &format!(
-            "{}\n<link name=\"tip\"/>\n{}",
-            HINGE.replace("<parent", "<origin xyz=\"1e308 0 0\"/><parent"),
-            HINGE
-                .replace("hinge", "hinge2")
-                .replace("base", "arm")
-                .replace("child link=\"arm\"", "child link=\"tip\"")
-                .replace("<parent", "<origin xyz=\"1e308 0 0\"/><parent")
+            "{HINGE}\n{}\n{}",
+            fixed("f", "base", "b"),
+            fixed("g", "b", "c")
         ),
     );
     fails(

@@ -1154,14 +1154,25 @@ fn range_values<S: stragen_groups::table::RowSource>(
         ));
     }
     let d = source.layout().dim();
-    Ok(py.detach(|| {
+    let out = py.detach(|| {
         let mut out = vec![0.0; (stop - start) as usize * d];
         let mut ws = source.workspace();
         for (row, i) in out.chunks_exact_mut(d).zip(start..stop) {
             source.row_into(&mut ws, i, row);
         }
         out
-    }))
+    });
+    // A generator never gives a value that is not finite (as `stragen generate`
+    // refuses to write one): the model's numbers overflow.
+    if let Some(k) = out.iter().position(|v| !v.is_finite()) {
+        let column = &source.layout().columns()[k % d].name;
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "row {} (0-based), column `{column}`: {} is not a finite number (the model's numbers overflow)",
+            start + (k / d) as u64,
+            out[k]
+        )));
+    }
+    Ok(out)
 }
 
 /// Benchmark reference: seconds of each of `repeats` pure-Rust trainings of `data` —

@@ -50,6 +50,21 @@ def test_generate_errors_name_the_parameter():
         assert e.value.parameter == parameter, (kwargs, str(e.value))
 
 
+def test_generate_urdf_never_gives_a_non_finite_value(tmp_path):
+    # Finite numbers whose poses overflow (issue 30, class 6): refused, like the CLI.
+    fixed = '<joint name="{j}" type="fixed"><origin xyz="1e308 0 0"/><parent link="{p}"/><child link="{c}"/></joint>'
+    urdf = tmp_path / "far.urdf"
+    urdf.write_text(
+        '<robot name="r"><link name="a"/><link name="b"/><link name="c"/><link name="d"/>'
+        + fixed.format(j="f", p="a", c="b")
+        + fixed.format(j="g", p="b", c="c")
+        + '<joint name="j" type="continuous"><parent link="a"/><child link="d"/><axis xyz="0 0 1"/></joint>'
+        + "</robot>"
+    )
+    with pytest.raises(ValueError, match="is not a finite number"):
+        stragen.generate_urdf(str(urdf), n=5)
+
+
 def test_planner_parameters(pruned):
     for kwargs, parameter in [(dict(planner="astar"), "planner"), (dict(criterion="elbows", planner="optimal"), "criterion"),
                               (dict(k=3), "k"), (dict(planner="optimal", k=24), "k"),
