@@ -227,7 +227,7 @@ impl CheckArgs {
     }
 }
 
-pub(crate) fn check(args: CheckArgs) -> Result<()> {
+pub(crate) fn check(args: CheckArgs, quiet: bool) -> Result<()> {
     let layout = match (&args.map, &args.layout) {
         (Some(map), _) => stragen_map::Map::load(map)?.layout().clone(),
         (None, Some(layout)) => load_layout(layout)?,
@@ -281,7 +281,7 @@ pub(crate) fn check(args: CheckArgs) -> Result<()> {
         })?;
     }
     outln!(
-        "{}: {rows_hit} of {} rows in collision{}{}{}",
+        "{}: {rows_hit} of {} rows in collision{}{}",
         args.file.display(),
         rows.len(),
         if args.rows_only {
@@ -290,10 +290,14 @@ pub(crate) fn check(args: CheckArgs) -> Result<()> {
             format!(", {segments_hit} of {segments} segments")
         },
         deepest.map_or(String::new(), |(_, d)| format!("; deepest: {d}")),
-        args.json
-            .as_ref()
-            .map_or(String::new(), |j| format!("; wrote {}", j.display()))
     )?;
+    if let Some(json) = &args.json {
+        crate::common::wrote(
+            quiet,
+            json,
+            format_args!("collision report of {} rows", rows.len()),
+        )?;
+    }
     if rows_hit + segments_hit > 0 {
         bail!("{} collide", if rows_hit > 0 { "rows" } else { "segments" });
     }
@@ -332,7 +336,7 @@ impl SrdfArgs {
     }
 }
 
-pub(crate) fn srdf(args: SrdfArgs) -> Result<()> {
+pub(crate) fn srdf(args: SrdfArgs, quiet: bool) -> Result<()> {
     let model = urdf_model::Model::from_urdf_file(&args.urdf)?;
     let packages = PackagePaths::new(&args.package_path).with_ros_package_path();
     let missing = if args.skip_missing_meshes {
@@ -357,7 +361,7 @@ pub(crate) fn srdf(args: SrdfArgs) -> Result<()> {
         .map(|(r, n)| format!("{n} {}", r.name()))
         .collect();
     outln!(
-        "{}: {} pairs of {} links' collision shapes not checked ({}); {} samples, seed {}; wrote {}",
+        "{}: {} pairs of {} links' collision shapes not checked ({}); {} samples, seed {}",
         model.name(),
         acm.len(),
         geometry
@@ -368,7 +372,11 @@ pub(crate) fn srdf(args: SrdfArgs) -> Result<()> {
         counts.join(", "),
         args.samples,
         args.seed,
-        args.out.display()
+    )?;
+    crate::common::wrote(
+        quiet,
+        &args.out,
+        format_args!("SRDF of {} disabled collision pairs", acm.len()),
     )?;
     Ok(())
 }

@@ -191,3 +191,46 @@ fn refuse_overwrite(outputs: &[(&str, &Path)], inputs: &[(&str, &Path)]) -> Resu
     }
     Ok(())
 }
+
+/// Prints what a command wrote, one line per file — `wrote PATH: WHAT, SIZE` — unless
+/// `--quiet` (the command's result, errors and warnings are printed either way).
+pub(crate) fn wrote(quiet: bool, path: &Path, what: impl std::fmt::Display) -> Result<()> {
+    if quiet {
+        return Ok(());
+    }
+    // A regular file's size; a device (`-o /dev/stdout`) has none.
+    let size = std::fs::metadata(path)
+        .ok()
+        .filter(std::fs::Metadata::is_file)
+        .map_or(String::new(), |m| format!(", {}", human_size(m.len())));
+    outln!("wrote {}: {what}{size}", path.display())
+}
+
+/// A byte count as people read it: `812 B`, `41.3 KiB`, `7.13 MiB`.
+pub(crate) fn human_size(bytes: u64) -> String {
+    const UNITS: [&str; 4] = ["KiB", "MiB", "GiB", "TiB"];
+    if bytes < 1024 {
+        return format!("{bytes} B");
+    }
+    let mut value = bytes as f64 / 1024.0;
+    let mut unit = 0;
+    while value >= 1024.0 && unit + 1 < UNITS.len() {
+        value /= 1024.0;
+        unit += 1;
+    }
+    format!("{value:.1} {}", UNITS[unit])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::human_size;
+
+    #[test]
+    fn sizes_read_as_people_write_them() {
+        assert_eq!(human_size(0), "0 B");
+        assert_eq!(human_size(1023), "1023 B");
+        assert_eq!(human_size(1024), "1.0 KiB");
+        assert_eq!(human_size(7_480_000), "7.1 MiB");
+        assert_eq!(human_size(3 << 30), "3.0 GiB");
+    }
+}

@@ -225,15 +225,27 @@ pub(crate) fn run(args: Args, quiet: bool) -> Result<()> {
         Some(urdf) => run_urdf(&args, urdf, quiet)?,
         None => run_kanguera(&args, quiet)?,
     };
-    outln!(
-        "{samples} rows of {mode_name} → {}; layout → {}{}",
-        args.out.display(),
-        layout.display(),
-        if args.urdf.is_some() {
-            " (recording the robot's URDF: path, SHA-256, tips, gravity)"
-        } else {
-            " (recording the hand: palm, grip)"
-        }
+    let columns = crate::common::load_layout(&layout)?;
+    crate::common::wrote(
+        quiet,
+        &args.out,
+        format_args!(
+            "{samples} rows of {mode_name}, {} columns",
+            columns.columns().len()
+        ),
+    )?;
+    crate::common::wrote(
+        quiet,
+        &layout,
+        format_args!(
+            "its layout, {} groups{}",
+            columns.groups().len(),
+            if args.urdf.is_some() {
+                " (recording the robot's URDF: path, SHA-256, tips, gravity)"
+            } else {
+                " (recording the hand: palm, grip)"
+            }
+        ),
     )?;
     if args.stats {
         let seconds = started.elapsed().as_secs_f64();

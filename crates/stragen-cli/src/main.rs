@@ -47,8 +47,9 @@ use std::process::ExitCode;
 #[derive(Parser, Debug)]
 #[command(name = "stragen", version, about, long_about = None)]
 struct Cli {
-    /// No progress bars.
-    #[arg(long, global = true)]
+    /// No progress bars and no `wrote FILE` lines (results, warnings and errors are
+    /// still printed).
+    #[arg(long, short = 'q', global = true)]
     quiet: bool,
     #[command(subcommand)]
     command: Command,
@@ -122,13 +123,13 @@ fn main() -> ExitCode {
         Command::Prune(args) => mapcmd::prune(args, cli.quiet),
         Command::Validate(args) => mapcmd::validate_cmd(args),
         Command::Inspect(args) => mapcmd::inspect(args),
-        Command::Plan(args) => plancmd::plan(*args),
-        Command::Roadmap(args) => plancmd::roadmap_cmd(args),
-        Command::Complete(args) => plancmd::complete_cmd(args),
-        Command::Export(args) => plancmd::export(args),
-        Command::View(args) => viewcmd::view(args),
-        Command::Check(args) => collidecmd::check(args),
-        Command::Srdf(args) => collidecmd::srdf(args),
+        Command::Plan(args) => plancmd::plan(*args, cli.quiet),
+        Command::Roadmap(args) => plancmd::roadmap_cmd(args, cli.quiet),
+        Command::Complete(args) => plancmd::complete_cmd(args, cli.quiet),
+        Command::Export(args) => plancmd::export(args, cli.quiet),
+        Command::View(args) => viewcmd::view(args, cli.quiet),
+        Command::Check(args) => collidecmd::check(args, cli.quiet),
+        Command::Srdf(args) => collidecmd::srdf(args, cli.quiet),
     };
     // What is still buffered must reach standard output too (a full disk shows here).
     let result = result.and_then(|()| {

@@ -113,14 +113,14 @@ pub(crate) fn train(args: TrainArgs, quiet: bool) -> Result<()> {
     progress.finish_and_clear();
     map.save(&args.out)?;
     outln!(
-        "trained on {} samples: {} nodes, {} edges, {} insertions in {:.3} s → {}",
+        "trained on {} samples: {} nodes, {} edges, {} insertions in {:.3} s",
         data.len(),
         map.node_count(),
         map.edge_count(),
         map.stats().insertions,
         started.elapsed().as_secs_f64(),
-        args.out.display()
     )?;
+    crate::common::wrote(quiet, &args.out, format_args!("map, {}", map_summary(&map)))?;
     Ok(())
 }
 
@@ -177,16 +177,20 @@ pub(crate) fn prune(args: PruneArgs, quiet: bool) -> Result<()> {
     progress.finish_and_clear();
     let out = args.out.unwrap_or(args.map);
     map.save(&out)?;
-    let lines = prune_lines(&report);
-    let last = lines.len() - 1;
-    for (k, line) in lines.iter().enumerate() {
-        if k == last {
-            outln!("{line} → {}", out.display())?;
-        } else {
-            outln!("{line}")?;
-        }
+    for line in prune_lines(&report) {
+        outln!("{line}")?;
     }
+    crate::common::wrote(
+        quiet,
+        &out,
+        format_args!("pruned map, {}", map_summary(&map)),
+    )?;
     Ok(())
+}
+
+/// `n nodes, m edges`, as the `wrote` line of a map file says it.
+pub(crate) fn map_summary(map: &Map) -> String {
+    format!("{} nodes, {} edges", map.node_count(), map.edge_count())
 }
 
 /// `n nodes, m edges, c components`.

@@ -231,7 +231,7 @@ fn joint_limits(
     Ok((columns, limits))
 }
 
-pub(crate) fn plan(args: PlanArgs) -> Result<()> {
+pub(crate) fn plan(args: PlanArgs, quiet: bool) -> Result<()> {
     let ros = args.ros.as_deref().map(ros_format).transpose()?;
     if args.max_acceleration.is_none() {
         for (flag, given) in [
@@ -336,6 +336,7 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
     // Every output or none: each is written to a temporary beside it, and all are
     // renamed into place together once every one is written.
     let mut files = stragen_groups::fsio::Outputs::new();
+    let mut written: Vec<(&PathBuf, String)> = Vec::new();
     if let Some(acceleration) = args.max_acceleration {
         // A hand map is timed on the hand's own URDF joints (A_theta1, A_theta2_proximal,
         // …, the mimic joints following), unless the joints are named otherwise.
@@ -352,18 +353,32 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
                 RosFormat::Json => msg.to_json(),
             };
             files.write(path, |w| w.write_all(text.as_bytes()))?;
+            written.push((
+                path,
+                format!(
+                    "ROS trajectory_msgs/JointTrajectory ({}), {} points",
+                    match format {
+                        RosFormat::Yaml => "YAML",
+                        RosFormat::Json => "JSON",
+                    },
+                    t.rows().len()
+                ),
+            ));
         }
     }
     if let Some(path) = &args.motors {
         let text = stragen_robot::hand_motor_csv(&t)?;
         files.write(path, |w| w.write_all(text.as_bytes()))?;
+        written.push((path, format!("motor angles, {} rows", t.rows().len())));
     }
     if let Some(out) = &args.out {
         files.write(out, |w| t.write_csv_into(w))?;
+        written.push((out, format!("trajectory CSV, {} rows", t.rows().len())));
     }
     if let Some(json) = &args.json {
         let text = t.to_json();
         files.write(json, |w| w.write_all(text.as_bytes()))?;
+        written.push((json, format!("trajectory JSON, {} rows", t.rows().len())));
     }
     files.commit()?;
     let costs: Vec<String> = t
@@ -408,6 +423,9 @@ pub(crate) fn plan(args: PlanArgs) -> Result<()> {
             ))
         ))
     )?;
+    for (path, what) in written {
+        crate::common::wrote(quiet, path, what)?;
+    }
     Ok(())
 }
 
@@ -434,20 +452,28 @@ impl RoadmapArgs {
     }
 }
 
-pub(crate) fn roadmap_cmd(args: RoadmapArgs) -> Result<()> {
+pub(crate) fn roadmap_cmd(args: RoadmapArgs, quiet: bool) -> Result<()> {
     let map = Map::load(&args.map)?;
     let started = std::time::Instant::now();
     let roadmap = stragen_plan::Roadmap::build(&map, args.k)?;
     let seconds = started.elapsed().as_secs_f64();
     roadmap.write(&args.out, &map)?;
     outln!(
-        "roadmap (k = {}): {} known segments of {} candidates, {} components ({} joined with the map's edges), built in {seconds:.3} s → {}",
+        "roadmap (k = {}): {} known segments of {} candidates, {} components ({} joined with the map's edges), built in {seconds:.3} s",
         roadmap.k(),
         roadmap.edge_count(),
         roadmap.candidate_count(),
         roadmap.component_count(),
         roadmap.joined_component_count(),
-        args.out.display()
+    )?;
+    crate::common::wrote(
+        quiet,
+        &args.out,
+        format_args!(
+            "roadmap of {} segments for {}",
+            roadmap.edge_count(),
+            args.map.display()
+        ),
     )?;
     Ok(())
 }
@@ -465,9 +491,12 @@ pub(crate) struct CompleteArgs {
     /// Take this row of the --query file (which may then hold many, e.g. a trajectory).
     #[arg(long, value_enum)]
     query_row: Option<RowName>,
-    /// Write the completed row (CSV with header) here instead of standard output.
+    /// Write the completed row (CSV with header) here instead of the table.
     #[arg(long, short = 'o')]
     out: Option<PathBuf>,
+    /// Print the completed row as CSV (header + one row) instead of the table.
+    #[arg(long, conflicts_with = "out")]
+    csv: bool,
     /// The robot's URDF, when it is not where the map records it (checked against the
     /// recorded SHA-256). With the map's robot, the row is a state of it: the node's
     /// joints inside their limits, the other columns the model's at them.
@@ -485,7 +514,7 @@ impl CompleteArgs {
     }
 }
 
-pub(crate) fn complete_cmd(args: CompleteArgs) -> Result<()> {
+pub(crate) fn complete_cmd(args: CompleteArgs, quiet: bool) -> Result<()> {
     let map = Map::load(&args.map)?;
     args.files().refuse_recorded_urdf(map.layout())?;
     let planner = stragen_robot::planner_for(map, args.urdf.as_deref())?;
@@ -508,16 +537,74 @@ pub(crate) fn complete_cmd(args: CompleteArgs) -> Result<()> {
             .collect::<Vec<_>>()
             .join(",")
     )?;
-    match &args.out {
-        Some(path) => stragen_groups::fsio::write_atomic(path, |w| w.write_all(text.as_bytes()))?,
-        None => out!("{text}")?,
-    }
-    errln!(
+    let matched = format!(
         "matched node {} at distance {:.6} (normalized, on the columns given)",
-        c.matched.node,
-        c.matched.distance
+        c.matched.node, c.matched.distance
     );
+    match &args.out {
+        Some(path) => {
+            stragen_groups::fsio::write_atomic(path, |w| w.write_all(text.as_bytes()))?;
+            errln!("{matched}");
+            crate::common::wrote(
+                quiet,
+                path,
+                format_args!("the completed row, {} columns", names.len()),
+            )?;
+        }
+        None if args.csv => {
+            out!("{text}")?;
+            errln!("{matched}");
+        }
+        None => {
+            outln!("{matched}")?;
+            out!("{}", completion_table(layout, &query, &c.values))?;
+        }
+    }
     Ok(())
+}
+
+/// The completed state as people read it: by group, one line per column with its
+/// value and unit, and the query's value beside the columns it gave.
+fn completion_table(layout: &Layout, query: &Query, values: &[f64]) -> String {
+    let given: std::collections::HashMap<usize, f64> = query
+        .columns()
+        .iter()
+        .copied()
+        .zip(query.values().iter().copied())
+        .collect();
+    let width = layout
+        .columns()
+        .iter()
+        .map(|c| c.name.chars().count())
+        .max()
+        .unwrap_or(0)
+        .max("column".len());
+    let number = |v: f64| {
+        if v == 0.0 || (1e-3..1e6).contains(&v.abs()) {
+            format!("{v:.6}")
+        } else {
+            format!("{v:.6e}")
+        }
+    };
+    let mut text = String::new();
+    for group in layout.groups() {
+        let _ = writeln!(text, "{}", group.name());
+        for j in group.range() {
+            let column = &layout.columns()[j];
+            let mut line = format!(
+                "  {:<width$}  {:>16}  {:<6}",
+                column.name,
+                number(values[j]),
+                column.unit
+            );
+            if let Some(&q) = given.get(&j) {
+                let _ = write!(line, "  (query: {})", number(q));
+            }
+            text.push_str(line.trim_end());
+            text.push('\n');
+        }
+    }
+    text
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -551,7 +638,7 @@ impl ExportArgs {
     }
 }
 
-pub(crate) fn export(args: ExportArgs) -> Result<()> {
+pub(crate) fn export(args: ExportArgs, quiet: bool) -> Result<()> {
     let map = Map::load(&args.map)?;
     if map.node_count() < 2 {
         bail!(
@@ -565,11 +652,17 @@ pub(crate) fn export(args: ExportArgs) -> Result<()> {
         Format::Graphml => stragen_map::export::to_graphml(&map),
     };
     stragen_groups::fsio::write_atomic(&args.out, |w| w.write_all(text.as_bytes()))?;
-    outln!(
-        "{} nodes, {} edges → {}",
-        map.node_count(),
-        map.edge_count(),
-        args.out.display()
+    crate::common::wrote(
+        quiet,
+        &args.out,
+        format_args!(
+            "the map in {}, {}",
+            match args.format {
+                Format::Json => "JSON",
+                Format::Graphml => "GraphML",
+            },
+            crate::mapcmd::map_summary(&map)
+        ),
     )?;
     Ok(())
 }

@@ -65,7 +65,7 @@ impl ViewArgs {
     }
 }
 
-pub(crate) fn view(args: ViewArgs) -> Result<()> {
+pub(crate) fn view(args: ViewArgs, quiet: bool) -> Result<()> {
     let map = args
         .map
         .as_ref()
@@ -184,16 +184,23 @@ pub(crate) fn view(args: ViewArgs) -> Result<()> {
     for note in view.notes() {
         errln!("note: {note}");
     }
-    outln!(
-        "{} trajectories, {frames} frames{} → {} ({:.2} MB)",
-        args.trajectories.len(),
-        if collisions.is_some() {
-            format!(" ({touching} with a contact, marked)")
-        } else {
-            String::new()
-        },
-        args.out.display(),
-        html.len() as f64 / 1e6
+    crate::common::wrote(
+        quiet,
+        &args.out,
+        format_args!(
+            "viewer of {} {}, {frames} frames{}",
+            args.trajectories.len(),
+            if args.trajectories.len() == 1 {
+                "trajectory"
+            } else {
+                "trajectories"
+            },
+            if collisions.is_some() {
+                format!(" ({touching} with a contact, marked)")
+            } else {
+                String::new()
+            },
+        ),
     )?;
     Ok(())
 }

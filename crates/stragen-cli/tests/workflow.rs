@@ -147,11 +147,41 @@ fn generate_train_prune_plan_complete_export() {
             "p.stragen",
             "--query",
             "B.x=0.05,B.z=-0.05",
+            "--csv",
         ],
     );
     let lines: Vec<&str> = completed.lines().collect();
     assert_eq!(lines.len(), 2);
     assert_eq!(lines[1].split(',').count(), 55);
+    // Without --csv: a table by group, a line per column with its unit, the query's
+    // values beside the columns it gave.
+    let table = ok(
+        dir,
+        &[
+            "complete",
+            "--map",
+            "p.stragen",
+            "--query",
+            "B.x=0.05,B.z=-0.05",
+        ],
+    );
+    let lines: Vec<&str> = table.lines().collect();
+    assert!(lines[0].starts_with("matched node n"), "{table}");
+    assert_eq!(lines.len(), 1 + 3 + 55, "{table}");
+    assert_eq!(lines[1], "positions");
+    let bx = lines
+        .iter()
+        .find(|l| l.trim_start().starts_with("B.x "))
+        .unwrap();
+    assert!(
+        bx.contains(" m ") && bx.ends_with("(query: 0.050000)"),
+        "{bx}"
+    );
+    let tau = lines
+        .iter()
+        .find(|l| l.trim_start().starts_with("A.tau1 "))
+        .unwrap();
+    assert!(tau.ends_with("N·m") || tau.contains("N·m "), "{tau}");
 
     ok(
         dir,
@@ -268,5 +298,128 @@ fn validate_lists_every_column_on_request() {
             .map(|x| x.parse().unwrap())
             .collect();
         assert!(v[0] <= v[1] && v[0] >= 0.0, "mean ≤ largest: {row}");
+    }
+}
+
+/// Every command that writes says so, one `wrote FILE: …` line per file (issue 34,
+/// item 2), and `--quiet` leaves those lines out.
+#[test]
+fn every_file_written_is_said_once() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
+    let steps: &[(&[&str], &[&str])] = &[
+        (
+            &[
+                "generate",
+                "--mode",
+                "sequential",
+                "-n",
+                "300",
+                "-o",
+                "d.csv",
+            ],
+            &["d.csv", "d.layout.json"],
+        ),
+        (
+            &[
+                "train",
+                "--data",
+                "d.csv",
+                "--layout",
+                "d.layout.json",
+                "-o",
+                "m.stragen",
+                "--p",
+                "0.02",
+            ],
+            &["m.stragen"],
+        ),
+        (
+            &[
+                "prune",
+                "--map",
+                "m.stragen",
+                "--data",
+                "d.csv",
+                "-o",
+                "p.stragen",
+            ],
+            &["p.stragen"],
+        ),
+        (
+            &[
+                "plan",
+                "--map",
+                "p.stragen",
+                "--from",
+                "B.theta2=1.4",
+                "--to",
+                "B.theta2=0",
+                "-o",
+                "t.csv",
+                "--json",
+                "t.json",
+                "--max-acceleration",
+                "20",
+                "--ros",
+                "t.yaml",
+                "--motors",
+                "t-motors.csv",
+            ],
+            &["t.yaml", "t-motors.csv", "t.csv", "t.json"],
+        ),
+        (
+            &["roadmap", "--map", "p.stragen", "-o", "p.roadmap"],
+            &["p.roadmap"],
+        ),
+        (
+            &[
+                "complete",
+                "--map",
+                "p.stragen",
+                "--query",
+                "B.theta2=0.5",
+                "-o",
+                "c.csv",
+            ],
+            &["c.csv"],
+        ),
+        (
+            &["export", "--map", "p.stragen", "-o", "m.json"],
+            &["m.json"],
+        ),
+        (
+            &["view", "--trajectory", "t.json", "-o", "v.html"],
+            &["v.html"],
+        ),
+    ];
+    for (args, files) in steps {
+        let out = Command::new(env!("CARGO_BIN_EXE_stragen"))
+            .current_dir(dir)
+            .args(*args)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let stdout = String::from_utf8(out.stdout).unwrap();
+        let said: Vec<&str> = stdout
+            .lines()
+            .filter_map(|l| l.strip_prefix("wrote "))
+            .map(|l| l.split(": ").next().unwrap())
+            .collect();
+        assert_eq!(said, *files, "{args:?}:\n{stdout}");
+        // Each line gives the file's size as it is on disk.
+        for file in *files {
+            let line = stdout
+                .lines()
+                .find(|l| l.starts_with(&format!("wrote {file}:")))
+                .unwrap();
+            assert!(line.ends_with('B'), "{line}");
+        }
+        let quiet = ok(dir, args);
+        assert!(!quiet.contains("wrote "), "{args:?} --quiet:\n{quiet}");
     }
 }
