@@ -254,3 +254,50 @@ def test_collision_geometry_and_contacts_are_drawn(browser, spec):
         assert page.errors == [], page.errors
     finally:
         page.close()
+
+
+def test_the_report_leads_with_the_result_and_frames_its_viewers(browser):
+    """report.html: the paper's table beside ours on the first screen (1200 × 900), every
+    plot an image that loads, each robot's viewer page in a frame that draws — and nothing
+    fetched from outside the report's folder."""
+    spec = MANIFEST["report"]
+    path = pathlib.Path(spec["file"])
+    context = browser.new_context(viewport={"width": 1200, "height": 900}, offline=True)
+    page = context.new_page()
+    errors, requests = [], []
+    page.on("pageerror", lambda e: errors.append(f"page error: {e}"))
+    page.on("console", lambda m: m.type == "error" and errors.append(f"console: {m.text}"))
+    page.on("request", lambda r: requests.append(r.url))
+    try:
+        page.goto(path.as_uri())
+        heading = page.locator("h2").first
+        assert heading.inner_text().startswith("The result"), heading.inner_text()
+        table = page.locator("table").first
+        box = table.bounding_box()
+        assert box["y"] + box["height"] <= 900, f"the paper's table ends at {box['y'] + box['height']} px"
+        assert "425 / 418" in table.inner_text()
+        page.screenshot(path=str(SHOTS / "report-first-screen.png"))
+        images = page.locator("img")
+        assert images.count() >= 20
+        for k in range(images.count()):
+            image = images.nth(k)
+            image.scroll_into_view_if_needed()
+            page.wait_for_function("(img) => img.complete", arg=image.element_handle())
+            assert image.evaluate("(img) => img.naturalWidth") > 0, image.get_attribute("src")
+        frames = page.locator("iframe")
+        assert [frames.nth(k).get_attribute("src") for k in range(frames.count())] == spec["frames"]
+        for k in range(frames.count()):
+            frames.nth(k).scroll_into_view_if_needed()
+            frame = frames.nth(k).element_handle().content_frame()
+            frame.wait_for_function("window.stragenViewer && window.stragenViewer.frameCount() > 0")
+            assert frame.evaluate("window.stragenViewers.length") == 1
+        page.screenshot(path=str(SHOTS / "report-viewer.png"))
+        folder = path.parent.resolve()
+        for url in requests:
+            assert url.startswith("file://") or url.startswith("data:"), url
+            if url.startswith("file://"):
+                assert folder in pathlib.Path(url[len("file://"):]).resolve().parents, url
+        FIGURES["report.html"] = {"bytes": path.stat().st_size}
+        assert errors == [], errors
+    finally:
+        context.close()

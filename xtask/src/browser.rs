@@ -1,6 +1,6 @@
 //! `cargo xtask browser`: the viewer in a real browser. Runs the pipeline into
-//! `target/browser/pipeline` (its `report.html` has the hand's and the Panda's
-//! viewers), writes two `stragen view` pages (one sim 2 trajectory on its map; the Panda
+//! `target/browser/pipeline` (its `report.html` shows the hand's and the Panda's
+//! viewer pages in frames), writes two `stragen view` pages (one sim 2 trajectory on its map; the Panda
 //! from its URDF), and for each page and several frames the URDF joint positions that
 //! `xtask/browser/test_viewer.py` hands to Pinocchio for the tips' positions. The test
 //! opens every page from `file://` in the distribution's headless Chromium, driven by
@@ -178,29 +178,32 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         ],
     )?;
 
-    // In the report: the first and last of the hand's viewer, one of the Panda's.
+    // The report's viewers are the pipeline's pages beside it, in frames: the first and
+    // last of the hand's trajectories, one of the Panda's.
     let report = out.join("report.html");
+    let hand_page = out.join("view/hand.html");
+    let panda_report_page = out.join("view/panda.html");
     let cases = vec![
         case(&sim2_page, 0, &hand_urdf, &sim2, true)?,
         case(&panda_page, 0, &panda_urdf, &panda_files[0], false)?,
         case(&panda_page, 0, &panda_urdf, &panda_files[1], false)?,
         case(
-            &report,
+            &hand_page,
             0,
             &hand_urdf,
             &traj.join("sim1-fist-to-open-diffusion.json"),
             true,
         )?,
         case(
-            &report,
+            &hand_page,
             0,
             &hand_urdf,
             &traj.join("sim2-preserve-open-to-fist-optimal.json"),
             true,
         )?,
         case(
-            &report,
-            1,
+            &panda_report_page,
+            0,
             &panda_urdf,
             &panda_dir.join("panda-roadmap.json"),
             false,
@@ -214,8 +217,10 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             "pages": [
                 {"file": sim2_page, "viewers": 1},
                 {"file": panda_page, "viewers": 1},
-                {"file": report, "viewers": 2},
+                {"file": hand_page, "viewers": 1},
+                {"file": panda_report_page, "viewers": 1},
             ],
+            "report": {"file": report, "frames": ["view/hand.html", "view/panda.html"]},
             "cases": cases,
             "screenshots": dir,
         }))?,

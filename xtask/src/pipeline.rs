@@ -90,12 +90,13 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     let mut planned = Vec::new();
     let mut viewed = Vec::new();
     let mut fragments = Vec::new();
+    let mut result = String::new();
     let sections = vec![
-        timed("The hand", || hand::run(&options))?,
+        timed("The hand: model details", || hand::run(&options))?,
         timed("Training sets", || data::run(&options))?,
         timed("Maps", || maps::run(&options, &mut built))?,
         timed("Trajectories", || {
-            plans::run(&options, &built, &mut planned, &mut viewed)
+            plans::run(&options, &built, &mut planned, &mut viewed, &mut result)
         })?,
         timed("The hand in MuJoCo", || simulator::run(&options, &planned))?,
         timed("Collisions: the fist and the open hand", || {
@@ -110,7 +111,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             viewer::run(&options, &viewed, &mut fragments)
         })?,
     ];
-    let report = render(&sections, started.elapsed().as_secs_f64());
+    let report = render(&result, &sections, started.elapsed().as_secs_f64());
     let path = options.out.join("report.md");
     write_atomic(&path, report.as_bytes())?;
     let html = options.out.join("report.html");
@@ -130,9 +131,40 @@ fn timed(title: &str, stage: impl FnOnce() -> Result<String>) -> Result<Section>
     })
 }
 
-fn render(sections: &[Section], total: f64) -> String {
-    let mut out = String::from("# STRAGEN pipeline report\n\n");
-    for s in sections {
+/// The order a reader wants, whatever order the stages run in: the result first, then
+/// the maps and plans, the model's details after them, the second robot and the viewers
+/// last.
+const READING_ORDER: [&str; 9] = [
+    "Maps",
+    "Trajectories",
+    "Plots",
+    "The hand in MuJoCo",
+    "Collisions: the fist and the open hand",
+    "The hand: model details",
+    "Training sets",
+    "A second robot: the Franka Emika Panda, from its URDF",
+    "The viewer",
+];
+
+fn render(result: &str, sections: &[Section], total: f64) -> String {
+    let mut out = String::from(
+        "# STRAGEN pipeline report\n\n\
+         The paper's two simulations of the Kanguera hand reproduced end to end (spec and paper \
+         parameters, seed 0): the hand's model, its training sets, maps trained and pruned, the \
+         closed fist ↔ open hand plans, and a second robot from its URDF.\n\n\
+         ## The result: the paper's table beside ours\n\n",
+    );
+    out.push_str(result);
+    out.push('\n');
+    let rank = |title: &str| {
+        READING_ORDER
+            .iter()
+            .position(|t| *t == title)
+            .unwrap_or(READING_ORDER.len())
+    };
+    let mut ordered: Vec<&Section> = sections.iter().collect();
+    ordered.sort_by_key(|s| rank(&s.title));
+    for s in ordered {
         out.push_str(&format!("## {}\n\n{}\n", s.title, s.body));
     }
     out.push_str("## Run times\n\n| stage | seconds |\n|---|---:|\n");

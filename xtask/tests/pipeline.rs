@@ -138,24 +138,47 @@ fn small_pipeline_writes_every_file() {
 
     // 7. The report.
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
-    assert!(report.contains("The paper's table beside ours"));
-    for row in ["| sim1 | 425 |", "| sim2 (preserve_connectivity) | 600 |"] {
+    assert!(report.contains("## The result: the paper's table beside ours"));
+    for row in [
+        "| simulation 1 (L = 200, P = 1 %), either pruning | 425 / ",
+        "| simulation 2, `preserve_connectivity` | 600 / ",
+    ] {
         assert!(report.contains(row), "report lacks `{row}`");
     }
     assert!(report.contains("## Run times"));
     assert!(report.contains("## The hand in MuJoCo"));
-    assert!(report.contains("(plots/map-sim1.png)"));
+    assert!(
+        report.contains("](plots/map-sim1.png)"),
+        "the plots are images in the report"
+    );
 
     // 8. The viewer pages and report.html: the report's text, and a viewer per robot
     // whose data is in place of its placeholder (the browser test opens them).
     let html = std::fs::read_to_string(out.join("report.html")).unwrap();
     assert!(
-        html.contains("The paper&rsquo;s table beside ours")
-            || html.contains("The paper's table beside ours")
+        html.contains("the paper&rsquo;s table beside ours")
+            || html.contains("the paper's table beside ours")
     );
-    assert_eq!(html.matches(r#"<div class="sv-title">"#).count(), 2);
+    // Each robot's viewer page in a frame (the pages beside it hold the frames' poses):
+    // the report stays small.
+    assert_eq!(html.matches(r#"<iframe class="report-viewer""#).count(), 2);
+    assert!(html.contains(r#"src="view/hand.html""#) && html.contains(r#"src="view/panda.html""#));
     assert!(!html.contains("<!-- viewer:"), "every placeholder replaced");
-    assert!(html.contains("window.stragenViewer"));
+    assert!(
+        html.len() < 5_000_000,
+        "report.html is {} bytes",
+        html.len()
+    );
+    // It leads with the result: the paper's table is the first table.
+    let first_table = html.find("<table").unwrap();
+    assert!(
+        html[..first_table].contains("The result: the paper"),
+        "the paper's table comes first"
+    );
+    assert!(
+        html[first_table..].starts_with("<table")
+            && html[first_table..first_table + 2000].contains("425 / ")
+    );
     for page in ["view/hand.html", "view/panda.html"] {
         let text = std::fs::read_to_string(out.join(page)).unwrap();
         assert_eq!(

@@ -147,6 +147,14 @@ pub(crate) fn view(args: ViewArgs, quiet: bool) -> Result<()> {
         }
         None => None,
     };
+    // The tips a user looks for are those the map learned: its positions' subgroups
+    // when they name links (a URDF data set's --tip links), not every leaf of the tree.
+    if let (true, false, Some((map, _))) = (args.tips.is_empty(), hand, &map) {
+        let learned = stragen_robot::view::learned_tips(map, &model);
+        if !learned.is_empty() {
+            view = view.with_tips(&learned).context("the map's tips")?;
+        }
+    }
     let robot = if hand {
         Played::Hand(&model)
     } else {

@@ -18,6 +18,21 @@ pub enum Played<'m> {
     Urdf(&'m urdf_model::Model),
 }
 
+/// The links whose positions `map` learned: the subgroups of its `positions` group that
+/// name links of `model` (a URDF data set's `--tip` links), in the layout's order —
+/// the tips a viewer of the map draws, rather than every leaf of the tree.
+pub fn learned_tips<'a>(map: &'a Map, model: &urdf_model::Model) -> Vec<&'a str> {
+    let layout = map.layout();
+    layout
+        .group_id(stragen_groups::names::POSITIONS)
+        .map(|g| layout.group(g).subgroups())
+        .unwrap_or_default()
+        .iter()
+        .map(stragen_groups::Subgroup::name)
+        .filter(|name| model.link_id(name).is_ok())
+        .collect()
+}
+
 /// The map's nodes at each three-column subgroup of `group` (a tip's learned position),
 /// and its edges, named `name`.
 ///

@@ -17,9 +17,9 @@ pub(crate) fn run(options: &Options) -> Result<String> {
         "joint,cable,sample,motor_angle_rad,effective_radius_m,wound_m,pitch_x_m,pitch_y_m\n",
     );
     let mut curves = String::from("joint,cable,motor_angle_rad,ideal_rad,cam_rad,pulley_rad\n");
-    let mut table = String::from(
-        "| joint | cable | range (°) | k | pulley: max deviation (% of range) | cam: max deviation (% of range) |\n|---|---|---:|---:|---:|---:|\n",
-    );
+    // One table row per set of identical rows: a joint's flexor and extensor cams are
+    // the same, and so are digits B–E's joints of one number.
+    let mut rows: Vec<(String, Vec<String>, Vec<&'static str>)> = Vec::new();
     let (mut worst_cam, mut worst_pulley) = (0.0_f64, 0.0_f64);
     for joint in JointId::actuated() {
         for cable in [Cable::Flexor, Cable::Extensor] {
@@ -55,15 +55,47 @@ pub(crate) fn run(options: &Options) -> Result<String> {
             let (c, p) = (cam.linearity(2000), pulley.linearity(2000));
             worst_cam = worst_cam.max(c.percent_of_range);
             worst_pulley = worst_pulley.max(p.percent_of_range);
-            writeln!(
-                table,
-                "| {joint} | {cable:?} | {:.1} | {k:.4} | {:.4} | {:.2e} |",
+            let cells = format!(
+                "{:.1} | {k:.4} | {:.4} | {:.2e}",
                 limits.range().to_degrees(),
                 p.percent_of_range,
                 c.percent_of_range
-            )?;
+            );
+            let joint = joint.to_string();
+            let cable = match cable {
+                Cable::Flexor => "flexor",
+                Cable::Extensor => "extensor",
+            };
+            match rows.iter_mut().find(|(c, _, _)| *c == cells) {
+                Some((_, joints, cables)) => {
+                    if !joints.contains(&joint) {
+                        joints.push(joint);
+                    }
+                    if !cables.contains(&cable) {
+                        cables.push(cable);
+                    }
+                }
+                None => rows.push((cells, vec![joint], vec![cable])),
+            }
         }
     }
+    let mut table = String::from(
+        "| joints | cables | range (°) | k (rad of joint per rad of motor) | pulley: largest deviation from linear (% of range) | cam: largest deviation (% of range) |\n|---|---|---:|---:|---:|---:|\n",
+    );
+    for (cells, joints, cables) in &rows {
+        writeln!(
+            table,
+            "| {} | {} | {cells} |",
+            joints.join(", "),
+            cables.join(" = ")
+        )?;
+    }
+    let folded = format!(
+        "{} rows for the {} joints × 2 cables: identical rows folded (a joint's flexor and \
+         extensor cams are the same profile; digits B–E share their joints' ranges).\n\n",
+        rows.len(),
+        JointId::actuated().count()
+    );
     write_atomic(dir.join("cam_profiles.csv"), profiles.as_bytes())?;
     write_atomic(dir.join("cam_vs_pulley.csv"), curves.as_bytes())?;
     let p = hand.params();
@@ -72,7 +104,7 @@ pub(crate) fn run(options: &Options) -> Result<String> {
          [URDF](hand/kanguera.urdf), [cam profiles](hand/cam_profiles.csv), \
          [θ(φ) curves](hand/cam_vs_pulley.csv).\n\n\
          Cams: motor range {:.0}°, {} profile points. Largest deviation of θ(φ) from linear: \
-         **pulley {worst_pulley:.3} %**, **cam {worst_cam:.2e} %** of the joint range.\n\n{table}",
+         **pulley {worst_pulley:.3} %**, **cam {worst_cam:.2e} %** of the joint range.\n\n{folded}{table}",
         p.hand_length * 1e3,
         p.coupling,
         params.motor_range.to_degrees(),

@@ -120,9 +120,12 @@ pub(crate) fn run(options: &Options, built: &mut Vec<Built>) -> Result<String> {
         defaults.seed
     );
     body.push_str(
-        "| | P | L | nodes after training | edges | pruning | nodes after pruning | edges | components | e | paper nodes | paper e |\n\
-         |---|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|\n",
+        "| | P | L | nodes after training | edges after training | pruning | nodes after pruning | edges after pruning | components | structure after pruning | e (normalized) | paper: nodes | paper: e |\n\
+         |---|---:|---:|---:|---:|---|---:|---:|---:|---|---:|---:|---:|\n",
     );
+    // A set's two prunings on one row when they give the same map.
+    let mut previous: Option<(String, String)> = None;
+    let mut chains = 0;
     for (index, (sim, paper)) in simulations(options).iter().zip(&PAPER).enumerate() {
         let data = training_set(sim)?;
         for preserve in [false, true] {
@@ -151,26 +154,71 @@ pub(crate) fn run(options: &Options, built: &mut Vec<Built>) -> Result<String> {
                 validation: t.validation.clone(),
                 trained,
             });
-            writeln!(
-                body,
-                "| {} | {} % | {} | {} | {} | {} | {} | {} | {} | {:.6} | {} | {} |",
-                sim.name,
-                paper.p * 100.0,
-                data.len(),
-                t.trained_nodes,
-                t.trained_edges,
-                if preserve {
-                    "preserve_connectivity"
-                } else {
-                    "paper"
-                },
+            let hist = t.map.degree_histogram();
+            let ends = hist.get(1).copied().unwrap_or(0);
+            let chain = report.after_isolated.components == 1
+                && ends == 2
+                && hist.len() == 3
+                && t.map.edge_count() + 1 == t.map.node_count();
+            chains += usize::from(chain);
+            let structure = if chain {
+                format!("a chain: 2 ends, {} nodes of degree 2", hist[2])
+            } else {
+                let degrees: Vec<String> = hist
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, n)| **n > 0)
+                    .map(|(d, n)| format!("{n} of degree {d}"))
+                    .collect();
+                degrees.join(", ")
+            };
+            let rule = if preserve {
+                "preserve_connectivity"
+            } else {
+                "paper"
+            };
+            let result = format!(
+                "{} | {} | {} | {structure} | {:.6}",
                 report.after_isolated.nodes,
                 report.after_isolated.edges,
                 report.after_isolated.components,
                 t.validation.error,
-                paper.nodes,
-                paper.error
-            )?;
+            );
+            let row = format!(
+                "{} | {} % | {} | {} | {}",
+                sim.name,
+                paper.p * 100.0,
+                data.len(),
+                t.trained_nodes,
+                t.trained_edges
+            );
+            match previous.take() {
+                Some((prev_row, prev_result)) if prev_row == row && prev_result == result => {
+                    writeln!(
+                        body,
+                        "| {row} | either (the same map: no unused node bridges used ones) | {result} | {} | {} |",
+                        paper.nodes, paper.error
+                    )?;
+                }
+                Some((prev_row, prev_result)) => {
+                    writeln!(
+                        body,
+                        "| {prev_row} | paper | {prev_result} | {} | {} |",
+                        paper.nodes, paper.error
+                    )?;
+                    writeln!(
+                        body,
+                        "| {row} | {rule} | {result} | {} | {} |",
+                        paper.nodes, paper.error
+                    )?;
+                }
+                None if !preserve => previous = Some((row, result)),
+                None => writeln!(
+                    body,
+                    "| {row} | {rule} | {result} | {} | {} |",
+                    paper.nodes, paper.error
+                )?,
+            }
             println!(
                 "    {}{suffix}: trained {} nodes in {:.1} ms, pruned to {} nodes, {} components, e = {:.6}",
                 sim.name,
@@ -181,6 +229,16 @@ pub(crate) fn run(options: &Options, built: &mut Vec<Built>) -> Result<String> {
                 t.validation.error
             );
         }
+    }
+    if chains > 0 {
+        body.push_str(
+            "\nPruned, every connected map here is a simple chain: two nodes of degree 1, every \
+             other of degree 2, no branch. The sequential and parallel sets each move along one \
+             path from the closed fist to the open hand, babbling draws them in that order, and \
+             pruning keeps only the edges the draws used. For planning this means one route \
+             joins any two nodes: diffusion and the optimal planner return the same path, and \
+             a plan from the fist (one end) to the open hand (the other) visits every node.\n",
+        );
     }
     Ok(body)
 }

@@ -310,15 +310,19 @@ fn motors_chart<DB: DrawingBackend>(
     root.present()
 }
 
-/// Blue at the first step to red at the last, through violet.
-fn step_color(f: f64) -> RGBColor {
+/// Digit `d`'s colour at fraction `f` of a plan: pale at its first step, full at its
+/// last (each digit keeps its own hue, so five paths stay apart).
+fn step_color(d: usize, f: f64) -> RGBColor {
     let f = f.clamp(0.0, 1.0);
-    let lerp = |a: f64, b: f64| (a + (b - a) * f).round() as u8;
-    RGBColor(lerp(31.0, 214.0), lerp(119.0, 39.0), lerp(180.0, 40.0))
+    let base = digit_color(d);
+    let pale = 0.8 * (1.0 - f);
+    let lerp = |c: u8| (f64::from(c) + (255.0 - f64::from(c)) * pale).round() as u8;
+    RGBColor(lerp(base.0), lerp(base.1), lerp(base.2))
 }
 
-/// Every fingertip's path from the side (x–z), each point coloured by its step, so that
-/// digits opening one after another (sim 1) and together (sim 2) look different.
+/// Every fingertip's path from the side (x–z), each digit in its colour from pale (first
+/// step) to full (last), with a black dot at each quarter of the plan, so that digits
+/// opening one after another (sim 1) and together (sim 2) look different.
 fn tips_by_step_chart<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     t: &Trajectory,
@@ -336,44 +340,36 @@ fn tips_by_step_chart<DB: DrawingBackend>(
             .iter()
             .flat_map(|r| (0..5).map(move |d| mm(r[3 * d + 2]))),
     );
-    let yb = yb + 0.12 * (yb - ya);
+    // Room above the data for the legend.
+    let yb = yb + 0.32 * (yb - ya);
     let mut chart = chart(&root, title, (xa..xb, ya..yb), ("x (mm)", "z (mm)"))?;
-    let last = t.rows().len().saturating_sub(1).max(1) as f64;
+    let last = t.rows().len().saturating_sub(1).max(1);
     for d in 0..5 {
-        chart.draw_series(t.rows().iter().enumerate().map(|(i, r)| {
-            Circle::new(
-                (mm(r[3 * d]), mm(r[3 * d + 2])),
-                2,
-                step_color(i as f64 / last).filled(),
-            )
-        }))?;
-        let r0 = &t.rows()[0];
-        chart.draw_series(std::iter::once(Text::new(
-            Digit::ALL[d].to_string(),
-            (mm(r0[3 * d]), mm(r0[3 * d + 2])),
-            ("sans-serif", 16),
-        )))?;
+        chart
+            .draw_series(t.rows().iter().enumerate().map(|(i, r)| {
+                Circle::new(
+                    (mm(r[3 * d]), mm(r[3 * d + 2])),
+                    2,
+                    step_color(d, i as f64 / last as f64).filled(),
+                )
+            }))?
+            .label(format!("{}: pale → full, first → last step", Digit::ALL[d]))
+            .legend(move |(x, y)| {
+                EmptyElement::at((x, y))
+                    + Circle::new((2, 0), 3, step_color(d, 0.0).filled())
+                    + Circle::new((10, 0), 3, step_color(d, 0.5).filled())
+                    + Circle::new((18, 0), 3, step_color(d, 1.0).filled())
+            });
     }
-    // The colour key, along the top.
-    for k in 0..=20 {
-        let f = f64::from(k) / 20.0;
-        let x = xa + (xb - xa) * (0.30 + 0.4 * f);
-        chart.draw_series(std::iter::once(Circle::new(
-            (x, yb - 0.04 * (yb - ya)),
-            4,
-            step_color(f).filled(),
-        )))?;
-    }
-    chart.draw_series(std::iter::once(Text::new(
-        "first step",
-        (xa + (xb - xa) * 0.16, yb - 0.03 * (yb - ya)),
-        ("sans-serif", 14),
-    )))?;
-    chart.draw_series(std::iter::once(Text::new(
-        "last step",
-        (xa + (xb - xa) * 0.72, yb - 0.03 * (yb - ya)),
-        ("sans-serif", 14),
-    )))?;
+    let quarters: Vec<usize> = (1..4).map(|q| q * last / 4).collect();
+    chart
+        .draw_series(quarters.iter().flat_map(|&i| {
+            let r = &t.rows()[i];
+            (0..5).map(move |d| Circle::new((mm(r[3 * d]), mm(r[3 * d + 2])), 4, BLACK.filled()))
+        }))?
+        .label("¼, ½ and ¾ of the plan's steps")
+        .legend(|(x, y)| Circle::new((x + 10, y), 4, BLACK.filled()));
+    legend_at(&mut chart, SeriesLabelPosition::UpperMiddle)?;
     root.present()
 }
 
@@ -399,6 +395,13 @@ fn fingertip_chart<DB: DrawingBackend>(
                 .iter()
                 .flat_map(|r| (0..5).map(move |d| mm(r[3 * d + b]))),
         );
+        // The first panel keeps room above its data for the legend.
+        let legend_room = a == 0 && b == 1;
+        let yb = if legend_room {
+            yb + 0.45 * (yb - ya)
+        } else {
+            yb
+        };
         let mut chart = chart(
             panel,
             "",
@@ -417,8 +420,8 @@ fn fingertip_chart<DB: DrawingBackend>(
                 .label(Digit::ALL[d].to_string())
                 .legend(line_key(color));
         }
-        if a == 0 && b == 1 {
-            legend(&mut chart)?;
+        if legend_room {
+            legend_at(&mut chart, SeriesLabelPosition::UpperMiddle)?;
         }
     }
     root.present()
@@ -497,6 +500,7 @@ fn map_chart<DB: DrawingBackend>(
     projection: &Projection,
     t: &Trajectory,
     title: &str,
+    (start, target): (&str, &str),
 ) -> DrawResult<DB> {
     root.fill(&WHITE)?;
     let coords = &projection.0;
@@ -512,23 +516,40 @@ fn map_chart<DB: DrawingBackend>(
         }))?
         .label(format!("{} edges", map.edge_count()))
         .legend(line_key(gray.stroke_width(1)));
-    // The path under the nodes, so that both show.
-    let path = RED.mix(0.45);
+    // The nodes light, beneath; the plan on top of them, its ends marked (on these
+    // chains the plan passes every node, so drawn under them it would vanish).
+    let node = RGBColor(120, 150, 220);
+    chart
+        .draw_series(coords.iter().map(|&c| Circle::new(c, 2, node.filled())))?
+        .label(format!("{} nodes", map.node_count()))
+        .legend(move |(x, y)| Circle::new((x + 10, y), 3, node.filled()));
+    let path = RGBColor(200, 30, 30);
     chart
         .draw_series(LineSeries::new(
             t.path().nodes.iter().map(|n| coords[n.index()]),
-            path.stroke_width(5),
+            path.stroke_width(2),
         ))?
         .label(format!(
-            "{} ({} points)",
+            "{} plan ({} points{})",
             t.path().planner,
-            t.path().nodes.len()
+            t.path().nodes.len(),
+            if t.path().nodes.len() == map.node_count() {
+                ": every node"
+            } else {
+                ""
+            }
         ))
-        .legend(line_key(path.stroke_width(5)));
+        .legend(line_key(path.stroke_width(2)));
+    let first = coords[t.path().nodes[0].index()];
+    let last = coords[t.path().nodes[t.path().hops].index()];
     chart
-        .draw_series(coords.iter().map(|&c| Circle::new(c, 2, BLUE.filled())))?
-        .label(format!("{} nodes", map.node_count()))
-        .legend(|(x, y)| Circle::new((x + 10, y), 3, BLUE.filled()));
+        .draw_series(std::iter::once(Circle::new(first, 6, BLACK.filled())))?
+        .label(start)
+        .legend(|(x, y)| Circle::new((x + 10, y), 5, BLACK.filled()));
+    chart
+        .draw_series(std::iter::once(Cross::new(last, 7, BLACK.stroke_width(3))))?
+        .label(target)
+        .legend(|(x, y)| Cross::new((x + 10, y), 5, BLACK.stroke_width(3)));
     legend_at(&mut chart, SeriesLabelPosition::UpperMiddle)?;
     root.present()
 }
@@ -607,6 +628,8 @@ fn pruning_chart<DB: DrawingBackend>(
         by_vector.insert(key, n.index());
     }
     for (k, panel) in panels.iter().enumerate() {
+        // Each trained node's component in this panel's map (`None`: removed).
+        let mut component: Vec<Option<u32>> = vec![Some(0); trained.node_count()];
         let (title, kept_nodes, kept_edges): (
             String,
             Vec<bool>,
@@ -647,7 +670,11 @@ fn pruning_chart<DB: DrawingBackend>(
                     (a.min(b), a.max(b))
                 })
                 .collect();
-            let (_, components) = map.components();
+            let (labels, components) = map.components();
+            component = vec![None; trained.node_count()];
+            for (i, &c) in index.iter().zip(&labels) {
+                component[*i] = Some(c);
+            }
             (
                 format!(
                     "{label}: −{} nodes, −{} edges, {components} component{}",
@@ -696,14 +723,69 @@ fn pruning_chart<DB: DrawingBackend>(
             ))
             .legend(move |(x, y)| Circle::new((x + 10, y), 3, blue.filled()));
         if k > 0 {
+            // Removed edges thin (most ran beside the chain); the cuts — where the
+            // trained map's edges joined what are now two components — marked large.
+            let faint = removed.mix(0.5);
             chart
                 .draw_series(
                     removed_lines
                         .into_iter()
-                        .map(|l| PathElement::new(l, removed.stroke_width(3))),
+                        .map(|l| PathElement::new(l, faint.stroke_width(1))),
                 )?
                 .label(format!("{removed_edge_count} edges removed"))
-                .legend(line_key(removed.stroke_width(3)));
+                .legend(line_key(faint.stroke_width(1)));
+            // One cut per pair of components the trained map joined (directly, or
+            // through a removed node), marked where the joining edges were.
+            let mut joined: std::collections::BTreeMap<(u32, u32), Vec<(f64, f64)>> =
+                std::collections::BTreeMap::new();
+            for (a, b) in trained.edges() {
+                let (a, b) = (a.index(), b.index());
+                if let (Some(x), Some(y)) = (component[a], component[b])
+                    && x != y
+                {
+                    joined.entry((x.min(y), x.max(y))).or_default().push((
+                        0.5 * (coords[a].0 + coords[b].0),
+                        0.5 * (coords[a].1 + coords[b].1),
+                    ));
+                }
+            }
+            for n in trained.node_ids() {
+                if component[n.index()].is_some() {
+                    continue;
+                }
+                let mut near: Vec<u32> = trained
+                    .neighbor_indices(n)
+                    .iter()
+                    .filter_map(|&m| component[m as usize])
+                    .collect();
+                near.sort_unstable();
+                near.dedup();
+                for (i, &x) in near.iter().enumerate() {
+                    for &y in &near[i + 1..] {
+                        joined.entry((x, y)).or_default().push(coords[n.index()]);
+                    }
+                }
+            }
+            let cuts: Vec<(f64, f64)> = joined
+                .values()
+                .map(|at| {
+                    let n = at.len() as f64;
+                    (
+                        at.iter().map(|c| c.0).sum::<f64>() / n,
+                        at.iter().map(|c| c.1).sum::<f64>() / n,
+                    )
+                })
+                .collect();
+            let ring = RGBColor(0, 0, 0);
+            if !cuts.is_empty() {
+                chart
+                    .draw_series(
+                        cuts.iter()
+                            .map(|&c| Circle::new(c, 9, ring.stroke_width(2))),
+                    )?
+                    .label(format!("{} cuts between components", cuts.len()))
+                    .legend(move |(x, y)| Circle::new((x + 10, y), 6, ring.stroke_width(2)));
+            }
             chart
                 .draw_series(
                     kept_nodes
@@ -971,12 +1053,16 @@ pub(crate) fn run(
     let dir = options.out.join("plots");
     std::fs::create_dir_all(&dir)?;
     let mut links = Vec::new();
-    // A plot's line in the report; with no file name, a note instead.
+    // A plot in the report: the image in place, its caption, the SVG beside it; with
+    // no file name, a note instead.
     let mut link = |name: &str, what: String| {
         links.push(if name.is_empty() {
-            format!("- {what}")
+            format!("*{what}.*")
         } else {
-            format!("- {what}: [PNG](plots/{name}.png), [SVG](plots/{name}.svg)")
+            format!(
+                "![{what}](plots/{name}.png)\n\n*{}* ([SVG](plots/{name}.svg))",
+                capitalized(&what)
+            )
         })
     };
     let mut maps = Vec::new();
@@ -1059,7 +1145,12 @@ pub(crate) fn run(
         let name = format!("map-{}", p.label);
         let title = format!("{}: map nodes and edges, PCA of {}", p.label, POSITIONS);
         render!(dir, name, (900, 750), |root| map_chart(
-            root, &map, &coords, t, &title
+            root,
+            &map,
+            &coords,
+            t,
+            &title,
+            ("start: the closed fist", "target: the open hand")
         ));
         link(&name, format!("map and trajectory (PCA), {}", p.label));
         maps.push((p.label.clone(), map));
@@ -1130,8 +1221,13 @@ pub(crate) fn run(
         ));
         link(&file, format!("validation error per column, {label}"));
     }
+    // Training does not depend on the pruning rule: each set's curve named by its set.
+    let by_set: Vec<(String, Map)> = maps
+        .iter()
+        .map(|(label, map)| (label.trim_end_matches("-preserve").to_owned(), map.clone()))
+        .collect();
     render!(dir, "training", (900, 520), |root| training_chart(
-        root, &maps
+        root, &by_set
     ));
     link("training", "nodes during training".to_owned());
 
@@ -1173,7 +1269,15 @@ pub(crate) fn run(
         root, &curves
     ));
     link("cam-vs-pulley", "cam versus pulley linearity".to_owned());
-    Ok(links.join("\n"))
+    Ok(links.join("\n\n"))
+}
+
+/// `what` with its first letter in capitals, as a caption starts.
+fn capitalized(what: &str) -> String {
+    let mut chars = what.chars();
+    chars
+        .next()
+        .map_or_else(String::new, |c| c.to_uppercase().chain(chars).collect())
 }
 
 /// The tip's path of each trajectory in two views (x–y from above, x–z from the side).
@@ -1243,7 +1347,8 @@ pub(crate) fn robot(
         map,
         &coords,
         &trajectories[0],
-        &title
+        &title,
+        ("start", "target")
     ));
     render!(dir, "panda-tip-paths", (1400, 620), |root| tip_path_chart(
         root,
@@ -1256,8 +1361,9 @@ pub(crate) fn robot(
         .display()
         .to_string();
     Ok(format!(
-        "![The Panda map](./{rel}/panda-map.png)\n\n![The Panda's tip paths](./{rel}/panda-tip-paths.png)\n\n\
-         - map and diffusion plan (PCA): [PNG]({rel}/panda-map.png), [SVG]({rel}/panda-map.svg)\n\
-         - tip paths: [PNG]({rel}/panda-tip-paths.png), [SVG]({rel}/panda-tip-paths.svg)"
+        "![The Panda's map and diffusion plan (PCA)](./{rel}/panda-map.png)\n\n\
+         *The Panda's map and diffusion plan (PCA)* ([SVG]({rel}/panda-map.svg))\n\n\
+         ![The Panda's tip paths](./{rel}/panda-tip-paths.png)\n\n\
+         *The Panda's tool centre point along each plan* ([SVG]({rel}/panda-tip-paths.svg))"
     ))
 }

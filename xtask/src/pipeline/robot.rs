@@ -62,10 +62,6 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
     let to = Query::full(&layout, &rows[rows.len() / 2])?;
     // With the Panda the map records: every row a state of the arm.
     let planner = stragen_robot::planner_for(map.clone(), None)?;
-    let mut table = String::from(
-        "| planner | rows | hops | joint travel (normalized) | joint travel (rad, m) | tip travel (m) | tip displacement (m) | largest joint step (normalized) |\n\
-         |---|---:|---:|---:|---:|---:|---:|---:|\n",
-    );
     let mut planned = Vec::new();
     let criterion = Criterion::named(&layout, ANGLES)?;
     let plans = [
@@ -91,20 +87,9 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
             true,
         ),
     ];
-    let mut row = |name: &str, rows: &[Vec<f64>], hops: String| -> Result<f64> {
-        let f = travel(&map, rows);
-        let normalized = normalized_travel(&map, rows, angles);
-        writeln!(
-            table,
-            "| {name} | {} | {hops} | {normalized:.3} | {:.3} | {:.3} | {:.3} | {:.4} |",
-            rows.len(),
-            f.angles,
-            f.tip,
-            f.tip_displacement,
-            largest_normalized_step(&map, rows, angles)
-        )?;
-        Ok(normalized)
-    };
+    // Every line of the table: (what, its rows, its hops); written once the references
+    // (the straight line, the data's geodesic) are known, each plan beside them.
+    let mut lines: Vec<(String, Vec<Vec<f64>>, String)> = Vec::new();
     for (name, method, shortcut) in plans {
         let options = PlanOptions {
             shortcut,
@@ -114,7 +99,11 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
         t.time_by_max_speed(&map, angles, 1.0)?;
         t.write_csv(dir.join(format!("panda-{name}.csv")))?;
         t.write_json(dir.join(format!("panda-{name}.json")))?;
-        row(&t.path().planner, t.rows(), t.path().hops.to_string())?;
+        lines.push((
+            t.path().planner.clone(),
+            t.rows().to_vec(),
+            t.path().hops.to_string(),
+        ));
         viewed.push(super::viewer::Viewed {
             robot: super::viewer::Robot::Urdf(urdf.clone()),
             name: format!("panda-{name}"),
@@ -129,11 +118,11 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
         planned[0].rows()[0].clone(),
         planned[0].rows().last().expect("rows").clone(),
     ];
-    row(
-        "straight line (not known to the map)",
-        &ends,
+    lines.push((
+        "straight line (not known to the map)".to_owned(),
+        ends.to_vec(),
         "–".to_owned(),
-    )?;
+    ));
     let angle_columns = layout.group(angles).range();
     let (path, _) = metrics::SampleGraph::new(
         &normalized_rows(&map, &rows),
@@ -144,11 +133,58 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
     .path(0, rows.len() / 2)
     .ok_or_else(|| anyhow::anyhow!("the samples' graph does not join the queries"))?;
     let through: Vec<Vec<f64>> = path.iter().map(|&i| rows[i].clone()).collect();
-    let geodesic = row(
-        "the data's geodesic (Dijkstra on the samples' graph: 10 nearest and all within the threshold distance)",
-        &through,
+    lines.push((
+        "the data's geodesic (Dijkstra on the samples' graph: 10 nearest and all within the threshold distance)".to_owned(),
+        through,
         "–".to_owned(),
-    )?;
+    ));
+    let straight = normalized_travel(&map, &lines[lines.len() - 2].1, angles);
+    let geodesic = normalized_travel(&map, &lines[lines.len() - 1].1, angles);
+    let mut table = String::from(
+        "| planner | rows | hops | joint travel (normalized) | ÷ straight line | ÷ the data's geodesic | joint travel (rad, m) | tip travel (m) | tip displacement (m) | largest joint step (normalized) |\n\
+         |---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+    );
+    for (name, rows, hops) in &lines {
+        let f = travel(&map, rows);
+        let normalized = normalized_travel(&map, rows, angles);
+        writeln!(
+            table,
+            "| {name} | {} | {hops} | {normalized:.3} | {:.2}× | {:.2}× | {:.3} | {:.3} | {:.3} | {:.4} |",
+            rows.len(),
+            normalized / straight,
+            normalized / geodesic,
+            f.angles,
+            f.tip,
+            f.tip_displacement,
+            largest_normalized_step(&map, rows, angles)
+        )?;
+    }
+    let ratios: Vec<f64> = lines[..lines.len() - 2]
+        .iter()
+        .map(|(_, rows, _)| normalized_travel(&map, rows, angles) / straight)
+        .collect();
+    let why = format!(
+        "**Why every plan is {:.1}–{:.1}× the straight line.** The straight line between the two \
+         states ({straight:.3} normalized, {:.2} rad and m) passes through states the data never \
+         visited: the map does not know them, so no planner on it may take that way. The \
+         data's geodesic — the shortest way through the babbled states themselves — is \
+         {:.0}× the straight line: babbling reached the second state only after a long walk \
+         through the others, and that walk is the only motion the map knows between them. \
+         A plan cannot be much shorter than the geodesic without leaving the known states; \
+         ours are {:.2}–{:.2}× it.\n\n",
+        ratios.iter().copied().fold(f64::INFINITY, f64::min),
+        ratios.iter().copied().fold(0.0, f64::max),
+        travel(&map, &lines[lines.len() - 2].1).angles,
+        geodesic / straight,
+        ratios
+            .iter()
+            .map(|r| r * straight / geodesic)
+            .fold(f64::INFINITY, f64::min),
+        ratios
+            .iter()
+            .map(|r| r * straight / geodesic)
+            .fold(0.0, f64::max),
+    );
     let threshold = map.threshold_distances()[0];
     let shown = [planned[0].clone(), planned[1].clone(), planned[4].clone()];
     let plots = super::plots::robot(options, &map, &shown, &dir)?;
@@ -185,7 +221,7 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
          | {samples} | {trained_nodes} | {trained_edges} | {} | {} | {} | {:.6} | {:.3} % |\n\n\
          From the first babbled state to the one half-way through the data \
          (`panda/panda-<planner>.csv|json`, timed at 1 rad/s):\n\n{table}\n\
-         {same}The paper's planners follow the pruned graph, which keeps the edges babbling \
+         {why}{same}The paper's planners follow the pruned graph, which keeps the edges babbling \
          used: the plan retraces the babbled motion ({:.1} m of tip travel for a {:.2} m \
          displacement). The roadmap (spec section 13: each node joined to its {DEFAULT_K} \
          nearest on the angles where the straight segment is known to the map) with \

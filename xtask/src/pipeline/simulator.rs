@@ -25,7 +25,7 @@ pub(crate) fn run(options: &Options, planned: &[Planned]) -> Result<String> {
          with the hand model's. Self-collisions: contacts MuJoCo finds between links not \
          joined directly (consecutive phalanges and palm–first phalanx touch by design); \
          details in [mujoco-replay.json](hand/mujoco-replay.json).\n\n\
-         | trajectory | rows | largest fingertip deviation (m) | rows with a self-collision | colliding pairs | deepest (mm) | deepest pairs |\n\
+         | trajectory | rows | largest fingertip deviation (mm) | rows with a self-collision | colliding pairs | deepest (mm) | deepest pairs |\n\
          |---|---:|---:|---:|---:|---:|---|\n",
         report["mujoco"].as_str().unwrap_or("?"),
         report["bodies"],
@@ -54,7 +54,7 @@ pub(crate) fn run(options: &Options, planned: &[Planned]) -> Result<String> {
             "| {} | {} | {:.1e} | {} | {} | {:.1} | {} |",
             case["name"].as_str().unwrap_or("?"),
             case["rows"],
-            case["tip_deviation"].as_f64().unwrap_or(f64::NAN),
+            1e3 * case["tip_deviation"].as_f64().unwrap_or(f64::NAN),
             case["colliding_rows"],
             collisions.len(),
             1e3 * deepest,

@@ -34,7 +34,8 @@ pub(crate) struct Viewed {
     pub(crate) trajectory: Trajectory,
 }
 
-/// A viewer of the report: the placeholder its fragment replaces in `report.html`.
+/// A viewer of the report: the placeholder its frame (`view/<robot>.html`) replaces in
+/// `report.html`.
 pub(crate) struct Fragment {
     pub(crate) placeholder: String,
     pub(crate) html: String,
@@ -50,10 +51,9 @@ fn playback(model: &Model, v: &Viewed, graph: GraphId) -> Result<Playback> {
         .with_context(|| v.name.clone())
 }
 
-/// A robot's page as written, its fragment for the report, and its notes.
+/// A robot's page as written, and its notes.
 struct Page {
     html: String,
-    fragment: String,
     notes: Vec<String>,
     /// Frames in which two links overlap.
     touching: usize,
@@ -77,6 +77,17 @@ fn page(
     let mut view = View::new(model)
         .titled(title)
         .with_collision_geometry(&collisions.geometry)?;
+    // The tips the robot's map learned (the Panda's tool centre point), not every leaf.
+    if let (false, Some(first)) = (
+        viewed.iter().all(|v| v.robot == Robot::Hand),
+        viewed.first(),
+    ) {
+        let map = Map::load(&first.map)?;
+        let learned = stragen_robot::view::learned_tips(&map, model);
+        if !learned.is_empty() {
+            view = view.with_tips(&learned)?;
+        }
+    }
     let mut touching = 0;
     let mut graphs: HashMap<&Path, GraphId> = HashMap::new();
     for v in viewed {
@@ -113,7 +124,6 @@ fn page(
     write_atomic(path, html.as_bytes())?;
     Ok(Page {
         html,
-        fragment: view.to_fragment(),
         notes: view.notes(),
         touching,
     })
@@ -220,7 +230,6 @@ pub(crate) fn run(
         let path = dir.join(format!("{name}.html"));
         let Page {
             html,
-            fragment,
             notes,
             touching,
         } = page(model, urdf, title, list, &path, &options.out)?;
@@ -231,10 +240,15 @@ pub(crate) fn run(
             list.len(),
             html.len() as f64 / 1e6
         )?;
+        // The report loads each page beside it in a frame when it is scrolled to, so
+        // report.html stays small (the pages hold every frame's link poses).
         let placeholder = format!("<!-- viewer:{name} -->");
         fragments.push(Fragment {
             placeholder: placeholder.clone(),
-            html: fragment,
+            html: format!(
+                "<iframe class=\"report-viewer\" src=\"view/{name}.html\" title=\"{}\" loading=\"lazy\"></iframe>",
+                robot_view::escape_html(title)
+            ),
         });
         viewers.push_str(&format!("\n### {title}\n\n"));
         for note in &notes {
@@ -269,10 +283,10 @@ pub(crate) fn report_html(markdown: &str, fragments: &[Fragment]) -> String {
          table {{ border-collapse: collapse; margin: 1em 0; font-size: 13px; }}\n\
          th, td {{ border: 1px solid #ccc; padding: 2px 6px; }}\n\
          th {{ background: #f3f3f0; }}\n\
+         td[style*=\"right\"] {{ white-space: nowrap; }}\n\
          img {{ max-width: 100%; }}\n\
          code {{ background: #f3f3f0; padding: 0 3px; }}\n\
-         {}</style>\n</head>\n<body>\n{body}<script>\n{}</script>\n</body>\n</html>\n",
-        robot_view::STYLE,
-        robot_view::SCRIPT
+         iframe.report-viewer {{ width: 100%; height: 760px; border: 1px solid #ccc; }}\n\
+         </style>\n</head>\n<body>\n{body}</body>\n</html>\n"
     )
 }

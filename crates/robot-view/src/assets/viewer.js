@@ -218,6 +218,9 @@
 
     // Camera: orbit about `target` (z up, the URDF convention).
     const camera = { target: [0, 0, 0], distance: 1, yaw: -0.9, pitch: 0.45, fit: null };
+    let ground = null;
+    /** Map nodes drawn at most (a sample beyond it, evenly spread; the legend counts). */
+    const MAX_NODES_DRAWN = 300;
 
     // Where link l's pose at frame f starts in a trajectory's `poses` (7 numbers a pose).
     function poseIndex(f, l) { return (f * L + l) * 7; }
@@ -236,6 +239,15 @@
         }
       }
       const radius = Math.max(norm(sub(hi, lo)) / 2, 0.02);
+      // The ground: a grid of round spacing under the lowest point (or at z = 0, where
+      // a robot's root usually stands), wide enough for the whole motion.
+      const raw = radius / 6;
+      const decade = Math.pow(10, Math.floor(Math.log10(raw)));
+      const spacing = [1, 2, 5, 10].map((m) => m * decade).find((v) => v >= raw) || 10 * decade;
+      const half = Math.ceil((1.3 * radius) / spacing) * spacing;
+      const cx = Math.round((lo[0] + hi[0]) / 2 / spacing) * spacing;
+      const cy = Math.round((lo[1] + hi[1]) / 2 / spacing) * spacing;
+      ground = { z: Math.min(lo[2], 0), spacing, half, cx, cy };
       camera.target = scale(add(lo, hi), 0.5);
       camera.distance = 2.5 * radius;
       camera.yaw = -0.9;
@@ -286,15 +298,43 @@
       const t = trajectories[current];
       const lw = Math.max(1, h / 600);
 
-      // The map behind everything: edges, then nodes, per layer.
+      // The ground grid and the world axes at the origin, behind everything.
+      if (ground) {
+        const g = ground;
+        const line = (a, b) => {
+          const pa = project(a), pb = project(b);
+          if (pa[2] < near || pb[2] < near) return;
+          ctx.moveTo(pa[0], pa[1]);
+          ctx.lineTo(pb[0], pb[1]);
+        };
+        ctx.strokeStyle = "#c9c9c0";
+        ctx.lineWidth = lw * 0.8;
+        ctx.beginPath();
+        for (let v = -g.half; v <= g.half + 1e-12; v += g.spacing) {
+          line([g.cx + v, g.cy - g.half, g.z], [g.cx + v, g.cy + g.half, g.z]);
+          line([g.cx - g.half, g.cy + v, g.z], [g.cx + g.half, g.cy + v, g.z]);
+        }
+        ctx.stroke();
+        [[1, 0, 0, "#d62728"], [0, 1, 0, "#2ca02c"], [0, 0, 1, "#1f77b4"]].forEach(([x, y, z, c]) => {
+          ctx.strokeStyle = c;
+          ctx.lineWidth = 2.5 * lw;
+          ctx.beginPath();
+          line([0, 0, 0], [x * g.spacing, y * g.spacing, z * g.spacing]);
+          ctx.stroke();
+        });
+      }
+
+      // The map beneath the robot, light: edges, then nodes (a sample of them on a big
+      // map), per layer.
       const graph = t.graph === null || t.graph === undefined ? null : graphs[t.graph];
+      let nodesDrawn = 0, nodeCount = 0;
       if (graph && ui.graph.checked) {
         graph.layers.forEach((layer, li) => {
           const colour = TIP_COLOURS[li % TIP_COLOURS.length];
           const pts = layer.points;
           const screen = [];
           for (let i = 0; i < pts.length / 3; i++) screen.push(project([pts[3 * i], pts[3 * i + 1], pts[3 * i + 2]]));
-          ctx.globalAlpha = 0.35;
+          ctx.globalAlpha = 0.2;
           ctx.strokeStyle = "#8a8a8a";
           ctx.lineWidth = lw * 0.6;
           ctx.beginPath();
@@ -305,14 +345,19 @@
             ctx.lineTo(b[0], b[1]);
           }
           ctx.stroke();
-          ctx.globalAlpha = 0.55;
+          ctx.globalAlpha = 0.4;
           ctx.strokeStyle = colour;
-          ctx.lineWidth = lw * 0.8;
+          ctx.lineWidth = lw * 0.7;
           ctx.beginPath();
-          for (const s of screen) {
+          const stride = Math.max(1, Math.ceil(screen.length / MAX_NODES_DRAWN));
+          nodeCount = screen.length;
+          nodesDrawn = 0;
+          for (let i = 0; i < screen.length; i += stride) {
+            const s = screen[i];
+            nodesDrawn++;
             if (s[2] < near) continue;
-            ctx.moveTo(s[0] + 1.8 * lw, s[1]);
-            ctx.arc(s[0], s[1], 1.8 * lw, 0, 2 * Math.PI);
+            ctx.moveTo(s[0] + 1.5 * lw, s[1]);
+            ctx.arc(s[0], s[1], 1.5 * lw, 0, 2 * Math.PI);
           }
           ctx.stroke();
         });
@@ -459,9 +504,16 @@
         ctx.fillText(links[l].name, 24 * lw, y);
         y += 16 * lw;
       });
+      ctx.fillStyle = "#555";
       if (graph && ui.graph.checked) {
-        ctx.fillStyle = "#555";
-        ctx.fillText(`map ${graph.name}: ○ nodes at ${graph.layers.map((x) => x.name).join(", ")}, ● the current node`, 10 * lw, y + 4 * lw);
+        const shown = nodesDrawn < nodeCount ? `○ ${nodesDrawn} of ${nodeCount} nodes (one in ${Math.ceil(nodeCount / MAX_NODES_DRAWN)})` : `○ ${nodeCount} nodes`;
+        ctx.fillText(`map ${graph.name}: ${shown} at ${graph.layers.map((x) => x.name).join(", ")}, ● the current node`, 10 * lw, y + 4 * lw);
+        y += 16 * lw;
+      }
+      if (ground) {
+        const g = ground.spacing;
+        const size = g >= 1 ? `${g} m` : g >= 0.01 ? `${Math.round(g * 100 * 1e6) / 1e6} cm` : `${Math.round(g * 1000 * 1e6) / 1e6} mm`;
+        ctx.fillText(`ground grid: ${size} squares at z = ${ground.z.toFixed(3)} m; axes x, y, z (red, green, blue) at the origin`, 10 * lw, y + 4 * lw);
       }
       updateLabels();
     }
@@ -621,6 +673,8 @@
         return out;
       },
       facesDrawn: () => facesDrawn,
+      /** The ground grid: its height (m), square size (m) and half-width (m). */
+      ground: () => ground && { z: ground.z, spacing: ground.spacing, half: ground.half },
       linkPosition: (name) => {
         const l = linkIndex.get(name);
         if (l === undefined) return null;
