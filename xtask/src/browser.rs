@@ -129,7 +129,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     crate::venv::run(
         Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned()))
             .current_dir(&root)
-            .args(["build", "--quiet", "--release", "-p", "stragen-cli"]),
+            .args(["build", "--release", "-p", "stragen-cli"]),
         "cargo build --release -p stragen-cli",
     )?;
     let bin = root.join("target/release/stragen");

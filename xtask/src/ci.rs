@@ -1,7 +1,7 @@
 //! `cargo xtask ci`: everything CI checks, in the order a failure is cheapest to find.
 
 use crate::shared::workspace_root;
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, bail};
 use std::process::Command;
 use std::time::Instant;
 
@@ -15,15 +15,7 @@ fn cargo() -> Command {
 type Timings = Vec<(String, f64)>;
 
 fn step(timings: &mut Timings, name: &str, mut cmd: Command) -> Result<()> {
-    timed(timings, name, || {
-        let status = cmd
-            .status()
-            .with_context(|| format!("could not start `{name}`"))?;
-        if !status.success() {
-            bail!("`{name}` failed ({status})");
-        }
-        Ok(())
-    })
+    timed(timings, name, || crate::venv::run(&mut cmd, name))
 }
 
 /// Runs `work` as the step `name`: announced, timed, its time kept (also when it fails).

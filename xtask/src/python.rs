@@ -31,8 +31,11 @@ pub(crate) fn run_python(args: &[String]) -> Result<()> {
             "-m",
             "pip",
             "install",
-            "--quiet",
+            // The build backend's output (maturin, cargo's lines), which pip hides otherwise.
+            "--verbose",
             "--disable-pip-version-check",
+            "--progress-bar",
+            "off",
             "--force-reinstall",
             "--no-deps",
             "./crates/stragen-py",

@@ -28,7 +28,7 @@ pub(crate) fn python_for(dir: &str, requirements: &str) -> Result<PathBuf> {
         return Ok(python);
     }
     println!(
-        "==> making the venv {} from {} (pinned wheels; a minute)",
+        "==> making the venv {} from {} (pinned wheels from the package index: 1–2 minutes)",
         venv.display(),
         requirements.display()
     );
@@ -46,8 +46,9 @@ pub(crate) fn python_for(dir: &str, requirements: &str) -> Result<PathBuf> {
                 "-m",
                 "pip",
                 "install",
-                "--quiet",
                 "--disable-pip-version-check",
+                "--progress-bar",
+                "off",
                 "-r",
             ])
             .arg(&requirements),
@@ -57,11 +58,12 @@ pub(crate) fn python_for(dir: &str, requirements: &str) -> Result<PathBuf> {
     Ok(python)
 }
 
-/// Runs `cmd` (named `what` in errors) and fails unless it succeeds.
+/// Runs `cmd` (named `what` in errors and in the heartbeat) and fails unless it succeeds:
+/// its output passes through, and a log hears what runs at least every 10 s
+/// ([`xtask_launch::run`]).
 pub(crate) fn run(cmd: &mut Command, what: &str) -> Result<()> {
-    let status = cmd
-        .status()
-        .with_context(|| format!("could not start `{what}`"))?;
+    let status =
+        xtask_launch::run(cmd, what).with_context(|| format!("could not start `{what}`"))?;
     if !status.success() {
         bail!("`{what}` failed ({status})");
     }

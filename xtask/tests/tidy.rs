@@ -25,6 +25,7 @@ fn crate_dirs() -> Vec<String> {
         .map(|e| format!("crates/{}", e.unwrap().file_name().to_string_lossy()))
         .collect();
     dirs.push("xtask".to_owned());
+    dirs.push("xtask/launch".to_owned());
     dirs.sort();
     dirs
 }
@@ -245,7 +246,7 @@ fn dependencies_point_one_way() {
     ];
     let joins = ["stragen-robot", "stragen-cli", "stragen-py", "xtask"];
     // Build plumbing, no code: it depends on no workspace crate.
-    let plumbing = ["workspace-hack"];
+    let plumbing = ["workspace-hack", "launch"];
     let mut seen = Vec::new();
     for dir in crate_dirs() {
         let name = dir.rsplit('/').next().unwrap().to_owned();

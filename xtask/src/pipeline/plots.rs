@@ -3,7 +3,6 @@
 
 use super::Options;
 use anyhow::{Context, Result};
-use faer::Mat;
 use kanguera_data::POSITIONS;
 use kanguera_model::{Cable, Cam, CamParams, Digit, Drives, Hand, Joint, JointId, Spool};
 use plotters::coord::Shift;
@@ -427,7 +426,7 @@ fn fingertip_chart<DB: DrawingBackend>(
     root.present()
 }
 
-/// Nodes projected on the first two principal components of their η columns (faer SVD).
+/// Nodes projected on the first two principal components of their η columns (nalgebra's SVD).
 /// Each node's first two principal coordinates, and each component's share of the variance.
 type Projection = (Vec<(f64, f64)>, [f64; 2]);
 
@@ -445,26 +444,41 @@ fn pca(map: &Map) -> Result<Projection> {
                 / n as f64
         })
         .collect();
-    let x = Mat::<f64>::from_fn(n, d, |i, j| {
+    let x = nalgebra::DMatrix::<f64>::from_fn(n, d, |i, j| {
         map.weight(stragen_map::NodeId(i as u32))[eta.start + j] - mean[j]
     });
-    let svd = x
-        .thin_svd()
-        .map_err(|e| anyhow::anyhow!("SVD failed: {e:?}"))?;
-    let v = svd.V();
-    let s = svd.S().column_vector();
-    let total: f64 = (0..s.nrows()).map(|k| s[k] * s[k]).sum();
-    let share = |k: usize| {
-        if k < s.nrows() && total > 0.0 {
-            s[k] * s[k] / total
-        } else {
-            0.0
-        }
+    let svd = x.clone().svd(false, true);
+    let v_t = svd
+        .v_t
+        .ok_or_else(|| anyhow::anyhow!("the SVD gave no right singular vectors"))?;
+    let s = &svd.singular_values;
+    // Components by decreasing singular value, each signed so that its largest entry is
+    // positive (a plot that does not flip from one build to the next).
+    let mut order: Vec<usize> = (0..s.len()).collect();
+    order.sort_by(|&a, &b| s[b].total_cmp(&s[a]));
+    let axis = |k: usize| -> Vec<f64> {
+        let Some(&row) = order.get(k) else {
+            return vec![0.0; d];
+        };
+        let v: Vec<f64> = (0..d).map(|j| v_t[(row, j)]).collect();
+        let big = v
+            .iter()
+            .copied()
+            .fold(0.0, |m: f64, a| if a.abs() > m.abs() { a } else { m });
+        v.into_iter()
+            .map(|a| if big < 0.0 { -a } else { a })
+            .collect()
+    };
+    let (v0, v1) = (axis(0), axis(1));
+    let total: f64 = s.iter().map(|a| a * a).sum();
+    let share = |k: usize| match order.get(k) {
+        Some(&row) if total > 0.0 => s[row] * s[row] / total,
+        _ => 0.0,
     };
     let coords = (0..n)
         .map(|i| {
-            let c = |k: usize| (0..d).map(|j| x[(i, j)] * v[(j, k)]).sum::<f64>();
-            (c(0), if d > 1 { c(1) } else { 0.0 })
+            let c = |v: &[f64]| (0..d).map(|j| x[(i, j)] * v[j]).sum::<f64>();
+            (c(&v0), c(&v1))
         })
         .collect();
     Ok((coords, [share(0), share(1)]))
