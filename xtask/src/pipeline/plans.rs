@@ -220,13 +220,15 @@ fn every_trajectory(entries: &[Entry]) -> String {
             maps.push(m.clone());
         }
     }
-    let of = |m: &str| -> Vec<(&str, &str, &str)> {
+    // A map's rows: (direction, planner, the other cells).
+    type Rows<'a> = Vec<(&'a str, &'a str, &'a str)>;
+    let of = |m: &str| -> Rows<'_> {
         rows.iter()
             .filter(|r| r.0 == m)
             .map(|r| (r.1, r.2.as_str(), r.3.as_str()))
             .collect()
     };
-    let mut shown: Vec<(String, Vec<(&str, &str, &str)>)> = Vec::new();
+    let mut shown: Vec<(String, Rows<'_>)> = Vec::new();
     for m in &maps {
         let mine = of(m);
         match shown.iter_mut().find(|(_, r)| *r == mine) {
