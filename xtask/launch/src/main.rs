@@ -1,6 +1,8 @@
 //! `cargo xtask <command>`: builds xtask in release with [`xtask_launch::run`] (cargo's own
 //! lines, and a heartbeat every 10 s of silence naming the crates compiling), then runs
-//! `<target>/release/xtask <command>` and exits with its status.
+//! `<target>/release/xtask <command>` and exits with its status. For the commands that
+//! need the oracle venv ([`NEEDS_ORACLE_VENV`]) it makes the venv while cargo builds, when
+//! it is missing or out of date: on a fresh clone the minute of pip overlaps the build.
 //!
 //! The alias in `.cargo/config.toml` runs this std-only program in the dev profile (a
 //! second to build) instead of `cargo run --release -p xtask`, whose cold build compiles
@@ -10,10 +12,22 @@
 use std::path::PathBuf;
 use std::process::{Command, ExitCode};
 
+/// The xtask commands that run the outside oracles' Python (`xtask/src/venv.rs`' `python`).
+const NEEDS_ORACLE_VENV: [&str; 4] = ["pipeline", "ci", "oracles", "browser"];
+
 fn main() -> ExitCode {
     let args: Vec<std::ffi::OsString> = std::env::args_os().skip(1).collect();
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let command = args.first().and_then(|a| a.to_str()).unwrap_or_default();
+    let venv = (NEEDS_ORACLE_VENV.contains(&command)
+        && !xtask_launch::venv::is_ready(&root, xtask_launch::venv::ORACLE))
+    .then(|| {
+        let root = root.clone();
+        std::thread::spawn(move || {
+            xtask_launch::venv::python_for(&root, xtask_launch::venv::ORACLE)
+        })
+    });
     let built = xtask_launch::run(
         Command::new(&cargo).current_dir(&root).args([
             "build",
@@ -25,6 +39,12 @@ fn main() -> ExitCode {
         ]),
         "cargo build --release -p xtask",
     );
+    if let Some(venv) = venv {
+        // A failure is xtask's to report when it needs the venv (it tries again, saying why).
+        if let Ok(Err(e)) = venv.join() {
+            eprintln!("note: the oracle venv could not be made while building: {e}");
+        }
+    }
     match built {
         Ok(status) if status.success() => {}
         Ok(status) => return exit_code(status),
