@@ -19,6 +19,7 @@ fn main() -> ExitCode {
     let args: Vec<std::ffi::OsString> = std::env::args_os().skip(1).collect();
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let root = std::fs::canonicalize(&root).unwrap_or(root);
     let command = args.first().and_then(|a| a.to_str()).unwrap_or_default();
     let venv = (NEEDS_ORACLE_VENV.contains(&command)
         && !xtask_launch::venv::is_ready(&root, xtask_launch::venv::ORACLE))
