@@ -2,7 +2,7 @@
 
 use anyhow::{Context, Result, bail};
 use std::path::{Path, PathBuf};
-use stragen_groups::{GroupId, Layout, read_csv};
+use stragen_groups::{ExtraColumns, GroupId, Layout, OutOfRange, ReadOptions, read_csv_with};
 use stragen_map::{Map, TrainingSet};
 
 /// Reads and validates a layout JSON file.
@@ -12,9 +12,64 @@ pub(crate) fn load_layout(path: &Path) -> Result<Layout> {
     Layout::from_json(&text).with_context(|| format!("invalid layout {}", path.display()))
 }
 
+/// `--ignore-extra`, for every command that reads a data table.
+#[derive(clap::Args, Debug, Clone, Copy)]
+pub(crate) struct ExtraArgs {
+    /// Leave out the data's columns that the layout does not name (a recording's
+    /// timestamps, trial numbers, text columns…), listing them in a note; without it
+    /// such a file is refused.
+    #[arg(long)]
+    ignore_extra: bool,
+}
+
+/// Reads the table at `path` of `layout` (at least `min_rows` rows), with the note on the
+/// columns left out, or the refusal with its hint.
+fn read_table(
+    path: &Path,
+    layout: &Layout,
+    min_rows: usize,
+    extra: ExtraArgs,
+) -> Result<stragen_groups::Table> {
+    let options = ReadOptions::new(min_rows).extra(if extra.ignore_extra {
+        ExtraColumns::Ignore
+    } else {
+        ExtraColumns::Refuse
+    });
+    let table = match read_csv_with(path, layout, options) {
+        Ok(table) => table,
+        Err(e @ stragen_groups::TableError::Header { .. })
+            if e.to_string().contains("not in the layout") =>
+        {
+            bail!("{e}\nhint: `--ignore-extra` leaves out the columns the layout does not name")
+        }
+        Err(e) => return Err(e.into()),
+    };
+    let ignored = table.ignored_columns();
+    if !ignored.is_empty() {
+        let shown: Vec<&str> = ignored.iter().take(20).map(String::as_str).collect();
+        let more = ignored.len() - shown.len();
+        errln!(
+            "note: {}: {} column(s) not in the layout left out: {}{}",
+            path.display(),
+            ignored.len(),
+            shown.join(", "),
+            if more > 0 {
+                format!(" and {more} more")
+            } else {
+                String::new()
+            }
+        );
+    }
+    Ok(table)
+}
+
 /// Reads a CSV of `layout` with its own normalization.
-pub(crate) fn load_training_set(path: &Path, layout: &Layout) -> Result<TrainingSet> {
-    let table = read_csv(path, layout, 2)?;
+pub(crate) fn load_training_set(
+    path: &Path,
+    layout: &Layout,
+    extra: ExtraArgs,
+) -> Result<TrainingSet> {
+    let table = read_table(path, layout, 2, extra)?;
     TrainingSet::new(layout.clone(), table.into_values()).map_err(|e| in_file(e, path, layout))
 }
 
@@ -43,15 +98,33 @@ fn in_file(e: stragen_map::MapError, path: &Path, layout: &Layout) -> anyhow::Er
     anyhow::anyhow!("{}: {detail}", path.display())
 }
 
-/// Reads a CSV of a map's layout, normalized as the map was.
-pub(crate) fn load_data_for(path: &Path, map: &Map) -> Result<TrainingSet> {
-    let table = read_csv(path, map.layout(), 1)?;
-    TrainingSet::with_normalization(
+/// Reads a CSV of a map's layout, normalized as the map was, and how far its rows leave
+/// the map's normalization range.
+pub(crate) fn load_data_for(
+    path: &Path,
+    map: &Map,
+    extra: ExtraArgs,
+) -> Result<(TrainingSet, OutOfRange)> {
+    let table = read_table(path, map.layout(), 1, extra)?;
+    let outside = map.normalization().out_of_range(table.values());
+    let data = TrainingSet::with_normalization(
         map.layout().clone(),
         map.normalization().clone(),
         table.into_values(),
     )
-    .map_err(|e| in_file(e, path, map.layout()))
+    .map_err(|e| in_file(e, path, map.layout()))?;
+    Ok((data, outside))
+}
+
+/// `FILE: 812 of 1500 rows lie outside the range the map was trained on: …`.
+pub(crate) fn outside_line(path: &Path, map: &Map, outside: &OutOfRange) -> String {
+    format!(
+        "{}: {}",
+        path.display(),
+        outside
+            .describe(map.layout(), map.normalization(), 3)
+            .replacen("the range", "the range the map was trained on", 1)
+    )
 }
 
 /// A group given by name or by its 1-based number (the paper's ζ = 1).

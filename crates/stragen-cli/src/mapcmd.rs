@@ -1,6 +1,8 @@
 //! `stragen train | prune | validate | inspect`.
 
-use crate::common::{Files, load_data_for, load_layout, load_training_set, parse_group};
+use crate::common::{
+    ExtraArgs, Files, load_data_for, load_layout, load_training_set, outside_line, parse_group,
+};
 use crate::progress::bar;
 use anyhow::Result;
 use std::path::PathBuf;
@@ -16,6 +18,8 @@ pub(crate) struct TrainArgs {
     /// Training data: CSV with a header row naming the layout's columns.
     #[arg(long)]
     data: PathBuf,
+    #[command(flatten)]
+    extra: ExtraArgs,
     /// Layout JSON (groups → subgroups → columns).
     #[arg(long)]
     layout: PathBuf,
@@ -71,7 +75,7 @@ impl TrainArgs {
 
 pub(crate) fn train(args: TrainArgs, quiet: bool) -> Result<()> {
     let layout = load_layout(&args.layout)?;
-    let data = load_training_set(&args.data, &layout)?;
+    let data = load_training_set(&args.data, &layout, args.extra)?;
     let constant = data.normalization().constant_columns();
     if !constant.is_empty() {
         // At most 20 names: a robot of thousands of joints has thousands of them.
@@ -134,9 +138,15 @@ pub(crate) struct PruneArgs {
     /// The training data (CSV of the map's layout).
     #[arg(long)]
     data: PathBuf,
+    #[command(flatten)]
+    extra: ExtraArgs,
     /// Where to write the pruned map [default: over --map].
     #[arg(long, short = 'o')]
     out: Option<PathBuf>,
+    /// Prune with data that leaves the range the map was trained on, and over --map
+    /// even when more than half the nodes go.
+    #[arg(long)]
+    force: bool,
     /// I, Motor Babbling draws [default: the map's I, or the data's row count if larger].
     #[arg(long)]
     iterations: Option<u64>,
@@ -162,7 +172,16 @@ impl PruneArgs {
 
 pub(crate) fn prune(args: PruneArgs, quiet: bool) -> Result<()> {
     let mut map = Map::load(&args.map)?;
-    let data = load_data_for(&args.data, &map)?;
+    let (data, outside) = load_data_for(&args.data, &map, args.extra)?;
+    if !outside.is_empty() {
+        let line = outside_line(&args.data, &map, &outside);
+        if !args.force {
+            anyhow::bail!(
+                "{line}\nthis is not the data the map was trained on: pruning deletes the nodes it does not use; --force prunes with it anyway"
+            );
+        }
+        errln!("warning: {line}; pruning with it (--force)");
+    }
     let mut options = PruneOptions::default();
     if let Some(i) = args.iterations {
         options = options.with_iterations(i);
@@ -175,11 +194,25 @@ pub(crate) fn prune(args: PruneArgs, quiet: bool) -> Result<()> {
     let progress = bar(options.resolve(&map, data.len()).iterations, "draws", quiet);
     let report = prune_with_progress(&mut map, &data, options, |d| progress.set_position(d))?;
     progress.finish_and_clear();
+    let (before, after) = (report.before.nodes, map.node_count());
+    let removed = before - after;
+    if args.out.is_none() && !args.force && 2 * removed > before {
+        anyhow::bail!(
+            "pruning would remove {removed} of the map's {before} nodes, more than half: {} is left as it was; write the pruned map elsewhere with -o, or over it with --force",
+            args.map.display()
+        );
+    }
     let out = args.out.unwrap_or(args.map);
     map.save(&out)?;
     for line in prune_lines(&report) {
         outln!("{line}")?;
     }
+    outln!(
+        "removed {removed} of {before} nodes ({:.1} %) and {} of {} edges",
+        100.0 * removed as f64 / before.max(1) as f64,
+        report.before.edges - map.edge_count(),
+        report.before.edges
+    )?;
     crate::common::wrote(
         quiet,
         &out,
@@ -234,6 +267,8 @@ pub(crate) struct ValidateArgs {
     /// Data to validate on (CSV of the map's layout).
     #[arg(long)]
     data: PathBuf,
+    #[command(flatten)]
+    extra: ExtraArgs,
     /// I, Motor Babbling draws [default: the map's].
     #[arg(long)]
     iterations: Option<u64>,
@@ -252,7 +287,13 @@ impl ValidateArgs {
 
 pub(crate) fn validate_cmd(args: ValidateArgs) -> Result<()> {
     let map = Map::load(&args.map)?;
-    let data = load_data_for(&args.data, &map)?;
+    let (data, outside) = load_data_for(&args.data, &map, args.extra)?;
+    if !outside.is_empty() {
+        errln!(
+            "note: {}; the map knows nothing there, and the errors below include those rows",
+            outside_line(&args.data, &map, &outside)
+        );
+    }
     let iterations = args.iterations.unwrap_or(map.params().given().iterations);
     let v = validate(&map, &data, iterations)?;
     outln!(

@@ -39,6 +39,6 @@ pub use layout::{
     Column, Group, GroupError, GroupId, GroupSpec, Layout, LayoutBuilder, LayoutError, LayoutSpec,
     MAX_LAYOUT_BYTES, Subgroup, SubgroupSpec, UnknownGroup,
 };
-pub use normalize::{NEAR_CONSTANT, Normalization, NormalizationError};
+pub use normalize::{ColumnOutside, NEAR_CONSTANT, Normalization, NormalizationError, OutOfRange};
 pub use robot::RobotRecord;
-pub use table::{Table, TableError, read_csv};
+pub use table::{ExtraColumns, ReadOptions, Table, TableError, read_csv, read_csv_with};

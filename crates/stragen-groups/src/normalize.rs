@@ -235,6 +235,59 @@ impl Normalization {
         (0..self.dim()).filter(|&j| self.is_constant(j)).collect()
     }
 
+    /// How far the row-major `rows` (this normalization's columns) leave its range: a
+    /// map's own training data never does; another recording may. A value counts as
+    /// outside when it lies beyond `[min, max]` by more than 10⁻¹² of the range (round-off
+    /// of a value written and read back); the columns held at 0.5
+    /// ([`Normalization::is_constant`]) are not looked at, as their values enter no
+    /// distance.
+    ///
+    /// ```
+    /// use stragen_groups::Normalization;
+    /// let n = Normalization::fit(&[0.0, 10.0, 1.0, 20.0], 2).unwrap();
+    /// let o = n.out_of_range(&[0.5, 15.0, 1.5, 25.0, -0.25, 5.0]);
+    /// assert_eq!((o.rows, o.of), (2, 3));
+    /// assert_eq!(o.columns[0].column, 0);
+    /// assert_eq!((o.columns[0].rows, o.columns[0].below, o.columns[0].above), (2, 0.25, 0.5));
+    /// assert_eq!((o.columns[1].rows, o.columns[1].below, o.columns[1].above), (2, 5.0, 5.0));
+    /// ```
+    pub fn out_of_range(&self, rows: &[f64]) -> OutOfRange {
+        let dim = self.dim();
+        let mut columns: Vec<ColumnOutside> = (0..dim)
+            .map(|column| ColumnOutside {
+                column,
+                rows: 0,
+                below: 0.0,
+                above: 0.0,
+            })
+            .collect();
+        let mut outside_rows = 0;
+        for row in rows.chunks_exact(dim) {
+            let mut outside = false;
+            for (j, (&v, c)) in row.iter().zip(&mut columns).enumerate() {
+                if self.is_constant(j) {
+                    continue;
+                }
+                let tolerance = 1e-12 * self.range(j);
+                let below = self.min[j] - v;
+                let above = v - self.max[j];
+                if below > tolerance || above > tolerance {
+                    c.rows += 1;
+                    c.below = c.below.max(below);
+                    c.above = c.above.max(above);
+                    outside = true;
+                }
+            }
+            outside_rows += usize::from(outside);
+        }
+        columns.retain(|c| c.rows > 0);
+        OutOfRange {
+            rows: outside_rows,
+            of: rows.len() / dim.max(1),
+            columns,
+        }
+    }
+
     /// Physical value → normalized value of column `j` (0.5 for a constant column).
     pub fn normalize(&self, j: usize, value: f64) -> f64 {
         if self.is_constant(j) {
@@ -271,5 +324,103 @@ impl Normalization {
                 *v = self.normalize(j, *v);
             }
         }
+    }
+}
+
+/// Rows beyond a [`Normalization`]'s range ([`Normalization::out_of_range`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct OutOfRange {
+    /// Rows with at least one value outside.
+    pub rows: usize,
+    /// Rows looked at.
+    pub of: usize,
+    /// The columns with values outside, in column order.
+    pub columns: Vec<ColumnOutside>,
+}
+
+/// One column's values beyond its range.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ColumnOutside {
+    /// The column's index.
+    pub column: usize,
+    /// Rows whose value lies outside.
+    pub rows: usize,
+    /// How far the lowest value lies below the minimum (physical units; 0 if none does).
+    pub below: f64,
+    /// How far the highest value lies above the maximum (0 if none does).
+    pub above: f64,
+}
+
+impl OutOfRange {
+    /// `true` when every row lies within the range.
+    pub fn is_empty(&self) -> bool {
+        self.rows == 0
+    }
+
+    /// One line for a person: `812 of 1500 rows lie outside the range: `q1` in 640 rows,
+    /// up to 0.42 rad above its maximum 1.1; …` (at most `shown` columns named).
+    pub fn describe(
+        &self,
+        layout: &crate::Layout,
+        normalization: &Normalization,
+        shown: usize,
+    ) -> String {
+        let mut parts = Vec::new();
+        for c in self.columns.iter().take(shown) {
+            let (name, unit) = layout
+                .columns()
+                .get(c.column)
+                .map_or((format!("column {}", c.column), String::new()), |col| {
+                    (format!("`{}`", col.name), col.unit.clone())
+                });
+            let unit = if unit.is_empty() {
+                unit
+            } else {
+                format!(" {unit}")
+            };
+            let mut beyond = Vec::new();
+            if c.below > 0.0 {
+                beyond.push(format!(
+                    "{}{unit} below its minimum {}",
+                    significant(c.below),
+                    significant(normalization.min()[c.column])
+                ));
+            }
+            if c.above > 0.0 {
+                beyond.push(format!(
+                    "{}{unit} above its maximum {}",
+                    significant(c.above),
+                    significant(normalization.max()[c.column])
+                ));
+            }
+            parts.push(format!(
+                "{name} in {} rows, up to {}",
+                c.rows,
+                beyond.join(" and ")
+            ));
+        }
+        let more = self.columns.len().saturating_sub(shown);
+        if more > 0 {
+            parts.push(format!("{more} more columns"));
+        }
+        format!(
+            "{} of {} rows lie outside the range: {}",
+            self.rows,
+            self.of,
+            parts.join("; ")
+        )
+    }
+}
+
+/// `x` to 3 significant digits, in scientific notation outside 10⁻³ ≤ |x| < 10⁴.
+fn significant(x: f64) -> String {
+    let a = x.abs();
+    if a == 0.0 {
+        "0".to_owned()
+    } else if (1e-3..1e4).contains(&a) {
+        let decimals = (2 - a.log10().floor() as i32).max(0) as usize;
+        format!("{x:.decimals$}")
+    } else {
+        format!("{x:.2e}")
     }
 }

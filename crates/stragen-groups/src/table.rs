@@ -117,9 +117,16 @@ pub enum TableError {
 pub struct Table {
     dim: usize,
     values: Vec<f64>,
+    ignored: Vec<String>,
 }
 
 impl Table {
+    /// The file's columns that the layout does not name and that were left out
+    /// ([`ExtraColumns::Ignore`]), in the file's order; empty otherwise.
+    pub fn ignored_columns(&self) -> &[String] {
+        &self.ignored
+    }
+
     /// Number of rows.
     pub fn len(&self) -> usize {
         self.values.len() / self.dim
@@ -146,19 +153,81 @@ impl Table {
     }
 }
 
+/// What a reader does with a file's columns that the layout does not name (a recording's
+/// `timestamp`, `trial_id`, a text `gripper` column…).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ExtraColumns {
+    /// Refuse the file, naming them ([`TableError::Header`]): the default, so a file
+    /// meant for another layout is not read as this one's.
+    #[default]
+    Refuse,
+    /// Leave them out, whatever they hold (their fields are not parsed), and list them in
+    /// [`Table::ignored_columns`]. Every column the layout names must still be there and
+    /// numeric.
+    Ignore,
+}
+
+/// How [`read_csv_with`] reads a table.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ReadOptions {
+    /// The fewest data rows accepted.
+    pub min_rows: usize,
+    /// Columns the layout does not name.
+    pub extra: ExtraColumns,
+}
+
+impl ReadOptions {
+    /// At least `min_rows` rows, extra columns refused.
+    pub fn new(min_rows: usize) -> ReadOptions {
+        ReadOptions {
+            min_rows,
+            extra: ExtraColumns::Refuse,
+        }
+    }
+
+    /// The same with `extra` columns handled so.
+    pub fn extra(self, extra: ExtraColumns) -> ReadOptions {
+        ReadOptions { extra, ..self }
+    }
+}
+
 /// Reads `path` (CSV, header row of column names in any order) into the layout's
-/// column order, requiring at least `min_rows` data rows.
+/// column order, requiring at least `min_rows` data rows; a column the layout does not
+/// name is refused (see [`read_csv_with`] to leave such columns out).
 pub fn read_csv(
     path: impl AsRef<Path>,
     layout: &Layout,
     min_rows: usize,
+) -> Result<Table, TableError> {
+    read_csv_with(path, layout, ReadOptions::new(min_rows))
+}
+
+/// [`read_csv`] with [`ReadOptions`]:
+///
+/// ```
+/// use stragen_groups::{Layout, table::{ExtraColumns, ReadOptions, read_csv_from_with}};
+/// let layout = Layout::builder()
+///     .group("angles")
+///     .subgroup("arm", ["q1", "q2"], "rad")
+///     .build()?;
+/// let log = "timestamp,q2,gripper,q1\n0.0,0.2,open,0.1\n0.1,0.3,closed,0.2\n";
+/// let options = ReadOptions::new(1).extra(ExtraColumns::Ignore);
+/// let table = read_csv_from_with(log.as_bytes(), "log.csv".as_ref(), &layout, options)?;
+/// assert_eq!(table.row(1), [0.2, 0.3]);
+/// assert_eq!(table.ignored_columns(), ["timestamp", "gripper"]);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn read_csv_with(
+    path: impl AsRef<Path>,
+    layout: &Layout,
+    options: ReadOptions,
 ) -> Result<Table, TableError> {
     let path = path.as_ref();
     let file = std::fs::File::open(path).map_err(|source| TableError::Io {
         path: path.to_path_buf(),
         source,
     })?;
-    read_csv_from(file, path, layout, min_rows)
+    read_csv_from_with(file, path, layout, options)
 }
 
 /// Records read and parsed one at a time on the calling thread before any other thread
@@ -178,12 +247,23 @@ pub fn read_csv_from(
     layout: &Layout,
     min_rows: usize,
 ) -> Result<Table, TableError> {
+    read_csv_from_with(reader, path, layout, ReadOptions::new(min_rows))
+}
+
+/// [`read_csv_from`] with [`ReadOptions`].
+pub fn read_csv_from_with(
+    reader: impl Read + Send,
+    path: &Path,
+    layout: &Layout,
+    options: ReadOptions,
+) -> Result<Table, TableError> {
+    let min_rows = options.min_rows;
     let mut csv = csv::ReaderBuilder::new()
         .has_headers(true)
         .flexible(true)
         .from_reader(LineLimit::new(reader));
     let header = csv.headers().map_err(|e| malformed(path, e, 1))?.clone();
-    let position = header_positions(&header, layout, path)?;
+    let (position, ignored) = header_positions(&header, layout, path, options.extra)?;
     let dim = layout.dim();
     // The first rows one at a time, here: a short table is read fastest so.
     let mut values = Vec::new();
@@ -244,7 +324,11 @@ pub fn read_csv_from(
             min: min_rows,
         });
     }
-    Ok(Table { dim, values })
+    Ok(Table {
+        dim,
+        values,
+        ignored,
+    })
 }
 
 /// Records read after the first [`FIRST_ROWS`], a batch at a time, their fields parsed
@@ -300,7 +384,7 @@ impl Batch {
         &self,
         out: &mut [f64],
         dim: usize,
-        position: &[usize],
+        position: &[Option<usize>],
         layout: &Layout,
         path: &Path,
     ) -> Result<(), TableError> {
@@ -348,14 +432,17 @@ fn malformed(path: &Path, e: csv::Error, fallback_line: u64) -> TableError {
     }
 }
 
-/// The layout column of each header field, or the header's problems (missing,
-/// unknown, repeated names). Linear in the number of columns.
+/// The layout column of each header field (`None`: an extra column left out) and the
+/// names left out, or the header's problems (missing, unknown unless `extra` ignores
+/// them, repeated names). Linear in the number of columns.
 fn header_positions(
     header: &csv::StringRecord,
     layout: &Layout,
     path: &Path,
-) -> Result<Vec<usize>, TableError> {
+    extra: ExtraColumns,
+) -> Result<(Vec<Option<usize>>, Vec<String>), TableError> {
     let mut position = Vec::with_capacity(header.len());
+    let mut ignored = Vec::new();
     let mut seen = vec![false; layout.dim()];
     let mut unknown = Vec::new();
     let mut repeated = Vec::new();
@@ -365,7 +452,11 @@ fn header_positions(
             Some(j) if seen[j] => repeated.push(name),
             Some(j) => {
                 seen[j] = true;
-                position.push(j);
+                position.push(Some(j));
+            }
+            None if extra == ExtraColumns::Ignore => {
+                position.push(None);
+                ignored.push(name.to_owned());
             }
             None => unknown.push(name),
         }
@@ -378,7 +469,7 @@ fn header_positions(
         .map(|(c, _)| c.name.as_str())
         .collect();
     if missing.is_empty() && unknown.is_empty() && repeated.is_empty() {
-        return Ok(position);
+        return Ok((position, ignored));
     }
     let list = |v: &[&str]| {
         v.iter()
@@ -410,21 +501,24 @@ fn header_positions(
 /// One data row into `row` (layout order), or the first bad field's error.
 fn parse_record(
     record: &csv::StringRecord,
-    position: &[usize],
+    position: &[Option<usize>],
     layout: &Layout,
     path: &Path,
     line: u64,
     row: &mut [f64],
 ) -> Result<(), TableError> {
-    if record.len() != row.len() {
+    if record.len() != position.len() {
         return Err(TableError::FieldCount {
             path: path.to_path_buf(),
             line,
-            expected: row.len(),
+            expected: position.len(),
             got: record.len(),
         });
     }
     for (field, &j) in record.iter().zip(position) {
+        let Some(j) = j else {
+            continue;
+        };
         let column = || layout.columns()[j].name.clone();
         let text = field.trim();
         if text.is_empty() {

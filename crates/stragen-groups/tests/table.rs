@@ -87,6 +87,38 @@ fn header_that_does_not_match() {
 }
 
 #[test]
+fn extra_columns_are_left_out_on_request_whatever_they_hold() {
+    use stragen_groups::table::{ExtraColumns, ReadOptions, read_csv_from_with};
+    let ignore = ReadOptions::new(1).extra(ExtraColumns::Ignore);
+    let read =
+        |text: &str| read_csv_from_with(text.as_bytes(), Path::new("log.csv"), &layout(), ignore);
+    let log = "stamp,t,gripper,y,x,note\n0.5,3,open,2,1,\n0.6,6,closed,5,4,\"quoted, text\"\n";
+    let t = read(log).unwrap();
+    assert_eq!(t.len(), 2);
+    assert_eq!(t.row(1), &[4.0, 5.0, 6.0]);
+    assert_eq!(t.ignored_columns(), ["stamp", "gripper", "note"]);
+    // Refused by default, naming them.
+    let e = read_csv_from(log.as_bytes(), Path::new("log.csv"), &layout(), 1).unwrap_err();
+    says(
+        &e,
+        &["line 1", "3 not in the layout (`stamp`, `gripper`, `note`)"],
+    );
+    // A column the layout names must still be there and numeric, at its line and name.
+    says(&read("stamp,t,y\n0,1,2\n").unwrap_err(), &["missing (`x`)"]);
+    says(
+        &read("stamp,t,y,x\n0,1,2,3\n0,1,open,3\n").unwrap_err(),
+        &["line 3", "`y`", "open"],
+    );
+    // Every row still has the header's fields, the extras counted.
+    says(
+        &read("stamp,t,y,x\n0,1,2,3\n1,2,3\n").unwrap_err(),
+        &["line 3", "3 fields, the header has 4"],
+    );
+    // With no extra column nothing is ignored.
+    assert!(read("t,y,x\n3,2,1\n").unwrap().ignored_columns().is_empty());
+}
+
+#[test]
 fn zero_rows_and_a_single_row() {
     let e = err("x,y,t\n");
     assert!(matches!(

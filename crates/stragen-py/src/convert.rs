@@ -89,6 +89,52 @@ pub(crate) fn rows_from<'py>(
     data: &Bound<'py, PyAny>,
     layout: &Layout,
 ) -> PyResult<Rows<'py>> {
+    rows_from_with(py, data, layout, stragen_groups::ExtraColumns::Refuse)
+}
+
+/// `extra=` of `read_csv` and `train`: `"error"` (the default) or `"ignore"`.
+pub(crate) fn extra_of(extra: &str) -> PyResult<stragen_groups::ExtraColumns> {
+    match extra {
+        "error" => Ok(stragen_groups::ExtraColumns::Refuse),
+        "ignore" => Ok(stragen_groups::ExtraColumns::Ignore),
+        other => Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "extra must be \"error\" or \"ignore\", not {other:?}"
+        ))),
+    }
+}
+
+/// A `UserWarning` naming the columns not in the layout that `source` left out.
+pub(crate) fn warn_ignored(py: Python<'_>, source: &str, ignored: &[String]) -> PyResult<()> {
+    if ignored.is_empty() {
+        return Ok(());
+    }
+    let shown: Vec<&str> = ignored.iter().take(20).map(String::as_str).collect();
+    let more = ignored.len() - shown.len();
+    let message = format!(
+        "{source}: {} column(s) not in the layout left out: {}{}",
+        ignored.len(),
+        shown.join(", "),
+        if more > 0 {
+            format!(" and {more} more")
+        } else {
+            String::new()
+        }
+    );
+    py.import("warnings")?.call_method1(
+        "warn",
+        (message, py.get_type::<pyo3::exceptions::PyUserWarning>(), 2),
+    )?;
+    Ok(())
+}
+
+/// [`rows_from`], a DataFrame's columns that the layout does not name refused or left out
+/// (with a warning) as `extra` says.
+pub(crate) fn rows_from_with<'py>(
+    py: Python<'py>,
+    data: &Bound<'py, PyAny>,
+    layout: &Layout,
+    extra: stragen_groups::ExtraColumns,
+) -> PyResult<Rows<'py>> {
     let d = layout.dim();
     // A pandas DataFrame: its columns by name, in the layout's order.
     if data.hasattr("columns")? && data.hasattr("to_numpy")? {
@@ -107,13 +153,24 @@ pub(crate) fn rows_from<'py>(
                 ));
             }
         }
-        if let Some(extra) = names.iter().find(|n| layout.column_index(n).is_none()) {
-            return Err(data_error(
-                format!("the DataFrame's column `{extra}` is not in the layout"),
-                None,
-                None,
-                Some(extra),
-            ));
+        let unknown: Vec<String> = names
+            .iter()
+            .filter(|n| layout.column_index(n).is_none())
+            .cloned()
+            .collect();
+        if let Some(first) = unknown.first() {
+            if extra == stragen_groups::ExtraColumns::Refuse {
+                return Err(data_error(
+                    format!(
+                        "the DataFrame's column `{first}` is not in the layout ({} such; extra=\"ignore\" leaves them out)",
+                        unknown.len()
+                    ),
+                    None,
+                    None,
+                    Some(first),
+                ));
+            }
+            warn_ignored(py, "the DataFrame", &unknown)?;
         }
         let ordered: Vec<&str> = layout.columns().iter().map(|c| c.name.as_str()).collect();
         let numpy = py.import("numpy")?;

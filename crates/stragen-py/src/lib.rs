@@ -869,9 +869,10 @@ fn training_set(py: Python<'_>, data: &Bound<'_, PyAny>, layout: &Layout) -> PyR
 }
 
 /// Trains a map on `data` (L × D float64, C-contiguous, or a pandas DataFrame whose
-/// columns are the layout's), spec sections 2–5.
+/// columns are the layout's; `extra="ignore"` leaves out a DataFrame's other columns with
+/// a warning), spec sections 2–5.
 #[pyfunction]
-#[pyo3(signature = (data, layout, *, p = 0.01, zeta = None, eta = None, epsilon_b = 0.2, alpha_f = 0.1, sigma_f = None, q = 10, t_max = None, noise = 0.001, iterations = 3000, seed = 0, preserve_connectivity = false))]
+#[pyo3(signature = (data, layout, *, p = 0.01, zeta = None, eta = None, epsilon_b = 0.2, alpha_f = 0.1, sigma_f = None, q = 10, t_max = None, noise = 0.001, iterations = 3000, seed = 0, preserve_connectivity = false, extra = "error"))]
 #[allow(clippy::too_many_arguments)]
 fn train(
     py: Python<'_>,
@@ -889,8 +890,10 @@ fn train(
     iterations: u64,
     seed: u64,
     preserve_connectivity: bool,
+    extra: &str,
 ) -> PyResult<PyMap> {
     let layout = &layout.inner;
+    let extra = convert::extra_of(extra)?;
     let group = |g: Option<&Bound<'_, PyAny>>, name: &str| match g {
         Some(g) => group_of(layout, g, name),
         None => Ok(GroupId(0)),
@@ -912,7 +915,8 @@ fn train(
     }
     .check(layout)
     .map_err(param_error_of)?;
-    let set = training_set(py, data, layout)?;
+    let values = convert::rows_from_with(py, data, layout, extra)?.into_values();
+    let set = TrainingSet::new(layout.clone(), values).map_err(map_error)?;
     let mut interrupt: Option<PyErr> = None;
     let trained = py.detach(|| {
         stragen_map::train_with_control(&set, &params, |_| {
@@ -959,15 +963,21 @@ fn map_from_bytes(bytes: &[u8]) -> PyResult<PyMap> {
 }
 
 /// Reads a CSV data file whose header names the layout's columns: L × D float64.
+/// `extra="ignore"` leaves out the file's columns that the layout does not name (a
+/// recording's timestamps, text columns…) with a `UserWarning` listing them.
 #[pyfunction]
+#[pyo3(signature = (path, layout, *, extra = "error"))]
 fn read_csv<'py>(
     py: Python<'py>,
     path: PathBuf,
     layout: &PyLayout,
+    extra: &str,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let options = stragen_groups::ReadOptions::new(1).extra(convert::extra_of(extra)?);
     let table = py
-        .detach(|| stragen_groups::table::read_csv(&path, &layout.inner, 1))
+        .detach(|| stragen_groups::table::read_csv_with(&path, &layout.inner, options))
         .map_err(errors::table_error)?;
+    convert::warn_ignored(py, &path.display().to_string(), table.ignored_columns())?;
     array2(py, table.into_values(), layout.inner.dim())
 }
 

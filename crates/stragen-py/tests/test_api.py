@@ -7,6 +7,7 @@ import pickle
 
 import numpy as np
 import pandas as pd
+import pytest
 import stragen
 
 ROOT = pathlib.Path(__file__).resolve().parents[3]
@@ -31,6 +32,29 @@ def test_a_dataframe_trains_the_same_map_as_the_array(sim1):
     frame = pd.DataFrame(data, columns=layout.columns)
     shuffled = frame[list(reversed(layout.columns))]  # columns found by name
     assert stragen.train(shuffled, layout).to_bytes() == stragen.train(data, layout).to_bytes()
+
+
+def test_a_recordings_extra_columns_are_left_out_on_request(sim1, tmp_path):
+    folder, data, layout = sim1
+    frame = pd.DataFrame(data, columns=layout.columns)
+    frame.insert(0, "timestamp", np.arange(len(frame)) * 0.01)
+    frame["gripper"] = np.where(np.arange(len(frame)) % 2 == 0, "open", "closed")
+    with pytest.raises(stragen.DataError) as e:
+        stragen.train(frame, layout)
+    assert e.value.column == "timestamp" and 'extra="ignore"' in str(e.value)
+    with pytest.warns(UserWarning, match="2 column\\(s\\) not in the layout left out: timestamp, gripper"):
+        m = stragen.train(frame, layout, extra="ignore")
+    assert m.to_bytes() == stragen.train(data, layout).to_bytes()
+    # read_csv the same: the file's other columns, whatever they hold, left out.
+    path = tmp_path / "rec.csv"
+    frame.to_csv(path, index=False)
+    with pytest.raises(stragen.DataError, match="not in the layout"):
+        stragen.read_csv(path, layout)
+    with pytest.warns(UserWarning, match="rec.csv: 2 column"):
+        rows = stragen.read_csv(path, layout, extra="ignore")
+    assert np.array_equal(rows, data)
+    with pytest.raises(ValueError, match="extra must be"):
+        stragen.read_csv(path, layout, extra="drop")
 
 
 def test_arrays_out(pruned):

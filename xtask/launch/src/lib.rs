@@ -142,7 +142,12 @@ fn forward(
 fn heartbeat(what: &str, elapsed: Duration, crates_started: usize, pid: u32) -> String {
     let mut line = format!("    … {what}: {} s", elapsed.as_secs());
     if crates_started > 0 {
-        line.push_str(&format!("; {crates_started} crates started"));
+        let crates = if crates_started == 1 {
+            "crate"
+        } else {
+            "crates"
+        };
+        line.push_str(&format!("; {crates_started} {crates} started"));
     }
     let running = running_under(pid);
     if !running.is_empty() {
@@ -310,7 +315,7 @@ mod tests {
         let beats: Vec<&str> = err.lines().filter(|l| l.contains('…')).collect();
         assert!(beats.len() >= 2, "{err}");
         assert!(
-            beats[0].starts_with("    … the build: 0 s; 1 crates started; now sleep"),
+            beats[0].starts_with("    … the build: 0 s; 1 crate started; now sleep"),
             "{err}"
         );
         assert_eq!(String::from_utf8(out).unwrap(), "done\n");

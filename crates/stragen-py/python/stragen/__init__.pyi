@@ -1,7 +1,7 @@
 """Type stubs of the stragen package (the extension module stragen._stragen)."""
 
 from os import PathLike
-from typing import Any, Mapping, Sequence, Union
+from typing import Any, Literal, Mapping, Sequence, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -175,9 +175,12 @@ def train(
     iterations: int = 3000,
     seed: int = 0,
     preserve_connectivity: bool = False,
+    extra: Literal["error", "ignore"] = "error",
 ) -> Map: ...
 def load(path: _Path, *, urdf: _Path | None = None) -> Map: ...
-def read_csv(path: _Path, layout: Layout) -> npt.NDArray[np.float64]: ...
+def read_csv(
+    path: _Path, layout: Layout, *, extra: Literal["error", "ignore"] = "error"
+) -> npt.NDArray[np.float64]: ...
 def generate(
     mode: str = "sequential",
     n: int = 1000,

@@ -1,0 +1,238 @@
+//! Recorded data (issue 31): columns a layout does not name left out on request, and no
+//! silent damage from data that does not fit a map.
+
+mod common;
+
+use common::{fails, ok, run, trained};
+use std::path::Path;
+
+/// `d.csv` with a recording's columns around the layout's: a time, a trial number, a text
+/// column and a temperature.
+fn recording(dir: &Path) {
+    let text = std::fs::read_to_string(dir.join("d.csv")).unwrap();
+    let mut out = String::new();
+    for (i, line) in text.lines().enumerate() {
+        if i == 0 {
+            out.push_str(&format!("timestamp,trial_id,{line},gripper,motor_temp\n"));
+        } else {
+            let gripper = if i % 2 == 0 {
+                "open"
+            } else {
+                "\"closed, firmly\""
+            };
+            out.push_str(&format!(
+                "{},{},{line},{gripper},{}\n",
+                i as f64 * 0.01,
+                i / 50,
+                40.0 + i as f64
+            ));
+        }
+    }
+    std::fs::write(dir.join("rec.csv"), out).unwrap();
+}
+
+/// `d.csv` with its first data row's first value moved `by` (physical units) to `name`.
+fn shifted(dir: &Path, name: &str, by: f64) {
+    let text = std::fs::read_to_string(dir.join("d.csv")).unwrap();
+    let mut lines: Vec<String> = text.lines().map(str::to_owned).collect();
+    let mut fields: Vec<String> = lines[1].split(',').map(str::to_owned).collect();
+    let v: f64 = fields[0].parse().unwrap();
+    fields[0] = (v + by).to_string();
+    lines[1] = fields.join(",");
+    std::fs::write(dir.join(name), lines.join("\n") + "\n").unwrap();
+}
+
+#[test]
+fn extra_columns_are_refused_with_a_hint_or_left_out_with_a_note() {
+    let tmp = trained();
+    let dir = tmp.path();
+    recording(dir);
+    let train = |data: &str, out: &str, extra: &[&str]| {
+        let base = [
+            "train",
+            "--data",
+            data,
+            "--layout",
+            "d.layout.json",
+            "-o",
+            out,
+            "--p",
+            "0.02",
+        ];
+        run(dir, &[&base[..], extra].concat())
+    };
+    let (code, stderr) = train("rec.csv", "r.stragen", &[]);
+    assert_eq!(code, Some(1), "{stderr}");
+    for part in [
+        "rec.csv, line 1",
+        "4 not in the layout (`timestamp`, `trial_id`, `gripper`, `motor_temp`)",
+        "--ignore-extra",
+    ] {
+        assert!(stderr.contains(part), "{stderr}");
+    }
+    assert!(!dir.join("r.stragen").exists());
+
+    let (code, stderr) = train("rec.csv", "r.stragen", &["--ignore-extra"]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(
+        stderr.contains("note: rec.csv: 4 column(s) not in the layout left out: timestamp, trial_id, gripper, motor_temp"),
+        "{stderr}"
+    );
+    // The same map as from the layout's columns alone (m.stragen: `trained()`'s).
+    assert_eq!(
+        std::fs::read(dir.join("r.stragen")).unwrap(),
+        std::fs::read(dir.join("m.stragen")).unwrap()
+    );
+    // validate and prune read it so too.
+    ok(
+        dir,
+        &[
+            "validate",
+            "--map",
+            "m.stragen",
+            "--data",
+            "rec.csv",
+            "--ignore-extra",
+        ],
+    );
+    ok(
+        dir,
+        &[
+            "prune",
+            "--map",
+            "r.stragen",
+            "--data",
+            "rec.csv",
+            "--ignore-extra",
+        ],
+    );
+
+    // A column the layout names is still read as a number, at its line and name.
+    let text = std::fs::read_to_string(dir.join("rec.csv")).unwrap();
+    let header = text.lines().next().unwrap().to_owned();
+    let third = header.split(',').nth(2).unwrap().to_owned();
+    let mut lines: Vec<String> = text.lines().map(str::to_owned).collect();
+    let mut fields: Vec<String> = lines[3].split(',').map(str::to_owned).collect();
+    fields[2] = "n/a".to_owned();
+    lines[3] = fields.join(",");
+    std::fs::write(dir.join("bad.csv"), lines.join("\n") + "\n").unwrap();
+    let (code, stderr) = train("bad.csv", "b.stragen", &["--ignore-extra"]);
+    assert_eq!(code, Some(1), "{stderr}");
+    assert!(
+        stderr.contains("bad.csv, line 4") && stderr.contains(&format!("`{third}`")),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn prune_refuses_data_outside_the_maps_range_and_leaves_the_map() {
+    let tmp = trained();
+    let dir = tmp.path();
+    let header = std::fs::read_to_string(dir.join("d.csv")).unwrap();
+    let first = header.split([',', '\n']).next().unwrap().to_owned();
+    shifted(dir, "other.csv", 0.5);
+    let before = std::fs::read(dir.join("m.stragen")).unwrap();
+    let (code, stderr) = run(dir, &["prune", "--map", "m.stragen", "--data", "other.csv"]);
+    assert_eq!(code, Some(1), "{stderr}");
+    for part in [
+        "other.csv: 1 of 200 rows lie outside the range the map was trained on",
+        &format!("`{first}` in 1 rows, up to "),
+        "above its maximum",
+        "--force",
+    ] {
+        assert!(stderr.contains(part), "`{part}` not in: {stderr}");
+    }
+    assert_eq!(std::fs::read(dir.join("m.stragen")).unwrap(), before);
+
+    // validate says so and goes on.
+    let (code, stderr) = run(
+        dir,
+        &["validate", "--map", "m.stragen", "--data", "other.csv"],
+    );
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(
+        stderr.contains("note: other.csv: 1 of 200 rows lie outside"),
+        "{stderr}"
+    );
+
+    // --force prunes with it, warning.
+    let (code, stderr) = run(
+        dir,
+        &[
+            "prune",
+            "--map",
+            "m.stragen",
+            "--data",
+            "other.csv",
+            "--force",
+            "-o",
+            "p.stragen",
+        ],
+    );
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(
+        stderr.contains("warning: other.csv: 1 of 200 rows"),
+        "{stderr}"
+    );
+    // A round-off's worth beyond the range is within it: the map's own data, written
+    // and read back, always is.
+    ok(
+        dir,
+        &[
+            "prune",
+            "--map",
+            "m.stragen",
+            "--data",
+            "d.csv",
+            "-o",
+            "q.stragen",
+        ],
+    );
+}
+
+#[test]
+fn an_in_place_prune_that_removes_most_nodes_needs_force_or_another_file() {
+    let tmp = trained();
+    let dir = tmp.path();
+    let text = std::fs::read_to_string(dir.join("d.csv")).unwrap();
+    let few: Vec<&str> = text.lines().take(11).collect();
+    std::fs::write(dir.join("few.csv"), few.join("\n") + "\n").unwrap();
+    let before = std::fs::read(dir.join("m.stragen")).unwrap();
+    fails(
+        dir,
+        &["prune", "--map", "m.stragen", "--data", "few.csv"],
+        "more than half: m.stragen is left as it was",
+    );
+    assert_eq!(std::fs::read(dir.join("m.stragen")).unwrap(), before);
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_stragen"))
+        .current_dir(dir)
+        .args([
+            "prune",
+            "--map",
+            "m.stragen",
+            "--data",
+            "few.csv",
+            "-o",
+            "p.stragen",
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let said = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        said.contains("removed ") && said.contains(" nodes ("),
+        "{said}"
+    );
+    ok(
+        dir,
+        &[
+            "prune",
+            "--map",
+            "m.stragen",
+            "--data",
+            "few.csv",
+            "--force",
+        ],
+    );
+    assert_ne!(std::fs::read(dir.join("m.stragen")).unwrap(), before);
+}
