@@ -3,7 +3,7 @@
 //! MuJoCo's fingertips against the hand model's and any self-collision; and timed on the
 //! URDF's joints as ROS `JointTrajectory` messages.
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use kanguera_data::UrdfRows;
 use kanguera_model::{Digit, Hand, Link};
 use serde_json::{Value, json};
@@ -70,16 +70,14 @@ pub(crate) fn replay(python: &Path, urdf: &Path, cases: &[Value], dir: &Path) ->
         serde_json::to_string(&json!({"urdf": urdf, "cases": cases}))?,
     )?;
     let script = crate::shared::workspace_root().join("xtask/oracles/mujoco_replay.py");
-    let status = Command::new(python)
-        .arg(&script)
-        .arg(&input)
-        .arg(&output)
-        .current_dir(dir)
-        .status()
-        .context("could not start the MuJoCo replay")?;
-    if !status.success() {
-        bail!("the MuJoCo replay failed ({status})");
-    }
+    crate::venv::run(
+        Command::new(python)
+            .arg(&script)
+            .arg(&input)
+            .arg(&output)
+            .current_dir(dir),
+        "the MuJoCo replay (xtask/oracles/mujoco_replay.py)",
+    )?;
     let text = std::fs::read_to_string(&output)
         .with_context(|| format!("cannot read {}", output.display()))?;
     Ok(serde_json::from_str(&text)?)

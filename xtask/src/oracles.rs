@@ -120,15 +120,13 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         robots.len(),
         dir.display()
     );
-    let status = Command::new(&python)
-        .args(["-m", "pytest", "-q", "-p", "no:cacheprovider"])
-        .arg(root.join("xtask/oracles"))
-        .env("STRAGEN_ORACLE_CASES", &dir)
-        .status()
-        .context("could not start pytest in the oracle venv")?;
-    if !status.success() {
-        bail!("the oracle tests failed ({status})");
-    }
+    crate::venv::run(
+        Command::new(&python)
+            .args(["-m", "pytest", "-q", "-p", "no:cacheprovider"])
+            .arg(root.join("xtask/oracles"))
+            .env("STRAGEN_ORACLE_CASES", &dir),
+        "pytest xtask/oracles (the oracle venv)",
+    )?;
     for (robot, _) in collisions::ROBOTS {
         let path = dir.join(format!("collisions/{robot}-measured.json"));
         let m: serde_json::Value = serde_json::from_str(

@@ -65,7 +65,10 @@ pub use prune::{
 pub use samples::{MAX_NORMALIZED, TrainingSet};
 pub use stats::{EpochStats, HistoryPoint, TrainStats};
 pub use store::INDEX_MIN_NODES;
-pub use train::{Learned, train, train_with_control, train_with_progress};
+pub use train::{
+    Learned, continue_training, continue_training_with_control, train, train_with_control,
+    train_with_progress,
+};
 pub use validate::{
     ColumnValidation, GroupValidation, Validation, ValidationSums, validate, validation_draws,
 };

@@ -179,14 +179,12 @@ pub fn train_with_control(
 fn train_inner(
     data: &TrainingSet,
     params: &Params,
-    mut progress: impl FnMut(u64) -> ControlFlow<()>,
+    progress: impl FnMut(u64) -> ControlFlow<()>,
     lookahead_nodes: usize,
 ) -> Result<Map, MapError> {
     // The groups checked against this data set's layout; t_max and σ_f resolved for it.
     let params = params.given().check(data.layout())?;
     let schedule = params.fit(data.len())?;
-    let given = params.given().clone();
-    let rule = Rule::new(data.layout(), &params, schedule);
     let mut map = Map::empty(
         data.layout().clone(),
         data.normalization().clone(),
@@ -194,11 +192,88 @@ fn train_inner(
         schedule,
     );
     let mut rng = map.rng.rng();
-    let eta = map.store.eta_range();
     start(&mut map, data, &mut rng)?;
+    run_iterations(
+        &mut map,
+        data,
+        schedule.t_max(),
+        rng,
+        progress,
+        lookahead_nodes,
+    )?;
+    Ok(map)
+}
 
-    let t_max = schedule.t_max();
-    let mut recorder = Recorder::new(t_max);
+/// Continues training `map` on `data` from where its training stopped: the map's own
+/// parameters (ζ, η, P, ε_b, α_f, Q, noise) and schedule (σ_f: each node's learning rate
+/// goes on decaying from its firings so far), its random generator taken up where the
+/// last training left it, and `data`'s Motor Babbling for `iterations` iterations
+/// (default: the map's t_max if one was given to `train`, else 3 · the rows of `data`).
+/// The map's statistics become this run's.
+///
+/// What equals what: [`Map::learn`] applied to rows A and then to rows B gives the same
+/// map as applied to A followed by B, bit for bit (online learning has no other state).
+/// A training on A continued on B is *not* a training on A ∪ B: Motor Babbling draws
+/// each run's stimuli from its own data set. It equals, bit for bit, the training on A
+/// followed by the iterations this function runs, whatever the runs between (saving
+/// the map and loading it again included).
+///
+/// # Errors
+/// [`MapError::LayoutMismatch`] when `data`'s layout or normalization is not the map's
+/// (read it with [`TrainingSet::with_normalization`] and the map's normalization),
+/// [`MapError::TooFewNodes`] below two nodes, [`MapError::Params`] for 0 iterations,
+/// [`MapError::Interrupted`] when `control` breaks.
+pub fn continue_training_with_control(
+    map: &Map,
+    data: &TrainingSet,
+    iterations: Option<u64>,
+    control: impl FnMut(u64) -> ControlFlow<()>,
+) -> Result<Map, MapError> {
+    if data.layout() != map.layout() || data.normalization() != map.normalization() {
+        return Err(MapError::LayoutMismatch);
+    }
+    if map.node_count() < 2 {
+        return Err(MapError::TooFewNodes {
+            nodes: map.node_count(),
+            needed: 2,
+        });
+    }
+    let iterations = iterations
+        .or(map.params().given().t_max)
+        .unwrap_or(3 * data.len() as u64);
+    if iterations == 0 {
+        return Err(crate::ParamError::TrainingIterations(0).into());
+    }
+    let mut out = map.clone();
+    let rng = out.rng.rng();
+    run_iterations(&mut out, data, iterations, rng, control, LOOKAHEAD_NODES)?;
+    Ok(out)
+}
+
+/// [`continue_training_with_control`] without a way to stop.
+pub fn continue_training(
+    map: &Map,
+    data: &TrainingSet,
+    iterations: Option<u64>,
+) -> Result<Map, MapError> {
+    continue_training_with_control(map, data, iterations, |_| ControlFlow::Continue(()))
+}
+
+/// `t_max` iterations of spec section 5 on `map` (two nodes at least), the stimuli from
+/// `data` by Motor Babbling with the map's noise, drawn from `rng`; the statistics and
+/// the generator's state left in the map.
+fn run_iterations(
+    map: &mut Map,
+    data: &TrainingSet,
+    t_max: u64,
+    mut rng: ChaCha8Rng,
+    mut progress: impl FnMut(u64) -> ControlFlow<()>,
+    lookahead_nodes: usize,
+) -> Result<(), MapError> {
+    let given = map.params.given().clone();
+    let rule = Rule::new(map.layout(), &map.params, map.schedule);
+    let eta = map.store.eta_range();
+    let mut recorder = Recorder::new(t_max, map);
     let mut babbling = MotorBabbling::new(data.len(), given.q);
     // Runs of `RUN` iterations, a `BATCH` of them at a time on a rayon worker: the
     // scans of large maps split over the pool with `join`, which is cheap from inside
@@ -237,11 +312,11 @@ fn train_inner(
                 };
                 if to < t_max {
                     rayon::join(
-                        || run.train(&mut map, &mut recorder),
+                        || run.train(map, &mut recorder),
                         || draw(&mut upcoming, to + 1, &mut rng),
                     );
                 } else {
-                    run.train(&mut map, &mut recorder);
+                    run.train(map, &mut recorder);
                 }
                 std::mem::swap(&mut current, &mut upcoming);
                 from = to + 1;
@@ -253,12 +328,12 @@ fn train_inner(
             });
         }
     }
-    map.stats = recorder.finish(babbling.epochs(), &map);
+    map.stats = recorder.finish(babbling.epochs(), map);
     if progress(t_max).is_break() {
         return Err(MapError::Interrupted { iterations: t_max });
     }
     map.rng = RngState::of(&rng);
-    Ok(map)
+    Ok(())
 }
 
 /// Two initial nodes at two random samples that differ, joined, outside the epochs.
@@ -282,15 +357,16 @@ struct Recorder {
 }
 
 impl Recorder {
-    fn new(t_max: u64) -> Recorder {
+    /// For `t_max` iterations on `map` as it is now.
+    fn new(t_max: u64, map: &Map) -> Recorder {
         Recorder {
             stats: crate::TrainStats {
                 iterations: t_max,
                 history_step: (t_max / HISTORY_POINTS).max(1),
                 history: vec![HistoryPoint {
                     iteration: 0,
-                    nodes: 2,
-                    edges: 1,
+                    nodes: map.node_count() as u64,
+                    edges: map.edge_count() as u64,
                 }],
                 ..Default::default()
             },
