@@ -116,6 +116,35 @@ pub(crate) fn load_data_for(
     Ok((data, outside))
 }
 
+/// New data for `train --map`: read as the map's layout and normalized as the map was,
+/// values outside the map's range clamped to it with a note (refused when `strict`).
+/// The map's normalization is kept so that its nodes keep their meaning: the map learns
+/// nothing beyond its range.
+pub(crate) fn load_more_data(
+    path: &Path,
+    map: &Map,
+    extra: ExtraArgs,
+    strict: bool,
+) -> Result<TrainingSet> {
+    let table = read_table(path, map.layout(), 2, extra)?;
+    let outside = map.normalization().out_of_range(table.values());
+    let mut values = table.into_values();
+    if !outside.is_empty() {
+        let line = outside_line(path, map, &outside);
+        if strict {
+            bail!(
+                "{line}\n--strict: nothing written (without it such values are clamped to the map's range)"
+            );
+        }
+        errln!(
+            "note: {line}; clamped to it (the map learns nothing beyond its range: --strict refuses such data; to cover both, train a new map on both recordings)"
+        );
+        map.normalization().clamp_rows(&mut values);
+    }
+    TrainingSet::with_normalization(map.layout().clone(), map.normalization().clone(), values)
+        .map_err(|e| in_file(e, path, map.layout()))
+}
+
 /// `FILE: 812 of 1500 rows lie outside the range the map was trained on: …`.
 pub(crate) fn outside_line(path: &Path, map: &Map, outside: &OutOfRange) -> String {
     format!(

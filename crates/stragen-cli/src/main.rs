@@ -208,8 +208,12 @@ mod tests {
         ("complete", "--query"),
     ];
 
-    /// `base` with `flag` given `value` (its value replaced if it is there); a
-    /// positional (`flag` None) replaces the first word after the command.
+    /// Options that take another's place: (command, option, the option it replaces).
+    const REPLACES: &[(&str, &str, &str)] = &[("train", "--map", "--layout")];
+
+    /// `base` with `flag` given `value` (its value replaced if it is there, and an option
+    /// it takes the place of removed); a positional (`flag` None) replaces the first word
+    /// after the command.
     fn with(base: &[&str], flag: Option<&str>, value: &str) -> Vec<String> {
         let mut argv: Vec<String> = std::iter::once("stragen")
             .chain(base.iter().copied())
@@ -217,10 +221,21 @@ mod tests {
             .collect();
         match flag {
             None => argv[2] = value.to_owned(),
-            Some(flag) => match argv.iter().position(|a| a == flag) {
-                Some(k) => argv[k + 1] = value.to_owned(),
-                None => argv.extend([flag.to_owned(), value.to_owned()]),
-            },
+            Some(flag) => {
+                match argv.iter().position(|a| a == flag) {
+                    Some(k) => argv[k + 1] = value.to_owned(),
+                    None => argv.extend([flag.to_owned(), value.to_owned()]),
+                }
+                let command = argv[1].clone();
+                for (_, _, replaced) in REPLACES
+                    .iter()
+                    .filter(|(c, f, _)| *c == command && *f == flag)
+                {
+                    if let Some(k) = argv.iter().position(|a| a == replaced) {
+                        argv.drain(k..k + 2);
+                    }
+                }
+            }
         }
         argv
     }

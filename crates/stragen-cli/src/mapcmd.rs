@@ -1,7 +1,8 @@
 //! `stragen train | prune | validate | inspect`.
 
 use crate::common::{
-    ExtraArgs, Files, load_data_for, load_layout, load_training_set, outside_line, parse_group,
+    ExtraArgs, Files, load_data_for, load_layout, load_more_data, load_training_set, outside_line,
+    parse_group,
 };
 use crate::progress::bar;
 use anyhow::Result;
@@ -20,9 +21,22 @@ pub(crate) struct TrainArgs {
     data: PathBuf,
     #[command(flatten)]
     extra: ExtraArgs,
-    /// Layout JSON (groups → subgroups → columns).
-    #[arg(long)]
-    layout: PathBuf,
+    /// Layout JSON (groups → subgroups → columns); with --map, the map's.
+    #[arg(long, required_unless_present = "map")]
+    layout: Option<PathBuf>,
+    /// Continue this map's training on --data instead of starting a new map: its own
+    /// layout, normalization, parameters and random generator; --t-max iterations
+    /// [default: the map's t_max if one was given, else 3·L of --data]. Rows outside the
+    /// range the map was trained on are clamped to it, with a note (--strict refuses them).
+    #[arg(
+        long,
+        conflicts_with_all = ["layout", "zeta", "eta", "p", "epsilon_b", "alpha_f", "sigma_f", "q", "noise", "iterations", "seed", "preserve_connectivity"]
+    )]
+    map: Option<PathBuf>,
+    /// With --map: refuse data outside the range the map was trained on instead of
+    /// clamping it.
+    #[arg(long, requires = "map")]
+    strict: bool,
     /// Map file to write.
     #[arg(long, short = 'o')]
     out: PathBuf,
@@ -68,13 +82,17 @@ impl TrainArgs {
     pub(crate) fn files(&self) -> Files {
         Files::default()
             .input("--data", self.data.as_path())
-            .input("--layout", self.layout.as_path())
+            .input("--layout", self.layout.as_deref())
+            .input("--map", self.map.as_deref())
             .output("-o", self.out.as_path())
     }
 }
 
 pub(crate) fn train(args: TrainArgs, quiet: bool) -> Result<()> {
-    let layout = load_layout(&args.layout)?;
+    if let Some(map) = &args.map {
+        return train_more(map, &args, quiet);
+    }
+    let layout = load_layout(args.layout.as_deref().expect("clap: --layout or --map"))?;
     let data = load_training_set(&args.data, &layout, args.extra)?;
     let constant = data.normalization().constant_columns();
     if !constant.is_empty() {
@@ -125,6 +143,40 @@ pub(crate) fn train(args: TrainArgs, quiet: bool) -> Result<()> {
         started.elapsed().as_secs_f64(),
     )?;
     crate::common::wrote(quiet, &args.out, format_args!("map, {}", map_summary(&map)))?;
+    Ok(())
+}
+
+/// `train --map`: the map's training continued on `--data`.
+fn train_more(path: &std::path::Path, args: &TrainArgs, quiet: bool) -> Result<()> {
+    let map = Map::load(path)?;
+    let data = load_more_data(&args.data, &map, args.extra, args.strict)?;
+    let iterations = args
+        .t_max
+        .or(map.params().given().t_max)
+        .unwrap_or(3 * data.len() as u64);
+    let progress = bar(iterations, "iterations", quiet);
+    let started = Instant::now();
+    let more = stragen_map::continue_training_with_control(&map, &data, Some(iterations), |t| {
+        progress.set_position(t);
+        std::ops::ControlFlow::Continue(())
+    })?;
+    progress.finish_and_clear();
+    more.save(&args.out)?;
+    outln!(
+        "continued on {} samples: {} → {} nodes, {} → {} edges, {} insertions in {:.3} s",
+        data.len(),
+        map.node_count(),
+        more.node_count(),
+        map.edge_count(),
+        more.edge_count(),
+        more.stats().insertions,
+        started.elapsed().as_secs_f64(),
+    )?;
+    crate::common::wrote(
+        quiet,
+        &args.out,
+        format_args!("map, {}", map_summary(&more)),
+    )?;
     Ok(())
 }
 

@@ -236,3 +236,84 @@ fn an_in_place_prune_that_removes_most_nodes_needs_force_or_another_file() {
     );
     assert_ne!(std::fs::read(dir.join("m.stragen")).unwrap(), before);
 }
+
+#[test]
+fn train_continues_a_map_on_new_data_clamping_or_refusing_what_leaves_its_range() {
+    let tmp = trained();
+    let dir = tmp.path();
+    shifted(dir, "other.csv", 0.5);
+    let more = |out: &str, extra: &[&str]| {
+        let base = [
+            "train",
+            "--map",
+            "m.stragen",
+            "--data",
+            "other.csv",
+            "-o",
+            out,
+        ];
+        std::process::Command::new(env!("CARGO_BIN_EXE_stragen"))
+            .current_dir(dir)
+            .args([&base[..], extra].concat())
+            .output()
+            .unwrap()
+    };
+    let out = more("m2.stragen", &[]);
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr),
+    );
+    assert!(out.status.success(), "{stderr}");
+    assert!(
+        stderr.contains(
+            "note: other.csv: 1 of 200 rows lie outside the range the map was trained on"
+        ) && stderr.contains("clamped to it"),
+        "{stderr}"
+    );
+    assert!(stdout.contains("continued on 200 samples: "), "{stdout}");
+    assert!(stdout.contains("wrote m2.stragen: map, "), "{stdout}");
+    // The same command, the same map; the map given is left as it was.
+    let m = std::fs::read(dir.join("m.stragen")).unwrap();
+    assert!(more("m3.stragen", &[]).status.success());
+    assert_eq!(
+        std::fs::read(dir.join("m2.stragen")).unwrap(),
+        std::fs::read(dir.join("m3.stragen")).unwrap()
+    );
+    assert_eq!(std::fs::read(dir.join("m.stragen")).unwrap(), m);
+    // --t-max sets the continuation's iterations; the map then knows more rows.
+    assert!(more("m4.stragen", &["--t-max", "50"]).status.success());
+    ok(dir, &["inspect", "--map", "m4.stragen"]);
+
+    // --strict refuses, writing nothing.
+    let out = more("m5.stragen", &["--strict"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--strict: nothing written"));
+    assert!(!dir.join("m5.stragen").exists());
+
+    // The map's own parameters: a new one is a usage error, as is a layout.
+    for extra in [
+        &["--p", "0.5"][..],
+        &["--layout", "d.layout.json"],
+        &["--seed", "3"],
+    ] {
+        assert_eq!(
+            more("m6.stragen", extra).status.code(),
+            Some(2),
+            "{extra:?}"
+        );
+    }
+    // The output may not be the map continued.
+    fails(
+        dir,
+        &[
+            "train",
+            "--map",
+            "m.stragen",
+            "--data",
+            "d.csv",
+            "-o",
+            "m.stragen",
+        ],
+        "m.stragen",
+    );
+}

@@ -235,6 +235,20 @@ impl Normalization {
         (0..self.dim()).filter(|&j| self.is_constant(j)).collect()
     }
 
+    /// Clamps the row-major `rows` into the range, column by column (the columns held at
+    /// 0.5 left as they are: their values enter no distance). After it,
+    /// [`Normalization::out_of_range`] finds nothing.
+    pub fn clamp_rows(&self, rows: &mut [f64]) {
+        let dim = self.dim();
+        for row in rows.chunks_exact_mut(dim) {
+            for (j, v) in row.iter_mut().enumerate() {
+                if !self.is_constant(j) {
+                    *v = v.clamp(self.min[j], self.max[j]);
+                }
+            }
+        }
+    }
+
     /// How far the row-major `rows` (this normalization's columns) leave its range: a
     /// map's own training data never does; another recording may. A value counts as
     /// outside when it lies beyond `[min, max]` by more than 10⁻¹² of the range (round-off
@@ -250,6 +264,10 @@ impl Normalization {
     /// assert_eq!(o.columns[0].column, 0);
     /// assert_eq!((o.columns[0].rows, o.columns[0].below, o.columns[0].above), (2, 0.25, 0.5));
     /// assert_eq!((o.columns[1].rows, o.columns[1].below, o.columns[1].above), (2, 5.0, 5.0));
+    /// let mut rows = [0.5, 15.0, 1.5, 25.0, -0.25, 5.0];
+    /// n.clamp_rows(&mut rows);
+    /// assert_eq!(rows, [0.5, 15.0, 1.0, 20.0, 0.0, 10.0]);
+    /// assert!(n.out_of_range(&rows).is_empty());
     /// ```
     pub fn out_of_range(&self, rows: &[f64]) -> OutOfRange {
         let dim = self.dim();

@@ -348,16 +348,112 @@ impl PyMap {
         }
         // The planner shares the map: drop it (and its roadmaps), then prune the map in
         // place, or a copy of it while another holder (a pickled-away clone) shares it.
-        self.planner = OnceLock::new();
-        *self
-            .collision_planner
-            .get_mut()
-            .unwrap_or_else(std::sync::PoisonError::into_inner) = None;
+        self.forget_planners();
         let map = Arc::make_mut(&mut self.inner);
         py.detach(|| stragen_map::prune(map, &set, options))
             .map_err(map_error)?;
         let summary = stragen_map::export::summary(&self.inner);
         json_to_py(py, &summary["pruned"])
+    }
+
+    /// One training step per row of `rows` (physical units, normalized as the map was),
+    /// in order, under the map's own parameters (`stragen_map::Map::learn`: online
+    /// learning, nothing random drawn); returns how many nodes were inserted.
+    fn learn(&mut self, py: Python<'_>, rows: &Bound<'_, PyAny>) -> PyResult<usize> {
+        let layout = self.inner.layout().clone();
+        let mut values = rows_from(py, rows, &layout)?.into_values();
+        let normalization = self.inner.normalization().clone();
+        let dim = layout.dim();
+        let mut normalized = vec![0.0; dim];
+        self.forget_planners();
+        let map = Arc::make_mut(&mut self.inner);
+        let mut inserted = 0;
+        for row in values.chunks_exact_mut(dim) {
+            normalization.normalize_row(row, &mut normalized);
+            if let stragen_map::Learned::Inserted { .. } =
+                map.learn(&normalized).map_err(map_error)?
+            {
+                inserted += 1;
+            }
+        }
+        Ok(inserted)
+    }
+
+    /// Continues the map's training on `data` in place (`stragen train --map`): its own
+    /// parameters, schedule and random generator; `iterations` [default: the map's t_max
+    /// if one was given, else 3 · the rows]. Rows outside the range the map was trained
+    /// on are clamped to it with a `UserWarning` (`strict=True` raises `DataError`);
+    /// `extra="ignore"` leaves out a DataFrame's columns that the layout does not name.
+    /// Returns a dict: `iterations`, `insertions`, `nodes_before`, `nodes`,
+    /// `rows_clamped`.
+    #[pyo3(signature = (data, *, iterations = None, strict = false, extra = "error"))]
+    fn train_more<'py>(
+        &mut self,
+        py: Python<'py>,
+        data: &Bound<'py, PyAny>,
+        iterations: Option<u64>,
+        strict: bool,
+        extra: &str,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let layout = self.inner.layout().clone();
+        let extra = convert::extra_of(extra)?;
+        let mut values = convert::rows_from_with(py, data, &layout, extra)?.into_values();
+        let normalization = self.inner.normalization().clone();
+        let outside = normalization.out_of_range(&values);
+        if !outside.is_empty() {
+            let line = outside.describe(&layout, &normalization, 3).replacen(
+                "the range",
+                "the range the map was trained on",
+                1,
+            );
+            if strict {
+                return Err(data_error(
+                    format!("{line} (strict=True)"),
+                    None,
+                    None,
+                    None,
+                ));
+            }
+            py.import("warnings")?.call_method1(
+                "warn",
+                (
+                    format!("{line}; clamped to it (the map learns nothing beyond its range)"),
+                    py.get_type::<pyo3::exceptions::PyUserWarning>(),
+                    2,
+                ),
+            )?;
+            normalization.clamp_rows(&mut values);
+        }
+        let set =
+            TrainingSet::with_normalization(layout, normalization, values).map_err(map_error)?;
+        let before = self.inner.node_count();
+        let map = &self.inner;
+        let mut interrupt: Option<PyErr> = None;
+        let continued = py.detach(|| {
+            stragen_map::continue_training_with_control(map, &set, iterations, |_| {
+                match Python::attach(|py| py.check_signals()) {
+                    Ok(()) => ControlFlow::Continue(()),
+                    Err(e) => {
+                        interrupt = Some(e);
+                        ControlFlow::Break(())
+                    }
+                }
+            })
+        });
+        let continued = match (continued, interrupt) {
+            (_, Some(e)) => return Err(e),
+            (Ok(map), None) => map,
+            (Err(e), None) => return Err(map_error(e)),
+        };
+        self.forget_planners();
+        self.inner = Arc::new(continued);
+        let d = PyDict::new(py);
+        d.set_item("iterations", self.inner.stats().iterations)?;
+        d.set_item("insertions", self.inner.stats().insertions)?;
+        d.set_item("nodes_before", before)?;
+        d.set_item("nodes", self.inner.node_count())?;
+        d.set_item("rows_clamped", outside.rows)?;
+        Ok(d)
     }
 
     /// Validation error e (spec section 9) and per-group figures, as a dict.
@@ -603,6 +699,15 @@ impl PyMap {
             collision_planner: std::sync::Mutex::new(None),
             urdf: None,
         }
+    }
+
+    /// Drops the planners prepared on the map (and their roadmaps), before it changes.
+    fn forget_planners(&mut self) {
+        self.planner = OnceLock::new();
+        *self
+            .collision_planner
+            .get_mut()
+            .unwrap_or_else(std::sync::PoisonError::into_inner) = None;
     }
 
     /// The collision check of the map's robot under `key`'s options.

@@ -9,6 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import stragen
+from conftest import cli
 
 ROOT = pathlib.Path(__file__).resolve().parents[3]
 
@@ -55,6 +56,31 @@ def test_a_recordings_extra_columns_are_left_out_on_request(sim1, tmp_path):
     assert np.array_equal(rows, data)
     with pytest.raises(ValueError, match="extra must be"):
         stragen.read_csv(path, layout, extra="drop")
+
+
+def test_a_map_keeps_learning_as_the_cli_continues_it(sim1, tmp_path):
+    folder, data, layout = sim1
+    m = stragen.train(data, layout, p=0.02)
+    m.save(tmp_path / "m.stragen")
+    more = data.copy()
+    more[0, 0] += 0.5  # one row beyond the map's range
+    np.savetxt(tmp_path / "more.csv", more, delimiter=",", header=",".join(layout.columns), comments="")
+    # train_more is `stragen train --map`: the same map, bit for bit.
+    cli("train", "--map", "m.stragen", "--data", "more.csv", "-o", "m2.stragen", cwd=tmp_path)
+    copy = stragen.load(tmp_path / "m.stragen")
+    with pytest.warns(UserWarning, match="1 of 1000 rows lie outside the range the map was trained on"):
+        report = copy.train_more(more)
+    assert report["rows_clamped"] == 1 and report["iterations"] == 3000
+    assert report["nodes"] >= report["nodes_before"] == len(m)
+    assert copy.to_bytes() == stragen.load(tmp_path / "m2.stragen").to_bytes()
+    with pytest.raises(stragen.DataError, match="strict"):
+        stragen.load(tmp_path / "m.stragen").train_more(more, strict=True)
+    # learn: one step per row, in order; a row far from every node inserts one.
+    before = len(m)
+    far = data[:1].copy()
+    far[0, :] = data.max(axis=0) + 1.0
+    assert m.learn(far) == 1 and len(m) == before + 1
+    assert m.learn(data[:5]) >= 0
 
 
 def test_arrays_out(pruned):
