@@ -22,6 +22,17 @@ pub(crate) struct ExtraArgs {
     ignore_extra: bool,
 }
 
+impl ExtraArgs {
+    /// What the readers do with such columns.
+    pub(crate) fn columns(self) -> ExtraColumns {
+        if self.ignore_extra {
+            ExtraColumns::Ignore
+        } else {
+            ExtraColumns::Refuse
+        }
+    }
+}
+
 /// Reads the table at `path` of `layout` (at least `min_rows` rows), with the note on the
 /// columns left out, or the refusal with its hint.
 fn read_table(
@@ -30,11 +41,7 @@ fn read_table(
     min_rows: usize,
     extra: ExtraArgs,
 ) -> Result<stragen_groups::Table> {
-    let options = ReadOptions::new(min_rows).extra(if extra.ignore_extra {
-        ExtraColumns::Ignore
-    } else {
-        ExtraColumns::Refuse
-    });
+    let options = ReadOptions::new(min_rows).extra(extra.columns());
     let table = match read_csv_with(path, layout, options) {
         Ok(table) => table,
         Err(e @ stragen_groups::TableError::Header { .. })

@@ -35,6 +35,7 @@ macro_rules! errln {
 mod collidecmd;
 mod common;
 mod generate;
+mod learncmd;
 mod mapcmd;
 mod plancmd;
 mod progress;
@@ -59,8 +60,11 @@ struct Cli {
 enum Command {
     /// Generate a data set (CSV + layout JSON): the Kanguera hand, or any robot with --urdf.
     Generate(generate::Args),
-    /// Train a map on a CSV of any layout.
+    /// Train a map on a CSV of any layout (or continue a map's training with --map).
     Train(mapcmd::TrainArgs),
+    /// Let a map learn from rows as they arrive (CSV or JSON lines on standard input),
+    /// checkpointing it.
+    Learn(learncmd::LearnArgs),
     /// Prune a trained map (used nodes and edges from Motor Babbling draws).
     Prune(mapcmd::PruneArgs),
     /// Validation error of a map on data.
@@ -90,6 +94,7 @@ impl Command {
         match self {
             Command::Generate(a) => a.files(),
             Command::Train(a) => a.files(),
+            Command::Learn(a) => a.files(),
             Command::Prune(a) => a.files(),
             Command::Validate(a) => a.files(),
             Command::Inspect(a) => a.files(),
@@ -107,7 +112,15 @@ impl Command {
 fn main() -> ExitCode {
     // SIGINT or SIGTERM during a write: remove the temporary file (the target keeps its
     // old content) and end as a shell expects, with 130.
+    // `learn` streaming is asked to stop instead, after a complete checkpoint; a second
+    // signal ends it at once (the last checkpoint complete).
     let _ = ctrlc::set_handler(|| {
+        use std::sync::atomic::Ordering;
+        if learncmd::STREAMING.load(Ordering::SeqCst)
+            && !learncmd::STOP.swap(true, Ordering::SeqCst)
+        {
+            return;
+        }
         stragen_groups::fsio::remove_active_temporaries();
         std::process::exit(130);
     });
@@ -120,6 +133,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Generate(args) => generate::run(args, cli.quiet),
         Command::Train(args) => mapcmd::train(args, cli.quiet),
+        Command::Learn(args) => learncmd::learn(args, cli.quiet),
         Command::Prune(args) => mapcmd::prune(args, cli.quiet),
         Command::Validate(args) => mapcmd::validate_cmd(args),
         Command::Inspect(args) => mapcmd::inspect(args),
@@ -198,6 +212,7 @@ mod tests {
         &["export", "--map", "m.stragen", "-o", "m.json"],
         &["view", "--trajectory", "t.json", "-o", "v.html"],
         &["check", "t.json"],
+        &["learn", "--map", "m.stragen", "--stream", "-"],
         &["srdf", "--urdf", "r.urdf", "-o", "r.srdf"],
     ];
 
@@ -334,7 +349,7 @@ mod tests {
                 let argv = with(&argv, out_flag.as_deref(), file);
                 let cli = Cli::try_parse_from(&argv).unwrap();
                 let result = cli.command.files().refuse_overwrite();
-                if name == "prune" && other.as_deref() == Some("--map") {
+                if matches!(name.as_str(), "prune" | "learn") && other.as_deref() == Some("--map") {
                     assert!(result.is_ok(), "{argv:?}");
                     continue;
                 }

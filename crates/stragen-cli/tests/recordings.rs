@@ -317,3 +317,159 @@ fn train_continues_a_map_on_new_data_clamping_or_refusing_what_leaves_its_range(
         "m.stragen",
     );
 }
+
+/// `stragen learn --map m.stragen --stream - -o OUT extra…` with `input` on standard input.
+fn learn(dir: &Path, input: &[u8], out: &str, extra: &[&str]) -> std::process::Output {
+    use std::io::Write as _;
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_stragen"))
+        .current_dir(dir)
+        .args(["learn", "--map", "m.stragen", "--stream", "-", "-o", out])
+        .args(extra)
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // A stream refused early closes its end: the rest is not read.
+    let _ = child.stdin.take().unwrap().write_all(input);
+    child.wait_with_output().unwrap()
+}
+
+/// The map `Map::learn` makes from `m.stragen` on `d.csv`'s rows, in order.
+fn learnt_in_rust(dir: &Path) -> Vec<u8> {
+    let mut map = stragen_map::Map::load(dir.join("m.stragen")).unwrap();
+    let table = stragen_groups::read_csv(dir.join("d.csv"), map.layout(), 1).unwrap();
+    let n = map.normalization().clone();
+    let mut x = vec![0.0; n.dim()];
+    for i in 0..table.len() {
+        n.normalize_row(table.row(i), &mut x);
+        map.learn(&x).unwrap();
+    }
+    map.to_bytes()
+}
+
+#[test]
+fn learn_streams_rows_as_csv_or_json_lines_into_the_map_learn_makes() {
+    let tmp = trained();
+    let dir = tmp.path();
+    let csv = std::fs::read(dir.join("d.csv")).unwrap();
+    let expected = learnt_in_rust(dir);
+    let out = learn(dir, &csv, "l.stragen", &["--checkpoint-rows", "64"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert_eq!(std::fs::read(dir.join("l.stragen")).unwrap(), expected);
+    // A checkpoint every 64 rows and one at the end: 200 = 3 × 64 + 8.
+    assert_eq!(
+        stderr.matches("; checkpoint l.stragen").count(),
+        4,
+        "{stderr}"
+    );
+    let said = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        said.contains("learnt 200 rows in ") && said.contains("ended by the end of the stream"),
+        "{said}"
+    );
+
+    // The same rows as JSON lines, keys in any order, extra keys ignored on request.
+    let text = String::from_utf8(csv).unwrap();
+    let mut lines = text.lines();
+    let names: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let mut json = String::new();
+    for line in lines {
+        let mut fields: Vec<String> = names
+            .iter()
+            .zip(line.split(','))
+            .map(|(k, v)| format!("\"{k}\": {v}"))
+            .collect();
+        fields.reverse();
+        json.push_str(&format!("{{\"stamp\": 1.5, {}}}\n", fields.join(", ")));
+    }
+    let out = learn(dir, json.as_bytes(), "j.stragen", &["--ignore-extra", "-q"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(std::fs::read(dir.join("j.stragen")).unwrap(), expected);
+    let out = learn(dir, json.as_bytes(), "k.stragen", &[]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        String::from_utf8_lossy(&out.stderr)
+            .contains("standard input, line 1: `stamp` is not a column of the layout"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn a_bad_row_mid_stream_stops_it_after_a_checkpoint_of_the_rows_before() {
+    let tmp = trained();
+    let dir = tmp.path();
+    let text = std::fs::read_to_string(dir.join("d.csv")).unwrap();
+    let mut lines: Vec<String> = text.lines().map(str::to_owned).collect();
+    lines[11] = lines[11].replacen(|c: char| c.is_ascii_digit(), "x", 1);
+    let out = learn(
+        dir,
+        (lines[..20].join("\n") + "\n").as_bytes(),
+        "l.stragen",
+        &[],
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("standard input, line 12"), "{stderr}");
+    assert!(stderr.contains("learn: 10 rows"), "{stderr}");
+    // The checkpoint holds the ten rows before it.
+    stragen_map::Map::load(dir.join("l.stragen")).unwrap();
+}
+
+#[cfg(unix)]
+#[test]
+fn sigint_ends_a_stream_with_a_complete_checkpoint() {
+    use std::io::Write as _;
+    let tmp = trained();
+    let dir = tmp.path();
+    let text = std::fs::read_to_string(dir.join("d.csv")).unwrap();
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_stragen"))
+        .current_dir(dir)
+        .args([
+            "learn",
+            "--map",
+            "m.stragen",
+            "--stream",
+            "-",
+            "-o",
+            "l.stragen",
+            "--checkpoint-rows",
+            "100",
+        ])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Half the rows, then the robot goes quiet with the pipe open.
+    let mut stdin = child.stdin.take().unwrap();
+    let half: Vec<&str> = text.lines().take(101).collect();
+    stdin
+        .write_all((half.join("\n") + "\n").as_bytes())
+        .unwrap();
+    stdin.flush().unwrap();
+    // The checkpoint of the hundred rows, however busy the machine.
+    let waited = std::time::Instant::now();
+    while !dir.join("l.stragen").exists() && waited.elapsed().as_secs() < 60 {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let killed = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let out = child.wait_with_output().unwrap();
+    drop(stdin);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(130), "{stderr}");
+    assert!(stderr.contains("learn: 100 rows"), "{stderr}");
+    assert!(String::from_utf8_lossy(&out.stdout).contains("ended by interrupted"));
+    let map = stragen_map::Map::load(dir.join("l.stragen")).unwrap();
+    assert!(map.node_count() >= 2);
+}

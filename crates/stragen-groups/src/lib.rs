@@ -31,6 +31,7 @@ mod layout;
 pub mod names;
 mod normalize;
 mod robot;
+pub mod stream;
 pub mod table;
 mod table_writer;
 

@@ -36,6 +36,17 @@ pub enum TableError {
         /// What the CSV reader said.
         message: String,
     },
+    /// A line of a JSON-lines stream is not an object of the layout's columns
+    /// ([`crate::stream::RowStream`]).
+    #[error("{}, line {line}: {message}", path.display())]
+    JsonLine {
+        /// The source.
+        path: PathBuf,
+        /// Line of the problem.
+        line: u64,
+        /// What is wrong.
+        message: String,
+    },
     /// A line is longer than [`MAX_LINE_BYTES`].
     #[error("{}, line {line}: longer than {limit} bytes", path.display())]
     LineTooLong {
@@ -407,7 +418,7 @@ impl Batch {
 }
 
 /// The CSV reader's error as ours, at `fallback_line` when it names none.
-fn malformed(path: &Path, e: csv::Error, fallback_line: u64) -> TableError {
+pub(crate) fn malformed(path: &Path, e: csv::Error, fallback_line: u64) -> TableError {
     let line = e.position().map_or(fallback_line, |pos| pos.line());
     match e.into_kind() {
         csv::ErrorKind::Io(io) if io.get_ref().is_some_and(|inner| inner.is::<LineTooLong>()) => {
@@ -435,7 +446,7 @@ fn malformed(path: &Path, e: csv::Error, fallback_line: u64) -> TableError {
 /// The layout column of each header field (`None`: an extra column left out) and the
 /// names left out, or the header's problems (missing, unknown unless `extra` ignores
 /// them, repeated names). Linear in the number of columns.
-fn header_positions(
+pub(crate) fn header_positions(
     header: &csv::StringRecord,
     layout: &Layout,
     path: &Path,
@@ -499,7 +510,7 @@ fn header_positions(
 }
 
 /// One data row into `row` (layout order), or the first bad field's error.
-fn parse_record(
+pub(crate) fn parse_record(
     record: &csv::StringRecord,
     position: &[Option<usize>],
     layout: &Layout,
@@ -557,7 +568,7 @@ struct LineTooLong {
 
 /// A reader that fails once a line exceeds [`MAX_LINE_BYTES`]; a line ends at `\n` or
 /// `\r` (every line ending the CSV reader accepts: `\n`, `\r\n`, `\r`).
-struct LineLimit<R> {
+pub(crate) struct LineLimit<R> {
     inner: R,
     /// The longest line accepted, bytes ([`MAX_LINE_BYTES`]; smaller in tests).
     limit: usize,
@@ -570,7 +581,7 @@ struct LineLimit<R> {
 }
 
 impl<R> LineLimit<R> {
-    fn new(inner: R) -> Self {
+    pub(crate) fn new(inner: R) -> Self {
         LineLimit::with_limit(inner, MAX_LINE_BYTES)
     }
 

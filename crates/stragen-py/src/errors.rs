@@ -230,6 +230,7 @@ pub(crate) fn table_error(e: TableError) -> PyErr {
         | TableError::Header { path, .. }
         | TableError::TooFewRows { path, .. } => (Some(path.as_path()), None, None),
         TableError::Malformed { path, line, .. }
+        | TableError::JsonLine { path, line, .. }
         | TableError::LineTooLong { path, line, .. }
         | TableError::FieldCount { path, line, .. } => (Some(path.as_path()), Some(*line), None),
         TableError::EmptyField { path, line, column }
