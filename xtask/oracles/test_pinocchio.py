@@ -101,3 +101,76 @@ def test_matches_pinocchio(case):
             com = c0 if moving == 0 else (moving * com + m0 * c0) / (moving + m0)
             err = np.abs(com - np.array(config["com"])).max()
             assert err < POSITION_TOL, f"centre of mass differs by {err:.3e} m"
+
+
+def sub_chain_files():
+    return sorted((CASES / "subchains").glob("*.json"))
+
+
+def test_sub_chains_were_written():
+    assert len(sub_chain_files()) >= 2
+
+
+@pytest.mark.parametrize("case", sub_chain_files(), ids=lambda p: p.stem)
+def test_sub_chain_matches_pinocchios_reduced_model(case):
+    """A data set of a sub-chain (some joints vary, the rest held) against Pinocchio's
+    own way of holding joints: buildReducedModel, every joint that does not vary locked
+    at the held value (a mimic at multiplier * its leader's + offset). Tips and the
+    varying joints' gravity torques, row by row."""
+    doc = json.loads(case.read_text())
+    urdf = doc["urdf"]
+    full = pin.buildModelFromUrdf(urdf)
+    mimics = mimic_map(urdf)
+    held = dict(doc["held"])
+    varying = doc["varying"]
+    assert not set(varying) & set(held)
+    # Every movable joint varies, is held, or follows one of those.
+    for name, (leader, _, _) in mimics.items():
+        assert leader in held or leader in varying, name
+        assert leader == name or leader in held, f"{name} follows the varying {leader}"
+    q_ref = pin.neutral(full)
+    lock = []
+    for i in range(1, full.njoints):
+        name = full.names[i]
+        leader, m, o = mimics[name]
+        if name in varying:
+            continue
+        value = m * held[leader] + o
+        joint = full.joints[i]
+        if joint.nq == 2:
+            q_ref[joint.idx_q], q_ref[joint.idx_q + 1] = math.cos(value), math.sin(value)
+        else:
+            q_ref[joint.idx_q] = value
+        lock.append(i)
+    model = pin.buildReducedModel(full, lock, q_ref)
+    model.gravity.linear = np.array(doc["gravity"])
+    data = model.createData()
+    assert sorted(model.names[1:]) == sorted(varying)
+    columns = doc["columns"]
+    first_angle = columns.index(varying[0])
+    worst_tip, worst_tau = 0.0, 0.0
+    for row in doc["rows"]:
+        q = pin.neutral(model)
+        for k, name in enumerate(varying):
+            joint = model.joints[model.getJointId(name)]
+            value = row[first_angle + k]
+            if joint.nq == 2:
+                q[joint.idx_q], q[joint.idx_q + 1] = math.cos(value), math.sin(value)
+            else:
+                q[joint.idx_q] = value
+        pin.forwardKinematics(model, data, q)
+        pin.updateFramePlacements(model, data)
+        for t, tip in enumerate(doc["tips"]):
+            p = data.oMf[model.getFrameId(tip, pin.FrameType.BODY)].translation
+            err = np.abs(p - np.array(row[3 * t: 3 * t + 3])).max()
+            worst_tip = max(worst_tip, err)
+            assert err < POSITION_TOL, f"{tip}: position differs by {err:.3e} m"
+        g = np.atleast_1d(pin.computeGeneralizedGravity(model, data, q))
+        ours = np.array([row[columns.index(f"{name}.tau")] for name in varying])
+        theirs = np.array([g[model.joints[model.getJointId(name)].idx_v] for name in varying])
+        scale = max(np.abs(theirs).max(), 1e-12)
+        err = np.abs(ours - theirs).max()
+        worst_tau = max(worst_tau, err / scale)
+        assert err <= TORQUE_REL_TOL * scale, f"gravity torques differ by {err:.3e} (largest {scale:.3e})"
+    print(f"{case.stem}: {len(varying)} joints vary, {len(held)} held; {len(doc['rows'])} rows "
+          f"within {worst_tip:.1e} m and {worst_tau:.1e} of the largest torque of Pinocchio's reduced model")

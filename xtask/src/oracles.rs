@@ -15,6 +15,7 @@ mod collisions;
 mod graphs;
 mod hand;
 mod plans;
+mod subchains;
 mod trees;
 mod verdicts;
 
@@ -51,6 +52,12 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     std::fs::create_dir_all(dir.join("plans"))?;
     std::fs::create_dir_all(dir.join("collisions"))?;
     std::fs::create_dir_all(dir.join("verdicts"))?;
+    std::fs::create_dir_all(dir.join("subchains"))?;
+    let subchain_rows = subchains::write(&dir.join("subchains"))?;
+    println!(
+        "    {subchain_rows} rows of sub-chains of the PR2 (the other joints held), for Pinocchio's reduced models, written to {}",
+        dir.join("subchains").display()
+    );
     let verdicts = verdicts::write(&dir.join("verdicts"))?;
     println!(
         "    {verdicts} URDFs (shipped by real robots, or malformed) with our verdicts, for Pinocchio's, written to {}",

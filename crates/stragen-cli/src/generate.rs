@@ -40,6 +40,25 @@ pub(crate) struct Args {
     /// several) [default: the leaves of the tree].
     #[arg(long = "tip", value_name = "LINK")]
     tips: Vec<String>,
+    /// Only these actuated joints vary (with --urdf; comma-separated names): every
+    /// other joint is held (--hold, or its default) and has no columns.
+    #[arg(
+        long,
+        value_name = "JOINT,…",
+        value_delimiter = ',',
+        conflicts_with = "chain"
+    )]
+    joints: Vec<String>,
+    /// Only the actuated joints between two links vary (with --urdf): those on the way
+    /// from the root to TIP_LINK below ROOT_LINK; the rest are held. The tip link is
+    /// then the default --tip.
+    #[arg(long, value_name = "ROOT_LINK:TIP_LINK", value_parser = parse_chain)]
+    chain: Option<(String, String)>,
+    /// Holds a joint at a value, rad or m (with --urdf; repeat for several). Without
+    /// --joints or --chain, the joints named are the ones held. A held joint not given
+    /// here is at 0 when 0 is inside its limits, else at their middle.
+    #[arg(long, value_name = "JOINT=VALUE", value_parser = parse_hold, allow_hyphen_values = true)]
+    hold: Vec<(String, f64)>,
     /// Gravity gx,gy,gz in the URDF's root frame, m/s² (with --urdf).
     #[arg(long, value_parser = parse_triple, default_value = "0,0,-9.80665", allow_hyphen_values = true)]
     gravity: [f64; 3],
@@ -94,6 +113,47 @@ fn parse_triple(s: &str) -> Result<[f64; 3], String> {
         .map_err(|v: Vec<f64>| format!("expected 3 comma-separated numbers, got {}", v.len()))
 }
 
+/// Parses `ROOT_LINK:TIP_LINK`.
+fn parse_chain(s: &str) -> Result<(String, String), String> {
+    match s.split_once(':') {
+        Some((root, tip)) if !root.is_empty() && !tip.is_empty() && !tip.contains(':') => {
+            Ok((root.to_owned(), tip.to_owned()))
+        }
+        _ => Err(format!(
+            "`{s}`: expected ROOT_LINK:TIP_LINK, two link names joined by one `:`"
+        )),
+    }
+}
+
+/// Parses `JOINT=VALUE`.
+fn parse_hold(s: &str) -> Result<(String, f64), String> {
+    let Some((name, value)) = s.split_once('=').filter(|(n, _)| !n.is_empty()) else {
+        return Err(format!(
+            "`{s}`: expected JOINT=VALUE, e.g. torso_lift_joint=0.1"
+        ));
+    };
+    let value: f64 = value
+        .trim()
+        .parse()
+        .map_err(|e| format!("`{s}`: the value `{value}`: {e}"))?;
+    Ok((name.to_owned(), value))
+}
+
+/// The joints that vary and those held, from --joints, --chain and --hold.
+pub(crate) fn joint_selection(
+    joints: &[String],
+    chain: Option<&(String, String)>,
+    hold: &[(String, f64)],
+) -> urdf_data::Joints {
+    let mut selection = match (joints, chain) {
+        (_, Some((root, tip))) => urdf_data::Joints::chain(root, tip),
+        ([], None) => urdf_data::Joints::all(),
+        (names, None) => urdf_data::Joints::only(names.iter().cloned()),
+    };
+    selection.hold = hold.to_vec();
+    selection
+}
+
 /// The options that only one of the two generators takes, given to the other.
 fn misplaced(args: &Args) -> Option<&'static str> {
     let kanguera_only = [
@@ -104,6 +164,9 @@ fn misplaced(args: &Args) -> Option<&'static str> {
     ];
     let urdf_only = [
         (!args.tips.is_empty(), "--tip"),
+        (!args.joints.is_empty(), "--joints"),
+        (args.chain.is_some(), "--chain"),
+        (!args.hold.is_empty(), "--hold"),
         (args.gravity != urdf_model::STANDARD_GRAVITY, "--gravity"),
         (args.period != UrdfMode::DEFAULT_PERIOD, "--period"),
     ];
@@ -160,8 +223,36 @@ fn run_urdf(args: &Args, urdf: &Path, quiet: bool) -> Result<(&'static str, u64)
         .with_seed(args.seed)
         .with_gravity(args.gravity)
         .with_tips(args.tips.iter().cloned())
+        .with_joints(joint_selection(
+            &args.joints,
+            args.chain.as_ref(),
+            &args.hold,
+        ))
         .check(&model)?
         .with_source(&source);
+    let held = data.row_model().held();
+    if !held.is_empty() && !quiet {
+        let shown: Vec<String> = held
+            .iter()
+            .take(6)
+            .map(|(n, v)| format!("{n} = {v}"))
+            .collect();
+        errln!(
+            "{} of {} joints vary; {} held: {}{}",
+            data.row_model().varying().len(),
+            model.dof(),
+            held.len(),
+            shown.join(", "),
+            if held.len() > shown.len() {
+                format!(
+                    " and {} more (all in the layout's robot record)",
+                    held.len() - shown.len()
+                )
+            } else {
+                String::new()
+            }
+        );
+    }
     if args.collision_free {
         let checker = args.collision.checker(&model, urdf)?;
         let free = urdf_data::CollisionFree::new(data, &checker)?;
@@ -241,7 +332,7 @@ pub(crate) fn run(args: Args, quiet: bool) -> Result<()> {
             "its layout, {} groups{}",
             columns.groups().len(),
             if args.urdf.is_some() {
-                " (recording the robot's URDF: path, SHA-256, tips, gravity)"
+                " (recording the robot's URDF: path, SHA-256, tips, gravity, held joints)"
             } else {
                 " (recording the hand: palm, grip)"
             }

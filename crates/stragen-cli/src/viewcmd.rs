@@ -155,10 +155,17 @@ pub(crate) fn view(args: ViewArgs, quiet: bool) -> Result<()> {
             view = view.with_tips(&learned).context("the map's tips")?;
         }
     }
+    // A sub-chain's map: its held joints where its data set held them.
+    let held = match &map {
+        Some((map, _)) if !hand => stragen_robot::view::held_joints(map.layout())?,
+        _ => Vec::new(),
+    };
     let robot = if hand {
         Played::Hand(&model)
-    } else {
+    } else if held.is_empty() {
         Played::Urdf(&model)
+    } else {
+        Played::Held(&model, &held)
     };
     let mut frames = 0;
     let mut touching = 0;

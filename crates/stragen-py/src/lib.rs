@@ -1158,9 +1158,11 @@ fn generate<'py>(
 /// `scene`, overlap are left out (`generate --collision-free`; a sweep stops each joint at
 /// contact and has fewer rows);
 /// `srdf`, `package_paths` as for `Map.plan`; `start`, `stop`: only rows `start..stop`
-/// of the `n` (a part of the set, bit for bit).
+/// of the `n` (a part of the set, bit for bit); `joints` (names), or `chain` (root
+/// link, tip link), the only joints that vary, `hold` {joint: value} where others are
+/// held (`generate --joints/--chain/--hold`).
 #[pyfunction]
-#[pyo3(signature = (path, tips = None, mode = "babble", n = 1000, seed = 0, gravity = None, period = None, collision_free = false, scene = None, srdf = None, package_paths = Vec::new(), *, start = 0, stop = None))]
+#[pyo3(signature = (path, tips = None, mode = "babble", n = 1000, seed = 0, gravity = None, period = None, collision_free = false, scene = None, srdf = None, package_paths = Vec::new(), *, start = 0, stop = None, joints = None, chain = None, hold = None))]
 #[allow(clippy::too_many_arguments)]
 fn generate_urdf<'py>(
     py: Python<'py>,
@@ -1177,8 +1179,17 @@ fn generate_urdf<'py>(
     package_paths: Vec<PathBuf>,
     start: u64,
     stop: Option<u64>,
+    joints: Option<Vec<String>>,
+    chain: Option<(String, String)>,
+    hold: Option<std::collections::BTreeMap<String, f64>>,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, PyLayout)> {
     use urdf_data::{DatasetParams, Mode};
+    if joints.is_some() && chain.is_some() {
+        return Err(param_error(
+            "give joints or chain, not both".into(),
+            "chain",
+        ));
+    }
     // The layout records the URDF (absolute path, SHA-256), its tips and gravity.
     let (source, model) = urdf_data::UrdfSource::read(&path)
         .map_err(|e| data_error(format!("{}: {e}", path.display()), Some(&path), None, None))?;
@@ -1203,8 +1214,26 @@ fn generate_urdf<'py>(
     if let Some(tips) = tips {
         params = params.with_tips(tips);
     }
+    let mut selection = match (joints, chain) {
+        (_, Some((root, tip))) => urdf_data::Joints::chain(root, tip),
+        (Some(names), None) => urdf_data::Joints::only(names),
+        (None, None) => urdf_data::Joints::all(),
+    };
+    selection.hold = hold.unwrap_or_default().into_iter().collect();
+    params = params.with_joints(selection);
     let data = params.check(&model).map_err(|e| {
         let parameter = match &e {
+            urdf_data::DataError::Joints { problem } => {
+                // The parameter the problem names (the messages name the option's role).
+                let parameter = if problem.contains("hold") || problem.contains("held") {
+                    "hold"
+                } else if problem.contains("chain") {
+                    "chain"
+                } else {
+                    "joints"
+                };
+                return param_error(e.to_string(), parameter);
+            }
             urdf_data::DataError::InvalidParameter { what, .. } => match *what {
                 "samples" => "n",
                 "tip" => "tips",

@@ -141,6 +141,34 @@ def test_data_from_a_urdf():
     assert t.rows.shape[1] == len(layout)
 
 
+def test_a_sub_chain_of_a_big_robot_from_its_full_urdf():
+    pr2 = ROOT / "fixtures/robots/pr2/pr2.urdf"
+    chain = ("torso_lift_link", "r_gripper_tool_frame")
+    data, layout = stragen.generate_urdf(pr2, mode="babble", n=300, seed=2, chain=chain,
+                                         hold={"torso_lift_joint": 0.2})
+    arm = ["r_shoulder_pan_joint", "r_shoulder_lift_joint", "r_upper_arm_roll_joint",
+           "r_elbow_flex_joint", "r_forearm_roll_joint", "r_wrist_flex_joint", "r_wrist_roll_joint"]
+    assert layout.columns[3:10] == arm and data.shape == (300, 17)
+    # The same rows by naming the joints (and the tip), as `generate --joints` does.
+    named, _ = stragen.generate_urdf(pr2, tips=[chain[1]], mode="babble", n=300, seed=2, joints=arm,
+                                     hold={"torso_lift_joint": 0.2})
+    assert (named == data).all()
+    # A plan on its map: rows of the robot with the torso where the data held it.
+    m = stragen.train(data, layout, p=0.05, zeta="angles", eta="angles")
+    t = m.plan(data[0], data[-1], planner="optimal", criterion="angles")
+    assert np.allclose(t.rows[0], data[0], rtol=1e-9, atol=1e-12)
+    for kwargs, parameter in [
+        (dict(joints=["r_elbow"]), "joints"),
+        (dict(joints=arm, hold={"r_elbow_flex_joint": 0.0}), "hold"),
+        (dict(hold={"torso_lift_joint": 2.0}), "hold"),
+        (dict(chain=("r_gripper_tool_frame", "torso_lift_link")), "chain"),
+        (dict(chain=chain, joints=arm), "chain"),
+    ]:
+        with pytest.raises(stragen.ParameterError) as e:
+            stragen.generate_urdf(pr2, n=10, **kwargs)
+        assert e.value.parameter == parameter, (kwargs, str(e.value))
+
+
 def test_long_calls_release_the_gil(sim1, pruned):
     # A Python thread keeps counting while training and batch planning run.
     import threading

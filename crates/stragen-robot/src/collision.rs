@@ -51,8 +51,12 @@ impl Default for CollisionOptions {
 /// How a row becomes the robot's configuration.
 #[derive(Debug, Clone)]
 enum Joints {
-    /// `(layout column, actuated coordinate)` of every joint column of a URDF robot.
-    Urdf(Vec<(usize, usize)>),
+    /// `(layout column, actuated coordinate)` of every joint column of a URDF robot, and
+    /// its configuration with the held joints at their values (the others written over).
+    Urdf {
+        columns: Vec<(usize, usize)>,
+        base: Vec<f64>,
+    },
     /// The Kanguera hand: its 16 actuated angles (clamped to its limits) as its exported
     /// URDF's independent joints ([`kanguera_data::urdf_rows`]), each at its actuated
     /// coordinate in `order`.
@@ -118,7 +122,8 @@ impl CollisionCheck {
             .joint_columns()
             .zip(rows.joint_order().iter().copied())
             .collect();
-        CollisionCheck::build(model, &file, Joints::Urdf(columns), options)
+        let base = rows.base_configuration().to_vec();
+        CollisionCheck::build(model, &file, Joints::Urdf { columns, base }, options)
     }
 
     /// The Kanguera hand's check: its exported URDF's collision primitives (each
@@ -223,14 +228,15 @@ impl CollisionCheck {
         &self.urdf
     }
 
-    /// The robot's configuration in a row (joints the layout has no column for at 0).
+    /// The robot's configuration in a row (held joints at their values).
     ///
     /// # Errors
     /// A hand row the hand's model refuses (a row of another width).
     pub fn configuration(&self, row: &[f64]) -> Result<Vec<f64>, RobotError> {
         let mut q = vec![0.0; self.checker.model().dof()];
         match &self.joints {
-            Joints::Urdf(columns) => {
+            Joints::Urdf { columns, base } => {
+                q.copy_from_slice(base);
                 for &(c, a) in columns {
                     q[a] = row[c];
                 }

@@ -16,6 +16,28 @@ pub enum Played<'m> {
     Hand(&'m urdf_model::Model),
     /// A robot from its URDF: the trajectory's columns named as its actuated joints.
     Urdf(&'m urdf_model::Model),
+    /// A sub-chain of a robot from its URDF (a data set with joints held): the columns
+    /// name the varying joints; each held joint (by name) at its value — as the map's
+    /// robot record has them ([`held_joints`]).
+    Held(&'m urdf_model::Model, &'m [(String, f64)]),
+}
+
+/// The joints a layout's URDF robot holds, by name, at their values (empty when every
+/// joint varies, or the layout records no URDF robot).
+///
+/// # Errors
+/// [`RobotError::UrdfData`] for a URDF record it cannot read.
+pub fn held_joints(layout: &stragen_groups::Layout) -> Result<Vec<(String, f64)>, RobotError> {
+    match layout
+        .robot()
+        .filter(|r| r.kind == urdf_data::UrdfRobot::KIND)
+    {
+        Some(record) => Ok(urdf_data::UrdfRobot::from_record(record)?
+            .held
+            .into_iter()
+            .collect()),
+        None => Ok(Vec::new()),
+    }
 }
 
 /// The links whose positions `map` learned: the subgroups of its `positions` group that
@@ -95,6 +117,22 @@ fn configurations(robot: Played<'_>, t: &Trajectory) -> Result<Vec<Vec<f64>>, Ro
             (model, rows.joints, rows.q)
         }
         Played::Urdf(model) => (model, t.columns().to_vec(), t.rows().to_vec()),
+        Played::Held(model, held) => {
+            // The held joints as constant columns after the trajectory's own.
+            let mut names = t.columns().to_vec();
+            names.extend(held.iter().map(|(n, _)| n.clone()));
+            let rows = t
+                .rows()
+                .iter()
+                .map(|row| {
+                    row.iter()
+                        .copied()
+                        .chain(held.iter().map(|h| h.1))
+                        .collect()
+                })
+                .collect();
+            (model, names, rows)
+        }
     };
     let index = model.actuated_columns(&names)?;
     Ok(rows

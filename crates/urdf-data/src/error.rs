@@ -17,6 +17,12 @@ pub enum DataError {
         /// Why.
         reason: &'static str,
     },
+    /// The joints chosen to vary or be held ([`crate::Joints`]) do not fit the robot.
+    #[error("{problem}")]
+    Joints {
+        /// What is wrong, naming the joint or link.
+        problem: String,
+    },
     /// The joint and link names make an invalid layout (two columns of one name).
     #[error("the data set's columns: {0}")]
     Layout(#[from] stragen_groups::LayoutError),

@@ -24,11 +24,13 @@ mod error;
 mod free;
 mod robot;
 mod rows;
+mod selection;
 
 pub use error::DataError;
 pub use free::{CollisionFree, MAX_DRAWS_PER_ROW};
 pub use robot::{UrdfRobot, UrdfSource, sha256_hex};
 pub use rows::{RowModel, RowWorkspace};
+pub use selection::{Joints, Resolved, Vary};
 pub use stragen_groups::table::RowSource;
 
 use rand::{RngExt, SeedableRng};
@@ -110,8 +112,11 @@ pub struct DatasetParams {
     pub seed: u64,
     /// Gravity in the root frame, m/s².
     pub gravity: [f64; 3],
-    /// The links whose origins make the positions group; empty: the tree's leaves.
+    /// The links whose origins make the positions group; empty: the tree's leaves
+    /// (as [`RowModel::with_joints`] chooses them when joints are held).
     pub tips: Vec<String>,
+    /// Which joints vary, the others held ([`Joints`]); by default all vary.
+    pub joints: Joints,
 }
 
 impl DatasetParams {
@@ -123,7 +128,14 @@ impl DatasetParams {
             seed: 0,
             gravity: STANDARD_GRAVITY,
             tips: Vec::new(),
+            joints: Joints::all(),
         }
+    }
+
+    /// Sets which joints vary and where the others are held.
+    pub fn with_joints(mut self, joints: Joints) -> DatasetParams {
+        self.joints = joints;
+        self
     }
 
     /// Sets the seed.
@@ -148,11 +160,12 @@ impl DatasetParams {
     ///
     /// # Errors
     /// [`DataError::InvalidParameter`] for L = 0, too few rows for a sweep (L ≤ the
-    /// number of actuated joints), a babbling period below 2 rows or not finite, a
+    /// number of varying joints), a babbling period below 2 rows or not finite, a
     /// non-finite gravity, a tip named twice; [`DataError::Model`] (the model's
     /// [`UnknownLink`](urdf_model::UrdfError::UnknownLink)) for a tip that is not a
     /// link; [`DataError::Layout`] when joint and link names make two
-    /// columns of one name.
+    /// columns of one name; [`DataError::Joints`] for joints to vary or hold that do
+    /// not fit the robot ([`Joints::resolve`]).
     pub fn check(self, model: &Model) -> Result<Dataset, DataError> {
         let invalid = |what, value: String, reason| DataError::InvalidParameter {
             what,
@@ -162,11 +175,12 @@ impl DatasetParams {
         if self.samples == 0 {
             return Err(invalid("samples", "0".into(), "at least one row is needed"));
         }
-        if self.mode == Mode::Sweep && self.samples <= model.dof() as u64 {
+        let rows = RowModel::with_joints(model, &self.tips, self.gravity, &self.joints)?;
+        if self.mode == Mode::Sweep && self.samples <= rows.varying().len() as u64 {
             return Err(invalid(
                 "samples",
                 self.samples.to_string(),
-                "a sweep needs more rows than the robot has actuated joints",
+                "a sweep needs more rows than the robot has varying joints",
             ));
         }
         if let Mode::Babble { period } = self.mode
@@ -178,12 +192,11 @@ impl DatasetParams {
                 "must be a finite number of rows ≥ 2",
             ));
         }
-        let rows = RowModel::new(model, &self.tips, self.gravity)?;
         let mut waves = Vec::new();
         if let Mode::Babble { period } = self.mode {
             let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
             rng.set_stream(2);
-            waves = (0..model.dof())
+            waves = (0..rows.varying().len())
                 .map(|_| Wave::draw(&mut rng, period))
                 .collect();
         }
@@ -261,6 +274,7 @@ impl Dataset {
             source: source.clone(),
             tips: self.rows.tip_names(),
             gravity: self.rows.gravity(),
+            held: self.rows.resolved().held_map(self.rows.model()),
         };
         self.rows.record(robot.record());
         self
@@ -301,23 +315,26 @@ impl Dataset {
         self.rows.workspace()
     }
 
-    /// The actuated coordinates of row `i`.
+    /// The actuated coordinates of row `i` (every one: the held joints at their
+    /// values).
     pub fn configuration_into(&self, i: u64, q: &mut [f64]) {
         let model = self.rows.model();
-        let n = model.dof();
+        let varying = self.rows.varying();
+        let n = varying.len();
+        q.copy_from_slice(self.rows.base_configuration());
         match self.params.mode {
             Mode::Workspace => {
                 let mut rng = ChaCha8Rng::seed_from_u64(self.params.seed);
                 rng.set_stream(1);
                 // Each f64 draw reads two 32-bit words.
                 rng.set_word_pos(u128::from(i) * 2 * n as u128);
-                for (k, slot) in q.iter_mut().enumerate() {
-                    *slot = model.sampling_range(k).lerp(rng.random::<f64>());
+                for &k in varying {
+                    q[k] = model.sampling_range(k).lerp(rng.random::<f64>());
                 }
             }
             Mode::Babble { .. } => {
-                for (k, slot) in q.iter_mut().enumerate() {
-                    *slot = model.sampling_range(k).lerp(self.waves[k].at(i as f64));
+                for (wave, &k) in self.waves.iter().zip(varying) {
+                    q[k] = model.sampling_range(k).lerp(wave.at(i as f64));
                 }
             }
             Mode::Sweep => {
@@ -341,7 +358,7 @@ impl Dataset {
         if !matches!(self.params.mode, Mode::Sweep) || i == 0 {
             return None;
         }
-        let n = self.rows.model().dof() as u64;
+        let n = self.rows.varying().len() as u64;
         let steps = self.params.samples - 1;
         let (base, extra) = (steps / n, steps % n);
         let mut start = 0;

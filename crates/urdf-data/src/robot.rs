@@ -1,8 +1,9 @@
 //! [`UrdfRobot`]: a URDF robot as a data set records it in its layout (and so every map
 //! trained on it), and how the record is read back into the rows' model.
 
-use crate::{DataError, RowModel};
+use crate::{DataError, Joints, RowModel, Vary};
 use sha2::{Digest, Sha256};
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use stragen_groups::RobotRecord;
 use urdf_model::Model;
@@ -43,13 +44,14 @@ impl UrdfSource {
     }
 }
 
-/// A URDF robot as a data set records it: the file, the tip links and gravity — all
-/// that its rows' [`RowModel`] needs.
+/// A URDF robot as a data set records it: the file, the tip links, gravity and the
+/// joints held (a sub-chain's data set) — all that its rows' [`RowModel`] needs.
 ///
-/// In the layout's JSON:
+/// In the layout's JSON (`held` only when joints are held, each at its value):
 /// ```json
 /// "robot": { "kind": "urdf", "file": "/…/panda.urdf", "sha256": "…",
-///            "settings": { "tips": ["panda_hand"], "gravity": [0.0, 0.0, -9.80665] } }
+///            "settings": { "tips": ["panda_hand"], "gravity": [0.0, 0.0, -9.80665],
+///                          "held": { "panda_finger_joint1": 0.0 } } }
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct UrdfRobot {
@@ -59,6 +61,9 @@ pub struct UrdfRobot {
     pub tips: Vec<String>,
     /// Gravity, m/s², root frame.
     pub gravity: [f64; 3],
+    /// The joints held, by name, at their values (rad or m); every other actuated
+    /// joint varies and has its columns.
+    pub held: BTreeMap<String, f64>,
 }
 
 #[derive(serde::Serialize, serde::Deserialize)]
@@ -66,6 +71,8 @@ pub struct UrdfRobot {
 struct Settings {
     tips: Vec<String>,
     gravity: [f64; 3],
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    held: BTreeMap<String, f64>,
 }
 
 impl UrdfRobot {
@@ -77,6 +84,7 @@ impl UrdfRobot {
         let settings = serde_json::to_value(Settings {
             tips: self.tips.clone(),
             gravity: self.gravity,
+            held: self.held.clone(),
         })
         .expect("settings serialize");
         let serde_json::Value::Object(settings) = settings else {
@@ -108,6 +116,7 @@ impl UrdfRobot {
             },
             tips: settings.tips,
             gravity: settings.gravity,
+            held: settings.held,
         })
     }
 
@@ -137,6 +146,14 @@ impl UrdfRobot {
                 found: source.sha256,
             });
         }
-        RowModel::new(&model, &self.tips, self.gravity)
+        RowModel::with_joints(&model, &self.tips, self.gravity, &self.joints())
+    }
+
+    /// The recorded selection: every joint varies but the held ones.
+    pub fn joints(&self) -> Joints {
+        Joints {
+            vary: Vary::All,
+            hold: self.held.iter().map(|(n, &v)| (n.clone(), v)).collect(),
+        }
     }
 }

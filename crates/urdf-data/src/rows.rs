@@ -3,6 +3,7 @@
 //! rows and for any row a planner makes (spec section 12: the model is the truth for
 //! every column it determines).
 
+use crate::selection::{Joints, Resolved, Vary};
 use crate::{ANGLES, DataError, POSITIONS, TORQUES};
 use nalgebra::Vector3;
 use std::ops::Range;
@@ -36,6 +37,8 @@ pub struct RowModel {
     tips: Vec<LinkId>,
     /// The actuated coordinate of each angle column.
     order: Vec<usize>,
+    /// The varying coordinates and the held configuration.
+    joints: Resolved,
     layout: Layout,
     gravity: [f64; 3],
 }
@@ -57,6 +60,28 @@ impl RowModel {
     /// [`DataError::Model`] for a tip that is not a link; [`DataError::Layout`] when
     /// joint and link names make two columns of one name.
     pub fn new(model: &Model, tips: &[String], gravity: [f64; 3]) -> Result<RowModel, DataError> {
+        RowModel::with_joints(model, tips, gravity, &Joints::all())
+    }
+
+    /// As [`RowModel::new`], only `joints` varying: the others are held (every row's
+    /// tips and torques are those of the whole robot with them where they are held)
+    /// and have no columns. Without `tips`, the tips are a chain's last link
+    /// ([`Vary::Chain`]), or else the leaves that a varying joint moves (every leaf
+    /// when every joint varies).
+    ///
+    /// # Errors
+    /// As [`RowModel::new`], and [`Joints::resolve`]'s.
+    pub fn with_joints(
+        model: &Model,
+        tips: &[String],
+        gravity: [f64; 3],
+        joints: &Joints,
+    ) -> Result<RowModel, DataError> {
+        let resolved = if joints.is_all() {
+            Resolved::all(model)
+        } else {
+            joints.resolve(model)?
+        };
         let invalid = |what, value: String, reason| DataError::InvalidParameter {
             what,
             value,
@@ -65,25 +90,43 @@ impl RowModel {
         if gravity.iter().any(|g| !g.is_finite()) {
             return Err(invalid("gravity", format!("{gravity:?}"), "must be finite"));
         }
-        let tips: Vec<LinkId> = if tips.is_empty() {
-            model.leaves()
-        } else {
+        let tips: Vec<LinkId> = if !tips.is_empty() {
             tips.iter()
                 .map(|t| model.link_id(t))
                 .collect::<Result<_, _>>()?
+        } else if joints.is_all() {
+            model.leaves()
+        } else if let Vary::Chain { tip, .. } = &joints.vary {
+            vec![model.link_id(tip)?]
+        } else {
+            let mut varies = vec![false; model.dof()];
+            for &a in resolved.varying() {
+                varies[a] = true;
+            }
+            model
+                .leaves()
+                .into_iter()
+                .filter(|&leaf| {
+                    model.path(leaf).iter().any(|&j| {
+                        let joint = model.joint(j);
+                        joint.is_actuated() && joint.coordinate.is_some_and(|c| varies[c.actuated])
+                    })
+                })
+                .collect()
         };
         for (k, tip) in tips.iter().enumerate() {
             if tips[..k].contains(tip) {
                 return Err(invalid("tip", model.link(*tip).name.clone(), "named twice"));
             }
         }
-        let (order, layout) = layout_for(model, &tips)?;
+        let (order, layout) = layout_for(model, &tips, resolved.varying())?;
         // What `generate` writes, `train` must read: refused here, before any row.
         layout.check_file_limits()?;
         Ok(RowModel {
             model: model.clone(),
             tips,
             order,
+            joints: resolved,
             layout,
             gravity,
         })
@@ -127,6 +170,42 @@ impl RowModel {
         &self.order
     }
 
+    /// The varying actuated coordinates (indices into [`Model::actuated`]), ascending:
+    /// every one unless joints are held.
+    pub fn varying(&self) -> &[usize] {
+        self.joints.varying()
+    }
+
+    /// The held joints and their values, in coordinate order (none unless a
+    /// [`Joints`] selection held some).
+    pub fn held(&self) -> Vec<(String, f64)> {
+        self.joints.held(&self.model)
+    }
+
+    /// A whole configuration of the robot: the held joints at their values, the
+    /// varying ones at 0 — what a row's joint columns are written over
+    /// ([`RowModel::configuration_of`]).
+    pub fn base_configuration(&self) -> &[f64] {
+        self.joints.base()
+    }
+
+    /// The robot's whole configuration in `row` (D values): its joint columns, and the
+    /// held joints where they are held.
+    ///
+    /// # Panics
+    /// If `row` is not D long or `q` not the robot's dof long (a caller's bug).
+    pub fn configuration_of(&self, row: &[f64], q: &mut [f64]) {
+        assert_eq!(row.len(), self.layout.dim(), "a row has D values");
+        q.copy_from_slice(self.joints.base());
+        for (&a, &v) in self.order.iter().zip(&row[self.joint_columns()]) {
+            q[a] = v;
+        }
+    }
+
+    pub(crate) fn resolved(&self) -> &Resolved {
+        &self.joints
+    }
+
     /// The joint columns (the group `angles`): what a row's other columns follow from.
     pub fn joint_columns(&self) -> Range<usize> {
         let tips = 3 * self.tips.len();
@@ -158,7 +237,7 @@ impl RowModel {
     pub fn workspace(&self) -> RowWorkspace {
         RowWorkspace {
             data: self.model.data(),
-            q: vec![0.0; self.model.dof()],
+            q: self.joints.base().to_vec(),
             tau: vec![0.0; self.model.dof()],
         }
     }
@@ -205,9 +284,17 @@ impl RowModel {
 
 /// The column order of the joints and the layout: positions per tip; angles and
 /// torques per branch (the actuated joints on the way to each tip not already on an
-/// earlier tip's way, then any others as `other`).
-fn layout_for(model: &Model, tips: &[LinkId]) -> Result<(Vec<usize>, Layout), DataError> {
-    let mut claimed = vec![false; model.dof()];
+/// earlier tip's way, then any others as `other`); held joints have none.
+fn layout_for(
+    model: &Model,
+    tips: &[LinkId],
+    varying: &[usize],
+) -> Result<(Vec<usize>, Layout), DataError> {
+    // A held joint has no column: as if claimed already.
+    let mut claimed = vec![true; model.dof()];
+    for &a in varying {
+        claimed[a] = false;
+    }
     let mut branches: Vec<(String, Vec<usize>)> = Vec::new();
     for &tip in tips {
         let joints: Vec<usize> = model

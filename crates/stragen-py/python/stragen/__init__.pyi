@@ -214,4 +214,7 @@ def generate_urdf(
     *,
     start: int = 0,
     stop: int | None = None,
+    joints: Sequence[str] | None = None,
+    chain: tuple[str, str] | None = None,
+    hold: Mapping[str, float] | None = None,
 ) -> tuple[npt.NDArray[np.float64], Layout]: ...
