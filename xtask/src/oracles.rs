@@ -127,11 +127,21 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         robots.len(),
         dir.display()
     );
+    // The binary whose `import` reads the bags the outside writers make (test_ros_bags.py);
+    // `cargo test --release` in `cargo xtask ci` built it already.
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    crate::venv::run(
+        Command::new(&cargo)
+            .current_dir(&root)
+            .args(["build", "--release", "-p", "stragen-cli"]),
+        "cargo build --release -p stragen-cli",
+    )?;
     crate::venv::run(
         Command::new(&python)
             .args(["-m", "pytest", "-q", "-p", "no:cacheprovider"])
             .arg(root.join("xtask/oracles"))
-            .env("STRAGEN_ORACLE_CASES", &dir),
+            .env("STRAGEN_ORACLE_CASES", &dir)
+            .env("STRAGEN_BIN", root.join("target/release/stragen")),
         "pytest xtask/oracles (the oracle venv)",
     )?;
     for (robot, _) in collisions::ROBOTS {

@@ -242,6 +242,7 @@ fn dependencies_point_one_way() {
         "urdf-model",
         "urdf-data",
         "robot-collision",
+        "robot-logs",
         "robot-view",
     ];
     let joins = ["stragen-robot", "stragen-cli", "stragen-py", "xtask"];

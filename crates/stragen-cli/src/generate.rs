@@ -103,7 +103,7 @@ pub(crate) struct Args {
 }
 
 /// Parses three comma-separated numbers (`roll,pitch,yaw`, `gx,gy,gz`).
-fn parse_triple(s: &str) -> Result<[f64; 3], String> {
+pub(crate) fn parse_triple(s: &str) -> Result<[f64; 3], String> {
     let values: Vec<f64> = s
         .split(',')
         .map(|v| v.trim().parse::<f64>().map_err(|e| format!("`{v}`: {e}")))
@@ -114,7 +114,7 @@ fn parse_triple(s: &str) -> Result<[f64; 3], String> {
 }
 
 /// Parses `ROOT_LINK:TIP_LINK`.
-fn parse_chain(s: &str) -> Result<(String, String), String> {
+pub(crate) fn parse_chain(s: &str) -> Result<(String, String), String> {
     match s.split_once(':') {
         Some((root, tip)) if !root.is_empty() && !tip.is_empty() && !tip.contains(':') => {
             Ok((root.to_owned(), tip.to_owned()))
@@ -126,7 +126,7 @@ fn parse_chain(s: &str) -> Result<(String, String), String> {
 }
 
 /// Parses `JOINT=VALUE`.
-fn parse_hold(s: &str) -> Result<(String, f64), String> {
+pub(crate) fn parse_hold(s: &str) -> Result<(String, f64), String> {
     let Some((name, value)) = s.split_once('=').filter(|(n, _)| !n.is_empty()) else {
         return Err(format!(
             "`{s}`: expected JOINT=VALUE, e.g. torso_lift_joint=0.1"

@@ -35,6 +35,7 @@ macro_rules! errln {
 mod collidecmd;
 mod common;
 mod generate;
+mod importcmd;
 mod learncmd;
 mod mapcmd;
 mod plancmd;
@@ -60,6 +61,9 @@ struct Cli {
 enum Command {
     /// Generate a data set (CSV + layout JSON): the Kanguera hand, or any robot with --urdf.
     Generate(generate::Args),
+    /// Import a ROS 2 recording's joint states (rosbag2: MCAP or SQLite3) as a data set
+    /// (CSV + layout JSON), with --urdf its tips and torques computed by the model.
+    Import(importcmd::ImportArgs),
     /// Train a map on a CSV of any layout (or continue a map's training with --map).
     Train(mapcmd::TrainArgs),
     /// Let a map learn from rows as they arrive (CSV or JSON lines on standard input),
@@ -93,6 +97,7 @@ impl Command {
     fn files(&self) -> common::Files {
         match self {
             Command::Generate(a) => a.files(),
+            Command::Import(a) => a.files(),
             Command::Train(a) => a.files(),
             Command::Learn(a) => a.files(),
             Command::Prune(a) => a.files(),
@@ -132,6 +137,7 @@ fn main() -> ExitCode {
     }
     let result = match cli.command {
         Command::Generate(args) => generate::run(args, cli.quiet),
+        Command::Import(args) => importcmd::import(args, cli.quiet),
         Command::Train(args) => mapcmd::train(args, cli.quiet),
         Command::Learn(args) => learncmd::learn(args, cli.quiet),
         Command::Prune(args) => mapcmd::prune(args, cli.quiet),
@@ -194,6 +200,7 @@ mod tests {
     /// A command line of each command that parses (its files need not exist).
     const BASES: &[&[&str]] = &[
         &["generate", "-o", "d.csv"],
+        &["import", "--bag", "b.mcap", "-o", "d.csv"],
         &[
             "train",
             "--data",

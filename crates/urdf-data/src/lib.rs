@@ -46,6 +46,10 @@ use urdf_model::model::{LinkId, Model};
 /// names them.
 pub use stragen_groups::names::{ANGLES, POSITIONS, TORQUES};
 
+/// The group of a recording's measured efforts (`<joint>.effort`), beside the model's
+/// static torques ([`RowModel::with_measured_efforts`]).
+pub const EFFORTS: &str = "efforts";
+
 /// How the robot moves from row to row.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
@@ -270,13 +274,7 @@ impl Dataset {
     /// and every map trained on it): `source`, the tips and gravity
     /// ([`UrdfRobot`]).
     pub fn with_source(mut self, source: &UrdfSource) -> Dataset {
-        let robot = UrdfRobot {
-            source: source.clone(),
-            tips: self.rows.tip_names(),
-            gravity: self.rows.gravity(),
-            held: self.rows.resolved().held_map(self.rows.model()),
-        };
-        self.rows.record(robot.record());
+        self.rows = self.rows.with_source(source);
         self
     }
 

@@ -64,6 +64,8 @@ pub struct UrdfRobot {
     /// The joints held, by name, at their values (rad or m); every other actuated
     /// joint varies and has its columns.
     pub held: BTreeMap<String, f64>,
+    /// Whether the layout ends with a recording's measured efforts (`efforts`).
+    pub measured_efforts: bool,
 }
 
 #[derive(serde::Serialize, serde::Deserialize)]
@@ -73,6 +75,8 @@ struct Settings {
     gravity: [f64; 3],
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     held: BTreeMap<String, f64>,
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    measured_efforts: bool,
 }
 
 impl UrdfRobot {
@@ -85,6 +89,7 @@ impl UrdfRobot {
             tips: self.tips.clone(),
             gravity: self.gravity,
             held: self.held.clone(),
+            measured_efforts: self.measured_efforts,
         })
         .expect("settings serialize");
         let serde_json::Value::Object(settings) = settings else {
@@ -117,6 +122,7 @@ impl UrdfRobot {
             tips: settings.tips,
             gravity: settings.gravity,
             held: settings.held,
+            measured_efforts: settings.measured_efforts,
         })
     }
 
@@ -146,7 +152,11 @@ impl UrdfRobot {
                 found: source.sha256,
             });
         }
-        RowModel::with_joints(&model, &self.tips, self.gravity, &self.joints())
+        let rows = RowModel::with_joints(&model, &self.tips, self.gravity, &self.joints())?;
+        if self.measured_efforts {
+            return rows.with_measured_efforts();
+        }
+        Ok(rows)
     }
 
     /// The recorded selection: every joint varies but the held ones.

@@ -4,7 +4,7 @@
 //! every column it determines).
 
 use crate::selection::{Joints, Resolved, Vary};
-use crate::{ANGLES, DataError, POSITIONS, TORQUES};
+use crate::{ANGLES, DataError, EFFORTS, POSITIONS, TORQUES};
 use nalgebra::Vector3;
 use std::ops::Range;
 use stragen_groups::{Column, Layout, RobotRecord};
@@ -39,6 +39,8 @@ pub struct RowModel {
     order: Vec<usize>,
     /// The varying coordinates and the held configuration.
     joints: Resolved,
+    /// Whether the layout ends with the measured efforts (a recording's, not computed).
+    measured: bool,
     layout: Layout,
     gravity: [f64; 3],
 }
@@ -119,7 +121,7 @@ impl RowModel {
                 return Err(invalid("tip", model.link(*tip).name.clone(), "named twice"));
             }
         }
-        let (order, layout) = layout_for(model, &tips, resolved.varying())?;
+        let (order, layout) = layout_for(model, &tips, resolved.varying(), false)?;
         // What `generate` writes, `train` must read: refused here, before any row.
         layout.check_file_limits()?;
         Ok(RowModel {
@@ -127,9 +129,48 @@ impl RowModel {
             tips,
             order,
             joints: resolved,
+            measured: false,
             layout,
             gravity,
         })
+    }
+
+    /// These rows with a group `efforts` after the torques: each varying joint's
+    /// measured effort (`<joint>.effort`, N·m or N), as a recording has it — carried as
+    /// data, never computed (the model's torques are the static ones).
+    ///
+    /// # Errors
+    /// [`DataError::Layout`] when a column would be named twice; the file limits.
+    pub fn with_measured_efforts(mut self) -> Result<RowModel, DataError> {
+        if self.measured {
+            return Ok(self);
+        }
+        // A robot recorded already records the efforts too.
+        let robot = match self.layout.robot() {
+            Some(record) => {
+                let mut robot = crate::UrdfRobot::from_record(record)?;
+                robot.measured_efforts = true;
+                Some(robot.record())
+            }
+            None => None,
+        };
+        let (order, layout) = layout_for(&self.model, &self.tips, self.joints.varying(), true)?;
+        layout.check_file_limits()?;
+        self.order = order;
+        self.layout = layout.with_robot(robot);
+        self.measured = true;
+        Ok(self)
+    }
+
+    /// Whether the layout ends with measured efforts ([`RowModel::with_measured_efforts`]).
+    pub fn has_measured_efforts(&self) -> bool {
+        self.measured
+    }
+
+    /// The measured efforts' columns (empty without them).
+    pub fn effort_columns(&self) -> Range<usize> {
+        let start = 3 * self.tips.len() + 2 * self.order.len();
+        start..start + if self.measured { self.order.len() } else { 0 }
     }
 
     /// The columns (with the robot's record once one is given).
@@ -138,8 +179,23 @@ impl RowModel {
     }
 
     /// Records `robot` in the layout.
-    pub(crate) fn record(&mut self, robot: RobotRecord) {
+    fn record(&mut self, robot: RobotRecord) {
         self.layout = self.layout.clone().with_robot(Some(robot));
+    }
+
+    /// These rows recording their robot in the layout (so in the layout file written
+    /// and every map trained on it): `source`, the tips, gravity, the held joints and
+    /// whether efforts were measured ([`crate::UrdfRobot`]).
+    pub fn with_source(mut self, source: &crate::UrdfSource) -> RowModel {
+        let robot = crate::UrdfRobot {
+            source: source.clone(),
+            tips: self.tip_names(),
+            gravity: self.gravity,
+            held: self.joints.held_map(&self.model),
+            measured_efforts: self.measured,
+        };
+        self.record(robot.record());
+        self
     }
 
     /// The robot.
@@ -202,21 +258,17 @@ impl RowModel {
         }
     }
 
-    pub(crate) fn resolved(&self) -> &Resolved {
-        &self.joints
-    }
-
     /// The joint columns (the group `angles`): what a row's other columns follow from.
     pub fn joint_columns(&self) -> Range<usize> {
         let tips = 3 * self.tips.len();
         tips..tips + self.order.len()
     }
 
-    /// The columns the model computes from the joints: the positions and the torques.
+    /// The columns the model computes from the joints: the positions and the torques
+    /// (not the measured efforts).
     pub fn computed_columns(&self) -> Vec<usize> {
-        (0..self.layout.dim())
-            .filter(|c| !self.joint_columns().contains(c))
-            .collect()
+        let torques = self.joint_columns().end..self.joint_columns().end + self.order.len();
+        (0..3 * self.tips.len()).chain(torques).collect()
     }
 
     /// Each joint column's position limits `(lower, upper)`, rad or m: the URDF's
@@ -289,6 +341,7 @@ fn layout_for(
     model: &Model,
     tips: &[LinkId],
     varying: &[usize],
+    measured: bool,
 ) -> Result<(Vec<usize>, Layout), DataError> {
     // A held joint has no column: as if claimed already.
     let mut claimed = vec![true; model.dof()];
@@ -337,10 +390,16 @@ fn layout_for(
         name: format!("{}.tau", joint(a).name),
         unit: joint(a).kind.torque_unit().to_owned(),
     };
-    for (group, column) in [
-        (ANGLES, &angle as &dyn Fn(usize) -> Column),
-        (TORQUES, &torque),
-    ] {
+    let effort = |a: usize| Column {
+        name: format!("{}.effort", joint(a).name),
+        unit: joint(a).kind.torque_unit().to_owned(),
+    };
+    let mut groups: Vec<(&str, &dyn Fn(usize) -> Column)> =
+        vec![(ANGLES, &angle), (TORQUES, &torque)];
+    if measured {
+        groups.push((EFFORTS, &effort));
+    }
+    for (group, column) in groups {
         builder = builder.group(group);
         for (name, joints) in &branches {
             builder = builder.subgroup_of(name, joints.iter().map(|&a| column(a)));

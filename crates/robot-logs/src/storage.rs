@@ -1,0 +1,265 @@
+//! The two rosbag2 storages, and the CDR decoding of their messages.
+
+use crate::{JOINT_STATE, JointState, LogError, MAX_RECORDING_BYTES, Stamped, Storage};
+use std::collections::BTreeMap;
+use std::path::Path;
+
+const MCAP_MAGIC: &[u8] = b"\x89MCAP0\r\n";
+const SQLITE_MAGIC: &[u8] = b"SQLite format 3\0";
+
+/// The `JointState` messages of `topic` in one file; every topic seen goes into
+/// `topics` (name → type).
+pub(crate) fn read_topic(
+    path: &Path,
+    topic: &str,
+    topics: &mut BTreeMap<String, String>,
+) -> Result<(Storage, Vec<Stamped>), LogError> {
+    let read = |source| LogError::Read {
+        path: path.to_path_buf(),
+        source,
+    };
+    let bytes = std::fs::metadata(path).map_err(read)?.len();
+    if bytes > MAX_RECORDING_BYTES {
+        return Err(LogError::TooLarge {
+            path: path.to_path_buf(),
+            bytes,
+            limit: MAX_RECORDING_BYTES,
+        });
+    }
+    let mut head = [0u8; 16];
+    let n = {
+        use std::io::Read;
+        let mut f = std::fs::File::open(path).map_err(read)?;
+        let mut n = 0;
+        while n < head.len() {
+            match f.read(&mut head[n..]).map_err(read)? {
+                0 => break,
+                k => n += k,
+            }
+        }
+        n
+    };
+    if head[..n].starts_with(MCAP_MAGIC) {
+        let data = std::fs::read(path).map_err(read)?;
+        Ok((Storage::Mcap, read_mcap(path, &data, topic, topics)?))
+    } else if head[..n].starts_with(SQLITE_MAGIC) {
+        Ok((Storage::Sqlite3, read_sqlite(path, bytes, topic, topics)?))
+    } else if head[..n].starts_with(b"#ROSBAG V2.0") {
+        Err(LogError::Format {
+            path: path.to_path_buf(),
+            problem: "a ROS 1 bag: convert it with `rosbags-convert --src FILE.bag --dst FOLDER` (pip install rosbags), then import the folder".to_owned(),
+        })
+    } else {
+        Err(LogError::Format {
+            path: path.to_path_buf(),
+            problem: format!(
+                "its first bytes are {:?}, neither MCAP's magic nor SQLite's",
+                String::from_utf8_lossy(&head[..n.min(8)])
+            ),
+        })
+    }
+}
+
+/// Decodes one CDR-encoded `JointState` (4 bytes of encapsulation, then the message).
+fn decode(data: &[u8]) -> Result<JointState, String> {
+    use cdr_encoding::from_bytes;
+    let (Some(header), Some(body)) = (data.get(..4), data.get(4..)) else {
+        return Err(format!(
+            "{} bytes: shorter than CDR's 4-byte header",
+            data.len()
+        ));
+    };
+    let decoded = match header[..2] {
+        [0, 1] | [0, 3] => from_bytes::<JointState, byteorder::LittleEndian>(body),
+        [0, 0] | [0, 2] => from_bytes::<JointState, byteorder::BigEndian>(body),
+        _ => {
+            return Err(format!(
+                "encapsulation {:02x}{:02x}: not plain CDR",
+                header[0], header[1]
+            ));
+        }
+    };
+    let (state, _) = decoded.map_err(|e| format!("not a {JOINT_STATE} in CDR: {e}"))?;
+    Ok(state)
+}
+
+/// A message's time: the header's stamp, else (a zero stamp) the time it was logged.
+fn time_of(state: &JointState, logged_ns: i64) -> i64 {
+    let stamp =
+        i64::from(state.header.stamp.sec) * 1_000_000_000 + i64::from(state.header.stamp.nanosec);
+    if stamp == 0 { logged_ns } else { stamp }
+}
+
+fn message_error(
+    path: &Path,
+    topic: &str,
+    index: usize,
+    time_ns: i64,
+    problem: String,
+) -> LogError {
+    LogError::Message {
+        path: path.to_path_buf(),
+        topic: topic.to_owned(),
+        index,
+        time_ns,
+        problem,
+    }
+}
+
+fn read_mcap(
+    path: &Path,
+    data: &[u8],
+    topic: &str,
+    topics: &mut BTreeMap<String, String>,
+) -> Result<Vec<Stamped>, LogError> {
+    let damaged = |messages: usize, problem: String| LogError::Damaged {
+        path: path.to_path_buf(),
+        bytes: data.len() as u64,
+        messages,
+        problem,
+    };
+    let stream = mcap::MessageStream::new(data).map_err(|e| damaged(0, e.to_string()))?;
+    let mut out = Vec::new();
+    for message in stream {
+        let message = message.map_err(|e| {
+            damaged(
+                out.len(),
+                format!(
+                    "{e} (the MCAP reader's word; the file ends at byte {})",
+                    data.len()
+                ),
+            )
+        })?;
+        let channel = &message.channel;
+        let kind = channel
+            .schema
+            .as_ref()
+            .map_or_else(|| "no schema".to_owned(), |s| s.name.clone());
+        topics
+            .entry(channel.topic.clone())
+            .or_insert_with(|| kind.clone());
+        if channel.topic != topic || kind != JOINT_STATE {
+            continue;
+        }
+        let logged = i64::try_from(message.log_time).unwrap_or(i64::MAX);
+        if channel.message_encoding != "cdr" {
+            return Err(message_error(
+                path,
+                topic,
+                out.len(),
+                logged,
+                format!("encoded as `{}`, not `cdr`", channel.message_encoding),
+            ));
+        }
+        let state =
+            decode(&message.data).map_err(|p| message_error(path, topic, out.len(), logged, p))?;
+        out.push(Stamped {
+            time_ns: time_of(&state, logged),
+            state,
+        });
+    }
+    Ok(out)
+}
+
+fn read_sqlite(
+    path: &Path,
+    bytes: u64,
+    topic: &str,
+    topics: &mut BTreeMap<String, String>,
+) -> Result<Vec<Stamped>, LogError> {
+    use rusqlite::{Connection, OpenFlags};
+    let damaged = |messages: usize, problem: String| LogError::Damaged {
+        path: path.to_path_buf(),
+        bytes,
+        messages,
+        problem,
+    };
+    // SQLite's header gives the page size and count: a file shorter than that is cut.
+    let header = {
+        use std::io::Read;
+        let mut h = [0u8; 100];
+        std::fs::File::open(path)
+            .and_then(|mut f| f.read_exact(&mut h))
+            .map_err(|e| damaged(0, format!("its 100-byte SQLite header: {e}")))?;
+        h
+    };
+    let page = match u16::from_be_bytes([header[16], header[17]]) {
+        1 => 65_536,
+        p => u64::from(p),
+    };
+    let pages = u64::from(u32::from_be_bytes([
+        header[28], header[29], header[30], header[31],
+    ]));
+    if pages > 0 && page * pages > bytes {
+        return Err(damaged(
+            0,
+            format!(
+                "SQLite's header says {pages} pages of {page} bytes ({} bytes), the file ends at byte {bytes}",
+                page * pages
+            ),
+        ));
+    }
+    let sql = |e: rusqlite::Error| damaged(0, format!("SQLite: {e}"));
+    let db = Connection::open_with_flags(
+        path,
+        OpenFlags::SQLITE_OPEN_READ_ONLY | OpenFlags::SQLITE_OPEN_NO_MUTEX,
+    )
+    .map_err(sql)?;
+    let mut ids = Vec::new();
+    {
+        let mut q = db
+            .prepare("SELECT id, name, type, serialization_format FROM topics")
+            .map_err(|e| LogError::Format {
+                path: path.to_path_buf(),
+                problem: format!("an SQLite database without rosbag2's `topics` table ({e})"),
+            })?;
+        let rows = q
+            .query_map([], |r| {
+                Ok((
+                    r.get::<_, i64>(0)?,
+                    r.get::<_, String>(1)?,
+                    r.get::<_, String>(2)?,
+                    r.get::<_, String>(3)?,
+                ))
+            })
+            .map_err(sql)?;
+        for row in rows {
+            let (id, name, kind, format) = row.map_err(sql)?;
+            topics.entry(name.clone()).or_insert_with(|| kind.clone());
+            if name == topic && kind == JOINT_STATE {
+                if format != "cdr" {
+                    return Err(LogError::Topic {
+                        path: path.to_path_buf(),
+                        problem: format!("topic {topic} is serialized as `{format}`, not `cdr`"),
+                    });
+                }
+                ids.push(id);
+            }
+        }
+    }
+    let mut out = Vec::new();
+    for id in ids {
+        let mut q = db
+            .prepare(
+                "SELECT timestamp, data FROM messages WHERE topic_id = ?1 ORDER BY timestamp, id",
+            )
+            .map_err(sql)?;
+        let mut rows = q.query([id]).map_err(sql)?;
+        loop {
+            let row = match rows.next() {
+                Ok(Some(row)) => row,
+                Ok(None) => break,
+                Err(e) => return Err(damaged(out.len(), format!("SQLite: {e}"))),
+            };
+            let logged: i64 = row.get(0).map_err(sql)?;
+            let data: Vec<u8> = row.get(1).map_err(sql)?;
+            let state =
+                decode(&data).map_err(|p| message_error(path, topic, out.len(), logged, p))?;
+            out.push(Stamped {
+                time_ns: time_of(&state, logged),
+                state,
+            });
+        }
+    }
+    Ok(out)
+}
