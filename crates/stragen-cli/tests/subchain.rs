@@ -17,11 +17,12 @@ fn run(dir: &Path, args: &[&str]) -> Output {
         .unwrap()
 }
 
+/// Runs a command that must succeed; its standard output, then its standard error.
 fn ok(dir: &Path, args: &[&str]) -> String {
     let out = run(dir, args);
     let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
     assert!(out.status.success(), "{args:?}: {stderr}");
-    stderr
+    String::from_utf8_lossy(&out.stdout).into_owned() + &stderr
 }
 
 fn fails(dir: &Path, args: &[&str], code: i32, says: &str) {

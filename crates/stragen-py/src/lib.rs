@@ -1152,6 +1152,98 @@ fn generate<'py>(
     ))
 }
 
+/// A ROS 2 recording's joint states (`stragen import`): (rows, layout, times in ns).
+///
+/// `path` a rosbag2 folder or its `.mcap`/`.db3` file; `topic` of
+/// `sensor_msgs/msg/JointState`; `joints` the columns (default: every recorded joint, in
+/// the order they first appear); `rate` rows at a fixed rate, Hz; with `urdf`, the robot's
+/// columns (tips and static torques computed by the model), `tips`, `gravity`, `chain`,
+/// `hold` as for `generate_urdf`. What was left out is said as a `UserWarning`.
+#[pyfunction]
+#[pyo3(signature = (path, topic = "/joint_states", *, urdf = None, tips = None, gravity = None, joints = None, chain = None, hold = None, rate = None))]
+#[allow(clippy::too_many_arguments)]
+fn read_bag<'py>(
+    py: Python<'py>,
+    path: PathBuf,
+    topic: &str,
+    urdf: Option<PathBuf>,
+    tips: Option<Vec<String>>,
+    gravity: Option<[f64; 3]>,
+    joints: Option<Vec<String>>,
+    chain: Option<(String, String)>,
+    hold: Option<std::collections::BTreeMap<String, f64>>,
+    rate: Option<f64>,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, PyLayout, Bound<'py, numpy::PyArray1<i64>>)> {
+    use robot_logs::LogError;
+    let log_error = |e: LogError| match e {
+        LogError::InvalidParameter { what, .. } => param_error(e.to_string(), what),
+        LogError::Robot(urdf_data::DataError::Joints { ref problem }) => {
+            let parameter = if problem.contains("hold") || problem.contains("held") {
+                "hold"
+            } else if problem.contains("chain") {
+                "chain"
+            } else {
+                "joints"
+            };
+            param_error(e.to_string(), parameter)
+        }
+        other => data_error(other.to_string(), Some(&path), None, None),
+    };
+    if urdf.is_none() && (tips.is_some() || gravity.is_some() || chain.is_some() || hold.is_some()) {
+        return Err(param_error(
+            "tips, gravity, chain and hold need urdf=".into(),
+            "urdf",
+        ));
+    }
+    if joints.is_some() && chain.is_some() {
+        return Err(param_error("give joints or chain, not both".into(), "chain"));
+    }
+    let rows = py.detach(|| -> Result<robot_logs::JointRows, LogError> {
+        let recording = robot_logs::Recording::read(&path, topic)?;
+        let options = robot_logs::RowOptions {
+            joints: if urdf.is_none() { joints.clone() } else { None },
+            rate,
+        };
+        let rows = robot_logs::JointRows::new(&recording, &options)?;
+        let Some(urdf) = &urdf else {
+            return Ok(rows);
+        };
+        let (source, model) = urdf_data::UrdfSource::read(urdf)?;
+        let mut selection = match (joints, chain) {
+            (_, Some((root, tip))) => urdf_data::Joints::chain(root, tip),
+            (Some(names), None) => urdf_data::Joints::only(names),
+            (None, None) => urdf_data::Joints::all(),
+        };
+        selection.hold = hold.unwrap_or_default().into_iter().collect();
+        let robot = urdf_data::RowModel::with_joints(
+            &model,
+            &tips.unwrap_or_default(),
+            gravity.unwrap_or(urdf_model::STANDARD_GRAVITY),
+            &selection,
+        )?
+        .with_source(&source);
+        rows.with_robot(robot)
+    });
+    let rows = rows.map_err(log_error)?;
+    for note in rows.notes() {
+        py.import("warnings")?.call_method1(
+            "warn",
+            (
+                format!("{}: {note}", path.display()),
+                py.get_type::<pyo3::exceptions::PyUserWarning>(),
+                2,
+            ),
+        )?;
+    }
+    let layout = rows.layout().clone();
+    let times = numpy::PyArray1::from_slice(py, rows.times_ns());
+    Ok((
+        array2(py, rows.values().to_vec(), layout.dim())?,
+        PyLayout { inner: layout },
+        times,
+    ))
+}
+
 /// Data from any robot's URDF (`stragen generate --urdf`): (rows, layout).
 ///
 /// With `collision_free=True`, rows in which two links, or a link and an obstacle of
@@ -1402,6 +1494,7 @@ fn _stragen(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(read_csv, m)?)?;
     m.add_function(wrap_pyfunction!(generate, m)?)?;
     m.add_function(wrap_pyfunction!(generate_urdf, m)?)?;
+    m.add_function(wrap_pyfunction!(read_bag, m)?)?;
     m.add_function(wrap_pyfunction!(_rust_train_seconds, m)?)?;
     m.add_function(wrap_pyfunction!(_rust_plan_seconds, m)?)?;
     parts::register(m)?;

@@ -26,6 +26,7 @@ from stragen._stragen import (
     generate,
     generate_urdf,
     load,
+    read_bag,
     read_csv,
     train,
 )
@@ -43,6 +44,7 @@ __all__ = [
     "generate",
     "generate_urdf",
     "load",
+    "read_bag",
     "read_csv",
     "train",
 ]

@@ -199,6 +199,18 @@ def generate(
     stop: int | None = None,
     **options: Any,
 ) -> tuple[npt.NDArray[np.float64], Layout]: ...
+def read_bag(
+    path: _Path,
+    topic: str = "/joint_states",
+    *,
+    urdf: _Path | None = None,
+    tips: Sequence[str] | None = None,
+    gravity: Sequence[float] | None = None,
+    joints: Sequence[str] | None = None,
+    chain: tuple[str, str] | None = None,
+    hold: Mapping[str, float] | None = None,
+    rate: float | None = None,
+) -> tuple[npt.NDArray[np.float64], Layout, npt.NDArray[np.int64]]: ...
 def generate_urdf(
     path: _Path,
     tips: Sequence[str] | None = None,
