@@ -1173,7 +1173,11 @@ fn read_bag<'py>(
     chain: Option<(String, String)>,
     hold: Option<std::collections::BTreeMap<String, f64>>,
     rate: Option<f64>,
-) -> PyResult<(Bound<'py, PyArray2<f64>>, PyLayout, Bound<'py, numpy::PyArray1<i64>>)> {
+) -> PyResult<(
+    Bound<'py, PyArray2<f64>>,
+    PyLayout,
+    Bound<'py, numpy::PyArray1<i64>>,
+)> {
     use robot_logs::LogError;
     let log_error = |e: LogError| match e {
         LogError::InvalidParameter { what, .. } => param_error(e.to_string(), what),
@@ -1189,14 +1193,18 @@ fn read_bag<'py>(
         }
         other => data_error(other.to_string(), Some(&path), None, None),
     };
-    if urdf.is_none() && (tips.is_some() || gravity.is_some() || chain.is_some() || hold.is_some()) {
+    if urdf.is_none() && (tips.is_some() || gravity.is_some() || chain.is_some() || hold.is_some())
+    {
         return Err(param_error(
             "tips, gravity, chain and hold need urdf=".into(),
             "urdf",
         ));
     }
     if joints.is_some() && chain.is_some() {
-        return Err(param_error("give joints or chain, not both".into(), "chain"));
+        return Err(param_error(
+            "give joints or chain, not both".into(),
+            "chain",
+        ));
     }
     let rows = py.detach(|| -> Result<robot_logs::JointRows, LogError> {
         let recording = robot_logs::Recording::read(&path, topic)?;
