@@ -1152,6 +1152,13 @@ fn generate<'py>(
     ))
 }
 
+/// What `read_bag` returns: rows, their layout, their times (ns).
+type BagRows<'py> = (
+    Bound<'py, PyArray2<f64>>,
+    PyLayout,
+    Bound<'py, numpy::PyArray1<i64>>,
+);
+
 /// A ROS 2 recording's joint states (`stragen import`): (rows, layout, times in ns).
 ///
 /// `path` a rosbag2 folder or its `.mcap`/`.db3` file; `topic` of
@@ -1173,11 +1180,7 @@ fn read_bag<'py>(
     chain: Option<(String, String)>,
     hold: Option<std::collections::BTreeMap<String, f64>>,
     rate: Option<f64>,
-) -> PyResult<(
-    Bound<'py, PyArray2<f64>>,
-    PyLayout,
-    Bound<'py, numpy::PyArray1<i64>>,
-)> {
+) -> PyResult<BagRows<'py>> {
     use robot_logs::LogError;
     let log_error = |e: LogError| match e {
         LogError::InvalidParameter { what, .. } => param_error(e.to_string(), what),
