@@ -110,6 +110,29 @@ impl Map {
         (NodeId(a), NodeId(b))
     }
 
+    /// The `k` nodes nearest a point given by its η columns (`D_η` normalized values),
+    /// nearest first with their squared distances; ties go to the lower id — exactly the
+    /// first `k` of every node sorted by (squared distance, id). Fewer when the map has
+    /// fewer nodes. By the best-matching index where it prunes well, else by a scan.
+    ///
+    /// # Panics
+    /// If `eta_values` is not `D_η` long.
+    ///
+    /// # Complexity
+    /// About O(k·log N) distance computations on a well-pruning index; O(N) by the scan.
+    pub fn k_nearest(&self, eta_values: &[f64], k: usize) -> Vec<(NodeId, f64)> {
+        assert_eq!(
+            eta_values.len(),
+            self.store.eta_range().len(),
+            "a point of group η"
+        );
+        self.store
+            .k_nearest(eta_values, k)
+            .into_iter()
+            .map(|(n, d)| (NodeId(n), d))
+            .collect()
+    }
+
     /// `Err(TooFewNodes)` below `needed` nodes (a map is trained from two; pruning,
     /// validation and planning need two).
     pub(crate) fn require_nodes(&self, needed: usize) -> Result<(), crate::MapError> {

@@ -206,6 +206,25 @@ impl Store {
         self.eta.values()
     }
 
+    /// The `k` nearest nodes of `x` (its η part), nearest first, ties to the lower id:
+    /// by the index where it prunes well, else by an exact scan.
+    pub(crate) fn k_nearest(&self, x: &[f64], k: usize) -> Vec<(u32, f64)> {
+        let k = k.min(self.graph.len());
+        if let Some(index) = self.index() {
+            return index.k_nearest(self.eta.values(), x, k);
+        }
+        let mut all: Vec<(u32, f64)> = (0..self.graph.len())
+            .map(|i| (i as u32, squared_distance(self.eta.point(i), x)))
+            .collect();
+        let order = |a: &(u32, f64), b: &(u32, f64)| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0));
+        if k < all.len() && k > 0 {
+            all.select_nth_unstable_by(k - 1, order);
+        }
+        all.truncate(k);
+        all.sort_unstable_by(order);
+        all
+    }
+
     /// The `k` nearest nodes of each point by the scan, nearest first, ties to the
     /// lower id (training's look-ahead).
     pub(crate) fn k_nearest_batch(&self, xs: &[&[f64]], k: usize) -> Vec<Vec<(u32, f64)>> {

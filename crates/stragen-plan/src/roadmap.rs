@@ -7,7 +7,6 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::io::{Read as _, Write as _};
 use std::path::Path as FsPath;
-use stragen_groups::squared_distance;
 use stragen_map::{Map, NodeId};
 
 /// The default number of nearest neighbours a node is offered to. Measured on a babbled
@@ -19,6 +18,29 @@ pub const DEFAULT_K: usize = 24;
 
 /// The largest k accepted.
 pub const MAX_K: usize = 256;
+
+/// The k nearest of every node on η (itself left out, ties to the lower id) as edges
+/// (i, j), i < j, sorted and once each: from the map's best-matching index
+/// ([`Map::k_nearest`]), the same edges as a scan of every pair (tested below).
+fn candidate_edges(map: &Map, k: usize) -> Vec<(u32, u32)> {
+    let eta = map.eta_columns();
+    let mut candidates: Vec<(u32, u32)> = (0..map.node_count() as u32)
+        .into_par_iter()
+        .map(|i| {
+            let x = &map.weight(NodeId(i))[eta.clone()];
+            map.k_nearest(x, k + 1)
+                .into_iter()
+                .filter(|&(j, _)| j.0 != i)
+                .take(k)
+                .map(|(j, _)| (i.min(j.0), i.max(j.0)))
+                .collect::<Vec<_>>()
+        })
+        .flatten()
+        .collect();
+    candidates.sort_unstable();
+    candidates.dedup();
+    candidates
+}
 
 /// A compressed undirected adjacency with its components (derived: not stored in a
 /// roadmap file).
@@ -82,7 +104,8 @@ impl Roadmap {
     /// [`PlanError::EmptyMap`] / [`PlanError::TooFewNodes`] for a map that cannot plan.
     ///
     /// # Complexity
-    /// O(N²·D_η) for the neighbours (an exact scan, on all cores) plus one segment test
+    /// N k-nearest searches of the map's index for the neighbours (O(N·k·log N) where the
+    /// index prunes well, O(N²·D_η) by the scan where it does not), plus one segment test
     /// per candidate edge (at most N·k, each a few best-matching searches); O(N·k) memory.
     ///
     /// # Example
@@ -102,34 +125,8 @@ impl Roadmap {
         crate::usable(map)?;
         check_k(k)?;
         let n = map.node_count();
-        let eta = map.layout().group(map.params().given().eta).range();
         let k = k.min(n - 1);
-        // The k nearest of every node, as candidate edges (i, j), i < j.
-        let mut candidates: Vec<(u32, u32)> = (0..n)
-            .into_par_iter()
-            .map_init(Vec::new, |scratch: &mut Vec<(f64, u32)>, i| {
-                let x = &map.weight(NodeId(i as u32))[eta.clone()];
-                scratch.clear();
-                scratch.extend((0..n).filter(|&j| j != i).map(|j| {
-                    let y = &map.weight(NodeId(j as u32))[eta.clone()];
-                    (squared_distance(x, y), j as u32)
-                }));
-                let order =
-                    |a: &(f64, u32), b: &(f64, u32)| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1));
-                if scratch.len() > k {
-                    scratch.select_nth_unstable_by(k - 1, order);
-                    scratch.truncate(k);
-                }
-                let i = i as u32;
-                scratch
-                    .iter()
-                    .map(|&(_, j)| (i.min(j), i.max(j)))
-                    .collect::<Vec<_>>()
-            })
-            .flatten()
-            .collect();
-        candidates.sort_unstable();
-        candidates.dedup();
+        let candidates = candidate_edges(map, k);
         let kept: Vec<(u32, u32)> = candidates
             .par_iter()
             .map_init(
@@ -527,4 +524,64 @@ pub fn roadmap_path(
             k: roadmap.k,
         },
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use stragen_groups::{Layout, squared_distance};
+    use stragen_map::{MapParams, TrainingSet, train};
+
+    /// The candidate edges by a scan of every pair (how `Roadmap::build` found them
+    /// before the index): each node's k nearest others, ties to the lower id.
+    fn nearest_by_scan(map: &Map, k: usize) -> Vec<(u32, u32)> {
+        let eta = map.eta_columns();
+        let n = map.node_count();
+        let mut edges = Vec::new();
+        for i in 0..n {
+            let x = &map.weight(NodeId(i as u32))[eta.clone()];
+            let mut others: Vec<(f64, u32)> = (0..n)
+                .filter(|&j| j != i)
+                .map(|j| {
+                    let y = &map.weight(NodeId(j as u32))[eta.clone()];
+                    (squared_distance(x, y), j as u32)
+                })
+                .collect();
+            others.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            let i = i as u32;
+            edges.extend(others.iter().take(k).map(|&(_, j)| (i.min(j), i.max(j))));
+        }
+        edges.sort_unstable();
+        edges.dedup();
+        edges
+    }
+
+    #[test]
+    fn candidates_from_the_index_are_those_of_the_scan() {
+        let layout = Layout::from_json(
+            r#"{"groups": [{"name": "p", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": "m"}, {"name": "y", "unit": "m"}]}]}]}"#,
+        )
+        .unwrap();
+        // A spiral: ~1 000 nodes (the index), and a small map (the scan).
+        for (rows, p) in [(6000, 0.004), (400, 0.03)] {
+            let data: Vec<f64> = (0..rows)
+                .flat_map(|i| {
+                    let t = 12.0 * i as f64 / rows as f64;
+                    [t.cos() * t, t.sin() * t]
+                })
+                .collect();
+            let data = TrainingSet::new(layout.clone(), data).unwrap();
+            let params = MapParams::default().with_p(p).check(&layout).unwrap();
+            let map = train(&data, &params).unwrap();
+            for k in [1, 5, 24, 100] {
+                let k = k.min(map.node_count() - 1);
+                assert_eq!(
+                    candidate_edges(&map, k),
+                    nearest_by_scan(&map, k),
+                    "{} nodes, k = {k}",
+                    map.node_count()
+                );
+            }
+        }
+    }
 }

@@ -261,6 +261,67 @@ impl EtaIndex {
         (best, examined)
     }
 
+    /// The `k` nearest points to `x`, nearest first, ties to the lower id: exactly the
+    /// first `k` of every point sorted by (squared distance, id). A subtree is skipped
+    /// only when its box is strictly farther than the current k-th, so ties are kept.
+    pub(crate) fn k_nearest(&self, eta: &[f64], x: &[f64], k: usize) -> Vec<(u32, f64)> {
+        use std::collections::BinaryHeap;
+        /// (squared distance, id), ordered as the answer is: the heap's top is the worst.
+        #[derive(PartialEq)]
+        struct Near(f64, u32);
+        impl Eq for Near {}
+        impl PartialOrd for Near {
+            fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+                Some(self.cmp(other))
+            }
+        }
+        impl Ord for Near {
+            fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+                self.0.total_cmp(&other.0).then(self.1.cmp(&other.1))
+            }
+        }
+        if k == 0 {
+            return Vec::new();
+        }
+        let mut heap: BinaryHeap<Near> = BinaryHeap::with_capacity(k + 1);
+        let mut stack = Stack::default();
+        stack.push((0.0, 0));
+        while let Some((bound, node)) = stack.pop() {
+            if heap.len() == k && heap.peek().is_some_and(|w| bound > w.0) {
+                continue;
+            }
+            match &self.nodes[node as usize].kind {
+                Kind::Leaf(points) => {
+                    for &p in points {
+                        let near = Near(dist_sq(self.point(eta, p), x), p);
+                        if heap.len() < k {
+                            heap.push(near);
+                        } else if heap.peek().is_some_and(|w| near < *w) {
+                            heap.pop();
+                            heap.push(near);
+                        }
+                    }
+                }
+                Kind::Inner { left, right, .. } => {
+                    let (l, r) = (&self.nodes[*left as usize], &self.nodes[*right as usize]);
+                    let dl = box_dist_sq(&l.lo, &l.hi, x);
+                    let dr = box_dist_sq(&r.lo, &r.hi, x);
+                    if dl <= dr {
+                        stack.push((dr, *right));
+                        stack.push((dl, *left));
+                    } else {
+                        stack.push((dl, *left));
+                        stack.push((dr, *right));
+                    }
+                }
+            }
+        }
+        heap.into_sorted_vec()
+            .into_iter()
+            .map(|Near(d, p)| (p, d))
+            .collect()
+    }
+
     /// `true` if the tree prunes well on these points: 32 probes, each halfway between
     /// two consecutive points (a stand-in for a stimulus near the map, not on a node),
     /// examine on average under a quarter of all points. In many effective dimensions a
