@@ -13,7 +13,7 @@ fn layout() -> Layout {
     .unwrap()
 }
 
-/// A map of `rows` seeded points in the unit square, with ~`nodes` nodes or more.
+/// A map of `rows` seeded points in the unit square, trained with threshold `p`.
 fn map(rows: usize, p: f64, seed: u64) -> Map {
     use rand::{RngExt, SeedableRng};
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
@@ -52,14 +52,12 @@ fn maps() -> &'static [Map] {
 proptest! {
     #[test]
     fn k_nearest_is_the_sorted_scan(which in 0usize..6, k in 1usize..300, qx in -0.2f64..1.2, qy in -0.2f64..1.2) {
-        {
-            let map = &maps()[which];
-            let x = [qx, qy];
-            prop_assert_eq!(map.k_nearest(&x, k), by_scan(&map, &x, k));
-            // A node's own place: itself first (distance 0), unless a lower id shares it.
-            let own = map.weight(NodeId(0))[map.eta_columns()].to_vec();
-            prop_assert_eq!(map.k_nearest(&own, k), by_scan(&map, &own, k));
-        }
+        let map = &maps()[which];
+        let x = [qx, qy];
+        prop_assert_eq!(map.k_nearest(&x, k), by_scan(map, &x, k));
+        // A node's own place: itself first (distance 0), unless a lower id shares it.
+        let own = map.weight(NodeId(0))[map.eta_columns()].to_vec();
+        prop_assert_eq!(map.k_nearest(&own, k), by_scan(map, &own, k));
     }
 }
 
