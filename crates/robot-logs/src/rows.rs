@@ -194,7 +194,13 @@ impl JointRows {
             }
             None
         };
-        let layout = joint_layout(&names, efforts.is_some())?;
+        let layout = joint_layout(&names, efforts.is_some()).map_err(|e| LogError::Joints {
+            path: path.clone(),
+            problem: format!(
+                "topic {}: the recorded joint names make no columns: {e}",
+                recording.topic
+            ),
+        })?;
         let mut rows = JointRows {
             path,
             names,

@@ -106,57 +106,152 @@ fn message_error(
     }
 }
 
+/// Topics, schemas and channels as an MCAP file declares them, and the topic's messages.
+struct McapState<'t> {
+    topic: &'t str,
+    schemas: std::collections::HashMap<u16, String>,
+    /// id → (topic, schema name, message encoding).
+    channels: std::collections::HashMap<u16, (String, String, String)>,
+    out: Vec<Stamped>,
+}
+
+/// Reads the records itself (chunks decompressed here, within the chunk's declared
+/// size, their records read with lengths checked against the chunk), rather than through
+/// `mcap::MessageStream`: its chunk reader reserves a record's declared length before
+/// checking it, so one changed byte could ask for petabytes.
 fn read_mcap(
     path: &Path,
     data: &[u8],
     topic: &str,
     topics: &mut BTreeMap<String, String>,
 ) -> Result<Vec<Stamped>, LogError> {
+    use mcap::records::Record;
     let damaged = |messages: usize, problem: String| LogError::Damaged {
         path: path.to_path_buf(),
         bytes: data.len() as u64,
         messages,
         problem,
     };
-    let stream = mcap::MessageStream::new(data).map_err(|e| damaged(0, e.to_string()))?;
-    let mut out = Vec::new();
-    for message in stream {
-        let message = message.map_err(|e| {
+    let mut state = McapState {
+        topic,
+        schemas: std::collections::HashMap::new(),
+        channels: std::collections::HashMap::new(),
+        out: Vec::new(),
+    };
+    let reader = mcap::read::LinearReader::new(data).map_err(|e| damaged(0, e.to_string()))?;
+    for record in reader {
+        let record = record.map_err(|e| {
             damaged(
-                out.len(),
+                state.out.len(),
                 format!(
                     "{e} (the MCAP reader's word; the file ends at byte {})",
                     data.len()
                 ),
             )
         })?;
-        let channel = &message.channel;
-        let kind = channel
-            .schema
-            .as_ref()
-            .map_or_else(|| "no schema".to_owned(), |s| s.name.clone());
-        topics
-            .entry(channel.topic.clone())
-            .or_insert_with(|| kind.clone());
-        if channel.topic != topic || kind != JOINT_STATE {
-            continue;
+        match record {
+            Record::Chunk {
+                header,
+                data: packed,
+            } => {
+                let bytes = unpack(&header.compression, &packed, header.uncompressed_size)
+                    .map_err(|p| damaged(state.out.len(), format!("a chunk: {p}")))?;
+                for inner in mcap::read::LinearReader::sans_magic(&bytes) {
+                    let inner = inner
+                        .map_err(|e| damaged(state.out.len(), format!("a chunk's records: {e}")))?;
+                    state.take(path, data.len(), inner, topics)?;
+                }
+            }
+            other => state.take(path, data.len(), other, topics)?,
         }
-        let logged = i64::try_from(message.log_time).unwrap_or(i64::MAX);
-        if channel.message_encoding != "cdr" {
-            return Err(message_error(
-                path,
-                topic,
-                out.len(),
-                logged,
-                format!("encoded as `{}`, not `cdr`", channel.message_encoding),
-            ));
+    }
+    Ok(state.out)
+}
+
+impl McapState<'_> {
+    /// One record: a schema or channel remembered, a message of the topic decoded.
+    fn take(
+        &mut self,
+        path: &Path,
+        bytes: usize,
+        record: mcap::records::Record<'_>,
+        topics: &mut BTreeMap<String, String>,
+    ) -> Result<(), LogError> {
+        use mcap::records::Record;
+        match record {
+            Record::Schema { header, .. } => {
+                self.schemas.insert(header.id, header.name);
+            }
+            Record::Channel(c) => {
+                let kind = self
+                    .schemas
+                    .get(&c.schema_id)
+                    .cloned()
+                    .unwrap_or_else(|| "no schema".to_owned());
+                topics
+                    .entry(c.topic.clone())
+                    .or_insert_with(|| kind.clone());
+                self.channels
+                    .insert(c.id, (c.topic, kind, c.message_encoding));
+            }
+            Record::Message { header, data } => {
+                let Some((topic, kind, encoding)) = self.channels.get(&header.channel_id) else {
+                    return Err(LogError::Damaged {
+                        path: path.to_path_buf(),
+                        bytes: bytes as u64,
+                        messages: self.out.len(),
+                        problem: format!(
+                            "a message of channel {} before any channel record of that id",
+                            header.channel_id
+                        ),
+                    });
+                };
+                if topic != self.topic || kind != JOINT_STATE {
+                    return Ok(());
+                }
+                let logged = i64::try_from(header.log_time).unwrap_or(i64::MAX);
+                let index = self.out.len();
+                if encoding != "cdr" {
+                    let problem = format!("encoded as `{encoding}`, not `cdr`");
+                    return Err(message_error(path, topic, index, logged, problem));
+                }
+                let state =
+                    decode(&data).map_err(|p| message_error(path, topic, index, logged, p))?;
+                self.out.push(Stamped {
+                    time_ns: time_of(&state, logged),
+                    state,
+                });
+            }
+            _ => {}
         }
-        let state =
-            decode(&message.data).map_err(|p| message_error(path, topic, out.len(), logged, p))?;
-        out.push(Stamped {
-            time_ns: time_of(&state, logged),
-            state,
-        });
+        Ok(())
+    }
+}
+
+/// A chunk's records, decompressed: never more than the `size` its header declares (a
+/// stream read up to it, so memory follows what the data really holds).
+fn unpack(compression: &str, packed: &[u8], size: u64) -> Result<Vec<u8>, String> {
+    use std::io::Read;
+    let limit = size.min(MAX_RECORDING_BYTES);
+    let mut out = Vec::new();
+    let read = match compression {
+        "" => packed.take(limit + 1).read_to_end(&mut out),
+        "zstd" => zstd::stream::read::Decoder::new(packed)
+            .and_then(|d| d.take(limit + 1).read_to_end(&mut out)),
+        "lz4" => lz4::Decoder::new(packed).and_then(|d| d.take(limit + 1).read_to_end(&mut out)),
+        other => return Err(format!("compression `{other}` (MCAP's are zstd and lz4)")),
+    };
+    read.map_err(|e| format!("{compression} data: {e}"))?;
+    if out.len() as u64 != size {
+        return Err(format!(
+            "it holds {} bytes{}, its header says {size}",
+            out.len(),
+            if out.len() as u64 > limit {
+                " or more"
+            } else {
+                ""
+            }
+        ));
     }
     Ok(out)
 }
