@@ -142,17 +142,13 @@ impl Recording {
         if messages.is_empty() {
             let there: Vec<String> = topics.iter().map(|(t, ty)| format!("{t} ({ty})")).collect();
             let problem = match topics.get(topic) {
+                // A JointState topic without messages is still an empty recording.
+                Some(ty) if ty == JOINT_STATE => format!("topic {topic} has no messages"),
                 Some(ty) => format!("topic {topic} is of {ty}, not {JOINT_STATE}"),
                 None if there.is_empty() => {
                     format!("no topic {topic}: the recording has no topics")
                 }
                 None => format!("no topic {topic}; the recording has: {}", there.join(", ")),
-            };
-            // A JointState topic without messages is still an empty recording.
-            let problem = if topics.get(topic).is_some_and(|ty| ty == JOINT_STATE) {
-                format!("topic {topic} has no messages")
-            } else {
-                problem
             };
             return Err(LogError::Topic {
                 path: path.to_path_buf(),

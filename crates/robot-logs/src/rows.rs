@@ -90,6 +90,8 @@ impl JointRows {
         let (mut times_ns, mut positions, mut efforts) = (Vec::new(), Vec::new(), Vec::new());
         let mut before_whole = 0usize;
         let mut without_positions = 0usize;
+        // One set for every message's duplicate check (no allocation per message).
+        let mut named = std::collections::HashSet::new();
         for (index, m) in recording.messages.iter().enumerate() {
             let s = &m.state;
             let n = s.name.len();
@@ -106,7 +108,7 @@ impl JointRows {
                     ));
                 }
             }
-            let mut named = std::collections::HashSet::with_capacity(n);
+            named.clear();
             for name in &s.name {
                 if !named.insert(name.as_str()) {
                     return Err(bad(index, m.time_ns, format!("joint `{name}` named twice")));

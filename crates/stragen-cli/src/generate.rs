@@ -145,13 +145,11 @@ pub(crate) fn joint_selection(
     chain: Option<&(String, String)>,
     hold: &[(String, f64)],
 ) -> urdf_data::Joints {
-    let mut selection = match (joints, chain) {
-        (_, Some((root, tip))) => urdf_data::Joints::chain(root, tip),
-        ([], None) => urdf_data::Joints::all(),
-        (names, None) => urdf_data::Joints::only(names.iter().cloned()),
-    };
-    selection.hold = hold.to_vec();
-    selection
+    urdf_data::Joints::from_options(
+        (!joints.is_empty()).then(|| joints.to_vec()),
+        chain.cloned(),
+        hold.to_vec(),
+    )
 }
 
 /// The options that only one of the two generators takes, given to the other.

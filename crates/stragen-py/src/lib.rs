@@ -1184,15 +1184,8 @@ fn read_bag<'py>(
     use robot_logs::LogError;
     let log_error = |e: LogError| match e {
         LogError::InvalidParameter { what, .. } => param_error(e.to_string(), what),
-        LogError::Robot(urdf_data::DataError::Joints { ref problem }) => {
-            let parameter = if problem.contains("hold") || problem.contains("held") {
-                "hold"
-            } else if problem.contains("chain") {
-                "chain"
-            } else {
-                "joints"
-            };
-            param_error(e.to_string(), parameter)
+        LogError::Robot(urdf_data::DataError::Joints { option, .. }) => {
+            param_error(e.to_string(), option)
         }
         other => data_error(other.to_string(), Some(&path), None, None),
     };
@@ -1220,12 +1213,11 @@ fn read_bag<'py>(
             return Ok(rows);
         };
         let (source, model) = urdf_data::UrdfSource::read(urdf)?;
-        let mut selection = match (joints, chain) {
-            (_, Some((root, tip))) => urdf_data::Joints::chain(root, tip),
-            (Some(names), None) => urdf_data::Joints::only(names),
-            (None, None) => urdf_data::Joints::all(),
-        };
-        selection.hold = hold.unwrap_or_default().into_iter().collect();
+        let selection = urdf_data::Joints::from_options(
+            joints,
+            chain,
+            hold.unwrap_or_default().into_iter().collect(),
+        );
         let robot = urdf_data::RowModel::with_joints(
             &model,
             &tips.unwrap_or_default(),
@@ -1317,26 +1309,14 @@ fn generate_urdf<'py>(
     if let Some(tips) = tips {
         params = params.with_tips(tips);
     }
-    let mut selection = match (joints, chain) {
-        (_, Some((root, tip))) => urdf_data::Joints::chain(root, tip),
-        (Some(names), None) => urdf_data::Joints::only(names),
-        (None, None) => urdf_data::Joints::all(),
-    };
-    selection.hold = hold.unwrap_or_default().into_iter().collect();
-    params = params.with_joints(selection);
+    params = params.with_joints(urdf_data::Joints::from_options(
+        joints,
+        chain,
+        hold.unwrap_or_default().into_iter().collect(),
+    ));
     let data = params.check(&model).map_err(|e| {
         let parameter = match &e {
-            urdf_data::DataError::Joints { problem } => {
-                // The parameter the problem names (the messages name the option's role).
-                let parameter = if problem.contains("hold") || problem.contains("held") {
-                    "hold"
-                } else if problem.contains("chain") {
-                    "chain"
-                } else {
-                    "joints"
-                };
-                return param_error(e.to_string(), parameter);
-            }
+            urdf_data::DataError::Joints { option, .. } => option,
             urdf_data::DataError::InvalidParameter { what, .. } => match *what {
                 "samples" => "n",
                 "tip" => "tips",

@@ -20,6 +20,8 @@ pub enum DataError {
     /// The joints chosen to vary or be held ([`crate::Joints`]) do not fit the robot.
     #[error("{problem}")]
     Joints {
+        /// The option the wrong name or value came from: `joints`, `chain` or `hold`.
+        option: &'static str,
         /// What is wrong, naming the joint or link.
         problem: String,
     },

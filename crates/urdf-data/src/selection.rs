@@ -61,6 +61,22 @@ pub enum Vary {
 }
 
 impl Joints {
+    /// The selection of the command-line options (`--joints`, `--chain`, `--hold`; the
+    /// Python keywords `joints`, `chain`, `hold`): a chain when one is given, else the
+    /// joints named, else every joint; `hold` as given.
+    pub fn from_options(
+        joints: Option<Vec<String>>,
+        chain: Option<(String, String)>,
+        hold: Vec<(String, f64)>,
+    ) -> Joints {
+        let vary = match (chain, joints) {
+            (Some((root, tip)), _) => Vary::Chain { root, tip },
+            (None, Some(names)) => Vary::Only(names),
+            (None, None) => Vary::All,
+        };
+        Joints { vary, hold }
+    }
+
     /// Every actuated joint varies (no joint held).
     pub fn all() -> Joints {
         Joints::default()
@@ -105,26 +121,35 @@ impl Joints {
     /// joint's limits, a chain whose root is not its tip's ancestor, no joint left
     /// to vary.
     pub fn resolve(&self, model: &Model) -> Result<Resolved, DataError> {
-        let bad = |problem: String| DataError::Joints { problem };
+        let bad = |option: &'static str, problem: String| DataError::Joints { option, problem };
+        // The option a name came from: `joints` (to vary) or `hold`.
+        let option_of = |role: &str| if role == "hold" { "hold" } else { "joints" };
         let actuated_of = |name: &str, role: &str| -> Result<usize, DataError> {
             let id = model.joint_id(name).map_err(|_| {
-                bad(format!(
-                    "joint `{name}` (to {role}) is not a joint of robot `{}`",
-                    model.name()
-                ))
+                bad(
+                    option_of(role),
+                    format!(
+                        "joint `{name}` (to {role}) is not a joint of robot `{}`",
+                        model.name()
+                    ),
+                )
             })?;
             let joint = model.joint(id);
             if let Some(m) = joint.mimic.filter(|_| joint.kind.is_movable()) {
-                return Err(bad(format!(
-                    "joint `{name}` (to {role}) is a <mimic> of `{}`: it follows that joint; name the joint it follows",
-                    model.joint(m.joint).name
-                )));
+                return Err(bad(
+                    option_of(role),
+                    format!(
+                        "joint `{name}` (to {role}) is a <mimic> of `{}`: it follows that joint; name the joint it follows",
+                        model.joint(m.joint).name
+                    ),
+                ));
             }
             match joint.coordinate {
                 Some(c) if joint.is_actuated() => Ok(c.actuated),
-                _ => Err(bad(format!(
-                    "joint `{name}` (to {role}) is a fixed joint: it never moves"
-                ))),
+                _ => Err(bad(
+                    option_of(role),
+                    format!("joint `{name}` (to {role}) is a fixed joint: it never moves"),
+                )),
             }
         };
         let dof = model.dof();
@@ -135,14 +160,17 @@ impl Joints {
                 for name in names {
                     let a = actuated_of(name, "vary")?;
                     if std::mem::replace(&mut varies[a], true) {
-                        return Err(bad(format!("joint `{name}` is named twice to vary")));
+                        return Err(bad(
+                            "joints",
+                            format!("joint `{name}` is named twice to vary"),
+                        ));
                     }
                 }
             }
             Vary::Chain { root, tip } => {
                 let link = |name: &str| {
                     model.link_id(name).map_err(|_| {
-                        bad(format!(
+                        bad("chain", format!(
                             "link `{name}` (of the chain {root}:{tip}) is not a link of robot `{}`",
                             model.name()
                         ))
@@ -151,9 +179,12 @@ impl Joints {
                 let (r, t) = (link(root)?, link(tip)?);
                 let (to_root, to_tip) = (model.path(r), model.path(t));
                 if r == t || !to_tip.starts_with(&to_root) {
-                    return Err(bad(format!(
-                        "the chain {root}:{tip}: link `{root}` is not on the way from the root to `{tip}` (give the chain's first link, then its last)"
-                    )));
+                    return Err(bad(
+                        "chain",
+                        format!(
+                            "the chain {root}:{tip}: link `{root}` is not on the way from the root to `{tip}` (give the chain's first link, then its last)"
+                        ),
+                    ));
                 }
                 for &j in &to_tip[to_root.len()..] {
                     let joint = model.joint(j);
@@ -169,33 +200,44 @@ impl Joints {
             if matches!(self.vary, Vary::All) {
                 varies[a] = false;
             } else if varies[a] {
-                return Err(bad(format!(
-                    "joint `{name}` is held (--hold) and also varies: hold only joints outside the chosen ones"
-                )));
+                return Err(bad(
+                    "hold",
+                    format!(
+                        "joint `{name}` is held (--hold) and also varies: hold only joints outside the chosen ones"
+                    ),
+                ));
             }
             if given[a].replace(*value).is_some() {
-                return Err(bad(format!("joint `{name}` is held twice")));
+                return Err(bad("hold", format!("joint `{name}` is held twice")));
             }
             let limits = model.joint(model.actuated()[a]).limits;
             let inside = limits.is_none_or(|l| l.lower <= *value && *value <= l.upper);
             if !value.is_finite() || !inside {
-                return Err(bad(format!(
-                    "joint `{name}` held at {value}: {}",
-                    match limits {
-                        Some(l) if value.is_finite() => {
-                            format!("outside its limits [{}, {}]", l.lower, l.upper)
+                return Err(bad(
+                    "hold",
+                    format!(
+                        "joint `{name}` held at {value}: {}",
+                        match limits {
+                            Some(l) if value.is_finite() => {
+                                format!("outside its limits [{}, {}]", l.lower, l.upper)
+                            }
+                            _ => "not a finite number".to_owned(),
                         }
-                        _ => "not a finite number".to_owned(),
-                    }
-                )));
+                    ),
+                ));
             }
         }
         let varying: Vec<usize> = (0..dof).filter(|&a| varies[a]).collect();
         if varying.is_empty() {
-            return Err(bad(format!(
-                "no joint of robot `{}` is left to vary",
-                model.name()
-            )));
+            let option = match self.vary {
+                Vary::Chain { .. } => "chain",
+                _ if self.hold.is_empty() => "joints",
+                _ => "hold",
+            };
+            return Err(bad(
+                option,
+                format!("no joint of robot `{}` is left to vary", model.name()),
+            ));
         }
         let base = (0..dof)
             .map(|a| {

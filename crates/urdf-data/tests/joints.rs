@@ -204,8 +204,17 @@ fn a_sub_chains_record_opens_the_same_rows() {
 fn selections_that_do_not_fit_the_robot_are_refused_naming_the_joint() {
     let model = pr2();
     let refuse = |joints: Joints, says: &str| {
+        // The option the problem came from, as the CLI's and Python's names give it.
+        let expected = match (&joints.vary, says) {
+            (_, s) if s.contains("held") || s.contains("outside") || s.contains("finite") => "hold",
+            (urdf_data::Vary::Chain { .. }, _) => "chain",
+            _ => "joints",
+        };
         let e = RowModel::with_joints(&model, &[], STANDARD_GRAVITY, &joints).unwrap_err();
-        assert!(matches!(e, DataError::Joints { .. }), "{e:?}");
+        let DataError::Joints { option, .. } = &e else {
+            panic!("{e:?}")
+        };
+        assert_eq!(*option, expected, "{e}");
         assert!(e.to_string().contains(says), "`{e}` should say `{says}`");
     };
     refuse(

@@ -219,6 +219,21 @@ impl EtaIndex {
         self.widen(self.leaf_of[p as usize], x);
     }
 
+    /// Pushes an inner node's two children with their box distances to `x`, the farther
+    /// first so the nearer is searched first.
+    fn push_children(&self, stack: &mut Stack, left: u32, right: u32, x: &[f64]) {
+        let (l, r) = (&self.nodes[left as usize], &self.nodes[right as usize]);
+        let dl = box_dist_sq(&l.lo, &l.hi, x);
+        let dr = box_dist_sq(&r.lo, &r.hi, x);
+        if dl <= dr {
+            stack.push((dr, right));
+            stack.push((dl, left));
+        } else {
+            stack.push((dl, left));
+            stack.push((dr, right));
+        }
+    }
+
     /// The two nearest points to `x`, (lower id on equal distances). Needs ≥ 2 points.
     pub(crate) fn two_nearest(&self, eta: &[f64], x: &[f64]) -> BestTwo {
         self.two_nearest_counted(eta, x).0
@@ -243,19 +258,7 @@ impl EtaIndex {
                         best.offer(p, dist_sq(self.point(eta, p), x));
                     }
                 }
-                Kind::Inner { left, right, .. } => {
-                    let (l, r) = (&self.nodes[*left as usize], &self.nodes[*right as usize]);
-                    let dl = box_dist_sq(&l.lo, &l.hi, x);
-                    let dr = box_dist_sq(&r.lo, &r.hi, x);
-                    // Push the farther first so the nearer is searched first.
-                    if dl <= dr {
-                        stack.push((dr, *right));
-                        stack.push((dl, *left));
-                    } else {
-                        stack.push((dl, *left));
-                        stack.push((dr, *right));
-                    }
-                }
+                Kind::Inner { left, right, .. } => self.push_children(&mut stack, *left, *right, x),
             }
         }
         (best, examined)
@@ -302,18 +305,7 @@ impl EtaIndex {
                         }
                     }
                 }
-                Kind::Inner { left, right, .. } => {
-                    let (l, r) = (&self.nodes[*left as usize], &self.nodes[*right as usize]);
-                    let dl = box_dist_sq(&l.lo, &l.hi, x);
-                    let dr = box_dist_sq(&r.lo, &r.hi, x);
-                    if dl <= dr {
-                        stack.push((dr, *right));
-                        stack.push((dl, *left));
-                    } else {
-                        stack.push((dl, *left));
-                        stack.push((dr, *right));
-                    }
-                }
+                Kind::Inner { left, right, .. } => self.push_children(&mut stack, *left, *right, x),
             }
         }
         heap.into_sorted_vec()
