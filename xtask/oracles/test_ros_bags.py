@@ -6,7 +6,8 @@ writer adds a zstd-chunked MCAP file. The binary ($STRAGEN_BIN) imports each, an
 must hold every message's positions (and efforts) by joint name, whatever the order the
 joints come in; joints missing from a message keep their last value; a cut-off file is one
 clear error naming the byte where it ends, and leaves no file behind. With the Panda's URDF,
-the tips and torques must be Pinocchio's.
+the tips and torques must be Pinocchio's. ROS 1 bags (rosbags' writer, every compression)
+must import to the CSV their conversion to rosbag2 by `rosbags-convert` imports to.
 """
 
 import csv
@@ -233,27 +234,78 @@ def test_with_the_urdf_tips_and_torques_are_pinocchios(tmp_path):
     assert r.returncode == 0, r.stderr
 
 
-def test_a_ros1_bag_is_refused_with_the_conversion_that_works(tmp_path):
-    """ROS 1 bags are read through rosbags' converter, as the refusal says."""
-    import sys
-
+def write_ros1_bag(path, compression, msgs):
+    """A ROS 1 bag by rosbags' writer; small chunks, so there are many."""
     from rosbags.rosbag1 import Writer as Ros1Writer
 
-    ts1 = get_typestore(Stores.ROS1_NOETIC)
-    js = ts1.types["sensor_msgs/msg/JointState"]
-    q, _ = seeded_states(30, seed=6)
-    bag = tmp_path / "old.bag"
-    with Ros1Writer(bag) as w:
-        conn = w.add_connection("/joint_states", js.__msgtype__, typestore=ts1)
-        for k in range(30):
-            m = js(header=ts1.types["std_msgs/msg/Header"](seq=k, stamp=ts1.types["builtin_interfaces/msg/Time"](sec=2, nanosec=k * 1000), frame_id=""),
-                   name=JOINTS, position=q[k], velocity=np.array([], dtype=np.float64), effort=np.array([], dtype=np.float64))
-            w.write(conn, 2_000_000_000 + k * 1000, ts1.serialize_ros1(m, js.__msgtype__))
-    r = run("import", "--bag", bag, "-o", tmp_path / "o.csv")
-    assert r.returncode == 1 and "a ROS 1 bag: convert it with `rosbags-convert --src FILE.bag --dst FOLDER`" in r.stderr
-    subprocess.run([sys.executable, "-m", "rosbags.convert", "--src", str(bag), "--dst", str(tmp_path / "new")], check=True)
-    r = run("import", "--bag", tmp_path / "new", "-o", tmp_path / "o.csv")
+    w = Ros1Writer(path)
+    w.chunk_threshold = 4096
+    if compression is not None:
+        w.set_compression(getattr(Ros1Writer.CompressionFormat, compression))
+    with w:
+        conn = w.add_connection("/joint_states", TS1.types["sensor_msgs/msg/JointState"].__msgtype__, typestore=TS1)
+        chat = w.add_connection("/chatter", "std_msgs/msg/String", typestore=TS1)
+        for k, (t, m) in enumerate(msgs):
+            w.write(conn, t, TS1.serialize_ros1(m, "sensor_msgs/msg/JointState"))
+            if k % 7 == 0:
+                w.write(chat, t, TS1.serialize_ros1(TS1.types["std_msgs/msg/String"](data="hi"), "std_msgs/msg/String"))
+    return path
+
+
+TS1 = get_typestore(Stores.ROS1_NOETIC)
+
+
+def ros1_message(t_ns, k, names, positions, efforts):
+    js = TS1.types["sensor_msgs/msg/JointState"]
+    return js(header=TS1.types["std_msgs/msg/Header"](seq=k, stamp=TS1.types["builtin_interfaces/msg/Time"](sec=t_ns // 1_000_000_000, nanosec=t_ns % 1_000_000_000), frame_id="base"),
+              name=list(names), position=np.array(positions, dtype=np.float64), velocity=np.array([], dtype=np.float64),
+              effort=np.array(efforts, dtype=np.float64))
+
+
+@pytest.mark.parametrize("compression", [None, "BZ2", "LZ4"], ids=["none", "bz2", "lz4"])
+def test_a_ros1_bag_reads_as_its_conversion_by_rosbags(tmp_path, compression):
+    """A ROS 1 bag (rosbags' writer, each compression ROS 1 has) imports to the very CSV
+    its conversion to rosbag2 by rosbags-convert does, and holds every message by name."""
+    import sys
+
+    q, effort = seeded_states(400, seed=6)
+    rng = np.random.default_rng(7)
+    msgs = []
+    for k in range(len(q)):
+        order = rng.permutation(7)
+        t = 2_000_000_000 + k * 1_000_000
+        msgs.append((t, ros1_message(t, k, [JOINTS[i] for i in order], q[k][order], effort[k][order])))
+    bag = write_ros1_bag(tmp_path / "old.bag", compression, msgs)
+    r = run("import", "--bag", bag, "-o", tmp_path / "direct.csv")
     assert r.returncode == 0, r.stderr
-    assert "efforts" not in r.stderr  # no message has any: nothing to say
-    _, rows = read_csv(tmp_path / "o.csv")
-    assert np.array_equal(rows, q)
+    header, rows = read_csv(tmp_path / "direct.csv")
+    first = list(msgs[0][1].name)  # the columns in the order the joints first appear
+    assert header == first + [f"{j}.effort" for j in first]
+    by_name = [JOINTS.index(j) for j in first]
+    assert np.array_equal(rows[:, :7], q[:, by_name]) and np.array_equal(rows[:, 7:], effort[:, by_name])
+    subprocess.run([sys.executable, "-m", "rosbags.convert", "--src", str(bag), "--dst", str(tmp_path / "new")], check=True)
+    r = run("import", "--bag", tmp_path / "new", "-o", tmp_path / "converted.csv")
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "direct.csv").read_bytes() == (tmp_path / "converted.csv").read_bytes()
+    # With the robot: the same tips and torques either way.
+    for src, out in ((bag, "d.csv"), (tmp_path / "new", "c.csv")):
+        r = run("import", "--bag", src, "--urdf", PANDA, "--tip", "panda_hand", "--hold", "panda_finger_joint1=0.02", "-o", tmp_path / out)
+        assert r.returncode == 0, r.stderr
+    assert (tmp_path / "d.csv").read_bytes() == (tmp_path / "c.csv").read_bytes()
+
+
+def test_a_cut_off_ros1_bag_is_one_clear_error_and_no_file(tmp_path):
+    q, effort = seeded_states(300, seed=8)
+    msgs = [(1_000_000 * (k + 1), ros1_message(1_000_000 * (k + 1), k, JOINTS, q[k], effort[k])) for k in range(300)]
+    bag = write_ros1_bag(tmp_path / "run.bag", "LZ4", msgs)
+    data = bag.read_bytes()
+    for cut in (len(data) // 2, len(data) - 3):
+        cut_file = tmp_path / f"cut-{cut}.bag"
+        cut_file.write_bytes(data[:cut])
+        r = run("import", "--bag", cut_file, "-o", tmp_path / "cut.csv")
+        assert r.returncode == 1, (cut, r.stdout, r.stderr)
+        lines = r.stderr.strip().splitlines()
+        assert len(lines) == 1 and lines[0].startswith("stragen: error: "), r.stderr
+        assert cut_file.name in lines[0] and f"the file has {cut} bytes" in lines[0], lines[0]
+        assert not (tmp_path / "cut.csv").exists()
+        assert not list(tmp_path.glob(".stragen-tmp-*"))

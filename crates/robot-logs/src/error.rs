@@ -25,7 +25,7 @@ pub enum LogError {
         limit: u64,
     },
     /// Not a recording this crate reads (the first bytes say which formats are).
-    #[error("{}: not a rosbag2 recording (MCAP or SQLite3 storage): {problem}", path.display())]
+    #[error("{}: not a recording (rosbag2 in MCAP or SQLite3 storage, or a ROS 1 bag): {problem}", path.display())]
     Format {
         /// The file.
         path: PathBuf,

@@ -1,13 +1,15 @@
 //! Recorded robot logs in: the `sensor_msgs/msg/JointState` messages of one topic of a
 //! rosbag2 recording — MCAP storage (the default since ROS 2 Iron) or SQLite3 storage,
-//! CDR-encoded — as a data set's rows, with the layout written beside them.
+//! CDR-encoded — or of a ROS 1 bag, as a data set's rows, with the layout written beside
+//! them.
 //!
-//! [`Recording::read`] reads the topic's messages (a `.mcap` or `.db3` file, or a
-//! rosbag2 folder of them); [`JointRows::new`] makes one row per message (or rows at a
+//! [`Recording::read`] reads the topic's messages (a `.mcap`, `.db3` or `.bag` file, or a
+//! folder of them); [`JointRows::new`] makes one row per message (or rows at a
 //! fixed rate) of the joints' positions, and the measured efforts when every message has
 //! them; [`JointRows::with_robot`] puts them on a URDF robot's columns, its tips and
 //! static torques computed by the model exactly as `stragen generate --urdf` computes
-//! them. Readers: Foxglove's `mcap`, `rusqlite` (SQLite bundled), `cdr-encoding`.
+//! them. Readers: Foxglove's `mcap`, `rusqlite` (SQLite bundled), `cdr-encoding`; ROS 1
+//! bags by this crate (their bz2 chunks by `bzip2`, lz4 by `lz4`).
 //!
 //! # Example
 //! ```no_run
@@ -19,6 +21,7 @@
 //! ```
 
 mod error;
+mod rosbag1;
 mod rows;
 mod storage;
 
@@ -83,6 +86,8 @@ pub enum Storage {
     Mcap,
     /// SQLite3 (`.db3`).
     Sqlite3,
+    /// A ROS 1 bag (`.bag`, format 2.0).
+    Ros1,
 }
 
 /// A topic's `JointState` messages, read from a recording, in time order.
@@ -100,8 +105,8 @@ pub struct Recording {
 
 impl Recording {
     /// The `JointState` messages of `topic` in the recording at `path`: an MCAP or
-    /// SQLite3 file (told by its first bytes, not its name) or a rosbag2 folder (its
-    /// `.mcap` or `.db3` files, in name order).
+    /// SQLite3 file or a ROS 1 bag (told by its first bytes, not its name) or a folder
+    /// (its `.mcap`, `.db3` or `.bag` files, in name order).
     ///
     /// # Errors
     /// [`LogError::Read`], [`LogError::TooLarge`] (over [`MAX_RECORDING_BYTES`]),
@@ -118,13 +123,16 @@ impl Recording {
             let mut files: Vec<PathBuf> = std::fs::read_dir(path)
                 .map_err(read)?
                 .filter_map(|e| e.ok().map(|e| e.path()))
-                .filter(|p| p.extension().is_some_and(|e| e == "mcap" || e == "db3"))
+                .filter(|p| {
+                    p.extension()
+                        .is_some_and(|e| e == "mcap" || e == "db3" || e == "bag")
+                })
                 .collect();
             files.sort();
             if files.is_empty() {
                 return Err(LogError::Format {
                     path: path.to_path_buf(),
-                    problem: "a folder without .mcap or .db3 files".to_owned(),
+                    problem: "a folder without .mcap, .db3 or .bag files".to_owned(),
                 });
             }
             files

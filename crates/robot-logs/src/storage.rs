@@ -1,4 +1,5 @@
-//! The two rosbag2 storages, and the CDR decoding of their messages.
+//! The two rosbag2 storages, and the CDR decoding of their messages; which format a
+//! file is (ROS 1 bags are read in `rosbag1`).
 
 use crate::{JOINT_STATE, JointState, LogError, MAX_RECORDING_BYTES, Stamped, Storage};
 use std::collections::BTreeMap;
@@ -44,16 +45,17 @@ pub(crate) fn read_topic(
         Ok((Storage::Mcap, read_mcap(path, &data, topic, topics)?))
     } else if head[..n].starts_with(SQLITE_MAGIC) {
         Ok((Storage::Sqlite3, read_sqlite(path, bytes, topic, topics)?))
-    } else if head[..n].starts_with(b"#ROSBAG V2.0") {
-        Err(LogError::Format {
-            path: path.to_path_buf(),
-            problem: "a ROS 1 bag: convert it with `rosbags-convert --src FILE.bag --dst FOLDER` (pip install rosbags), then import the folder".to_owned(),
-        })
+    } else if head[..n].starts_with(crate::rosbag1::MAGIC) {
+        let data = std::fs::read(path).map_err(read)?;
+        Ok((
+            Storage::Ros1,
+            crate::rosbag1::read_ros1(path, &data, topic, topics)?,
+        ))
     } else {
         Err(LogError::Format {
             path: path.to_path_buf(),
             problem: format!(
-                "its first bytes are {:?}, neither MCAP's magic nor SQLite's",
+                "its first bytes are {:?}: not MCAP's magic, SQLite's, or a ROS 1 bag's",
                 String::from_utf8_lossy(&head[..n.min(8)])
             ),
         })
@@ -90,7 +92,7 @@ fn time_of(state: &JointState, logged_ns: i64) -> i64 {
     if stamp == 0 { logged_ns } else { stamp }
 }
 
-fn message_error(
+pub(crate) fn message_error(
     path: &Path,
     topic: &str,
     index: usize,
@@ -154,7 +156,16 @@ fn read_mcap(
                 header,
                 data: packed,
             } => {
-                let bytes = unpack(&header.compression, &packed, header.uncompressed_size)
+                let codec = match header.compression.as_str() {
+                    "" => Codec::None,
+                    "zstd" => Codec::Zstd,
+                    "lz4" => Codec::Lz4,
+                    other => {
+                        let p = format!("a chunk: compression `{other}` (MCAP's are zstd and lz4)");
+                        return Err(damaged(state.out.len(), p));
+                    }
+                };
+                let bytes = unpack(codec, &packed, header.uncompressed_size)
                     .map_err(|p| damaged(state.out.len(), format!("a chunk: {p}")))?;
                 for inner in mcap::read::LinearReader::sans_magic(&bytes) {
                     let inner = inner
@@ -228,20 +239,45 @@ impl McapState<'_> {
     }
 }
 
+/// How a chunk is compressed (MCAP's and ROS 1's).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Codec {
+    None,
+    Zstd,
+    /// The LZ4 frame format (MCAP's, and ROS 1's `roslz4`).
+    Lz4,
+    Bz2,
+}
+
+impl Codec {
+    fn name(self) -> &'static str {
+        match self {
+            Codec::None => "uncompressed",
+            Codec::Zstd => "zstd",
+            Codec::Lz4 => "lz4",
+            Codec::Bz2 => "bz2",
+        }
+    }
+}
+
 /// A chunk's records, decompressed: never more than the `size` its header declares (a
 /// stream read up to it, so memory follows what the data really holds).
-fn unpack(compression: &str, packed: &[u8], size: u64) -> Result<Vec<u8>, String> {
+pub(crate) fn unpack(codec: Codec, packed: &[u8], size: u64) -> Result<Vec<u8>, String> {
     use std::io::Read;
     let limit = size.min(MAX_RECORDING_BYTES);
     let mut out = Vec::new();
-    let read = match compression {
-        "" => packed.take(limit + 1).read_to_end(&mut out),
-        "zstd" => zstd::stream::read::Decoder::new(packed)
+    let read = match codec {
+        Codec::None => packed.take(limit + 1).read_to_end(&mut out),
+        Codec::Zstd => zstd::stream::read::Decoder::new(packed)
             .and_then(|d| d.take(limit + 1).read_to_end(&mut out)),
-        "lz4" => lz4::Decoder::new(packed).and_then(|d| d.take(limit + 1).read_to_end(&mut out)),
-        other => return Err(format!("compression `{other}` (MCAP's are zstd and lz4)")),
+        Codec::Lz4 => {
+            lz4::Decoder::new(packed).and_then(|d| d.take(limit + 1).read_to_end(&mut out))
+        }
+        Codec::Bz2 => bzip2::read::BzDecoder::new(packed)
+            .take(limit + 1)
+            .read_to_end(&mut out),
     };
-    read.map_err(|e| format!("{compression} data: {e}"))?;
+    read.map_err(|e| format!("{} data: {e}", codec.name()))?;
     if out.len() as u64 != size {
         return Err(format!(
             "it holds {} bytes{}, its header says {size}",

@@ -1,6 +1,7 @@
 //! No recording makes the reader panic, hang or allocate without bound: valid MCAP and
-//! SQLite3 files (written here with the crates' own writers) cut at any byte or with
-//! bytes changed are read to an answer or to one error naming the file.
+//! SQLite3 files (written here with the crates' own writers) and ROS 1 bags (written by
+//! `rosbags`: fixtures/bags) cut at any byte or with bytes changed are read to an answer
+//! or to one error naming the file.
 
 use proptest::prelude::*;
 use robot_logs::{JointRows, Recording, RowOptions};
@@ -82,6 +83,11 @@ fn sqlite_bytes() -> Vec<u8> {
     std::fs::read(&path).unwrap()
 }
 
+fn ros1(compression: &str) -> Vec<u8> {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/bags");
+    std::fs::read(dir.join(format!("joint_states-{compression}.bag"))).unwrap()
+}
+
 fn originals() -> &'static [(&'static str, Vec<u8>)] {
     static FILES: std::sync::OnceLock<Vec<(&'static str, Vec<u8>)>> = std::sync::OnceLock::new();
     FILES.get_or_init(|| {
@@ -90,6 +96,9 @@ fn originals() -> &'static [(&'static str, Vec<u8>)] {
             ("zstd.mcap", mcap_bytes(Some(mcap::Compression::Zstd))),
             ("lz4.mcap", mcap_bytes(Some(mcap::Compression::Lz4))),
             ("run.db3", sqlite_bytes()),
+            ("none.bag", ros1("none")),
+            ("bz2.bag", ros1("bz2")),
+            ("lz4.bag", ros1("lz4")),
         ]
     })
 }
@@ -113,7 +122,7 @@ fn the_files_as_written_are_read_whole() {
 
 proptest! {
     #[test]
-    fn cut_at_any_byte_is_an_error_naming_the_file_or_fewer_messages(which in 0usize..4, cut in 0.0f64..1.0) {
+    fn cut_at_any_byte_is_an_error_naming_the_file_or_fewer_messages(which in 0usize..7, cut in 0.0f64..1.0) {
         let (name, bytes) = &originals()[which];
         let at = ((bytes.len() as f64) * cut) as usize;
         match read(name, &bytes[..at]) {
@@ -123,7 +132,7 @@ proptest! {
     }
 
     #[test]
-    fn changed_bytes_never_panic(which in 0usize..4, changes in proptest::collection::vec((0.0f64..1.0, any::<u8>()), 1..8)) {
+    fn changed_bytes_never_panic(which in 0usize..7, changes in proptest::collection::vec((0.0f64..1.0, any::<u8>()), 1..8)) {
         let (name, bytes) = &originals()[which];
         let mut bytes = bytes.clone();
         let len = bytes.len();

@@ -144,20 +144,25 @@ fn files_that_are_not_recordings_are_refused_naming_them() {
     let e = Recording::read(&text, "/joint_states").unwrap_err();
     assert!(matches!(e, LogError::Format { .. }), "{e}");
     assert!(
-        e.to_string()
-            .contains("notes.mcap: not a rosbag2 recording"),
+        e.to_string().contains(
+            "notes.mcap: not a recording (rosbag2 in MCAP or SQLite3 storage, or a ROS 1 bag)"
+        ),
         "{e}"
     );
     let ros1 = dir.path().join("old.bag");
     std::fs::write(&ros1, "#ROSBAG V2.0\n....").unwrap();
     let e = Recording::read(&ros1, "/joint_states").unwrap_err();
-    assert!(e.to_string().contains("a ROS 1 bag: convert it"), "{e}");
+    assert!(matches!(e, LogError::Damaged { .. }), "{e}");
+    assert!(
+        e.to_string().contains("old.bag: damaged or cut short"),
+        "{e}"
+    );
     let empty = dir.path().join("empty");
     std::fs::create_dir(&empty).unwrap();
     let e = Recording::read(&empty, "/joint_states").unwrap_err();
     assert!(
         e.to_string()
-            .contains("a folder without .mcap or .db3 files"),
+            .contains("a folder without .mcap, .db3 or .bag files"),
         "{e}"
     );
     let e = Recording::read(&dir.path().join("nope.mcap"), "/joint_states").unwrap_err();

@@ -9,7 +9,7 @@ use std::path::PathBuf;
 #[command(allow_negative_numbers = true)]
 pub(crate) struct ImportArgs {
     /// The recording: a rosbag2 folder, or its `.mcap` or `.db3` file (MCAP or SQLite3
-    /// storage, CDR-encoded messages).
+    /// storage, CDR-encoded messages), or a ROS 1 `.bag` (told by the first bytes).
     #[arg(long, value_name = "FILE")]
     bag: PathBuf,
     /// The topic of `sensor_msgs/msg/JointState` messages.

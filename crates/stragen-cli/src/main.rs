@@ -61,7 +61,7 @@ struct Cli {
 enum Command {
     /// Generate a data set (CSV + layout JSON): the Kanguera hand, or any robot with --urdf.
     Generate(generate::Args),
-    /// Import a ROS 2 recording's joint states (rosbag2: MCAP or SQLite3) as a data set
+    /// Import a ROS recording's joint states (rosbag2: MCAP or SQLite3; ROS 1 .bag) as a data set
     /// (CSV + layout JSON), with --urdf its tips and torques computed by the model.
     Import(importcmd::ImportArgs),
     /// Train a map on a CSV of any layout (or continue a map's training with --map).

@@ -1159,9 +1159,9 @@ type BagRows<'py> = (
     Bound<'py, numpy::PyArray1<i64>>,
 );
 
-/// A ROS 2 recording's joint states (`stragen import`): (rows, layout, times in ns).
+/// A ROS recording's joint states (`stragen import`): (rows, layout, times in ns).
 ///
-/// `path` a rosbag2 folder or its `.mcap`/`.db3` file; `topic` of
+/// `path` a rosbag2 folder or its `.mcap`/`.db3` file, or a ROS 1 `.bag`; `topic` of
 /// `sensor_msgs/msg/JointState`; `joints` the columns (default: every recorded joint, in
 /// the order they first appear); `rate` rows at a fixed rate, Hz; with `urdf`, the robot's
 /// columns (tips and static torques computed by the model), `tips`, `gravity`, `chain`,

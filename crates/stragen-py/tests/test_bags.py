@@ -113,3 +113,16 @@ def test_read_bag_refusals_name_the_parameter_or_the_file(recording, tmp_path):
     cut.write_bytes(path.read_bytes()[:5000])
     with pytest.raises(stragen.DataError, match="the file ends at byte 5000"):
         stragen.read_bag(cut)
+
+
+@pytest.mark.parametrize("compression", ["none", "bz2", "lz4", "unclosed"])
+def test_a_ros1_bag_of_rosbags(compression):
+    """fixtures/bags (rosbags' writer): message k holds a, b, c at (k, -k, 0.5), efforts
+    (0.1, 0.2, 0.3); the first message names them c, a, b, so the columns come in that order."""
+    bag = ROOT / "fixtures" / "bags" / f"joint_states-{compression}.bag"
+    rows, layout, times = stragen.read_bag(bag, "/joint_states")
+    assert layout.columns == ["c", "a", "b", "c.effort", "a.effort", "b.effort"]
+    k = np.arange(40, dtype=np.float64)
+    expected = np.column_stack([np.full(40, 0.5), k, -k, np.full(40, 0.3), np.full(40, 0.1), np.full(40, 0.2)])
+    assert np.array_equal(rows, expected)
+    assert np.array_equal(times, 1_000_000_000 + np.arange(40))
