@@ -86,6 +86,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         t0.elapsed().as_secs_f64(),
         map.threshold_distances()[0]
     );
+    segment_tests(&map, ks.iter().copied().max().unwrap_or(8));
     let t0 = Instant::now();
     let normalized = normalized_rows(&map, &rows);
     let graph = SampleGraph::new(
@@ -231,4 +232,59 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     }
     println!("peak memory {}", peak_rss_mib());
     Ok(())
+}
+
+/// The segments a roadmap tests (every node to its `k` nearest on η), decided exactly and
+/// at samples half a threshold apart, in one run: how many each calls known, and time.
+fn segment_tests(map: &stragen_map::Map, k: usize) {
+    use stragen_map::NodeId;
+    let eta = map.eta_columns();
+    let mut pairs = Vec::new();
+    for n in map.node_ids() {
+        for (m, _) in map.k_nearest(&map.weight(n)[eta.clone()], k + 1) {
+            if n != m {
+                pairs.push((n.min(m), n.max(m)));
+            }
+        }
+    }
+    pairs.sort_unstable();
+    pairs.dedup();
+    let mut known = map.known();
+    let seg = |n: NodeId| map.weight(n);
+    let t0 = Instant::now();
+    let sampled: Vec<bool> = pairs
+        .iter()
+        .map(|&(a, b)| known.segment_sampled(seg(a), seg(b)))
+        .collect();
+    let t_sampled = t0.elapsed().as_secs_f64();
+    let t0 = Instant::now();
+    let covers: Vec<stragen_map::SegmentCover> = pairs
+        .iter()
+        .map(|&(a, b)| known.cover_normalized(seg(a), seg(b), true))
+        .collect();
+    let t_exact = t0.elapsed().as_secs_f64();
+    let exact = covers.iter().filter(|c| c.is_known()).count();
+    let missed = covers
+        .iter()
+        .zip(&sampled)
+        .filter(|(c, s)| **s && !c.is_known())
+        .count();
+    let mut worst: Vec<f64> = pairs
+        .iter()
+        .zip(covers.iter().zip(&sampled))
+        .filter(|(_, (c, s))| **s && !c.is_known())
+        .map(|(&(a, b), _)| known.cover_normalized(seg(a), seg(b), false).worst)
+        .collect();
+    worst.sort_by(f64::total_cmp);
+    println!(
+        "segments to the {k} nearest ({} pairs, one thread): known at samples {} in {:.3} s; known exactly {} in {:.3} s ({:.2}x the time); {} known at samples leave the known set between them (worst {:.3} thresholds)",
+        pairs.len(),
+        sampled.iter().filter(|s| **s).count(),
+        t_sampled,
+        exact,
+        t_exact,
+        t_exact / t_sampled,
+        missed,
+        worst.last().copied().unwrap_or(0.0)
+    );
 }

@@ -1,8 +1,8 @@
 //! The states a map knows (spec section 13): a state is known when training on it
 //! would insert no node — on every subgroup k of ζ its distance to its best-matching
 //! node (found on η, as training finds it) is at most the threshold distance P·√D_ζk,
-//! i.e. its activity is at least ā_k. A straight segment is known when its points,
-//! sampled at most half the smallest threshold distance apart on ζ, all are.
+//! i.e. its activity is at least ā_k. A straight segment is known when every one of its
+//! points is, decided exactly cell by cell of the η-Voronoi partition (`segment.rs`).
 //!
 //! Everything here is in normalized units and uses the map's own best-matching search
 //! and the training's own insertion test, so "known" means exactly "training would not
@@ -45,6 +45,10 @@ pub struct Known<'m> {
     eta: Range<usize>,
     /// ζ's subgroups' column ranges (to measure a segment's length on each).
     zeta_subgroups: Vec<Range<usize>>,
+    /// The threshold distance of each subgroup of ζ, times the tolerance.
+    thresholds: Vec<f64>,
+    /// The tolerance: multiples of the map's threshold that count as known (1: training's).
+    tolerance: f64,
     /// Half the smallest threshold distance: the sampling step along a segment.
     step: f64,
     point: Vec<f64>,
@@ -79,6 +83,8 @@ impl Map {
             activity,
             eta: self.store.eta_range(),
             zeta_subgroups,
+            thresholds: self.threshold_distances(),
+            tolerance: 1.0,
             step,
             point: vec![0.0; dim],
             a: vec![0.0; dim],
@@ -125,6 +131,45 @@ impl<'m> Known<'m> {
         self.map
     }
 
+    /// This test with the known set widened (or narrowed) to `tolerance` times the map's
+    /// threshold distance on every subgroup of ζ: a state is known when it lies within
+    /// that of its best-matching node. 1 (the default) is training's own test, to the bit.
+    ///
+    /// # Panics
+    /// If `tolerance` is not finite and positive.
+    pub fn with_tolerance(mut self, tolerance: f64) -> Self {
+        assert!(
+            tolerance.is_finite() && tolerance > 0.0,
+            "a tolerance is finite and positive"
+        );
+        self.thresholds = self
+            .map
+            .threshold_distances()
+            .into_iter()
+            .map(|t| t * tolerance)
+            .collect();
+        self.tolerance = tolerance;
+        self
+    }
+
+    /// The tolerance ([`Known::with_tolerance`]).
+    pub fn tolerance(&self) -> f64 {
+        self.tolerance
+    }
+
+    /// The threshold distance of each subgroup of ζ (normalized), times the tolerance.
+    pub fn thresholds(&self) -> &[f64] {
+        &self.thresholds
+    }
+
+    pub(crate) fn eta_range(&self) -> Range<usize> {
+        self.eta.clone()
+    }
+
+    pub(crate) fn zeta_ranges(&self) -> &[Range<usize>] {
+        &self.zeta_subgroups
+    }
+
     /// The sampling step along a segment: half the smallest threshold distance on ζ,
     /// normalized units.
     pub fn step(&self) -> f64 {
@@ -145,7 +190,13 @@ impl<'m> Known<'m> {
             return false;
         }
         let w = self.map.weight(NodeId(best.first));
-        !self.activity.needs_new_node(x, w)
+        if self.tolerance == 1.0 {
+            return !self.activity.needs_new_node(x, w);
+        }
+        self.zeta_subgroups
+            .iter()
+            .zip(&self.thresholds)
+            .all(|(r, &t)| stragen_groups::distance(&x[r.clone()], &w[r.clone()]) <= t)
     }
 
     /// Why a whole normalized vector (`D` values) is known or not: its best-matching
@@ -273,14 +324,21 @@ impl<'m> Known<'m> {
         }
     }
 
-    /// Whether the straight segment between two normalized vectors is known: its
-    /// [`Known::steps`] + 1 sample points all are. The points are tested middle first
-    /// (bisection order, the ends last), so a segment that leaves the map fails after
-    /// few searches; the answer does not depend on the order.
+    /// Whether the straight segment between two normalized vectors is known: every point
+    /// of it, decided exactly ([`Known::cover_normalized`], which also says how much of it
+    /// is not and where).
     ///
     /// # Complexity
-    /// Up to `steps + 1` best-matching searches.
+    /// About two best-matching searches per η-Voronoi cell the segment crosses.
     pub fn segment_normalized(&mut self, a: &[f64], b: &[f64]) -> bool {
+        self.cover_normalized(a, b, true).is_known()
+    }
+
+    /// Whether the straight segment between two normalized vectors is known at its
+    /// [`Known::steps`] + 1 sample points (middle first, the ends last): what
+    /// [`Known::segment_normalized`] decided before it was exact, kept to measure what
+    /// sampling misses.
+    pub fn segment_sampled(&mut self, a: &[f64], b: &[f64]) -> bool {
         let steps = self.steps(a, b);
         let mut point = std::mem::take(&mut self.point);
         let known = bisection_order(steps).all(|i| {

@@ -47,6 +47,7 @@ mod params;
 mod prune;
 mod samples;
 mod search;
+mod segment;
 mod stats;
 mod store;
 mod train;
@@ -63,6 +64,7 @@ pub use prune::{
     GraphCounts, PruneOptions, PruneReport, Pruning, prune, prune_used, prune_with_progress,
 };
 pub use samples::{MAX_NORMALIZED, TrainingSet};
+pub use segment::{SAFETY, SegmentCover};
 pub use stats::{EpochStats, HistoryPoint, TrainStats};
 pub use store::INDEX_MIN_NODES;
 pub use train::{
