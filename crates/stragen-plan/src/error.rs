@@ -164,6 +164,24 @@ pub enum PlanError {
         /// The node it is joined to.
         node: NodeId,
     },
+    /// Under `strict`, a roadmap plan that would leave the known set: no path of known
+    /// segments joins the two, and the least unknown motion is this.
+    #[error(
+        "no path of known segments joins the start to the target: the least motion outside the states the map knows is {length:.6} (normalized, on ζ) on {hops} of the map's edges, at worst {worst:.3} thresholds from its node (hop {hop}, {:.0} % along); plan without --strict to take it with a warning",
+        100.0 * at
+    )]
+    UnknownMotion {
+        /// The length outside the known set.
+        length: f64,
+        /// Hops that leave it.
+        hops: usize,
+        /// The worst distance-to-threshold ratio.
+        worst: f64,
+        /// The hop where it is.
+        hop: usize,
+        /// The fraction along that hop.
+        at: f64,
+    },
     /// A start, target or row that the planner's validity refuses (in collision).
     #[error("the {which} is refused by the {validity} check: {blocked}")]
     Blocked {

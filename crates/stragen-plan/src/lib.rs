@@ -62,7 +62,7 @@ pub use criterion::Criterion;
 pub use diffusion::{DiffusionEngine, DiffusionOptions, diffusion_path};
 pub use error::PlanError;
 pub use optimal::optimal_path;
-pub use path::{Details, GroupCost, Path};
+pub use path::{Details, GroupCost, HopKind, Path, UnknownMotion};
 pub use planner::{Method, PlanOptions, Planner, PlannerKind, RoadmapOptions};
 pub use query::{
     Completion, MAX_QUERY_BYTES, MAX_TRAJECTORY_QUERY_BYTES, Match, Query, QueryRow,

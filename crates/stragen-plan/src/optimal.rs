@@ -147,6 +147,75 @@ pub(crate) fn dijkstra<'a>(
     Some((path, cost))
 }
 
+/// Dijkstra on (a length outside the known set, the criterion) compared
+/// lexicographically: `unknown(node, index)` is the first cost of the edge from `node`
+/// to its `index`-th neighbour. Ties of both to the lower node id. `None` if the target
+/// is unreachable.
+pub(crate) fn dijkstra_lexicographic<'a>(
+    map: &Map,
+    start: NodeId,
+    target: NodeId,
+    criterion: &Criterion,
+    neighbors: impl Fn(NodeId) -> &'a [u32],
+    unknown: impl Fn(NodeId, usize) -> f64,
+) -> Option<(Vec<NodeId>, (f64, f64))> {
+    #[derive(PartialEq)]
+    struct Lex(f64, f64, u32);
+    impl Eq for Lex {}
+    impl PartialOrd for Lex {
+        fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+            Some(self.cmp(other))
+        }
+    }
+    impl Ord for Lex {
+        // Reversed: the max-heap pops the least first.
+        fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+            other
+                .0
+                .total_cmp(&self.0)
+                .then(other.1.total_cmp(&self.1))
+                .then(other.2.cmp(&self.2))
+        }
+    }
+    let less = |a: (f64, f64), b: (f64, f64)| a.0 < b.0 || (a.0 == b.0 && a.1 < b.1);
+    let mut best = vec![((f64::INFINITY, f64::INFINITY), u32::MAX); map.node_count()];
+    let mut heap = BinaryHeap::new();
+    best[start.index()].0 = (0.0, 0.0);
+    heap.push(Lex(0.0, 0.0, start.0));
+    while let Some(Lex(u, c, node)) = heap.pop() {
+        if node == target.0 {
+            break;
+        }
+        if less(best[node as usize].0, (u, c)) {
+            continue;
+        }
+        let here = map.weight(NodeId(node));
+        for (at, &m) in neighbors(NodeId(node)).iter().enumerate() {
+            let next = (
+                u + unknown(NodeId(node), at),
+                c + criterion.cost_between(here, map.weight(NodeId(m))),
+            );
+            let slot = &mut best[m as usize];
+            if less(next, slot.0) {
+                *slot = (next, node);
+                heap.push(Lex(next.0, next.1, m));
+            }
+        }
+    }
+    let cost = best[target.index()].0;
+    if !cost.0.is_finite() {
+        return None;
+    }
+    let mut path = vec![target];
+    let mut at = target.0;
+    while at != start.0 {
+        at = best[at as usize].1;
+        path.push(NodeId(at));
+    }
+    path.reverse();
+    Some((path, cost))
+}
+
 /// The path of fewest hops between two nodes (breadth-first, lower ids first); `None`
 /// when they are not connected.
 pub(crate) fn hops_path(map: &Map, start: NodeId, target: NodeId) -> Option<Vec<NodeId>> {

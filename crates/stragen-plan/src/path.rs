@@ -46,6 +46,31 @@ pub enum Details {
     },
 }
 
+/// Motion outside the known set along a path (spec section 13), each hop decided
+/// exactly ([`stragen_map::SegmentCover`]): lengths in normalized units on ζ.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct UnknownMotion {
+    /// The path's length outside the known set.
+    pub length: f64,
+    /// Per hop, its length outside (0: a known hop).
+    pub hops: Vec<f64>,
+    /// The largest distance-to-threshold ratio along the path (at most 1 where every
+    /// point is known).
+    pub worst: f64,
+    /// Where it is: the hop and the fraction along it.
+    pub worst_at: (usize, f64),
+}
+
+/// What a hop of a path is (spec section 13).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum HopKind {
+    /// A straight segment every point of which is known to the map.
+    Known,
+    /// An edge of the map (samples joined these nodes), not known everywhere between.
+    Data,
+}
+
 /// A path on a map, as every planner returns it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Path {
@@ -68,6 +93,10 @@ pub struct Path {
     pub hop_costs: Vec<Vec<f64>>,
     /// What the planner did.
     pub details: Details,
+    /// Its motion outside the known set, where it was measured (roadmap and shortcut
+    /// paths; [`Path::measure_unknown`] for any).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub unknown: Option<UnknownMotion>,
 }
 
 impl Path {
@@ -123,7 +152,39 @@ impl Path {
             costs,
             hop_costs,
             details,
+            unknown: None,
         }
+    }
+
+    /// Measures [`Path::unknown`]: every hop's segment decided exactly against `map`'s
+    /// known set.
+    pub fn measure_unknown(&mut self, map: &Map) {
+        let mut known = map.known();
+        let mut motion = UnknownMotion {
+            length: 0.0,
+            hops: Vec::with_capacity(self.hops),
+            worst: 0.0,
+            worst_at: (0, 0.0),
+        };
+        for (h, w) in self.nodes.windows(2).enumerate() {
+            let cover = known.cover_normalized(map.weight(w[0]), map.weight(w[1]), false);
+            let length = cover.unknown_length();
+            motion.length += length;
+            motion.hops.push(length);
+            if cover.worst > motion.worst {
+                (motion.worst, motion.worst_at) = (cover.worst, (h, cover.worst_at));
+            }
+        }
+        self.unknown = Some(motion);
+    }
+
+    /// Each hop's kind: [`HopKind::Known`] for a straight known segment, else
+    /// [`HopKind::Data`] (a map edge).
+    pub fn hop_kinds(&self) -> Vec<HopKind> {
+        self.straight
+            .iter()
+            .map(|&s| if s { HopKind::Known } else { HopKind::Data })
+            .collect()
     }
 
     /// Hops that are map edges, not straight known segments: all of them for the

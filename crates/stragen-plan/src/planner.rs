@@ -603,11 +603,28 @@ impl Planner {
         } else {
             path
         };
-        if matches!(method, Method::Roadmap(_)) && path.map_edges() > 0 {
+        if let (Method::Roadmap(_), Some(unknown)) = (method, &path.unknown)
+            && unknown.length > 0.0
+        {
+            let (hop, at) = unknown.worst_at;
+            if options.strict {
+                return Err(PlanError::UnknownMotion {
+                    length: unknown.length,
+                    hops: unknown.hops.iter().filter(|&&u| u > 0.0).count(),
+                    worst: unknown.worst,
+                    hop,
+                    at,
+                });
+            }
             warnings.push(format!(
                 "the roadmap's known segments do not join the start to the target: the path \
-                 takes {} of the map's edges, whose straight segments are not known to the map",
-                path.map_edges()
+                 travels {:.6} (normalized, on ζ) outside the states the map knows, on {} of \
+                 the map's edges (data hops), at worst {:.3} thresholds from its node (hop {hop}, \
+                 {:.0} % along); --strict refuses it",
+                unknown.length,
+                unknown.hops.iter().filter(|&&u| u > 0.0).count(),
+                unknown.worst,
+                100.0 * at
             ));
         }
         let build = |path: Path| {

@@ -88,6 +88,10 @@ pub struct Roadmap {
     k: usize,
     known: Adjacency,
     joined: Adjacency,
+    /// Per entry of `joined`'s targets: the length of that segment outside the known set
+    /// (normalized, on ζ; 0 for a known edge), decided exactly. Not stored in the file:
+    /// computed again when it is read.
+    unknown: Vec<f64>,
     candidates: usize,
 }
 
@@ -143,12 +147,22 @@ impl Roadmap {
         joined.extend(map.edges().map(|(a, b)| (a.0.min(b.0), a.0.max(b.0))));
         joined.sort_unstable();
         joined.dedup();
+        let known = Adjacency::from_edges(n, &kept);
+        let joined = Adjacency::from_edges(n, &joined);
         Ok(Roadmap {
             k,
-            known: Adjacency::from_edges(n, &kept),
-            joined: Adjacency::from_edges(n, &joined),
+            unknown: unknown_lengths(map, &known, &joined),
+            known,
+            joined,
             candidates: candidates.len(),
         })
+    }
+
+    /// The length of the edge `a`–`b` of the joined roadmap outside the known set
+    /// (normalized, on ζ); `None` if it is not an edge.
+    pub fn unknown_length(&self, a: NodeId, b: NodeId) -> Option<f64> {
+        let at = self.joined.neighbors(a).binary_search(&b.0).ok()?;
+        Some(self.unknown[self.joined.offsets[a.index()] as usize + at])
     }
 
     /// Every edge of the roadmap joined with the map's, once (`a < b`).
@@ -171,10 +185,25 @@ impl Roadmap {
             .into_iter()
             .filter(|&(a, b)| keep(a, b))
             .collect();
+        let known = Adjacency::from_edges(n, &known);
+        let joined = Adjacency::from_edges(n, &joined);
+        let unknown = (0..n)
+            .flat_map(|a| {
+                joined
+                    .neighbors(NodeId(a as u32))
+                    .iter()
+                    .map(move |&b| (a, b))
+            })
+            .map(|(a, b)| {
+                self.unknown_length(NodeId(a as u32), NodeId(b))
+                    .expect("a kept edge was an edge")
+            })
+            .collect();
         Roadmap {
             k: self.k,
-            known: Adjacency::from_edges(n, &known),
-            joined: Adjacency::from_edges(n, &joined),
+            known,
+            joined,
+            unknown,
             candidates: self.candidates,
         }
     }
@@ -323,6 +352,7 @@ impl Roadmap {
         }
         Ok(Roadmap {
             k,
+            unknown: unknown_lengths(map, &known, &joined),
             known,
             joined,
             candidates: usize::try_from(stored.candidates).unwrap_or(usize::MAX),
@@ -350,6 +380,39 @@ impl Roadmap {
 }
 
 /// [`PlanError::InvalidK`] unless 1 ≤ k ≤ [`MAX_K`].
+/// Per entry of `joined`'s targets, the length of its segment outside the known set:
+/// 0 for the known edges, decided exactly for the others (the map's own edges), on every
+/// core.
+fn unknown_lengths(map: &Map, known: &Adjacency, joined: &Adjacency) -> Vec<f64> {
+    let edges: Vec<(u32, u32)> = joined
+        .edges()
+        .into_iter()
+        .filter(|&(a, b)| known.neighbors(NodeId(a)).binary_search(&b).is_err())
+        .collect();
+    let lengths: Vec<f64> = edges
+        .par_iter()
+        .map_init(
+            || map.known(),
+            |known, &(a, b)| {
+                known
+                    .cover_normalized(map.weight(NodeId(a)), map.weight(NodeId(b)), false)
+                    .unknown_length()
+            },
+        )
+        .collect();
+    let mut unknown = vec![0.0; joined.targets.len()];
+    for (&(a, b), &length) in edges.iter().zip(&lengths) {
+        for (from, to) in [(a, b), (b, a)] {
+            let at = joined
+                .neighbors(NodeId(from))
+                .binary_search(&to)
+                .expect("an edge of the adjacency");
+            unknown[joined.offsets[from as usize] as usize + at] = length;
+        }
+    }
+    unknown
+}
+
 pub(crate) fn check_k(k: usize) -> Result<(), PlanError> {
     if (1..=MAX_K).contains(&k) {
         Ok(())
@@ -478,18 +541,24 @@ impl Adjacency {
     }
 }
 
-/// The criterion-optimal path from `start` to `target` on `roadmap` (built on `map`).
+/// The path from `start` to `target` on `roadmap` (built on `map`) that travels least
+/// outside the known set, and of those the criterion-optimal one (spec section 13):
+/// a lexicographic shortest path over the known edges and the map's own (the motions
+/// babbling made), each map edge costing its exact length outside the known set first.
+/// Where the known edges join the two, that length is 0 and the path the
+/// criterion-optimal one on known segments.
 ///
-/// When the known edges alone do not join the two, the path is planned on the known edges
-/// joined with the map's own (the motions babbling made), and the map edges it takes are
-/// its hops with `straight` false — [`Path::map_edges`] counts them.
+/// Hops whose segment is known are `straight`; the others are map edges (*data*):
+/// [`Path::unknown`] gives each hop's length outside the known set, the total, and the
+/// worst point.
 ///
 /// # Returns
 /// The [`Path`] ([`Details::Roadmap`]), or [`PlanError::NoRoute`] naming the components
 /// of the joined graph, [`PlanError::UnknownNode`].
 ///
 /// # Complexity
-/// O((N + E) log N) for E roadmap edges.
+/// O((N + E) log N) for E roadmap edges, plus an exact segment test per hop of the path
+/// that leaves the known set (for its worst point).
 pub fn roadmap_path(
     map: &Map,
     roadmap: &Roadmap,
@@ -498,23 +567,27 @@ pub fn roadmap_path(
     criterion: &Criterion,
 ) -> Result<Path, PlanError> {
     roadmap.check_map(map)?;
-    let known = &roadmap.known;
-    let graph = match crate::check_route(map, start, target, Some(&known.components)) {
-        Ok(()) => known,
-        Err(PlanError::NoRoute { .. }) => {
-            crate::check_route(map, start, target, Some(&roadmap.joined.components))?;
-            &roadmap.joined
-        }
-        Err(e) => return Err(e),
-    };
-    let (nodes, cost) =
-        crate::optimal::dijkstra(map, start, target, criterion, |n| graph.neighbors(n))
-            .expect("start and target share a component");
-    let straight = nodes
+    crate::check_route(map, start, target, Some(&roadmap.joined.components))?;
+    let joined = &roadmap.joined;
+    let (nodes, (_, cost)) = crate::optimal::dijkstra_lexicographic(
+        map,
+        start,
+        target,
+        criterion,
+        |n| joined.neighbors(n),
+        |a, at| roadmap.unknown[joined.offsets[a.index()] as usize + at],
+    )
+    .expect("start and target share a component");
+    let hops: Vec<f64> = nodes
         .windows(2)
-        .map(|w| roadmap.has_edge(w[0], w[1]))
+        .map(|w| {
+            roadmap
+                .unknown_length(w[0], w[1])
+                .expect("a hop is an edge")
+        })
         .collect();
-    Ok(Path::with_segments(
+    let straight = hops.iter().map(|&u| u == 0.0).collect();
+    let mut path = Path::with_segments(
         map,
         nodes,
         straight,
@@ -523,7 +596,9 @@ pub fn roadmap_path(
             cost,
             k: roadmap.k,
         },
-    ))
+    );
+    path.measure_unknown(map);
+    Ok(path)
 }
 
 #[cfg(test)]
@@ -583,5 +658,119 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// The least (unknown length, criterion cost) from `start` to every node over the
+    /// joined roadmap's edges, by Bellman-Ford: the reference for the lexicographic search.
+    fn least_by_relaxation(
+        map: &Map,
+        roadmap: &Roadmap,
+        start: u32,
+        c: &Criterion,
+    ) -> Vec<(f64, f64)> {
+        let edges = roadmap.joined_edges();
+        let mut best = vec![(f64::INFINITY, f64::INFINITY); map.node_count()];
+        best[start as usize] = (0.0, 0.0);
+        let less = |a: (f64, f64), b: (f64, f64)| a.0 < b.0 || (a.0 == b.0 && a.1 < b.1);
+        for _ in 0..map.node_count() {
+            let mut changed = false;
+            for &(a, b) in &edges {
+                let u = roadmap.unknown_length(NodeId(a), NodeId(b)).unwrap();
+                let w = c.cost_between(map.weight(NodeId(a)), map.weight(NodeId(b)));
+                for (x, y) in [(a, b), (b, a)] {
+                    let from = best[x as usize];
+                    let next = (from.0 + u, from.1 + w);
+                    if from.0.is_finite() && less(next, best[y as usize]) {
+                        best[y as usize] = next;
+                        changed = true;
+                    }
+                }
+            }
+            if !changed {
+                break;
+            }
+        }
+        best
+    }
+
+    #[test]
+    fn roadmap_paths_travel_least_outside_the_known_set_then_least_cost() {
+        use rand::{RngExt, SeedableRng};
+        let layout = Layout::from_json(
+            r#"{"groups": [{"name": "p", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": "m"}, {"name": "y", "unit": "m"}]}]}]}"#,
+        )
+        .unwrap();
+        let criterion = Criterion::named(&layout, "p").unwrap();
+        let mut checked = (0, 0);
+        for seed in 0..6u64 {
+            // Three clusters a random walk joins with few samples: known edges inside
+            // each, map edges across the gaps.
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+            let mut data = Vec::new();
+            for c in 0..3 {
+                let (cx, cy) = (0.4 * c as f64, 0.3 * (c % 2) as f64);
+                for _ in 0..300 {
+                    data.extend([
+                        cx + 0.1 * rng.random::<f64>(),
+                        cy + 0.1 * rng.random::<f64>(),
+                    ]);
+                }
+                for i in 0..4 {
+                    let t = i as f64 / 4.0;
+                    data.extend([
+                        cx + 0.1 + 0.3 * t,
+                        cy + 0.05 + 0.3 * t * if c % 2 == 0 { 1.0 } else { -1.0 },
+                    ]);
+                }
+            }
+            let data = TrainingSet::new(layout.clone(), data).unwrap();
+            let params = MapParams::default()
+                .with_p(0.03)
+                .with_seed(seed)
+                .check(&layout)
+                .unwrap();
+            let map = train(&data, &params).unwrap();
+            let roadmap = Roadmap::build(&map, 6).unwrap();
+            let n = map.node_count() as u32;
+            for start in (0..n).step_by(5) {
+                let least = least_by_relaxation(&map, &roadmap, start, &criterion);
+                for target in (0..n).step_by(11) {
+                    let (u, c) = least[target as usize];
+                    let path =
+                        roadmap_path(&map, &roadmap, NodeId(start), NodeId(target), &criterion);
+                    let Ok(path) = path else {
+                        assert!(!u.is_finite(), "{start} → {target}");
+                        continue;
+                    };
+                    let unknown = path.unknown.as_ref().unwrap();
+                    assert!(
+                        (unknown.length - u).abs() <= 1e-12,
+                        "{start} → {target}: {} against {u}",
+                        unknown.length
+                    );
+                    let Details::Roadmap { cost, .. } = path.details else {
+                        unreachable!()
+                    };
+                    if u == 0.0 {
+                        assert!(
+                            (cost - c).abs() <= 1e-9 * c.max(1.0),
+                            "{start} → {target}: {cost} against {c}"
+                        );
+                        assert!(path.straight.iter().all(|&s| s));
+                        checked.0 += 1;
+                    } else {
+                        assert!(unknown.worst > 1.0);
+                        assert!(
+                            path.straight
+                                .iter()
+                                .zip(&unknown.hops)
+                                .all(|(&s, &h)| s == (h == 0.0))
+                        );
+                        checked.1 += 1;
+                    }
+                }
+            }
+        }
+        assert!(checked.0 > 20 && checked.1 > 50, "{checked:?}");
     }
 }

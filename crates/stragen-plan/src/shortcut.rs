@@ -113,6 +113,7 @@ pub fn shortcut(map: &Map, path: &Path) -> Path {
     let mut short = Path::with_segments(map, kept, straight, path.details.clone());
     short.planner = format!("{} + shortcut", path.planner);
     short.shortcut = true;
+    short.measure_unknown(map);
     short
 }
 

@@ -181,6 +181,8 @@ struct TrajectoryJson {
     #[serde(deserialize_with = "bounded")]
     hop_costs: Vec<Vec<f64>>,
     details: crate::path::Details,
+    #[serde(default)]
+    unknown: Option<crate::path::UnknownMotion>,
     #[serde(deserialize_with = "bounded")]
     columns: Vec<String>,
     #[serde(deserialize_with = "bounded")]
@@ -224,6 +226,7 @@ impl From<TrajectoryJson> for Trajectory {
                 costs: j.costs,
                 hop_costs: j.hop_costs,
                 details: j.details,
+                unknown: j.unknown,
             },
             columns: j.columns,
             units: j.units,

@@ -312,9 +312,44 @@ fn where_known_segments_do_not_join_the_ends_the_map_edges_fill_in_with_a_warnin
     assert!(
         t.warnings()
             .iter()
-            .any(|w| w.contains("takes 1 of the map's edges")),
+            .any(|w| w.contains("on 1 of the map's edges (data hops)")),
         "{:?}",
         t.warnings()
+    );
+    // Outside the known set: the gap 0.04 – 0.9 less a threshold (0.02) at each end,
+    // exactly; at worst in its middle, 0.43 from either node: 21.5 thresholds.
+    let unknown = t.path().unknown.as_ref().unwrap();
+    assert!((unknown.length - 0.82).abs() < 1e-6, "{unknown:?}");
+    assert!((unknown.worst - 21.5).abs() < 1e-6, "{unknown:?}");
+    assert_eq!(
+        t.path()
+            .hop_kinds()
+            .iter()
+            .filter(|k| **k == stragen_plan::HopKind::Data)
+            .count(),
+        1
+    );
+    // --strict: refused, naming the least unknown motion.
+    let strict = PlanOptions {
+        strict: true,
+        ..PlanOptions::default()
+    };
+    let e = planner
+        .plan_with(
+            &q(0.0),
+            &q(0.94),
+            &Method::roadmap(Criterion::group(&layout, GroupId(0)).unwrap(), 2),
+            strict,
+        )
+        .unwrap_err();
+    assert!(
+        matches!(e, stragen_plan::PlanError::UnknownMotion { hops: 1, .. }),
+        "{e}"
+    );
+    assert!(
+        e.to_string()
+            .contains("the least motion outside the states the map knows is 0.82"),
+        "{e}"
     );
     // The gap is not sampled; the known hops are.
     assert!(
