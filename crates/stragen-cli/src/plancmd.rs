@@ -85,6 +85,11 @@ pub(crate) struct PlanArgs {
     /// it instead of building one; its k is the roadmap's).
     #[arg(long)]
     roadmap: Option<PathBuf>,
+    /// Multiples of the map's threshold distance that count as known (roadmap planner):
+    /// above 1 widens the known set a roadmap's segments and the unknown motion are
+    /// measured against [default: 1, training's own test].
+    #[arg(long, value_name = "R")]
+    tolerance: Option<f64>,
     /// Replace sub-paths by straight segments the map knows, as far ahead as they reach,
     /// until no two consecutive hops can be merged; a straight hop's rows are samples
     /// known to the map.
@@ -270,6 +275,11 @@ pub(crate) fn plan(args: PlanArgs, quiet: bool) -> Result<()> {
     };
     let mut method = Method::resolve(layout, kind, args.criterion.as_deref(), args.k)
         .map_err(|e| anyhow::anyhow!("--planner {kind}: {e}"))?;
+    if let Some(tolerance) = args.tolerance {
+        method = method
+            .with_tolerance(tolerance)
+            .map_err(|e| anyhow::anyhow!("--tolerance: {e}"))?;
+    }
     let planner = match &args.roadmap {
         None => Planner::new(map)?,
         Some(path) => {
@@ -288,7 +298,16 @@ pub(crate) fn plan(args: PlanArgs, quiet: bool) -> Result<()> {
                     roadmap.k()
                 );
             }
+            if args.tolerance.is_some_and(|t| t != roadmap.tolerance()) {
+                bail!(
+                    "--tolerance {}: {} was built with --tolerance {}",
+                    options.tolerance,
+                    path.display(),
+                    roadmap.tolerance()
+                );
+            }
             options.k = roadmap.k();
+            options.tolerance = roadmap.tolerance();
             Planner::with_roadmap(map, roadmap)?
         }
     };
@@ -438,6 +457,10 @@ pub(crate) struct RoadmapArgs {
     /// Nearest neighbours (on η) each node is offered to.
     #[arg(long, default_value_t = stragen_plan::DEFAULT_K)]
     k: usize,
+    /// Multiples of the map's threshold distance that count as known (1: training's own
+    /// test).
+    #[arg(long, value_name = "R", default_value_t = 1.0)]
+    tolerance: f64,
     /// The roadmap file to write (`plan --roadmap` reads it; it holds the map's content
     /// hash, so it is refused for any other map, or this one pruned or retrained).
     #[arg(long, short = 'o')]
@@ -455,12 +478,13 @@ impl RoadmapArgs {
 pub(crate) fn roadmap_cmd(args: RoadmapArgs, quiet: bool) -> Result<()> {
     let map = Map::load(&args.map)?;
     let started = std::time::Instant::now();
-    let roadmap = stragen_plan::Roadmap::build(&map, args.k)?;
+    let roadmap = stragen_plan::Roadmap::build_with_tolerance(&map, args.k, args.tolerance)?;
     let seconds = started.elapsed().as_secs_f64();
     roadmap.write(&args.out, &map)?;
     outln!(
-        "roadmap (k = {}): {} known segments of {} candidates, {} components ({} joined with the map's edges), built in {seconds:.3} s",
+        "roadmap (k = {}, tolerance {}): {} known segments of {} candidates, {} components ({} joined with the map's edges), built in {seconds:.3} s",
         roadmap.k(),
+        roadmap.tolerance(),
         roadmap.edge_count(),
         roadmap.candidate_count(),
         roadmap.component_count(),

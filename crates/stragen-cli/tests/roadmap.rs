@@ -202,3 +202,149 @@ fn the_summary_counts_the_rows_written() {
         "{said} for {written} rows"
     );
 }
+
+/// Two clusters on a line joined by five samples across the gap: the map's edges join
+/// them, its known segments do not.
+fn two_clusters(dir: &std::path::Path) {
+    let mut csv = String::from("x\n");
+    for i in 0..300 {
+        csv += &format!("{}\n", 0.1 * f64::from(i) / 299.0);
+    }
+    for i in 1..6 {
+        csv += &format!("{}\n", 0.1 + 0.8 * f64::from(i) / 6.0);
+    }
+    for i in 0..300 {
+        csv += &format!("{}\n", 0.9 + 0.1 * f64::from(i) / 299.0);
+    }
+    std::fs::write(dir.join("g.csv"), csv).unwrap();
+    std::fs::write(
+        dir.join("g.layout.json"),
+        r#"{"groups": [{"name": "pos", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": "m"}]}]}]}"#,
+    )
+    .unwrap();
+    ok(
+        dir,
+        &[
+            "train",
+            "--data",
+            "g.csv",
+            "--layout",
+            "g.layout.json",
+            "--p",
+            "0.02",
+            "-o",
+            "g.stragen",
+        ],
+    );
+}
+
+fn strs(v: &[String]) -> Vec<&str> {
+    v.iter().map(String::as_str).collect()
+}
+
+#[test]
+fn unknown_motion_is_said_refused_under_strict_and_a_tolerance_widens_the_known_set() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
+    two_clusters(dir);
+    let plan = |extra: &[&str]| -> Vec<String> {
+        let mut args = vec![
+            "plan",
+            "--map",
+            "g.stragen",
+            "--from",
+            "x=0.05",
+            "--to",
+            "x=0.95",
+            "--planner",
+            "roadmap",
+            "--k",
+            "4",
+        ];
+        args.extend_from_slice(extra);
+        args.into_iter().map(str::to_owned).collect()
+    };
+    let (code, stderr) = run(dir, &strs(&plan(&["--json", "p.json", "-o", "p.csv"])));
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(
+        stderr.contains("outside the states the map knows"),
+        "{stderr}"
+    );
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("p.json")).unwrap()).unwrap();
+    let length = json["unknown"]["length"].as_f64().unwrap();
+    assert!(length > 0.5 && length < 0.8, "{length}");
+    fails(
+        dir,
+        &strs(&plan(&["--strict", "-o", "s.csv"])),
+        "no path of known segments joins the start to the target",
+    );
+    assert!(!dir.join("s.csv").exists());
+    // Ten thresholds (0.2) reach across the gap's samples (0.13 apart): all known.
+    let (code, stderr) = run(
+        dir,
+        &strs(&plan(&[
+            "--tolerance",
+            "10",
+            "--strict",
+            "--json",
+            "t.json",
+            "-o",
+            "t.csv",
+        ])),
+    );
+    assert_eq!(code, Some(0), "{stderr}");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("t.json")).unwrap()).unwrap();
+    assert_eq!(json["unknown"]["length"].as_f64(), Some(0.0));
+    fails(
+        dir,
+        &strs(&plan(&["--tolerance", "0"])),
+        "--tolerance: tolerance = 0",
+    );
+    fails(
+        dir,
+        &[
+            "plan",
+            "--map",
+            "g.stragen",
+            "--from",
+            "x=0.05",
+            "--to",
+            "x=0.95",
+            "--tolerance",
+            "2",
+        ],
+        "--tolerance: tolerance does not apply to the diffusion planner",
+    );
+    // A roadmap file keeps its tolerance.
+    ok(
+        dir,
+        &[
+            "roadmap",
+            "--map",
+            "g.stragen",
+            "--k",
+            "4",
+            "--tolerance",
+            "10",
+            "-o",
+            "g.roadmap",
+        ],
+    );
+    ok(
+        dir,
+        &strs(&plan(&[
+            "--roadmap",
+            "g.roadmap",
+            "--strict",
+            "-o",
+            "r.csv",
+        ])),
+    );
+    fails(
+        dir,
+        &strs(&plan(&["--roadmap", "g.roadmap", "--tolerance", "1"])),
+        "was built with --tolerance 10",
+    );
+}

@@ -81,10 +81,11 @@ pub enum PlanError {
     /// An option given to a planner that does not take it.
     #[error("{option} does not apply to the {planner} planner{}", match *option {
         "k" => " (the roadmap planner's neighbours)",
+        "tolerance" => " (the roadmap planner's known set)",
         _ => " (an edge cost: the optimal and roadmap planners)",
     })]
     OptionNotApplicable {
-        /// `k` or `criterion`.
+        /// `k`, `criterion` or `tolerance`.
         option: &'static str,
         /// The planner it was given to.
         planner: crate::PlannerKind,
@@ -245,6 +246,16 @@ pub enum PlanError {
         k: usize,
         /// The largest accepted.
         max: usize,
+    },
+    /// A known set's tolerance out of range.
+    #[error(
+        "tolerance = {tolerance}: a multiple of the map's threshold between {} and {}",
+        crate::MIN_TOLERANCE,
+        crate::MAX_TOLERANCE
+    )]
+    InvalidTolerance {
+        /// The tolerance given.
+        tolerance: f64,
     },
     /// A roadmap used with a map it was not built on.
     #[error("the roadmap was built on a map of {roadmap_nodes} nodes{}, used with one of {map_nodes}{}",

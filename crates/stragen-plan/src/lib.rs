@@ -68,8 +68,11 @@ pub use query::{
     Completion, MAX_QUERY_BYTES, MAX_TRAJECTORY_QUERY_BYTES, Match, Query, QueryRow,
     TRAJECTORY_COLUMNS, complete, match_query,
 };
-pub use roadmap::{DEFAULT_K, MAX_K, ROADMAP_MAGIC, Roadmap, map_content_hash, roadmap_path};
-pub use shortcut::{is_known_path, shortcut};
+pub use roadmap::{
+    DEFAULT_K, MAX_K, MAX_TOLERANCE, MIN_TOLERANCE, ROADMAP_MAGIC, Roadmap, map_content_hash,
+    roadmap_path,
+};
+pub use shortcut::{is_known_path, shortcut, shortcut_with_tolerance};
 pub use state::{ModelError, StateModel};
 pub use timing::{COLLINEAR, JointLimit, REPEAT, TimedPoint, Timing, time_parameterize};
 pub use trajectory::{

@@ -159,7 +159,13 @@ impl Path {
     /// Measures [`Path::unknown`]: every hop's segment decided exactly against `map`'s
     /// known set.
     pub fn measure_unknown(&mut self, map: &Map) {
-        let mut known = map.known();
+        self.measure_unknown_with(map, 1.0);
+    }
+
+    /// [`Path::measure_unknown`] against the known set widened to `tolerance` times the
+    /// map's threshold.
+    pub fn measure_unknown_with(&mut self, map: &Map, tolerance: f64) {
+        let mut known = map.known().with_tolerance(tolerance);
         let mut motion = UnknownMotion {
             length: 0.0,
             hops: Vec::with_capacity(self.hops),

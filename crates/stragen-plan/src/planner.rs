@@ -83,6 +83,8 @@ pub struct RoadmapOptions {
     pub criterion: Criterion,
     /// Nearest neighbours (on η) each node is offered to.
     pub k: usize,
+    /// Multiples of the map's threshold that count as known (1: training's own test).
+    pub tolerance: f64,
 }
 
 /// How queries become trajectories, whatever the planner.
@@ -130,7 +132,33 @@ impl Method {
 
     /// The criterion-optimal path on the roadmap of `k` nearest neighbours.
     pub fn roadmap(criterion: Criterion, k: usize) -> Method {
-        Method::Roadmap(RoadmapOptions { criterion, k })
+        Method::Roadmap(RoadmapOptions {
+            criterion,
+            k,
+            tolerance: 1.0,
+        })
+    }
+
+    /// This roadmap method with the known set widened (or narrowed) to `tolerance` times
+    /// the map's threshold ([`Roadmap::build_with_tolerance`]).
+    ///
+    /// # Errors
+    /// [`PlanError::OptionNotApplicable`] for another planner,
+    /// [`PlanError::InvalidTolerance`].
+    pub fn with_tolerance(self, tolerance: f64) -> Result<Method, PlanError> {
+        match self {
+            Method::Roadmap(options) => {
+                crate::roadmap::check_tolerance(tolerance)?;
+                Ok(Method::Roadmap(RoadmapOptions {
+                    tolerance,
+                    ..options
+                }))
+            }
+            other => Err(PlanError::OptionNotApplicable {
+                option: "tolerance",
+                planner: other.kind(),
+            }),
+        }
     }
 
     /// The method a user names: a planner, the group an edge costs (a name or a 1-based
@@ -397,13 +425,21 @@ impl Planner {
     }
 
     /// The roadmap of `k` without its invalid edges (kept per k).
-    fn valid_roadmap(&self, valid: &Valid, k: usize) -> Result<Arc<Roadmap>, PlanError> {
-        let roadmap = self.roadmap(k)?;
+    fn valid_roadmap(
+        &self,
+        valid: &Valid,
+        k: usize,
+        tolerance: f64,
+    ) -> Result<Arc<Roadmap>, PlanError> {
+        let roadmap = self.roadmap_with_tolerance(k, tolerance)?;
         let mut kept = valid
             .roadmaps
             .lock()
             .unwrap_or_else(PoisonError::into_inner);
-        if let Some(r) = kept.iter().find(|r| r.k() == roadmap.k()) {
+        if let Some(r) = kept
+            .iter()
+            .find(|r| r.k() == roadmap.k() && r.tolerance() == tolerance)
+        {
             return Ok(Arc::clone(r));
         }
         let graph = &valid.graph;
@@ -483,13 +519,30 @@ impl Planner {
     /// # Errors
     /// [`PlanError::InvalidK`].
     pub fn roadmap(&self, k: usize) -> Result<Arc<Roadmap>, PlanError> {
+        self.roadmap_with_tolerance(k, 1.0)
+    }
+
+    /// [`Planner::roadmap`] with the known set widened to `tolerance` times the map's
+    /// threshold (kept per k and tolerance).
+    ///
+    /// # Errors
+    /// [`PlanError::InvalidK`], [`PlanError::InvalidTolerance`].
+    pub fn roadmap_with_tolerance(
+        &self,
+        k: usize,
+        tolerance: f64,
+    ) -> Result<Arc<Roadmap>, PlanError> {
         crate::roadmap::check_k(k)?;
+        crate::roadmap::check_tolerance(tolerance)?;
         let wanted = k.min(self.map.node_count() - 1);
         let mut kept = self.lock_roadmaps();
-        if let Some(r) = kept.iter().find(|r| r.k() == wanted) {
+        if let Some(r) = kept
+            .iter()
+            .find(|r| r.k() == wanted && r.tolerance() == tolerance)
+        {
             return Ok(Arc::clone(r));
         }
-        let built = Arc::new(Roadmap::build(&self.map, k)?);
+        let built = Arc::new(Roadmap::build_with_tolerance(&self.map, k, tolerance)?);
         kept.push(Arc::clone(&built));
         Ok(built)
     }
@@ -534,11 +587,11 @@ impl Planner {
         if let Method::Roadmap(options) = method {
             return match &self.valid {
                 None => {
-                    let roadmap = self.roadmap(options.k)?;
+                    let roadmap = self.roadmap_with_tolerance(options.k, options.tolerance)?;
                     roadmap_path(&self.map, &roadmap, start, target, &options.criterion)
                 }
                 Some(valid) => {
-                    let roadmap = self.valid_roadmap(valid, options.k)?;
+                    let roadmap = self.valid_roadmap(valid, options.k, options.tolerance)?;
                     roadmap_path(&self.map, &roadmap, start, target, &options.criterion)
                         .map_err(|e| no_valid_route(e, valid))
                 }
@@ -599,7 +652,12 @@ impl Planner {
         let path = self.path(start.node, target.node, method)?;
         let plain = path.clone();
         let path = if options.shortcut {
-            shortcut(map, &path)
+            match method {
+                Method::Roadmap(r) => {
+                    crate::shortcut::shortcut_with_tolerance(map, &path, r.tolerance)
+                }
+                _ => shortcut(map, &path),
+            }
         } else {
             path
         };

@@ -55,7 +55,22 @@ struct Adjacency {
 pub const ROADMAP_MAGIC: [u8; 8] = *b"STRGNRM\x1a";
 
 /// The roadmap file format's version.
-const ROADMAP_VERSION: u32 = 1;
+const ROADMAP_VERSION: u32 = 2;
+
+/// The smallest tolerance a roadmap takes (multiples of the map's threshold).
+pub const MIN_TOLERANCE: f64 = 0.01;
+/// The largest tolerance a roadmap takes.
+pub const MAX_TOLERANCE: f64 = 100.0;
+
+/// [`PlanError::InvalidTolerance`] unless `tolerance` is within
+/// [`MIN_TOLERANCE`] ..= [`MAX_TOLERANCE`].
+pub(crate) fn check_tolerance(tolerance: f64) -> Result<(), PlanError> {
+    if (MIN_TOLERANCE..=MAX_TOLERANCE).contains(&tolerance) {
+        Ok(())
+    } else {
+        Err(PlanError::InvalidTolerance { tolerance })
+    }
+}
 
 /// What a roadmap file holds after its header (magic, version, body length, CRC-32).
 #[derive(Serialize, Deserialize)]
@@ -63,6 +78,7 @@ struct StoredRoadmap {
     /// [`map_content_hash`] of the map it was built on.
     map_hash: u64,
     k: u64,
+    tolerance: f64,
     candidates: u64,
     nodes: u64,
     known: (Vec<u32>, Vec<u32>),
@@ -86,6 +102,8 @@ pub fn map_content_hash(map: &Map) -> u64 {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Roadmap {
     k: usize,
+    /// Multiples of the map's threshold that count as known.
+    tolerance: f64,
     known: Adjacency,
     joined: Adjacency,
     /// Per entry of `joined`'s targets: the length of that segment outside the known set
@@ -126,15 +144,27 @@ impl Roadmap {
     /// assert!(roadmap.edge_count() >= map.node_count() - 1);
     /// ```
     pub fn build(map: &Map, k: usize) -> Result<Roadmap, PlanError> {
+        Roadmap::build_with_tolerance(map, k, 1.0)
+    }
+
+    /// [`Roadmap::build`] with the known set widened (or narrowed) to `tolerance` times the
+    /// map's threshold ([`stragen_map::Known::with_tolerance`]): for its known edges and
+    /// for the map edges' lengths outside it. 1 is training's own test.
+    ///
+    /// # Errors
+    /// As [`Roadmap::build`], and [`PlanError::InvalidTolerance`] outside
+    /// [`MIN_TOLERANCE`] ..= [`MAX_TOLERANCE`].
+    pub fn build_with_tolerance(map: &Map, k: usize, tolerance: f64) -> Result<Roadmap, PlanError> {
         crate::usable(map)?;
         check_k(k)?;
+        check_tolerance(tolerance)?;
         let n = map.node_count();
         let k = k.min(n - 1);
         let candidates = candidate_edges(map, k);
         let kept: Vec<(u32, u32)> = candidates
             .par_iter()
             .map_init(
-                || map.known(),
+                || map.known().with_tolerance(tolerance),
                 |known, &(a, b)| {
                     known
                         .segment_normalized(map.weight(NodeId(a)), map.weight(NodeId(b)))
@@ -151,7 +181,8 @@ impl Roadmap {
         let joined = Adjacency::from_edges(n, &joined);
         Ok(Roadmap {
             k,
-            unknown: unknown_lengths(map, &known, &joined),
+            tolerance,
+            unknown: unknown_lengths(map, &known, &joined, tolerance),
             known,
             joined,
             candidates: candidates.len(),
@@ -201,6 +232,7 @@ impl Roadmap {
             .collect();
         Roadmap {
             k: self.k,
+            tolerance: self.tolerance,
             known,
             joined,
             unknown,
@@ -216,6 +248,12 @@ impl Roadmap {
     /// The k it was built with (at most N − 1).
     pub fn k(&self) -> usize {
         self.k
+    }
+
+    /// The tolerance it was built with: multiples of the map's threshold that count as
+    /// known (1: training's own test).
+    pub fn tolerance(&self) -> f64 {
+        self.tolerance
     }
 
     /// Edges kept (known segments).
@@ -256,6 +294,7 @@ impl Roadmap {
         let stored = StoredRoadmap {
             map_hash: map_content_hash(map),
             k: self.k as u64,
+            tolerance: self.tolerance,
             candidates: self.candidates as u64,
             nodes: map.node_count() as u64,
             known: (self.known.offsets.clone(), self.known.targets.clone()),
@@ -350,9 +389,16 @@ impl Roadmap {
         if !(1..=MAX_K).contains(&k) || k > map.node_count() - 1 {
             return Err(bad(format!("k = {}: not a roadmap's", stored.k)));
         }
+        if check_tolerance(stored.tolerance).is_err() {
+            return Err(bad(format!(
+                "tolerance = {}: not a roadmap's",
+                stored.tolerance
+            )));
+        }
         Ok(Roadmap {
             k,
-            unknown: unknown_lengths(map, &known, &joined),
+            tolerance: stored.tolerance,
+            unknown: unknown_lengths(map, &known, &joined, stored.tolerance),
             known,
             joined,
             candidates: usize::try_from(stored.candidates).unwrap_or(usize::MAX),
@@ -383,7 +429,7 @@ impl Roadmap {
 /// Per entry of `joined`'s targets, the length of its segment outside the known set:
 /// 0 for the known edges, decided exactly for the others (the map's own edges), on every
 /// core.
-fn unknown_lengths(map: &Map, known: &Adjacency, joined: &Adjacency) -> Vec<f64> {
+fn unknown_lengths(map: &Map, known: &Adjacency, joined: &Adjacency, tolerance: f64) -> Vec<f64> {
     let edges: Vec<(u32, u32)> = joined
         .edges()
         .into_iter()
@@ -392,7 +438,7 @@ fn unknown_lengths(map: &Map, known: &Adjacency, joined: &Adjacency) -> Vec<f64>
     let lengths: Vec<f64> = edges
         .par_iter()
         .map_init(
-            || map.known(),
+            || map.known().with_tolerance(tolerance),
             |known, &(a, b)| {
                 known
                     .cover_normalized(map.weight(NodeId(a)), map.weight(NodeId(b)), false)
@@ -597,7 +643,7 @@ pub fn roadmap_path(
             k: roadmap.k,
         },
     );
-    path.measure_unknown(map);
+    path.measure_unknown_with(map, roadmap.tolerance);
     Ok(path)
 }
 

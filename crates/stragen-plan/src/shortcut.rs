@@ -49,13 +49,22 @@ use stragen_map::{Map, NodeId};
 /// assert_eq!(short.straight, [true]);
 /// ```
 pub fn shortcut(map: &Map, path: &Path) -> Path {
+    shortcut_with_tolerance(map, path, 1.0)
+}
+
+/// [`shortcut`] against the known set widened to `tolerance` times the map's threshold
+/// ([`stragen_map::Known::with_tolerance`]; a roadmap planned with that tolerance).
+///
+/// # Panics
+/// If `tolerance` is not finite and positive.
+pub fn shortcut_with_tolerance(map: &Map, path: &Path, tolerance: f64) -> Path {
     let nodes = &path.nodes;
     if nodes.len() < 2 {
         let mut same = path.clone();
         same.shortcut = true;
         return same;
     }
-    let mut known = map.known();
+    let mut known = map.known().with_tolerance(tolerance);
     let mut segment = |a: NodeId, b: NodeId| known.segment_normalized(map.weight(a), map.weight(b));
     let last = nodes.len() - 1;
     // Phase 1: doubling, then bisection, from each node reached.
@@ -113,7 +122,7 @@ pub fn shortcut(map: &Map, path: &Path) -> Path {
     let mut short = Path::with_segments(map, kept, straight, path.details.clone());
     short.planner = format!("{} + shortcut", path.planner);
     short.shortcut = true;
-    short.measure_unknown(map);
+    short.measure_unknown_with(map, tolerance);
     short
 }
 

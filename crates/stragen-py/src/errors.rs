@@ -218,6 +218,7 @@ pub(crate) fn plan_error(e: PlanError) -> PyErr {
         PlanError::UnknownPlanner { .. } => param_error(message, "planner"),
         PlanError::OptionNotApplicable { option, .. } => param_error(message, option),
         PlanError::InvalidK { .. } => param_error(message, "k"),
+        PlanError::InvalidTolerance { .. } => param_error(message, "tolerance"),
         PlanError::InvalidLimit { column, .. } => param_error(message, column),
         _ => StragenError::new_err(message),
     }

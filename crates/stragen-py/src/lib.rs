@@ -250,13 +250,18 @@ fn method(
     planner: &str,
     criterion: Option<&Bound<'_, PyAny>>,
     k: Option<usize>,
+    tolerance: Option<f64>,
 ) -> PyResult<Method> {
     let kind: PlannerKind = planner.parse().map_err(plan_error)?;
     // An int names a group by number; its name then names it exactly.
     let criterion = criterion
         .map(|c| group_of(layout, c, "criterion").map(|g| layout.group(g).name().to_owned()))
         .transpose()?;
-    Method::resolve(layout, kind, criterion.as_deref(), k).map_err(plan_error)
+    let method = Method::resolve(layout, kind, criterion.as_deref(), k).map_err(plan_error)?;
+    match tolerance {
+        Some(t) => method.with_tolerance(t).map_err(plan_error),
+        None => Ok(method),
+    }
 }
 
 #[pymethods]
@@ -522,13 +527,18 @@ impl PyMap {
     /// group keeps the start's values for the group's others (`keep_rest`); a start or
     /// target giving every joint column is the trajectory's first or last row itself.
     ///
+    /// `tolerance` (roadmap planner): multiples of the map's threshold that count as
+    /// known (1: training's own test). A roadmap plan travels least outside the known set
+    /// first, then least under `criterion`; `Trajectory.unknown` says how much and where,
+    /// and with `strict=True` any unknown motion is an error.
+    ///
     /// With `collisions=True`, the plan avoids the robot's own links and the obstacles
     /// of `scene` (a scene JSON file): every row and every segment between rows is free
     /// to `collision_margin` (m); `srdf` gives the allowed pairs (else computed as
     /// MoveIt's setup assistant does), `package_paths` the folders of `package://`
     /// meshes. Raises `CollisionError` for an end in collision or no collision-free
     /// route.
-    #[pyo3(signature = (start, target, *, planner = "diffusion", criterion = None, k = None, shortcut = false, strict = false, keep_rest = true, collisions = false, scene = None, srdf = None, package_paths = Vec::new(), collision_margin = 1e-3))]
+    #[pyo3(signature = (start, target, *, planner = "diffusion", criterion = None, k = None, tolerance = None, shortcut = false, strict = false, keep_rest = true, collisions = false, scene = None, srdf = None, package_paths = Vec::new(), collision_margin = 1e-3))]
     #[allow(clippy::too_many_arguments)]
     fn plan(
         &self,
@@ -538,6 +548,7 @@ impl PyMap {
         planner: &str,
         criterion: Option<&Bound<'_, PyAny>>,
         k: Option<usize>,
+        tolerance: Option<f64>,
         shortcut: bool,
         strict: bool,
         keep_rest: bool,
@@ -548,7 +559,7 @@ impl PyMap {
         collision_margin: f64,
     ) -> PyResult<PyTrajectory> {
         let layout = self.inner.layout();
-        let method = self.method(planner, criterion, k)?;
+        let method = self.method(planner, criterion, k, tolerance)?;
         let (from, to) = (query(layout, start)?, query(layout, target)?);
         let options = PlanOptions {
             shortcut,
@@ -565,7 +576,7 @@ impl PyMap {
 
     /// Plans every (start, target) pair on all cores; raises the first pair's error.
     /// The collision options are `plan`'s.
-    #[pyo3(signature = (pairs, *, planner = "diffusion", criterion = None, k = None, shortcut = false, strict = false, keep_rest = true, collisions = false, scene = None, srdf = None, package_paths = Vec::new(), collision_margin = 1e-3))]
+    #[pyo3(signature = (pairs, *, planner = "diffusion", criterion = None, k = None, tolerance = None, shortcut = false, strict = false, keep_rest = true, collisions = false, scene = None, srdf = None, package_paths = Vec::new(), collision_margin = 1e-3))]
     #[allow(clippy::too_many_arguments)]
     fn plan_batch(
         &self,
@@ -574,6 +585,7 @@ impl PyMap {
         planner: &str,
         criterion: Option<&Bound<'_, PyAny>>,
         k: Option<usize>,
+        tolerance: Option<f64>,
         shortcut: bool,
         strict: bool,
         keep_rest: bool,
@@ -584,7 +596,7 @@ impl PyMap {
         collision_margin: f64,
     ) -> PyResult<Vec<PyTrajectory>> {
         let layout = self.inner.layout();
-        let method = self.method(planner, criterion, k)?;
+        let method = self.method(planner, criterion, k, tolerance)?;
         let mut queries: Vec<(Query, Query)> = Vec::new();
         for pair in pairs.try_iter()? {
             let (a, b): (Bound<'_, PyAny>, Bound<'_, PyAny>) = pair?.extract()?;
@@ -768,8 +780,9 @@ impl PyMap {
         planner: &str,
         criterion: Option<&Bound<'_, PyAny>>,
         k: Option<usize>,
+        tolerance: Option<f64>,
     ) -> PyResult<Method> {
-        method(self.inner.layout(), planner, criterion, k)
+        method(self.inner.layout(), planner, criterion, k, tolerance)
     }
 
     /// The map's planner: made at the first call with the robot the map records (so
@@ -850,6 +863,37 @@ impl PyTrajectory {
     #[getter]
     fn warnings(&self) -> Vec<String> {
         self.inner.warnings().to_vec()
+    }
+
+    /// Motion outside the states the map knows, where it was measured (roadmap and
+    /// shortcut plans): `{"length": …, "hops": [per hop], "worst": ratio to the
+    /// threshold, "worst_at": (hop, fraction)}` in normalized units on ζ; else `None`.
+    #[getter]
+    fn unknown<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, pyo3::types::PyDict>>> {
+        let Some(u) = &self.inner.path().unknown else {
+            return Ok(None);
+        };
+        let d = pyo3::types::PyDict::new(py);
+        d.set_item("length", u.length)?;
+        d.set_item("hops", u.hops.clone())?;
+        d.set_item("worst", u.worst)?;
+        d.set_item("worst_at", u.worst_at)?;
+        Ok(Some(d))
+    }
+
+    /// Each hop's kind: `known` (a straight segment the map knows everywhere) or `data`
+    /// (an edge of the map).
+    #[getter]
+    fn hop_kinds(&self) -> Vec<&'static str> {
+        self.inner
+            .path()
+            .hop_kinds()
+            .iter()
+            .map(|k| match k {
+                stragen_plan::HopKind::Known => "known",
+                stragen_plan::HopKind::Data => "data",
+            })
+            .collect()
     }
 
     /// What each row is: `start`, `node`, `segment` or `target`.
@@ -1450,7 +1494,7 @@ fn _rust_plan_seconds(
     criterion: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Vec<f64>> {
     let layout = map.inner.layout();
-    let method = map.method(planner, criterion, None)?;
+    let method = map.method(planner, criterion, None, None)?;
     let mut queries: Vec<(Query, Query)> = Vec::new();
     for pair in pairs.try_iter()? {
         let (a, b): (Bound<'_, PyAny>, Bound<'_, PyAny>) = pair?.extract()?;

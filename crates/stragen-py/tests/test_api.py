@@ -191,3 +191,22 @@ def test_long_calls_release_the_gil(sim1, pruned):
     finally:
         counter["stop"] = True
         thread.join()
+
+
+def test_unknown_motion_strict_and_tolerance():
+    """Two clusters on a line, five samples across the gap: the roadmap plan crosses it
+    on the map's edges (data hops), says how far outside the known set it travels, is
+    refused with strict=True, and is all known with ten thresholds of tolerance."""
+    layout = stragen.Layout({"pos": {"a": [("x", "m")]}})
+    rows = np.concatenate([np.linspace(0, 0.1, 300), 0.1 + 0.8 * np.arange(1, 6) / 6, np.linspace(0.9, 1.0, 300)])
+    m = stragen.train(rows[:, None], layout, p=0.02)
+    t = m.plan({"x": 0.05}, {"x": 0.95}, planner="roadmap", k=4)
+    assert 0.5 < t.unknown["length"] < 0.8 and t.unknown["worst"] > 1
+    assert "data" in t.hop_kinds and any("outside the states the map knows" in w for w in t.warnings)
+    with pytest.raises(stragen.StragenError, match="no path of known segments"):
+        m.plan({"x": 0.05}, {"x": 0.95}, planner="roadmap", k=4, strict=True)
+    wide = m.plan({"x": 0.05}, {"x": 0.95}, planner="roadmap", k=4, tolerance=10, strict=True)
+    assert wide.unknown["length"] == 0 and set(wide.hop_kinds) == {"known"}
+    with pytest.raises(stragen.ParameterError, match="tolerance"):
+        m.plan({"x": 0.05}, {"x": 0.95}, planner="roadmap", tolerance=0)
+    assert m.plan({"x": 0.05}, {"x": 0.95}).unknown is None  # diffusion: not measured

@@ -71,6 +71,10 @@ class Trajectory:
     @property
     def warnings(self) -> list[str]: ...
     @property
+    def unknown(self) -> dict[str, Any] | None: ...
+    @property
+    def hop_kinds(self) -> list[str]: ...
+    @property
     def row_kinds(self) -> list[str]: ...
     @property
     def robot(self) -> str | None: ...
@@ -130,6 +134,7 @@ class Map:
         planner: str = "diffusion",
         criterion: _Group | None = None,
         k: int | None = None,
+        tolerance: float | None = None,
         shortcut: bool = False,
         strict: bool = False,
         keep_rest: bool = True,
@@ -146,6 +151,7 @@ class Map:
         planner: str = "diffusion",
         criterion: _Group | None = None,
         k: int | None = None,
+        tolerance: float | None = None,
         shortcut: bool = False,
         strict: bool = False,
         keep_rest: bool = True,
