@@ -138,9 +138,9 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     let criterion = Criterion::named(&layout, ANGLES)?;
     println!();
     println!(
-        "| planner | build s | planned | no route | with map edges | median rows | median ms | p90 ms | median joint travel / geodesic | worst | median tip travel / straight | largest step / threshold | same, plans on known hops only |"
+        "| planner | build s | planned | no route | with map edges | median rows | median ms | p90 ms | median joint travel / geodesic | worst | median tip travel / straight | largest step / threshold | same, plans on known hops only | unknown length median / worst | points 16× finer beyond the threshold, worst ratio |"
     );
-    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     let mut runs: Vec<(String, Method, bool, f64)> = vec![
         ("diffusion".to_owned(), Method::diffusion(), false, 0.0),
         (
@@ -179,6 +179,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         let (mut times, mut lens, mut ratios, mut tips, mut steps) =
             (Vec::new(), Vec::new(), Vec::new(), Vec::new(), 0.0f64);
         let (mut no_route, mut with_map_edges, mut known_steps) = (0, 0, 0.0f64);
+        let (mut unknown, mut beyond, mut points, mut worst_ratio) = (Vec::new(), 0, 0, 0.0f64);
         for (q, &(a, b)) in pairs.iter().enumerate() {
             let (from, to) = (query(a)?, query(b)?);
             let t0 = Instant::now();
@@ -201,6 +202,11 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             if f.tip_displacement > 1e-3 {
                 tips.push(f.tip / f.tip_displacement);
             }
+            let mut path = t.path().clone();
+            path.measure_unknown(&map);
+            unknown.push(path.unknown.as_ref().map_or(0.0, |u| u.length));
+            let (b, n, w) = finer(&map, t.rows(), 16)?;
+            (beyond, points, worst_ratio) = (beyond + b, points + n, worst_ratio.max(w));
             let largest = largest_normalized_step(&map, t.rows(), angles) / threshold;
             steps = steps.max(largest);
             if t.path().map_edges() > 0 {
@@ -209,11 +215,11 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
                 known_steps = known_steps.max(largest);
             }
         }
-        for v in [&mut times, &mut lens, &mut ratios, &mut tips] {
+        for v in [&mut times, &mut lens, &mut ratios, &mut tips, &mut unknown] {
             v.sort_by(f64::total_cmp);
         }
         println!(
-            "| {name} | {} | {} | {no_route} | {with_map_edges} | {:.0} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1} | {:.3} | {:.3} |",
+            "| {name} | {} | {} | {no_route} | {with_map_edges} | {:.0} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1} | {:.3} | {:.3} | {:.3} / {:.3} | {:.2} %, {:.3} |",
             if *build > 0.0 {
                 format!("{build:.2}")
             } else {
@@ -227,7 +233,11 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             ratios.last().copied().unwrap_or(f64::NAN),
             percentile(&tips, 0.5),
             steps,
-            known_steps
+            known_steps,
+            percentile(&unknown, 0.5),
+            unknown.last().copied().unwrap_or(f64::NAN),
+            100.0 * beyond as f64 / points.max(1) as f64,
+            worst_ratio
         );
     }
     println!("peak memory {}", peak_rss_mib());
@@ -287,4 +297,28 @@ fn segment_tests(map: &stragen_map::Map, k: usize) {
         missed,
         worst.last().copied().unwrap_or(0.0)
     );
+}
+
+/// Points `per` times finer than `rows` (each segment between consecutive rows cut into
+/// `per` steps, its inner points) tested against the map's known set: (beyond the
+/// threshold, tested, the worst distance-to-threshold ratio).
+fn finer(map: &stragen_map::Map, rows: &[Vec<f64>], per: usize) -> Result<(usize, usize, f64)> {
+    let mut known = map.known();
+    let (mut beyond, mut tested, mut worst) = (0, 0, 0.0f64);
+    let mut x = vec![0.0; map.layout().dim()];
+    for w in rows.windows(2) {
+        for i in 1..per {
+            let t = i as f64 / per as f64;
+            for ((o, a), b) in x.iter_mut().zip(&w[0]).zip(&w[1]) {
+                *o = a + t * (b - a);
+            }
+            let check = known.check(&x)?;
+            tested += 1;
+            if !check.known {
+                beyond += 1;
+            }
+            worst = worst.max(check.distance / check.threshold);
+        }
+    }
+    Ok((beyond, tested, worst))
 }

@@ -226,9 +226,10 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
          displacement). The roadmap (spec section 13: each node joined to its {DEFAULT_K} \
          nearest on the angles where the straight segment is known to the map) with \
          shortcutting travels {:.3} in the normalized joint angles the planners measure, {:.2}× \
-         the data's own geodesic ({:.3}), every row known to the map; its largest joint step \
-         is {:.4}, within half the map's threshold distance {:.4}: rows on a segment are \
-         sampled that closely.\n\n{plots}\n",
+         the data's own geodesic ({:.3}), every row known to the map. Rows on its known \
+         segments are sampled at most half the map's threshold distance ({:.4}) apart; its \
+         {} data hops (the map's own edges, where no known segment joins) are single steps, \
+         {:.3} of its travel outside the known set (the largest step between rows: {:.4}).\n\n{plots}\n",
         P * 100.0,
         report.after_isolated.nodes,
         report.after_isolated.edges,
@@ -240,7 +241,9 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
         normalized_travel(&map, planned[4].rows(), angles),
         normalized_travel(&map, planned[4].rows(), angles) / geodesic,
         geodesic,
+        threshold / 2.0,
+        planned[4].path().map_edges(),
+        planned[4].path().unknown.as_ref().map_or(0.0, |u| u.length),
         largest_normalized_step(&map, planned[4].rows(), angles),
-        threshold,
     ))
 }
