@@ -6,6 +6,7 @@ mod collisions;
 mod fuzz;
 mod generate;
 mod mujoco;
+mod ompl;
 mod oracles;
 mod output;
 mod pipeline;
@@ -30,6 +31,8 @@ Commands:
   generate   `stragen generate` in release, printing rows/s and peak memory (--help)
   fuzz       each fuzz target for --seconds N (cargo-fuzz, nightly)
   roadmap    roadmap planning and shortcutting measured on a babbled Panda (--help)
+  ompl       the roadmap planner against OMPL's PRM* and RRTConnect on the same problem,
+             two babbled arms (--help; OMPL's wheel in the oracle venv)
   scale      the thousand-fold run: 10^6 samples, train, prune, plan (--help)
   states     plans a robot can execute: every row against the robot's model, the limits,
              the ends, the known training rows, on the Panda, the UR5 and the hand
@@ -56,6 +59,7 @@ fn main() -> Result<()> {
         Some("fuzz") => fuzz::run(&args[1..]),
         Some("scale") => scale::run(&args[1..]),
         Some("roadmap") => roadmap::run(&args[1..]),
+        Some("ompl") => ompl::run(&args[1..]),
         Some("states") => states::run(&args[1..]),
         Some("collisions") => collisions::run(&args[1..]),
         Some("oracles") => oracles::run(&args[1..]),
