@@ -385,6 +385,21 @@ impl Roadmap {
         };
         let known = adjacency(stored.known, "known")?;
         let joined = adjacency(stored.joined, "joined")?;
+        // The joined edges are the known ones and the map's, as `build` makes them (so the
+        // exact tests of their unknown parts cost what building does).
+        for (a, b) in joined.edges() {
+            let (na, nb) = (NodeId(a), NodeId(b));
+            if known.neighbors(na).binary_search(&b).is_err() && !map.has_edge(na, nb) {
+                return Err(bad(format!(
+                    "joined edge {a}–{b} is neither a known edge nor one of the map's"
+                )));
+            }
+        }
+        for (a, b) in known.edges() {
+            if joined.neighbors(NodeId(a)).binary_search(&b).is_err() {
+                return Err(bad(format!("known edge {a}–{b} is not among the joined")));
+            }
+        }
         let k = usize::try_from(stored.k).unwrap_or(usize::MAX);
         if !(1..=MAX_K).contains(&k) || k > map.node_count() - 1 {
             return Err(bad(format!("k = {}: not a roadmap's", stored.k)));
@@ -818,5 +833,48 @@ mod tests {
             }
         }
         assert!(checked.0 > 20 && checked.1 > 50, "{checked:?}");
+    }
+
+    #[test]
+    fn a_roadmap_file_whose_joined_edges_are_not_known_or_the_maps_is_refused() {
+        let layout = Layout::from_json(
+            r#"{"groups": [{"name": "p", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": "m"}]}]}]}"#,
+        )
+        .unwrap();
+        let data = TrainingSet::new(layout.clone(), (0..300).map(f64::from).collect()).unwrap();
+        let params = MapParams::default().with_p(0.02).check(&layout).unwrap();
+        let map = train(&data, &params).unwrap();
+        let good = Roadmap::build(&map, 2).unwrap();
+        let n = map.node_count() as u32;
+        // The two nodes farthest apart: neither known nor a map edge.
+        let (lo, hi) = (0..n).map(|i| (map.weight(NodeId(i))[0], i)).fold(
+            ((f64::INFINITY, 0), (f64::NEG_INFINITY, 0)),
+            |(lo, hi), w| {
+                (
+                    if w.0 < lo.0 { w } else { lo },
+                    if w.0 > hi.0 { w } else { hi },
+                )
+            },
+        );
+        let (a, b) = (lo.1.min(hi.1), lo.1.max(hi.1));
+        assert!(!map.has_edge(NodeId(a), NodeId(b)) && !good.has_edge(NodeId(a), NodeId(b)));
+        let mut edges = good.joined_edges();
+        edges.push((a, b));
+        edges.sort_unstable();
+        let bad = Roadmap {
+            joined: Adjacency::from_edges(map.node_count(), &edges),
+            unknown: Vec::new(),
+            ..good.clone()
+        };
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("bad.roadmap");
+        bad.write(&file, &map).unwrap();
+        let e = Roadmap::read(&file, &map).unwrap_err().to_string();
+        assert!(
+            e.contains("bad.roadmap") && e.contains(&format!("joined edge {a}–{b} is neither")),
+            "{e}"
+        );
+        good.write(&file, &map).unwrap();
+        assert_eq!(Roadmap::read(&file, &map).unwrap(), good);
     }
 }
