@@ -23,7 +23,7 @@ use urdf_model::Model;
 const HELP: &str = "\
 cargo xtask ompl [--pairs N] [--budget S] [--samples L] [--seed S] [--tolerance R]
 
-  --pairs N     seeded pairs of data rows per arm            [30]
+  --pairs N     seeded pairs of data rows per arm (half far, half near) [30]
   --budget S    OMPL's time per pair and planner, seconds    [1]
   --samples L   babbled rows per arm                          [4000]
   --seed S      seed of the data, the maps and the pairs      [0]
@@ -135,12 +135,17 @@ fn arm(
             .collect::<Vec<_>>()
     );
     let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x0e1);
+    // Half the pairs far (two rows drawn anywhere), half near (a row and one 10 to 200
+    // rows later in the babbling: a short stretch of the motion the map learnt).
     let chosen: Vec<(usize, usize)> = (0..pairs)
-        .map(|_| {
-            (
-                rng.random_range(0..rows.len()),
-                rng.random_range(0..rows.len()),
-            )
+        .map(|k| {
+            let a = rng.random_range(0..rows.len());
+            let b = if k % 2 == 0 {
+                rng.random_range(0..rows.len())
+            } else {
+                (a + rng.random_range(10..=200)).min(rows.len() - 1)
+            };
+            (a, b)
         })
         .collect();
     // Ours: the roadmap (k = 24) with shortcutting, on the angles.
