@@ -8,7 +8,7 @@ gives the resolution: half a threshold, as STRAGEN's segment test sampled before
 exact). The distance is OMPL's on the unit box, the same normalized Euclidean metric.
 PRM* draws its samples from the map's nodes (a node, then a point within the threshold of
 it); RRTConnect samples the box uniformly (OMPL's Python bindings let a planner's valid-state
-sampler be set, not its state sampler). Each pair gets `budget` seconds per planner; the
+sampler be set, not its state sampler), in steps of one threshold. Each pair gets `budget` seconds per planner; the
 answer has, per pair and planner: solved (exactly), the time to the first solution, the path
 and its length as found and after `simplifySolution` (OMPL's shortcutting and smoothing), as
 normalized angle vectors, so that `cargo xtask ompl` measures their motion outside the known
@@ -93,7 +93,11 @@ def main(problem_path, answer_path):
             si.setValidStateSamplerAllocator(lambda si: NodeSampler(si))
             ss.setPlanner(og.PRMstar(si))
         else:
-            ss.setPlanner(og.RRTConnect(si))
+            # Its default range (a fifth of the box's diagonal) is many times the known
+            # set's width: steps of one threshold instead.
+            planner = og.RRTConnect(si)
+            planner.setRange(min(thresholds))
+            ss.setPlanner(planner)
         return ss
 
     def path_of(ss):
