@@ -15,7 +15,7 @@ use rand_chacha::ChaCha8Rng;
 use serde_json::{Value, json};
 use std::time::Instant;
 use stragen_map::{Map, MapParams, PruneOptions, TrainingSet, prune, train};
-use stragen_plan::metrics::normalized_rows;
+use stragen_plan::metrics::{SampleGraph, normalized_rows};
 use stragen_plan::{Criterion, Method, PlanOptions, Planner, Query};
 use urdf_data::{ANGLES, DatasetParams, Mode};
 use urdf_model::Model;
@@ -174,8 +174,21 @@ fn arm(
             .collect();
         ours.push((measure(&map, &angles_rows, tolerance), ms));
     }
-    // OMPL's, on the same problem.
+    // The samples' geodesic through the known set (part 6): each row joined to its 10
+    // nearest and every row within the threshold where the straight segment is known.
     let normalized = normalized_rows(&map, &rows);
+    let t0 = Instant::now();
+    let samples_graph = SampleGraph::new(&normalized, range.clone(), 10, threshold).known_only(
+        &map,
+        &normalized,
+        tolerance,
+    );
+    let geodesics: Vec<Option<f64>> = chosen
+        .iter()
+        .map(|&(a, b)| samples_graph.path(a, b).map(|(_, length)| length))
+        .collect();
+    let geodesic_s = t0.elapsed().as_secs_f64();
+    // OMPL's, on the same problem.
     let nodes: Vec<Vec<f64>> = map
         .node_ids()
         .map(|n| map.weight(n)[range.clone()].to_vec())
@@ -306,6 +319,21 @@ fn arm(
             );
         }
     }
+    let mut to_geodesic: Vec<(f64, usize)> = geodesics
+        .iter()
+        .enumerate()
+        .filter_map(|(k, g)| g.filter(|&g| g > 0.0).map(|g| (our_lengths[k] / g, k)))
+        .collect();
+    to_geodesic.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let ratios: Vec<f64> = to_geodesic.iter().map(|r| r.0).collect();
+    println!(
+        "the samples' geodesic through the known set (10 nearest and all within the threshold, joined where the segment is known; {geodesic_s:.1} s): defined for {} of {} pairs; ours / it median {:.3}, worst {:.3} (pair {})",
+        to_geodesic.len(),
+        chosen.len(),
+        percentile(&ratios, 0.5),
+        ratios.last().copied().unwrap_or(f64::NAN),
+        to_geodesic.last().map_or(usize::MAX, |r| r.1),
+    );
     for planner in ["PRMstar", "RRTConnect"] {
         let mut checks: Vec<f64> = answers
             .iter()

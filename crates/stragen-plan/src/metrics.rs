@@ -142,6 +142,37 @@ impl SampleGraph {
         SampleGraph { graph, ids }
     }
 
+    /// This graph without the edges whose straight segment leaves `map`'s known set
+    /// widened to `tolerance` thresholds (the exact test, [`stragen_map::Known`]):
+    /// `rows` are the graph's rows normalized by the map. Its shortest paths are the
+    /// samples' geodesics through the known set.
+    ///
+    /// # Complexity
+    /// One exact segment test per edge, on every core.
+    pub fn known_only(&self, map: &Map, rows: &[Vec<f64>], tolerance: f64) -> SampleGraph {
+        let edges: Vec<(usize, usize, f64)> = self
+            .graph
+            .edge_indices()
+            .filter_map(|e| {
+                let (a, b) = self.graph.edge_endpoints(e)?;
+                Some((a.index(), b.index(), self.graph[e]))
+            })
+            .collect();
+        let kept: Vec<bool> = edges
+            .par_iter()
+            .map_init(
+                || map.known().with_tolerance(tolerance),
+                |known, &(a, b, _)| known.segment_normalized(&rows[a], &rows[b]),
+            )
+            .collect();
+        let mut graph = UnGraph::<(), f64>::with_capacity(self.ids.len(), edges.len());
+        let ids: Vec<NodeIndex> = (0..self.ids.len()).map(|_| graph.add_node(())).collect();
+        for (&(a, b, w), _) in edges.iter().zip(&kept).filter(|(_, k)| **k) {
+            graph.add_edge(ids[a], ids[b], w);
+        }
+        SampleGraph { graph, ids }
+    }
+
     /// The shortest path from row `from` to row `to`: its row indices and its length;
     /// `None` if the graph does not join them (or a row is out of range).
     ///
