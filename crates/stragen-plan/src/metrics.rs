@@ -190,3 +190,33 @@ impl SampleGraph {
         Some((path.into_iter().map(NodeIndex::index).collect(), length))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use stragen_groups::Layout;
+    use stragen_map::{MapParams, TrainingSet, train};
+
+    /// Samples on an L: the k nearest join samples across its corner; through the known
+    /// set the geodesic goes round it.
+    #[test]
+    fn the_geodesic_through_the_known_set_does_not_cut_a_corner() {
+        let layout = Layout::from_json(
+            r#"{"groups": [{"name": "p", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": "m"}, {"name": "y", "unit": "m"}]}]}]}"#,
+        )
+        .unwrap();
+        let mut rows: Vec<Vec<f64>> = (0..=200).map(|i| vec![f64::from(i) / 200.0, 0.0]).collect();
+        rows.extend((1..=200).map(|i| vec![0.0, f64::from(i) / 200.0]));
+        let data = TrainingSet::new(layout.clone(), rows.concat()).unwrap();
+        let map = train(&data, &MapParams::default().with_p(0.01).check(&layout).unwrap()).unwrap();
+        let normalized = normalized_rows(&map, &rows);
+        // The two arms' samples 0.3 from the corner: 0.42 apart across it.
+        let (a, b) = (60, 260);
+        let all = SampleGraph::new(&normalized, 0..2, 10, 0.5);
+        let (_, straight) = all.path(a, b).unwrap();
+        assert!(straight < 0.5, "{straight}");
+        let (_, round) = all.known_only(&map, &normalized, 1.0).path(a, b).unwrap();
+        // Round the corner, cutting it only within the threshold (0.014) of its nodes.
+        assert!(round > 0.58 && round <= 0.6 + 1e-9, "{round}");
+    }
+}
