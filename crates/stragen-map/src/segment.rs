@@ -139,10 +139,12 @@ impl Known<'_> {
                         sq_eta(1.0, m) - sq_eta(1.0, n),
                     );
                     let slope = g1 - g0;
+                    // m nearer at u and not gaining along the segment: it was as near at
+                    // s already (a tie, or round-off), so n's cell ends where it begins.
                     let t = if slope < 0.0 {
                         (-g0 / slope).clamp(s, u)
                     } else {
-                        u
+                        s
                     };
                     point(t, &mut x);
                     let p = nearest(&x).first;

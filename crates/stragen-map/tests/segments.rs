@@ -161,3 +161,62 @@ fn a_gap_between_samples_is_found() {
     }
     eprintln!("{found} segments known at samples and not everywhere");
 }
+
+/// Nodes on a square grid: segments along grid lines, diagonals and the lines between
+/// pass exactly through points where two or four Voronoi cells meet (best matches tied).
+#[test]
+fn on_a_grid_ties_at_every_cell_boundary_are_decided_as_the_samples_are() {
+    use stragen_groups::Normalization;
+    let layout = plane();
+    let norm = Normalization::from_bounds(vec![0.0, 0.0], vec![1.0, 1.0]).unwrap();
+    let mut weights = Vec::new();
+    for i in 0..11 {
+        for j in 0..11 {
+            weights.extend([f64::from(i) / 10.0, f64::from(j) / 10.0]);
+        }
+    }
+    let edges: Vec<(u32, u32)> = (0..120).map(|i| (i, i + 1)).collect();
+    // Thresholds P·√2: 0.0849 covers the square (a cell's centre is 0.0707 from its four
+    // nodes), 0.0566 leaves holes at the cells' centres and 0.0424 gaps on the grid lines.
+    for (p, lines_known, diagonals_known) in [
+        (0.06, true, true),
+        (0.04, true, false),
+        (0.03, false, false),
+    ] {
+        let params = MapParams::default().with_p(p).check(&layout).unwrap();
+        let map = Map::from_parts(
+            layout.clone(),
+            norm.clone(),
+            params,
+            weights.clone(),
+            &edges,
+        )
+        .unwrap();
+        let mut known = map.known();
+        for (a, b, expected) in [
+            ([0.0, 0.3], [1.0, 0.3], lines_known),
+            ([0.3, 0.0], [0.3, 1.0], lines_known),
+            ([0.0, 0.0], [1.0, 1.0], diagonals_known),
+            ([0.05, 0.05], [0.95, 0.05], diagonals_known),
+            ([0.05, 0.0], [0.05, 1.0], diagonals_known),
+        ] {
+            let cover = known.cover_normalized(&a, &b, false);
+            let sampled = sampled_unknown(&map, &a, &b);
+            assert_eq!(
+                cover.is_known(),
+                expected,
+                "P {p}: {a:?} → {b:?}: {cover:?}"
+            );
+            assert_eq!(
+                sampled == 0.0,
+                expected,
+                "P {p}: {a:?} → {b:?}: sampled {sampled}"
+            );
+            let slack = (2 * cover.cells + 2) as f64 / SAMPLES as f64 + 1e-4;
+            assert!(
+                (sampled - cover.unknown).abs() <= slack,
+                "P {p}: {a:?} → {b:?}: {sampled} against {cover:?}"
+            );
+        }
+    }
+}

@@ -208,7 +208,11 @@ mod tests {
         let mut rows: Vec<Vec<f64>> = (0..=200).map(|i| vec![f64::from(i) / 200.0, 0.0]).collect();
         rows.extend((1..=200).map(|i| vec![0.0, f64::from(i) / 200.0]));
         let data = TrainingSet::new(layout.clone(), rows.concat()).unwrap();
-        let map = train(&data, &MapParams::default().with_p(0.01).check(&layout).unwrap()).unwrap();
+        let map = train(
+            &data,
+            &MapParams::default().with_p(0.01).check(&layout).unwrap(),
+        )
+        .unwrap();
         let normalized = normalized_rows(&map, &rows);
         // The two arms' samples 0.3 from the corner: 0.42 apart across it.
         let (a, b) = (60, 260);
