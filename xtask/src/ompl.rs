@@ -235,9 +235,9 @@ fn arm(
     );
     println!();
     println!(
-        "| planner | solved | median length | median ours / it (pairs both solve) | worst ours / it | unknown length median / worst | pairs with unknown motion | median time |"
+        "| planner | solved | median length | median ours / it (pairs both solve) | worst ours / it | worst ours / it, its path known everywhere | unknown length median / worst | pairs with unknown motion | median time |"
     );
-    println!("|---|---:|---:|---:|---:|---:|---:|---:|");
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     let our_lengths: Vec<f64> = ours.iter().map(|o| o.0.0).collect();
     let mut sorted = our_lengths.clone();
     sorted.sort_by(f64::total_cmp);
@@ -255,7 +255,7 @@ fn arm(
     let mut times: Vec<f64> = ours.iter().map(|o| o.1).collect();
     times.sort_by(f64::total_cmp);
     println!(
-        "| STRAGEN roadmap + shortcut | {} | {:.3} | – | – | {:.4} / {:.4} | {} | {:.2} ms |",
+        "| STRAGEN roadmap + shortcut | {} | {:.3} | – | – | – | {:.4} / {:.4} | {} | {:.2} ms |",
         ours.len(),
         percentile(&sorted, 0.5),
         percentile(&unknown, 0.5),
@@ -267,6 +267,7 @@ fn arm(
         for simplified in [false, true] {
             let (mut lengths, mut ratios, mut unknowns, mut secs) =
                 (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+            let mut known_ratios = Vec::new();
             for (k, entry) in answers.iter().enumerate() {
                 let r = &entry[planner];
                 if r["solved"].as_bool() != Some(true) {
@@ -277,6 +278,9 @@ fn arm(
                 lengths.push(length);
                 unknowns.push(outside);
                 ratios.push(our_lengths[k] / length);
+                if outside == 0.0 {
+                    known_ratios.push(our_lengths[k] / length);
+                }
                 secs.push(
                     r["seconds"].as_f64().unwrap_or(f64::NAN)
                         + if simplified {
@@ -291,7 +295,7 @@ fn arm(
             }
             if lengths.is_empty() {
                 println!(
-                    "| OMPL {planner}{} | 0 of {} | – | – | – | – | – | {budget} s (the budget) |",
+                    "| OMPL {planner}{} | 0 of {} | – | – | – | – | – | – | {budget} s (the budget) |",
                     if simplified {
                         " + simplifySolution"
                     } else {
@@ -302,7 +306,7 @@ fn arm(
                 continue;
             }
             println!(
-                "| OMPL {planner}{} | {} | {:.3} | {:.3} | {:.3} | {:.4} / {:.4} | {} | {:.2} s |",
+                "| OMPL {planner}{} | {} | {:.3} | {:.3} | {:.3} | {} | {:.4} / {:.4} | {} | {:.2} s |",
                 if simplified {
                     " + simplifySolution"
                 } else {
@@ -312,6 +316,10 @@ fn arm(
                 percentile(&lengths, 0.5),
                 percentile(&ratios, 0.5),
                 ratios.last().copied().unwrap_or(f64::NAN),
+                known_ratios.iter().copied().reduce(f64::max).map_or_else(
+                    || "none known".to_owned(),
+                    |r| format!("{r:.3} ({} paths)", known_ratios.len())
+                ),
                 percentile(&unknowns, 0.5),
                 unknowns.last().copied().unwrap_or(f64::NAN),
                 unknowns.iter().filter(|&&u| u > 0.0).count(),
