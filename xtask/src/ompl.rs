@@ -340,7 +340,9 @@ fn arm(
         chosen.len(),
         percentile(&ratios, 0.5),
         ratios.last().copied().unwrap_or(f64::NAN),
-        to_geodesic.last().map_or(usize::MAX, |r| r.1),
+        to_geodesic
+            .last()
+            .map_or_else(|| "none".to_owned(), |r| r.1.to_string()),
     );
     for planner in ["PRMstar", "RRTConnect"] {
         let mut checks: Vec<f64> = answers
