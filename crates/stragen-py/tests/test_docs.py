@@ -36,6 +36,7 @@ def test_the_walkthrough_runs(tmp_path, capsys):
     assert "p - activity percentage P must be in (0, 1), got 2" in out
     assert "7 B.theta2" in out
     assert scope["fast"].planner == "optimal (angles)"
+    assert "264 1181 4" in out and "0.015" in out  # the recorded Panda, bag to plan
 
 
 def test_the_readme_example_runs(tmp_path):
