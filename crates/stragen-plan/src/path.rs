@@ -54,10 +54,10 @@ pub struct UnknownMotion {
     pub length: f64,
     /// Per hop, its length outside (0: a known hop).
     pub hops: Vec<f64>,
-    /// The largest distance-to-threshold ratio along the path (at most 1 where every
-    /// point is known).
+    /// The largest distance-to-threshold ratio on the hops that leave the known set
+    /// (above 1; 0 when none does).
     pub worst: f64,
-    /// Where it is: the hop and the fraction along it.
+    /// Where it is: the hop and the fraction along it ((0, 0) when no hop leaves).
     pub worst_at: (usize, f64),
 }
 
@@ -165,6 +165,16 @@ impl Path {
     /// [`Path::measure_unknown`] against the known set widened to `tolerance` times the
     /// map's threshold.
     pub fn measure_unknown_with(&mut self, map: &Map, tolerance: f64) {
+        self.measure(map, tolerance, false);
+    }
+
+    /// [`Path::measure_unknown_with`] for a roadmap's path, whose straight hops the
+    /// roadmap decided known at this tolerance already: only the other hops are tested.
+    pub(crate) fn measure_data_hops(&mut self, map: &Map, tolerance: f64) {
+        self.measure(map, tolerance, true);
+    }
+
+    fn measure(&mut self, map: &Map, tolerance: f64, straight_known: bool) {
         let mut known = map.known().with_tolerance(tolerance);
         let mut motion = UnknownMotion {
             length: 0.0,
@@ -172,12 +182,16 @@ impl Path {
             worst: 0.0,
             worst_at: (0, 0.0),
         };
-        for (h, w) in self.nodes.windows(2).enumerate() {
+        for (h, (w, &straight)) in self.nodes.windows(2).zip(&self.straight).enumerate() {
+            if straight && straight_known {
+                motion.hops.push(0.0);
+                continue;
+            }
             let cover = known.cover_normalized(map.weight(w[0]), map.weight(w[1]), false);
             let length = cover.unknown_length();
             motion.length += length;
             motion.hops.push(length);
-            if cover.worst > motion.worst {
+            if length > 0.0 && cover.worst > motion.worst {
                 (motion.worst, motion.worst_at) = (cover.worst, (h, cover.worst_at));
             }
         }

@@ -658,7 +658,7 @@ pub fn roadmap_path(
             k: roadmap.k,
         },
     );
-    path.measure_unknown_with(map, roadmap.tolerance);
+    path.measure_data_hops(map, roadmap.tolerance);
     Ok(path)
 }
 
