@@ -14,11 +14,10 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde_json::{Value, json};
 use std::time::Instant;
-use stragen_map::{Map, MapParams, PruneOptions, TrainingSet, prune, train};
+use stragen_map::Map;
 use stragen_plan::metrics::{SampleGraph, normalized_rows};
 use stragen_plan::{Criterion, Method, PlanOptions, Planner, Query};
-use urdf_data::{ANGLES, DatasetParams, Mode};
-use urdf_model::Model;
+use urdf_data::ANGLES;
 
 const HELP: &str = "\
 cargo xtask ompl [--pairs N] [--budget S] [--samples L] [--seed S] [--tolerance R]
@@ -91,24 +90,13 @@ fn arm(
     p: f64,
     (samples, pairs, budget, seed, tolerance): (u64, usize, f64, u64, f64),
 ) -> Result<()> {
-    let model = Model::from_urdf_file(workspace_root().join(urdf))?;
-    let data = DatasetParams::new(Mode::Babble { period: 300.0 }, samples)
-        .with_seed(seed)
-        .with_tips([tip])
-        .check(&model)?;
-    let layout = data.layout().clone();
-    let rows: Vec<Vec<f64>> = data.rows().collect();
-    let set = TrainingSet::new(layout.clone(), rows.concat())?;
-    let angles = layout.group_id(ANGLES).context("angles group")?;
-    let params = MapParams::default()
-        .with_p(p)
-        .with_seed(seed)
-        .with_preserve_connectivity(true)
-        .with_zeta(angles)
-        .with_eta(angles)
-        .check(&layout)?;
-    let mut map = train(&set, &params)?;
-    prune(&mut map, &set, PruneOptions::default())?;
+    let crate::shared::BabbledArm {
+        layout,
+        rows,
+        angles,
+        map,
+        ..
+    } = crate::shared::babbled_arm(urdf, tip, (samples, 300.0), p, seed)?;
     let thresholds: Vec<f64> = map
         .threshold_distances()
         .into_iter()

@@ -9,13 +9,11 @@ use anyhow::{Context, Result, bail};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::time::Instant;
-use stragen_map::{MapParams, PruneOptions, TrainingSet, prune, train};
 use stragen_plan::metrics::{
     SampleGraph, largest_normalized_step, normalized_rows, normalized_travel,
 };
 use stragen_plan::{Criterion, Method, PlanError, PlanOptions, Planner, Query, Roadmap};
-use urdf_data::{ANGLES, DatasetParams, Mode};
-use urdf_model::Model;
+use urdf_data::ANGLES;
 
 const HELP: &str = "\
 cargo xtask roadmap [--samples L] [--p P] [--period T] [--k K,K,…] [--queries Q] [--geodesics G] [--seed S]
@@ -59,28 +57,16 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             other => bail!("unknown option `{other}`\n\n{HELP}"),
         }
     }
-    let model = Model::from_urdf_file(crate::shared::workspace_root().join(URDF))?;
-    let data = DatasetParams::new(Mode::Babble { period }, samples)
-        .with_seed(seed)
-        .with_tips([TIP])
-        .check(&model)?;
-    let layout = data.layout().clone();
-    let rows: Vec<Vec<f64>> = data.rows().collect();
-    let set = TrainingSet::new(layout.clone(), rows.concat())?;
-    let angles = layout.group_id(ANGLES).context("angles group")?;
-    let params = MapParams::default()
-        .with_p(p)
-        .with_seed(seed)
-        .with_preserve_connectivity(true)
-        .with_zeta(angles)
-        .with_eta(angles)
-        .check(&layout)?;
     let t0 = Instant::now();
-    let mut map = train(&set, &params)?;
-    let trained = map.node_count();
-    prune(&mut map, &set, PruneOptions::default())?;
+    let crate::shared::BabbledArm {
+        layout,
+        rows,
+        angles,
+        trained,
+        map,
+    } = crate::shared::babbled_arm(URDF, TIP, (samples, period), p, seed)?;
     println!(
-        "Panda babble: {samples} rows (period {period}), P = {p}: trained {trained} nodes, pruned to {} nodes / {} edges in {:.1} s; threshold distance {:.4} (normalized)",
+        "Panda babble: {samples} rows (period {period}), P = {p}: trained {trained} nodes, pruned to {} nodes / {} edges; generated, trained and pruned in {:.1} s; threshold distance {:.4} (normalized)",
         map.node_count(),
         map.edge_count(),
         t0.elapsed().as_secs_f64(),

@@ -1,11 +1,13 @@
-//! What xtask's commands share: the workspace's place, the Panda fixture they measure,
-//! figures of a plan, memory and percentiles. No command is called from here, so the
+//! What xtask's commands share: the workspace's place, the Panda fixture they measure, a
+//! babbled arm's map on its joint angles, figures of a plan, memory and percentiles. No command is called from here, so the
 //! commands depend on this module and on the library crates, never on each other's
 //! helpers.
 
+use anyhow::{Context, Result};
 use std::path::PathBuf;
 use stragen_groups::names::{ANGLES, POSITIONS};
-use stragen_map::Map;
+use stragen_groups::{GroupId, Layout};
+use stragen_map::{Map, MapParams, PruneOptions, TrainingSet, prune, train};
 use stragen_plan::metrics;
 
 /// The workspace root (the parent of this crate's directory).
@@ -68,4 +70,54 @@ pub(crate) fn peak_rss_mib() -> String {
             || "unknown".to_owned(),
             |kib| format!("{:.0} MiB", kib / 1024.0),
         )
+}
+
+/// A babbled arm from its URDF and the map of it that planning measures: ζ = η = the
+/// joint angles, `preserve_connectivity`, trained, then pruned.
+pub(crate) struct BabbledArm {
+    pub(crate) layout: Layout,
+    pub(crate) rows: Vec<Vec<f64>>,
+    pub(crate) angles: GroupId,
+    /// Nodes after training, before pruning.
+    pub(crate) trained: usize,
+    pub(crate) map: Map,
+}
+
+/// [`BabbledArm`] of `samples` rows of `--mode babble --period period` of the URDF
+/// `urdf` (relative to the workspace) with `tip` as its positions, P = `p`, one `seed`
+/// for the data and the map.
+pub(crate) fn babbled_arm(
+    urdf: &str,
+    tip: &str,
+    (samples, period): (u64, f64),
+    p: f64,
+    seed: u64,
+) -> Result<BabbledArm> {
+    use urdf_data::{DatasetParams, Mode};
+    let model = urdf_model::Model::from_urdf_file(workspace_root().join(urdf))?;
+    let data = DatasetParams::new(Mode::Babble { period }, samples)
+        .with_seed(seed)
+        .with_tips([tip])
+        .check(&model)?;
+    let layout = data.layout().clone();
+    let rows: Vec<Vec<f64>> = data.rows().collect();
+    let set = TrainingSet::new(layout.clone(), rows.concat())?;
+    let angles = layout.group_id(ANGLES).context("angles group")?;
+    let params = MapParams::default()
+        .with_p(p)
+        .with_seed(seed)
+        .with_preserve_connectivity(true)
+        .with_zeta(angles)
+        .with_eta(angles)
+        .check(&layout)?;
+    let mut map = train(&set, &params)?;
+    let trained = map.node_count();
+    prune(&mut map, &set, PruneOptions::default())?;
+    Ok(BabbledArm {
+        layout,
+        rows,
+        angles,
+        trained,
+        map,
+    })
 }

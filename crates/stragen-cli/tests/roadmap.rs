@@ -238,8 +238,31 @@ fn two_clusters(dir: &std::path::Path) {
     );
 }
 
-fn strs(v: &[String]) -> Vec<&str> {
-    v.iter().map(String::as_str).collect()
+/// `stragen plan` on the two clusters' map, across the gap: the diffusion planner, or
+/// with `roadmap` the roadmap planner (k = 4); then `extra`.
+fn across_the_gap<'a>(roadmap: bool, extra: &[&'a str]) -> Vec<&'a str> {
+    let base = [
+        "plan",
+        "--map",
+        "g.stragen",
+        "--from",
+        "x=0.05",
+        "--to",
+        "x=0.95",
+    ];
+    let planner: &[&str] = if roadmap {
+        &["--planner", "roadmap", "--k", "4"]
+    } else {
+        &[]
+    };
+    [&base[..], planner, extra].concat()
+}
+
+/// The `unknown.length` of a plan's JSON.
+fn unknown_length(dir: &std::path::Path, json: &str) -> Option<f64> {
+    let text = std::fs::read_to_string(dir.join(json)).unwrap();
+    let value: serde_json::Value = serde_json::from_str(&text).unwrap();
+    value["unknown"]["length"].as_f64()
 }
 
 #[test]
@@ -247,104 +270,66 @@ fn unknown_motion_is_said_refused_under_strict_and_a_tolerance_widens_the_known_
     let tmp = tempfile::tempdir().unwrap();
     let dir = tmp.path();
     two_clusters(dir);
-    let plan = |extra: &[&str]| -> Vec<String> {
-        let mut args = vec![
-            "plan",
-            "--map",
-            "g.stragen",
-            "--from",
-            "x=0.05",
-            "--to",
-            "x=0.95",
-            "--planner",
-            "roadmap",
-            "--k",
-            "4",
-        ];
-        args.extend_from_slice(extra);
-        args.into_iter().map(str::to_owned).collect()
-    };
-    let (code, stderr) = run(dir, &strs(&plan(&["--json", "p.json", "-o", "p.csv"])));
+    let (code, stderr) = run(
+        dir,
+        &across_the_gap(true, &["--json", "p.json", "-o", "p.csv"]),
+    );
     assert_eq!(code, Some(0), "{stderr}");
     assert!(
         stderr.contains("outside the states the map knows"),
         "{stderr}"
     );
-    let json: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("p.json")).unwrap()).unwrap();
-    let length = json["unknown"]["length"].as_f64().unwrap();
+    let length = unknown_length(dir, "p.json").unwrap();
     assert!(length > 0.5 && length < 0.8, "{length}");
     fails(
         dir,
-        &strs(&plan(&["--strict", "-o", "s.csv"])),
+        &across_the_gap(true, &["--strict", "-o", "s.csv"]),
         "no path of known segments joins the start to the target",
     );
     assert!(!dir.join("s.csv").exists());
     // Ten thresholds (0.2) reach across the gap's samples (0.13 apart): all known.
-    let (code, stderr) = run(
-        dir,
-        &strs(&plan(&[
-            "--tolerance",
-            "10",
-            "--strict",
-            "--json",
-            "t.json",
-            "-o",
-            "t.csv",
-        ])),
-    );
+    let wide = [
+        "--tolerance",
+        "10",
+        "--strict",
+        "--json",
+        "t.json",
+        "-o",
+        "t.csv",
+    ];
+    let (code, stderr) = run(dir, &across_the_gap(true, &wide));
     assert_eq!(code, Some(0), "{stderr}");
-    let json: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("t.json")).unwrap()).unwrap();
-    assert_eq!(json["unknown"]["length"].as_f64(), Some(0.0));
+    assert_eq!(unknown_length(dir, "t.json"), Some(0.0));
     fails(
         dir,
-        &strs(&plan(&["--tolerance", "0"])),
+        &across_the_gap(true, &["--tolerance", "0"]),
         "--tolerance: tolerance = 0",
     );
     fails(
         dir,
-        &[
-            "plan",
-            "--map",
-            "g.stragen",
-            "--from",
-            "x=0.05",
-            "--to",
-            "x=0.95",
-            "--tolerance",
-            "2",
-        ],
+        &across_the_gap(false, &["--tolerance", "2"]),
         "--tolerance: tolerance does not apply to the diffusion planner",
     );
     // A roadmap file keeps its tolerance.
+    let build = [
+        "roadmap",
+        "--map",
+        "g.stragen",
+        "--k",
+        "4",
+        "--tolerance",
+        "10",
+        "-o",
+        "g.roadmap",
+    ];
+    ok(dir, &build);
     ok(
         dir,
-        &[
-            "roadmap",
-            "--map",
-            "g.stragen",
-            "--k",
-            "4",
-            "--tolerance",
-            "10",
-            "-o",
-            "g.roadmap",
-        ],
-    );
-    ok(
-        dir,
-        &strs(&plan(&[
-            "--roadmap",
-            "g.roadmap",
-            "--strict",
-            "-o",
-            "r.csv",
-        ])),
+        &across_the_gap(true, &["--roadmap", "g.roadmap", "--strict", "-o", "r.csv"]),
     );
     fails(
         dir,
-        &strs(&plan(&["--roadmap", "g.roadmap", "--tolerance", "1"])),
+        &across_the_gap(true, &["--roadmap", "g.roadmap", "--tolerance", "1"]),
         "was built with --tolerance 10",
     );
 }

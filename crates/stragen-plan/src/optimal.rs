@@ -137,14 +137,7 @@ pub(crate) fn dijkstra<'a>(
     if !cost.is_finite() {
         return None;
     }
-    let mut path = vec![target];
-    let mut at = target.0;
-    while at != start.0 {
-        at = best[at as usize].1;
-        path.push(NodeId(at));
-    }
-    path.reverse();
-    Some((path, cost))
+    Some((walk_back(start, target, |n| best[n as usize].1), cost))
 }
 
 /// Dijkstra on (a length outside the known set, the criterion) compared
@@ -206,14 +199,19 @@ pub(crate) fn dijkstra_lexicographic<'a>(
     if !cost.0.is_finite() {
         return None;
     }
+    Some((walk_back(start, target, |n| best[n as usize].1), cost))
+}
+
+/// The path from `start` to `target` by each node's `parent`, read back from the target.
+fn walk_back(start: NodeId, target: NodeId, parent: impl Fn(u32) -> u32) -> Vec<NodeId> {
     let mut path = vec![target];
     let mut at = target.0;
     while at != start.0 {
-        at = best[at as usize].1;
+        at = parent(at);
         path.push(NodeId(at));
     }
     path.reverse();
-    Some((path, cost))
+    path
 }
 
 /// The path of fewest hops between two nodes (breadth-first, lower ids first); `None`
@@ -224,14 +222,7 @@ pub(crate) fn hops_path(map: &Map, start: NodeId, target: NodeId) -> Option<Vec<
     let mut queue = std::collections::VecDeque::from([start.0]);
     while let Some(n) = queue.pop_front() {
         if n == target.0 {
-            let mut path = vec![target];
-            let mut at = target.0;
-            while at != start.0 {
-                at = parent[at as usize];
-                path.push(NodeId(at));
-            }
-            path.reverse();
-            return Some(path);
+            return Some(walk_back(start, target, |n| parent[n as usize]));
         }
         for &m in map.neighbor_indices(NodeId(n)) {
             if parent[m as usize] == u32::MAX {

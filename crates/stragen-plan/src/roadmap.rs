@@ -668,6 +668,14 @@ mod tests {
     use stragen_groups::{Layout, squared_distance};
     use stragen_map::{MapParams, TrainingSet, train};
 
+    /// One group `p` of one 2-D subgroup.
+    fn plane() -> Layout {
+        Layout::from_json(
+            r#"{"groups": [{"name": "p", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": "m"}, {"name": "y", "unit": "m"}]}]}]}"#,
+        )
+        .unwrap()
+    }
+
     /// The candidate edges by a scan of every pair (how `Roadmap::build` found them
     /// before the index): each node's k nearest others, ties to the lower id.
     fn nearest_by_scan(map: &Map, k: usize) -> Vec<(u32, u32)> {
@@ -694,10 +702,7 @@ mod tests {
 
     #[test]
     fn candidates_from_the_index_are_those_of_the_scan() {
-        let layout = Layout::from_json(
-            r#"{"groups": [{"name": "p", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": "m"}, {"name": "y", "unit": "m"}]}]}]}"#,
-        )
-        .unwrap();
+        let layout = plane();
         // A spiral: ~1 000 nodes (the index), and a small map (the scan).
         for (rows, p) in [(6000, 0.004), (400, 0.03)] {
             let data: Vec<f64> = (0..rows)
@@ -757,10 +762,7 @@ mod tests {
     #[test]
     fn roadmap_paths_travel_least_outside_the_known_set_then_least_cost() {
         use rand::{RngExt, SeedableRng};
-        let layout = Layout::from_json(
-            r#"{"groups": [{"name": "p", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": "m"}, {"name": "y", "unit": "m"}]}]}]}"#,
-        )
-        .unwrap();
+        let layout = plane();
         let criterion = Criterion::named(&layout, "p").unwrap();
         let mut checked = (0, 0);
         for seed in 0..6u64 {
