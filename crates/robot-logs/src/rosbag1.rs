@@ -258,12 +258,10 @@ pub(crate) fn read_ros1(
                 let inner = unpack(codec, record.data, u64::from(size))
                     .map_err(|p| bag.damaged(format!("the chunk at byte {}: {p}", record.at)))?;
                 for r in records(&inner, 0) {
-                    let r = r.and_then(|r| bag.take(r, topics)).map_err(|p| {
+                    let parsed = r.and_then(|r| parse(&r)).map_err(|p| {
                         bag.damaged(format!("in the chunk at byte {}: {p}", record.at))
                     })?;
-                    if let Some(e) = r {
-                        return Err(e);
-                    }
+                    bag.take(parsed, topics)?;
                 }
             }
             OP_CONNECTION | OP_MESSAGE => {
@@ -273,9 +271,8 @@ pub(crate) fn read_ros1(
                 {
                     index.seen.0 += 1;
                 }
-                if let Some(e) = bag.take(record, topics).map_err(|p| bag.damaged(p))? {
-                    return Err(e);
-                }
+                let parsed = parse(&record).map_err(|p| bag.damaged(p))?;
+                bag.take(parsed, topics)?;
             }
             other => {
                 return Err(bag.damaged(format!(
@@ -311,6 +308,69 @@ struct Index {
     seen: (u32, u32),
 }
 
+/// A connection or message record (the only ones a chunk holds), read.
+enum Parsed<'a> {
+    Connection(u32, Connection),
+    Message {
+        conn: u32,
+        time: i64,
+        data: &'a [u8],
+    },
+}
+
+/// Reads a connection or message record's fields; what is missing or malformed is the
+/// problem, naming the record's byte.
+fn parse<'a>(record: &Record<'a>) -> Result<Parsed<'a>, String> {
+    match record.op()? {
+        OP_CONNECTION => {
+            let id = record.u32("conn")?;
+            let header = fields(record.data, record.at)?;
+            let get = |name: &str| {
+                header
+                    .iter()
+                    .find(|(n, _)| *n == name.as_bytes())
+                    .map(|(_, v)| String::from_utf8_lossy(v).into_owned())
+            };
+            let topic = match get("topic") {
+                Some(t) => t,
+                None => record.text("topic")?.to_owned(),
+            };
+            let kind = get("type")
+                .ok_or_else(|| format!("the connection at byte {} has no `type`", record.at))?;
+            let kind = match kind.split_once('/') {
+                Some((pkg, name)) if !name.contains('/') => format!("{pkg}/msg/{name}"),
+                _ => kind,
+            };
+            let md5 = get("md5sum").unwrap_or_default();
+            Ok(Parsed::Connection(id, Connection { topic, kind, md5 }))
+        }
+        OP_MESSAGE => {
+            let conn = record.u32("conn")?;
+            let time = match record.field("time") {
+                Some(&[a, b, c, d, e, f, g, h]) => {
+                    i64::from(u32::from_le_bytes([a, b, c, d])) * 1_000_000_000
+                        + i64::from(u32::from_le_bytes([e, f, g, h]))
+                }
+                _ => {
+                    return Err(format!(
+                        "the message at byte {} has no 8-byte `time`",
+                        record.at
+                    ));
+                }
+            };
+            Ok(Parsed::Message {
+                conn,
+                time,
+                data: record.data,
+            })
+        }
+        other => Err(format!(
+            "the record at byte {} has op {other:#04x}, which a chunk does not hold",
+            record.at
+        )),
+    }
+}
+
 impl Bag<'_, '_> {
     fn damaged(&self, problem: String) -> LogError {
         LogError::Damaged {
@@ -321,76 +381,41 @@ impl Bag<'_, '_> {
         }
     }
 
-    /// A connection or message record (the only ones a chunk holds). `Err` is a damaged
-    /// record, `Ok(Some)` a message of the topic that cannot be decoded.
+    /// A connection (remembered, its topic listed) or a message (decoded if it is the
+    /// topic's; kept until its connection comes if that has not come yet).
     fn take(
         &mut self,
-        record: Record<'_>,
+        record: Parsed<'_>,
         topics: &mut BTreeMap<String, String>,
-    ) -> Result<Option<LogError>, String> {
-        match record.op()? {
-            OP_CONNECTION => {
-                let id = record.u32("conn")?;
-                let header = fields(record.data, record.at)?;
-                let get = |name: &str| {
-                    header
-                        .iter()
-                        .find(|(n, _)| *n == name.as_bytes())
-                        .map(|(_, v)| String::from_utf8_lossy(v).into_owned())
-                };
-                let topic = match get("topic") {
-                    Some(t) => t,
-                    None => record.text("topic")?.to_owned(),
-                };
-                let kind = get("type")
-                    .ok_or_else(|| format!("the connection at byte {} has no `type`", record.at))?;
-                let kind = match kind.split_once('/') {
-                    Some((pkg, name)) if !name.contains('/') => format!("{pkg}/msg/{name}"),
-                    _ => kind,
-                };
-                topics.entry(topic.clone()).or_insert_with(|| kind.clone());
-                let md5 = get("md5sum").unwrap_or_default();
-                self.connections.insert(id, Connection { topic, kind, md5 });
-                Ok(None)
+    ) -> Result<(), LogError> {
+        match record {
+            Parsed::Connection(id, connection) => {
+                topics
+                    .entry(connection.topic.clone())
+                    .or_insert_with(|| connection.kind.clone());
+                self.connections.insert(id, connection);
+                Ok(())
             }
-            OP_MESSAGE => {
-                let conn = record.u32("conn")?;
-                let time = match record.field("time") {
-                    Some(&[a, b, c, d, e, f, g, h]) => {
-                        i64::from(u32::from_le_bytes([a, b, c, d])) * 1_000_000_000
-                            + i64::from(u32::from_le_bytes([e, f, g, h]))
-                    }
-                    _ => {
-                        return Err(format!(
-                            "the message at byte {} has no 8-byte `time`",
-                            record.at
-                        ));
-                    }
-                };
+            Parsed::Message { conn, time, data } => {
                 let order = self.order;
                 self.order += 1;
                 if self.connections.contains_key(&conn) {
-                    Ok(self.message(order, conn, time, record.data).err())
-                } else {
-                    self.waiting_bytes += record.data.len() as u64;
-                    if self.waiting_bytes > MAX_RECORDING_BYTES {
-                        return Err(format!(
-                            "more than {MAX_RECORDING_BYTES} bytes of messages before their connection records"
-                        ));
-                    }
-                    self.waiting.push(Waiting {
-                        order,
-                        conn,
-                        logged: time,
-                        data: record.data.to_vec(),
-                    });
-                    Ok(None)
+                    return self.message(order, conn, time, data);
                 }
+                self.waiting_bytes += data.len() as u64;
+                if self.waiting_bytes > MAX_RECORDING_BYTES {
+                    return Err(self.damaged(format!(
+                        "more than {MAX_RECORDING_BYTES} bytes of messages before their connection records"
+                    )));
+                }
+                self.waiting.push(Waiting {
+                    order,
+                    conn,
+                    logged: time,
+                    data: data.to_vec(),
+                });
+                Ok(())
             }
-            other => Err(format!(
-                "the record at byte {} has op {other:#04x}, which a chunk does not hold",
-                record.at
-            )),
         }
     }
 
