@@ -190,6 +190,13 @@ impl<'m> Known<'m> {
             return false;
         }
         let w = self.map.weight(NodeId(best.first));
+        self.within(x, w)
+    }
+
+    /// Whether `x` is within the thresholds of the node `w` on every subgroup of ζ:
+    /// training's own activity test at tolerance 1, the distances against the widened
+    /// thresholds otherwise.
+    fn within(&self, x: &[f64], w: &[f64]) -> bool {
         if self.tolerance == 1.0 {
             return !self.activity.needs_new_node(x, w);
         }
@@ -224,7 +231,7 @@ impl<'m> Known<'m> {
         let best = self.map.store.best_two(&x[self.eta.clone()], Search::Auto);
         let zeta = self.map.params.given().zeta;
         let group = self.map.layout.group(zeta);
-        let thresholds = self.map.threshold_distances();
+        let thresholds = &self.thresholds;
         let mut check = KnownCheck {
             known: false,
             node: NodeId(best.first),
@@ -242,7 +249,7 @@ impl<'m> Known<'m> {
             .subgroups()
             .iter()
             .zip(&self.zeta_subgroups)
-            .zip(&thresholds)
+            .zip(thresholds)
         {
             let d = stragen_groups::distance(&x[r.clone()], &w[r.clone()]);
             if d / t > worst {
@@ -252,7 +259,7 @@ impl<'m> Known<'m> {
                 check.threshold = t;
             }
         }
-        check.known = !self.activity.needs_new_node(x, w);
+        check.known = self.within(x, w);
         check
     }
 

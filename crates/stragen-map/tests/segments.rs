@@ -159,7 +159,35 @@ fn a_gap_between_samples_is_found() {
             }
         }
     }
-    eprintln!("{found} segments known at samples and not everywhere");
+    assert!(
+        found > 0,
+        "the maps have segments known at samples and not everywhere"
+    );
+}
+
+#[test]
+fn a_widened_test_says_why_as_it_decides() {
+    use rand::{RngExt, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+    for map in maps() {
+        for tolerance in [1.0, 0.5, 2.0] {
+            let known = map.known().with_tolerance(tolerance);
+            let mut unknown = 0;
+            for _ in 0..400 {
+                let x: Vec<f64> = (0..map.layout().dim())
+                    .map(|_| rng.random::<f64>())
+                    .collect();
+                let check = known.check_normalized(&x);
+                assert_eq!(check.known, known.normalized(&x));
+                if tolerance != 1.0 {
+                    // The deciding subgroup's distance against its widened threshold.
+                    assert_eq!(check.known, check.distance <= check.threshold);
+                }
+                unknown += usize::from(!check.known);
+            }
+            assert!(unknown > 0);
+        }
+    }
 }
 
 /// Nodes on a square grid: segments along grid lines, diagonals and the lines between
