@@ -78,6 +78,12 @@ pub enum PlanError {
         /// The name given.
         name: String,
     },
+    /// A smoothing mode that is none of `length`, `corners`.
+    #[error("unknown smoothing mode `{name}`: expected length or corners")]
+    UnknownSmoothMode {
+        /// The name given.
+        name: String,
+    },
     /// An option given to a planner that does not take it.
     #[error("{option} does not apply to the {planner} planner{}", match *option {
         "k" => " (the roadmap planner's neighbours)",

@@ -12,6 +12,9 @@
 //! * [`shortcut`] — any path's sub-paths replaced by known straight segments; with
 //!   [`PlanOptions::shortcut`] a trajectory's rows are nodes and segment samples, all
 //!   known to the map.
+//! * [`smooth_polyline`] — a polyline's corners dropped, slid or cut inside the known
+//!   set; with [`PlanOptions::smooth`] a trajectory's known stretches tighten between the
+//!   nodes ([`Trajectory::smoothing`] says by how much).
 //! * [`Query`], [`match_query`], [`complete`] — full or partial start and target
 //!   vectors in physical units, matched on the columns they give; pattern completion.
 //! * [`metrics`] — a plan's travel, largest step, and the data's own geodesic.
@@ -52,6 +55,7 @@ mod query;
 mod roadmap;
 pub mod ros;
 mod shortcut;
+mod smooth;
 mod state;
 mod timing;
 mod trajectory;
@@ -73,6 +77,9 @@ pub use roadmap::{
     roadmap_path,
 };
 pub use shortcut::{is_known_path, shortcut, shortcut_with_tolerance};
+pub use smooth::{
+    SMOOTH_BISECTIONS, SMOOTH_ROUNDS, SmoothMode, Smoothed, Smoothing, smooth_polyline,
+};
 pub use state::{ModelError, StateModel};
 pub use timing::{COLLINEAR, JointLimit, REPEAT, TimedPoint, Timing, time_parameterize};
 pub use trajectory::{

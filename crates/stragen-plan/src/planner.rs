@@ -5,8 +5,9 @@
 //! component labels, built once, and each roadmap, built the first time a query asks for
 //! its k and kept for every later query. Build one planner per map and reuse it.
 
+use crate::SmoothMode;
 use crate::state::{StateModel, States};
-use crate::trajectory::{End, RowKind, TIES_WORTH_A_WARNING};
+use crate::trajectory::{End, RowKind, Smooth, TIES_WORTH_A_WARNING};
 use crate::validity::{Blocked, BlockedSummary, Validity};
 use crate::{
     Criterion, DiffusionOptions, Path, PlanError, Query, Roadmap, Trajectory, diffusion_path,
@@ -92,6 +93,11 @@ pub struct RoadmapOptions {
 pub struct PlanOptions {
     /// Shortcut the path ([`shortcut`]): rows then stay on known states.
     pub shortcut: bool,
+    /// Smooth the trajectory ([`crate::smooth_polyline`]): move its corners wherever the
+    /// new segments are known (at the roadmap's tolerance, else training's test) and, with
+    /// a validity, valid; the ends and every map edge that is not known stay.
+    /// [`Trajectory::smoothing`] says how much it shortened.
+    pub smooth: Option<SmoothMode>,
     /// A start or target the map does not know ([`PlanError::UnknownQuery`]), or an
     /// exact one joined to its node by a segment the map does not know
     /// ([`PlanError::UnknownJoin`]), is an error instead of a warning.
@@ -103,10 +109,11 @@ pub struct PlanOptions {
 }
 
 impl Default for PlanOptions {
-    /// No shortcut, unknown queries a warning, keep-rest on.
+    /// No shortcut or smoothing, unknown queries a warning, keep-rest on.
     fn default() -> PlanOptions {
         PlanOptions {
             shortcut: false,
+            smooth: None,
             strict: false,
             keep_rest: true,
         }
@@ -685,17 +692,18 @@ impl Planner {
                 100.0 * at
             ));
         }
-        let build = |path: Path| {
+        let build = |path: Path, smooth: Option<Smooth<'_>>| {
             Trajectory::build(
                 map,
                 path,
                 &self.states,
                 Some((start.clone(), start_state.clone())),
                 Some((target.clone(), target_state.clone())),
+                smooth,
             )
         };
         let shortcut_taken = path.nodes != plain.nodes || path.straight != plain.straight;
-        let mut t = build(path)?;
+        let mut t = build(path, None)?;
         if let Some(valid) = &self.valid {
             // Every segment between consecutive rows, checked; a shortcut that leaves the
             // valid states is given up for the path it shortened.
@@ -703,7 +711,7 @@ impl Planner {
                 if !shortcut_taken {
                     return Err(blocked);
                 }
-                t = build(plain)?;
+                t = build(plain, None)?;
                 if let Some(blocked) = self.first_blocked(valid, &t)? {
                     return Err(blocked);
                 }
@@ -711,6 +719,43 @@ impl Planner {
                     "shortcutting was given up: a shortcut's segment is not collision-free"
                         .to_owned(),
                 );
+            }
+        }
+        if let Some(mode) = options.smooth {
+            let tolerance = match method {
+                Method::Roadmap(r) => r.tolerance,
+                _ => 1.0,
+            };
+            let valid_segment = |valid: &Valid, a: &[f64], b: &[f64]| -> Result<bool, PlanError> {
+                Ok(valid
+                    .test
+                    .segment(a, b)
+                    .map_err(|e| valid.refused(e))?
+                    .is_none())
+            };
+            let validity = self
+                .valid
+                .as_ref()
+                .map(|valid| move |a: &[f64], b: &[f64]| valid_segment(valid, a, b));
+            let smooth = Smooth {
+                mode,
+                tolerance,
+                valid: validity
+                    .as_ref()
+                    .map(|f| f as &crate::trajectory::SegmentTest<'_>),
+            };
+            let smoothed = build(t.path().clone(), Some(smooth))?;
+            let blocked = match &self.valid {
+                Some(valid) => self.first_blocked(valid, &smoothed)?.is_some(),
+                None => false,
+            };
+            if blocked {
+                warnings.push(
+                    "smoothing was given up: a smoothed segment is not collision-free between its rows"
+                        .to_owned(),
+                );
+            } else {
+                t = smoothed;
             }
         }
         t.warnings = warnings;

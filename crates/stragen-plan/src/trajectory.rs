@@ -1,5 +1,6 @@
 //! Trajectories: node chains as rows in physical units, with costs and times.
 
+use crate::smooth::{Smoothing, smooth_polyline};
 use crate::{JointLimit, Path, PlanError, Timing, time_parameterize};
 use serde::{Deserialize, Serialize};
 use std::io::Write;
@@ -49,6 +50,9 @@ pub enum RowKind {
     Segment,
     /// The target as the query gave it (an exact end).
     Target,
+    /// A corner smoothing moved or made ([`crate::PlanOptions::smooth`]): no node, on
+    /// known segments to the rows before and after it.
+    Via,
 }
 
 impl RowKind {
@@ -59,6 +63,7 @@ impl RowKind {
             RowKind::Node => "node",
             RowKind::Segment => "segment",
             RowKind::Target => "target",
+            RowKind::Via => "via",
         }
     }
 }
@@ -155,6 +160,8 @@ pub struct Trajectory {
     target: Option<End>,
     times: Option<Vec<f64>>,
     timing: Option<ColumnTiming>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    smoothing: Option<Smoothing>,
     pub(crate) warnings: Vec<String>,
 }
 
@@ -210,6 +217,8 @@ struct TrajectoryJson {
     #[serde(default, deserialize_with = "bounded_option")]
     times: Option<Vec<f64>>,
     timing: Option<ColumnTiming>,
+    #[serde(default)]
+    smoothing: Option<Smoothing>,
     #[serde(deserialize_with = "bounded")]
     warnings: Vec<String>,
 }
@@ -243,6 +252,7 @@ impl From<TrajectoryJson> for Trajectory {
             target: j.target,
             times: j.times,
             timing: j.timing,
+            smoothing: j.smoothing,
             warnings: j.warnings,
         }
     }
@@ -330,6 +340,7 @@ pub(crate) struct FieldsRef<'a> {
     target: &'a Option<End>,
     times: &'a Option<Vec<f64>>,
     timing: &'a Option<ColumnTiming>,
+    smoothing: &'a Option<Smoothing>,
     warnings: &'a [String],
 }
 
@@ -350,6 +361,8 @@ pub(crate) struct Fields {
     target: Option<End>,
     times: Option<Vec<f64>>,
     timing: Option<ColumnTiming>,
+    #[serde(default)]
+    smoothing: Option<Smoothing>,
     warnings: Vec<String>,
 }
 
@@ -371,6 +384,7 @@ impl Trajectory {
             target: &self.target,
             times: &self.times,
             timing: &self.timing,
+            smoothing: &self.smoothing,
             warnings: &self.warnings,
         }
     }
@@ -401,6 +415,7 @@ impl Trajectory {
             target: f.target,
             times: f.times,
             timing: f.timing,
+            smoothing: f.smoothing,
             warnings: f.warnings,
         }
     }
@@ -409,6 +424,126 @@ impl Trajectory {
 /// A trajectory's exact end: its report and its state (physical units, complete).
 pub(crate) type ExactEnd = (End, Option<Vec<f64>>);
 
+/// A planner's test of the straight segment between two rows (physical units): whether
+/// it is valid.
+pub(crate) type SegmentTest<'a> = dyn Fn(&[f64], &[f64]) -> Result<bool, PlanError> + 'a;
+
+/// How a trajectory is smoothed ([`crate::PlanOptions::smooth`]): the known set's
+/// tolerance, and the planner's validity test of a segment between two rows, if it has one
+/// (every new segment must pass both).
+#[derive(Clone, Copy)]
+pub(crate) struct Smooth<'a> {
+    pub(crate) mode: crate::SmoothMode,
+    pub(crate) tolerance: f64,
+    pub(crate) valid: Option<&'a SegmentTest<'a>>,
+}
+
+/// A vertex of a trajectory's polyline: a row that is an end, a node (its id and place
+/// in the path) or a corner smoothing moved, and which given vertex it is (smoothing's origin).
+#[derive(Clone, Debug)]
+struct Vertex {
+    row: Vec<f64>,
+    kind: RowKind,
+    node: Option<(NodeId, usize)>,
+    given: Option<usize>,
+}
+
+impl Vertex {
+    fn new(row: Vec<f64>, kind: RowKind, node: Option<(NodeId, usize)>) -> Vertex {
+        Vertex {
+            row,
+            kind,
+            node,
+            given: None,
+        }
+    }
+}
+
+/// The vertices smoothed ([`smooth_polyline`]) on the rows as planned: new corners are
+/// interpolations of the rows on every column (the known test's, as for a segment's
+/// points; the model recomputes its columns later), lengths on ζ normalized, each new segment
+/// known at the tolerance (exactly) and valid.
+fn smooth_vertices(
+    map: &Map,
+    states: &States,
+    vertices: &[Vertex],
+    how: Smooth<'_>,
+    path_nodes: usize,
+) -> Result<(Vec<Vertex>, Smoothing), PlanError> {
+    let normalization = map.normalization();
+    let dim = map.layout().dim();
+    let zeta = map.layout().group(map.params().given().zeta).range();
+    let scale: Vec<f64> = zeta
+        .clone()
+        .map(|c| {
+            if normalization.is_constant(c) {
+                0.0
+            } else {
+                1.0 / normalization.range(c)
+            }
+        })
+        .collect();
+    let length = |a: &Vec<f64>, b: &Vec<f64>| {
+        zeta.clone()
+            .zip(&scale)
+            .map(|(c, s)| ((a[c] - b[c]) * s).powi(2))
+            .sum::<f64>()
+            .sqrt()
+    };
+    let lerp = |a: &Vec<f64>, b: &Vec<f64>, s: f64| -> Vec<f64> {
+        let mut out: Vec<f64> = a.iter().zip(b).map(|(x, y)| x + s * (y - x)).collect();
+        states.clamp(&mut out);
+        out
+    };
+    let mut known = map.known().with_tolerance(how.tolerance);
+    let (mut na, mut nb) = (vec![0.0; dim], vec![0.0; dim]);
+    let test = |a: &Vec<f64>, b: &Vec<f64>| -> Result<bool, PlanError> {
+        normalization.normalize_row(a, &mut na);
+        normalization.normalize_row(b, &mut nb);
+        if !na.iter().chain(&nb).all(|v| v.is_finite()) || !known.segment_normalized(&na, &nb) {
+            return Ok(false);
+        }
+        match how.valid {
+            None => Ok(true),
+            Some(valid) => {
+                let mut ends = [a.clone(), b.clone()];
+                states.complete(&mut ends)?;
+                valid(&ends[0], &ends[1])
+            }
+        }
+    };
+    let rows: Vec<Vec<f64>> = vertices.iter().map(|v| v.row.clone()).collect();
+    let smoothed = smooth_polyline(&rows, how.mode, lerp, length, test)?;
+    let out: Vec<Vertex> = smoothed
+        .points
+        .iter()
+        .zip(&smoothed.origin)
+        .map(|(row, &given)| match given {
+            Some(i) => Vertex {
+                given: Some(i),
+                ..vertices[i].clone()
+            },
+            None => Vertex {
+                row: row.clone(),
+                kind: RowKind::Via,
+                node: None,
+                given: None,
+            },
+        })
+        .collect();
+    let nodes_kept = out.iter().filter(|v| v.node.is_some()).count();
+    let report = Smoothing {
+        mode: how.mode,
+        vias: out.iter().filter(|v| v.kind == RowKind::Via).count(),
+        nodes_cut: path_nodes - nodes_kept,
+        rounds: smoothed.rounds,
+        tolerance: how.tolerance,
+        before: smoothed.before,
+        after: smoothed.after,
+    };
+    Ok((out, report))
+}
+
 impl Trajectory {
     /// The rows of `path` on `map`, without a robot model or exact ends: node rows
     /// clamped into the data's range, straight hops sampled between them.
@@ -416,18 +551,19 @@ impl Trajectory {
     /// # Panics
     /// Never: without a model no row can be refused.
     pub fn new(map: &Map, path: Path) -> Trajectory {
-        Trajectory::build(map, path, &States::of_data(map), None, None)
+        Trajectory::build(map, path, &States::of_data(map), None, None, None)
             .expect("without a model, rows are always made")
     }
 
     /// The rows of `path` under `states`, from `start`'s state and to `target`'s when
-    /// they are exact.
+    /// they are exact; smoothed when `smooth` says how.
     pub(crate) fn build(
         map: &Map,
         path: Path,
         states: &States,
         start: Option<ExactEnd>,
         target: Option<ExactEnd>,
+        smooth: Option<Smooth<'_>>,
     ) -> Result<Trajectory, PlanError> {
         let layout = map.layout();
         let dim = layout.dim();
@@ -453,62 +589,72 @@ impl Trajectory {
             normalization.normalize_row(row, &mut out);
             out
         };
+        // The polyline's vertices (ends, nodes) and whether each side is sampled: the
+        // joins of exact ends and the straight hops are, a map edge's ends are its rows.
+        let mut vertices: Vec<Vertex> = Vec::with_capacity(path.nodes.len() + 2);
+        let mut sampled: Vec<bool> = Vec::with_capacity(path.nodes.len() + 1);
+        if let Some((_, Some(state))) = &start {
+            vertices.push(Vertex::new(state.clone(), RowKind::Start, None));
+            sampled.push(true);
+        }
+        for (h, (&n, row)) in path.nodes.iter().zip(node_rows).enumerate() {
+            vertices.push(Vertex::new(row, RowKind::Node, Some((n, h))));
+            if h + 1 < path.nodes.len() {
+                sampled.push(path.straight.get(h).copied() == Some(true));
+            }
+        }
+        if let Some((_, Some(state))) = &target {
+            sampled.push(true);
+            vertices.push(Vertex::new(state.clone(), RowKind::Target, None));
+        }
+        let smoothing = match smooth {
+            Some(how) => {
+                let (smoothed, report) =
+                    smooth_vertices(map, states, &vertices, how, path.nodes.len())?;
+                sampled = (0..smoothed.len() - 1)
+                    .map(|j| match (smoothed[j].given, smoothed[j + 1].given) {
+                        (Some(a), Some(b)) if b == a + 1 => sampled[a],
+                        _ => true,
+                    })
+                    .collect();
+                vertices = smoothed;
+                Some(report)
+            }
+            None => None,
+        };
         let mut rows: Vec<Vec<f64>> = Vec::new();
         let mut kinds: Vec<RowKind> = Vec::new();
         let mut row_nodes: Vec<Option<NodeId>> = Vec::new();
-        // Points strictly between two rows, at most half the smallest threshold apart
-        // on ζ (their computed columns come later).
-        let segment = |a: &[f64],
-                       b: &[f64],
-                       rows: &mut Vec<Vec<f64>>,
-                       kinds: &mut Vec<RowKind>,
-                       row_nodes: &mut Vec<Option<NodeId>>| {
-            let steps = known.steps(&normalized(a), &normalized(b));
-            for i in 1..steps {
-                let mut row = vec![0.0; dim];
-                states.lerp_into(a, b, i as f64 / steps as f64, &mut row);
-                rows.push(row);
-                kinds.push(RowKind::Segment);
-                row_nodes.push(None);
-            }
-        };
-        if let Some((_, Some(state))) = &start {
-            rows.push(state.clone());
-            kinds.push(RowKind::Start);
-            row_nodes.push(None);
-            segment(state, &node_rows[0], &mut rows, &mut kinds, &mut row_nodes);
-        }
         let mut learned = Vec::new();
-        for (h, &n) in path.nodes.iter().enumerate() {
-            if learned_nodes[h] != node_rows[h] {
+        for (j, v) in vertices.iter().enumerate() {
+            if let Some((_, h)) = v.node
+                && learned_nodes[h] != v.row
+            {
                 learned.push(LearnedRow {
                     row: rows.len(),
                     values: learned_nodes[h].clone(),
                 });
             }
-            rows.push(node_rows[h].clone());
-            kinds.push(RowKind::Node);
-            row_nodes.push(Some(n));
-            if path.straight.get(h).copied() == Some(true) {
-                segment(
-                    &node_rows[h],
-                    &node_rows[h + 1],
-                    &mut rows,
-                    &mut kinds,
-                    &mut row_nodes,
-                );
+            rows.push(v.row.clone());
+            kinds.push(v.kind);
+            row_nodes.push(v.node.map(|(n, _)| n));
+            // Points strictly between two vertices, at most half the smallest threshold
+            // apart on ζ (their computed columns come later).
+            if sampled.get(j).copied() == Some(true) {
+                let (a, b) = (&v.row, &vertices[j + 1].row);
+                let steps = known.steps(&normalized(a), &normalized(b));
+                for i in 1..steps {
+                    let mut row = vec![0.0; dim];
+                    states.lerp_into(a, b, i as f64 / steps as f64, &mut row);
+                    rows.push(row);
+                    kinds.push(RowKind::Segment);
+                    row_nodes.push(None);
+                }
             }
         }
-        if let Some((_, Some(state))) = &target {
-            let last = node_rows.last().expect("a path has a node");
-            segment(last, state, &mut rows, &mut kinds, &mut row_nodes);
-            rows.push(state.clone());
-            kinds.push(RowKind::Target);
-            row_nodes.push(None);
-        }
-        // Every row the model did not yet make: the segments' points.
+        // Every row the model did not yet make: the segments' points and the moved corners.
         let pending: Vec<usize> = (0..rows.len())
-            .filter(|&r| kinds[r] == RowKind::Segment)
+            .filter(|&r| matches!(kinds[r], RowKind::Segment | RowKind::Via))
             .collect();
         if states.model().is_some() && !pending.is_empty() {
             let mut batch: Vec<Vec<f64>> = pending
@@ -560,11 +706,18 @@ impl Trajectory {
             target: target.map(|(e, _)| e),
             times: None,
             timing: None,
+            smoothing,
             warnings: Vec::new(),
         })
     }
 
-    /// What each row is (start, node, segment, target), one per row.
+    /// What smoothing did ([`crate::PlanOptions::smooth`]), when the trajectory was
+    /// smoothed.
+    pub fn smoothing(&self) -> Option<&Smoothing> {
+        self.smoothing.as_ref()
+    }
+
+    /// What each row is (start, node, segment, target, via), one per row.
     pub fn row_kinds(&self) -> &[RowKind] {
         &self.row_kinds
     }
@@ -888,7 +1041,7 @@ impl Trajectory {
         }
         match self.row_kinds.get(r) {
             Some(RowKind::Node) | None => "learned",
-            Some(RowKind::Segment) => "interpolated",
+            Some(RowKind::Segment | RowKind::Via) => "interpolated",
             Some(RowKind::Start | RowKind::Target) => "given",
         }
     }

@@ -13,7 +13,8 @@ use std::f64::consts::PI;
 use stragen_groups::{GroupId, Layout};
 use stragen_map::{Map, MapParams, PruneOptions, TrainingSet, prune, train};
 use stragen_plan::{
-    Criterion, DEFAULT_K, Method, PlanOptions, Planner, Query, Trajectory, is_known_path, shortcut,
+    Criterion, DEFAULT_K, Method, PlanOptions, Planner, Query, SmoothMode, Trajectory,
+    is_known_path, shortcut,
 };
 
 fn layout() -> Layout {
@@ -59,13 +60,23 @@ fn map_of(rows: Vec<f64>) -> Map {
 }
 
 fn plan(map: &Map, from: [f64; 2], to: [f64; 2], method: &Method, short: bool) -> Trajectory {
-    let layout = map.layout();
-    let q = |p: [f64; 2]| Query::group(layout, "pos", &p).unwrap();
     let options = PlanOptions {
         shortcut: short,
         strict: true,
         ..PlanOptions::default()
     };
+    plan_with(map, from, to, method, options)
+}
+
+fn plan_with(
+    map: &Map,
+    from: [f64; 2],
+    to: [f64; 2],
+    method: &Method,
+    options: PlanOptions,
+) -> Trajectory {
+    let layout = map.layout();
+    let q = |p: [f64; 2]| Query::group(layout, "pos", &p).unwrap();
     Planner::new(map.clone())
         .unwrap()
         .plan_with(&q(from), &q(to), method, options)
@@ -191,6 +202,175 @@ fn on_an_l_the_path_does_not_cut_the_corner() {
     let geodesic = (a[0] - arm).hypot(a[1] - arm) + (b[0] - arm).hypot(b[1] - arm);
     let ratio = length(&t) / geodesic;
     assert!(ratio <= 1.1, "L: {ratio:.4} × the geodesic");
+}
+
+/// Every segment between consecutive rows of `t` that is no map edge of its path is known
+/// to the map: by the exact test and at 64 points of it (every row known too).
+fn assert_segments_known(map: &Map, t: &Trajectory) {
+    let mut known = map.known();
+    let (rows, nodes) = (t.rows(), t.row_nodes());
+    for k in 0..rows.len() - 1 {
+        if let (Some(a), Some(b)) = (nodes[k], nodes[k + 1])
+            && map.has_edge(a, b)
+            && !known.segment(&rows[k], &rows[k + 1]).unwrap()
+        {
+            continue; // a data hop: its ends are its rows
+        }
+        assert!(
+            known.segment(&rows[k], &rows[k + 1]).unwrap(),
+            "segment {k} is not known"
+        );
+        for i in 0..=64 {
+            let s = f64::from(i) / 64.0;
+            let p: Vec<f64> = rows[k]
+                .iter()
+                .zip(&rows[k + 1])
+                .map(|(a, b)| a + s * (b - a))
+                .collect();
+            assert!(known.state(&p).unwrap(), "segment {k} at {s}: {p:?}");
+        }
+    }
+}
+
+#[test]
+fn smoothing_tightens_the_path_inside_the_known_set_only() {
+    let inner = 0.4;
+    let annulus = map_of(walk(40_000, [0.7, 0.0], 2, |x, y| {
+        (inner..=1.0).contains(&x.hypot(y))
+    }));
+    let arm = 0.4;
+    let l = map_of(walk(40_000, [0.2, 0.2], 3, |x, y| {
+        (0.0..=1.0).contains(&x) && (0.0..=1.0).contains(&y) && (x <= arm || y <= arm)
+    }));
+    for (name, map, from, to, mode) in [
+        (
+            "annulus",
+            &annulus,
+            [-0.7, 0.05],
+            [0.7, -0.05],
+            SmoothMode::Length,
+        ),
+        ("L", &l, [0.9, 0.2], [0.2, 0.9], SmoothMode::Length),
+        (
+            "annulus",
+            &annulus,
+            [-0.7, 0.05],
+            [0.7, -0.05],
+            SmoothMode::Corners,
+        ),
+        ("L", &l, [0.9, 0.2], [0.2, 0.9], SmoothMode::Corners),
+    ] {
+        let smooth = PlanOptions {
+            shortcut: true,
+            smooth: Some(mode),
+            strict: true,
+            ..PlanOptions::default()
+        };
+        let method = roadmap(map);
+        let t = plan(map, from, to, &method, true);
+        let s = plan_with(map, from, to, &method, smooth);
+        assert_eq!(ends(&s), ends(&t), "{name}");
+        assert_eq!(
+            s.path(),
+            t.path(),
+            "{name}: the path on the map is the same"
+        );
+        assert!(length(&s) <= length(&t) + 1e-12, "{name}");
+        assert_known(map, &s);
+        assert_segments_known(map, &s);
+        let report = s.smoothing().unwrap();
+        assert!(report.after <= report.before, "{name}: {report:?}");
+        assert_eq!(report.mode, mode);
+        let kinds = s.row_kinds();
+        let vias = kinds
+            .iter()
+            .filter(|k| **k == stragen_plan::RowKind::Via)
+            .count();
+        let nodes = kinds
+            .iter()
+            .filter(|k| **k == stragen_plan::RowKind::Node)
+            .count();
+        assert_eq!(vias, report.vias, "{name}");
+        assert_eq!(nodes + report.nodes_cut, s.path().nodes.len(), "{name}");
+        if mode == SmoothMode::Corners {
+            // No corner added: at most as many nodes and vias as the path had nodes.
+            assert!(vias + nodes <= s.path().nodes.len(), "{name}: {report:?}");
+        }
+        // Deterministic.
+        assert_eq!(plan_with(map, from, to, &method, smooth), s, "{name}");
+        for row in s.rows() {
+            match name {
+                "annulus" => assert!(row[0].hypot(row[1]) > inner - 0.03, "{row:?} in the hole"),
+                _ => assert!(
+                    row[0] <= arm + 0.05 || row[1] <= arm + 0.05,
+                    "{row:?} cuts the corner"
+                ),
+            }
+        }
+        // Shorter, and closer to the geodesic (the annulus's in closed form; the L's by
+        // its corner, which the known set lets a path cut by up to a threshold).
+        let (a, b) = ends(&s);
+        let geodesic = match name {
+            "annulus" => annulus_geodesic(a, b, inner),
+            _ => (a[0] - arm).hypot(a[1] - arm) + (b[0] - arm).hypot(b[1] - arm),
+        };
+        let (before, after) = (length(&t) / geodesic, length(&s) / geodesic);
+        eprintln!("{name}, {mode:?}: {before:.4} → {after:.4} × the geodesic ({report:?})");
+        assert!(after < before, "{name}: {before} → {after}");
+    }
+}
+
+#[test]
+fn smoothing_keeps_a_data_hop_the_map_does_not_know() {
+    use stragen_groups::Normalization;
+    // Two clusters on a line, one map edge across the gap.
+    let layout = Layout::from_json(
+        r#"{"groups": [{"name": "pos", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": "m"}]}]}]}"#,
+    )
+    .unwrap();
+    let norm = Normalization::from_bounds(vec![0.0], vec![1.0]).unwrap();
+    let params = MapParams::default().with_p(0.02).check(&layout).unwrap();
+    let weights = [0.0, 0.02, 0.04, 0.9, 0.92, 0.94];
+    let edges = [(0, 1), (1, 2), (2, 3), (3, 4), (4, 5)];
+    let map = Map::from_parts(layout.clone(), norm, params, weights.to_vec(), &edges).unwrap();
+    let q = |x: f64| Query::group(&layout, "pos", &[x]).unwrap();
+    let planner = Planner::new(map).unwrap();
+    let method = Method::roadmap(Criterion::group(&layout, GroupId(0)).unwrap(), 2);
+    let options = |smooth| PlanOptions {
+        shortcut: true,
+        smooth,
+        ..PlanOptions::default()
+    };
+    let t = planner
+        .plan_with(&q(0.0), &q(0.94), &method, options(None))
+        .unwrap();
+    let s = planner
+        .plan_with(
+            &q(0.0),
+            &q(0.94),
+            &method,
+            options(Some(SmoothMode::Length)),
+        )
+        .unwrap();
+    assert_eq!(s.path().unknown, t.path().unknown);
+    // The gap is crossed by the map's edge 2–3 alone, its ends rows; nothing inside it.
+    assert!(
+        s.rows()
+            .iter()
+            .all(|r| r[0] <= 0.04 + 1e-12 || r[0] >= 0.9 - 1e-12)
+    );
+    let crossing = s
+        .rows()
+        .windows(2)
+        .position(|w| w[0][0] <= 0.04 + 1e-12 && w[1][0] >= 0.9 - 1e-12)
+        .unwrap();
+    assert_eq!(
+        (s.row_nodes()[crossing], s.row_nodes()[crossing + 1]),
+        (Some(stragen_map::NodeId(2)), Some(stragen_map::NodeId(3)))
+    );
+    // On a line, nothing to cut: as long as before.
+    let report = s.smoothing().unwrap();
+    assert!((report.after - report.before).abs() < 1e-12, "{report:?}");
 }
 
 #[test]

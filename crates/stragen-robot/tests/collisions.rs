@@ -5,7 +5,7 @@ use robot_collision::PackagePaths;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use stragen_map::{MapParams, TrainingSet, train};
-use stragen_plan::{Criterion, Method, PlanError, PlanOptions, Planner, Query};
+use stragen_plan::{Criterion, Method, PlanError, PlanOptions, Planner, Query, SmoothMode};
 use stragen_robot::collision::{CollisionCheck, CollisionOptions};
 use urdf_data::{ANGLES, DatasetParams, Mode, UrdfSource};
 
@@ -89,19 +89,27 @@ fn plans_with_collisions_on_are_collision_free_and_say_what_blocked() {
         Method::optimal(criterion.clone()),
         Method::roadmap(criterion, stragen_plan::DEFAULT_K),
     ];
-    let (mut planned, mut colliding_without) = (0, 0);
+    let (mut planned, mut colliding_without, mut smoothed) = (0, 0, 0);
     for pair in free_rows.windows(2) {
         let from = Query::full(&s.layout, row(pair[0])).unwrap();
         let to = Query::full(&s.layout, row(pair[1])).unwrap();
         for method in &methods {
-            for shortcut in [false, true] {
+            for (shortcut, smooth) in [
+                (false, None),
+                (true, None),
+                (true, Some(SmoothMode::Length)),
+            ] {
                 let options = PlanOptions {
                     shortcut,
+                    smooth,
                     ..PlanOptions::default()
                 };
                 match s.planner.plan_with(&from, &to, method, options) {
                     Ok(t) => {
                         planned += 1;
+                        if let Some(report) = t.smoothing() {
+                            smoothed += usize::from(report.after < report.before);
+                        }
                         assert!(collision_free(&s.check, t.rows()));
                         assert_eq!(t.rows().first().unwrap().as_slice(), row(pair[0]));
                         assert_eq!(t.rows().last().unwrap().as_slice(), row(pair[1]));
@@ -117,8 +125,11 @@ fn plans_with_collisions_on_are_collision_free_and_say_what_blocked() {
             }
         }
     }
-    eprintln!("{blocked}; {planned} planned, {colliding_without} colliding without");
+    eprintln!(
+        "{blocked}; {planned} planned ({smoothed} shortened by smoothing), {colliding_without} colliding without"
+    );
     assert!(planned >= 3 * free_rows.len(), "{planned} planned");
+    assert!(smoothed > 0, "smoothing, collision-free, shortens some plans");
     assert!(
         colliding_without > 0,
         "without collisions, some plans collide"
