@@ -95,6 +95,15 @@ pub(crate) struct PlanArgs {
     /// known to the map.
     #[arg(long)]
     shortcut: bool,
+    /// Move the trajectory's corners inside the known set (after --shortcut, if given),
+    /// round after round, wherever the new segments are known (and, with --collisions,
+    /// collision-free): a corner is dropped, slid along a side, or — `length`, the
+    /// default — cut in two; `corners` never adds a corner (a plan timed rest to rest
+    /// stops at each). The ends and every map edge the map does not know stay. The
+    /// JSON's `smoothing` says how much it shortened; moved corners are `via` rows.
+    #[arg(long, value_name = "MODE", num_args = 0..=1, default_missing_value = "length",
+          value_parser = ["length", "corners"])]
+    smooth: Option<String>,
     /// A start or target that is not a state the map knows (training on it would insert
     /// a node), or an exact one whose straight segment to its node leaves the known
     /// states, is an error (otherwise a warning on standard error and in the JSON).
@@ -325,6 +334,11 @@ pub(crate) fn plan(args: PlanArgs, quiet: bool) -> Result<()> {
     let layout = map.layout();
     let options = PlanOptions {
         shortcut: args.shortcut,
+        smooth: args
+            .smooth
+            .as_deref()
+            .map(str::parse::<stragen_plan::SmoothMode>)
+            .transpose()?,
         strict: args.strict,
         keep_rest: !args.no_keep_rest,
     };
@@ -412,7 +426,7 @@ pub(crate) fn plan(args: PlanArgs, quiet: bool) -> Result<()> {
         None => "–".to_owned(),
     };
     outln!(
-        "{}: {} rows ({} hops), nodes {} → {}; costs (normalized): {}; start {}, target {}{}{}{}",
+        "{}: {} rows ({} hops), nodes {} → {}; costs (normalized): {}; start {}, target {}{}{}{}{}",
         t.path().planner,
         t.rows().len(),
         t.path().hops,
@@ -421,6 +435,15 @@ pub(crate) fn plan(args: PlanArgs, quiet: bool) -> Result<()> {
         costs.join(", "),
         end(t.start()),
         end(t.target()),
+        t.smoothing().map_or(String::new(), |s| format!(
+            "; smoothed ({}): {:.6} → {:.6} on ζ ({:.2} % shorter), {} via rows, {} nodes cut",
+            s.mode.name(),
+            s.before,
+            s.after,
+            100.0 * (1.0 - s.after / s.before.max(f64::MIN_POSITIVE)),
+            s.vias,
+            s.nodes_cut
+        )),
         t.robot().map_or(String::new(), |r| format!(
             "; {} column(s) computed at every row by the model of {r}",
             t.computed_columns().len()

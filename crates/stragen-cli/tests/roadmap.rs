@@ -59,6 +59,43 @@ fn roadmap_and_shortcut_plans_write_known_rows() {
     }
     let json = std::fs::read_to_string(dir.join("s.json")).unwrap();
     assert!(json.contains("\"shortcut\": true") && json.contains("\"row_nodes\""));
+    // --smooth [length|corners]: the same plan's corners moved inside the known set, said
+    // in the JSON; moved corners are `via` rows, computed by the model like every other.
+    for (mode, file) in [(None, "sm"), (Some("corners"), "smc")] {
+        let (csv, json) = (format!("{file}.csv"), format!("{file}.json"));
+        let mut args = vec![
+            "--planner",
+            "roadmap",
+            "--criterion",
+            "angles",
+            "--shortcut",
+        ];
+        args.push("--smooth");
+        args.extend(mode);
+        args.extend(["-o", &csv, "--json", &json]);
+        ok(dir, &plan_args(&args));
+        let json: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join(&json)).unwrap()).unwrap();
+        let smoothing = &json["smoothing"];
+        assert_eq!(smoothing["mode"], mode.unwrap_or("length"));
+        let (before, after) = (
+            smoothing["before"].as_f64().unwrap(),
+            smoothing["after"].as_f64().unwrap(),
+        );
+        assert!(after <= before, "{smoothing}");
+        let table = rows(&dir.join(&csv));
+        let vias = table[1..].iter().filter(|r| r[2] == "via").count();
+        assert_eq!(vias as u64, smoothing["vias"].as_u64().unwrap());
+        assert!(table[1..].iter().all(|r| r[3] == "model"));
+        assert_eq!(table.last().unwrap()[2], "target");
+    }
+    // A mode it does not know is a usage error (exit 2) naming the ones it does.
+    let (code, stderr) = run(dir, &plan_args(&["--shortcut", "--smooth", "round"]));
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains("[possible values: length, corners]"),
+        "{stderr}"
+    );
     // --k belongs to the roadmap planner, --criterion to the two with an edge cost: the
     // library's one check (stragen_plan::Method::resolve), as Python's.
     for (planner, option, value) in [

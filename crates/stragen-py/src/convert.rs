@@ -269,3 +269,15 @@ pub(crate) fn query(layout: &Layout, value: &Bound<'_, PyAny>) -> PyResult<Query
     })?;
     Query::full(layout, &row).map_err(plan_error)
 }
+
+/// `smooth=`: `False` (none), `True` (`"length"`), or a mode's name (`"length"`,
+/// `"corners"`).
+pub(crate) fn smooth_mode(value: &Bound<'_, PyAny>) -> PyResult<Option<stragen_plan::SmoothMode>> {
+    if let Ok(on) = value.extract::<bool>() {
+        return Ok(on.then_some(stragen_plan::SmoothMode::Length));
+    }
+    let name: String = value.extract().map_err(|_| {
+        pyo3::exceptions::PyTypeError::new_err("smooth: True, False, \"length\" or \"corners\"")
+    })?;
+    name.parse().map(Some).map_err(plan_error)
+}

@@ -532,13 +532,19 @@ impl PyMap {
     /// first, then least under `criterion`; `Trajectory.unknown` says how much and where,
     /// and with `strict=True` any unknown motion is an error.
     ///
+    /// `smooth=True` (or `"length"`) moves the trajectory's corners inside the known set
+    /// (after `shortcut`): dropped, slid along a side or cut in two; `"corners"` never
+    /// adds a corner (a plan timed rest to rest stops at each). Moved corners are `via`
+    /// rows, `Trajectory.smoothing` says how much shorter it is; the ends and every map
+    /// edge that is not known stay.
+    ///
     /// With `collisions=True`, the plan avoids the robot's own links and the obstacles
     /// of `scene` (a scene JSON file): every row and every segment between rows is free
     /// to `collision_margin` (m); `srdf` gives the allowed pairs (else computed as
     /// MoveIt's setup assistant does), `package_paths` the folders of `package://`
     /// meshes. Raises `CollisionError` for an end in collision or no collision-free
     /// route.
-    #[pyo3(signature = (start, target, *, planner = "diffusion", criterion = None, k = None, tolerance = None, shortcut = false, strict = false, keep_rest = true, collisions = false, scene = None, srdf = None, package_paths = Vec::new(), collision_margin = 1e-3))]
+    #[pyo3(signature = (start, target, *, planner = "diffusion", criterion = None, k = None, tolerance = None, shortcut = false, smooth = None, strict = false, keep_rest = true, collisions = false, scene = None, srdf = None, package_paths = Vec::new(), collision_margin = 1e-3))]
     #[allow(clippy::too_many_arguments)]
     fn plan(
         &self,
@@ -550,6 +556,7 @@ impl PyMap {
         k: Option<usize>,
         tolerance: Option<f64>,
         shortcut: bool,
+        smooth: Option<&Bound<'_, PyAny>>,
         strict: bool,
         keep_rest: bool,
         collisions: bool,
@@ -563,6 +570,7 @@ impl PyMap {
         let (from, to) = (query(layout, start)?, query(layout, target)?);
         let options = PlanOptions {
             shortcut,
+            smooth: smooth.map(convert::smooth_mode).transpose()?.flatten(),
             strict,
             keep_rest,
         };
@@ -576,7 +584,7 @@ impl PyMap {
 
     /// Plans every (start, target) pair on all cores; raises the first pair's error.
     /// The collision options are `plan`'s.
-    #[pyo3(signature = (pairs, *, planner = "diffusion", criterion = None, k = None, tolerance = None, shortcut = false, strict = false, keep_rest = true, collisions = false, scene = None, srdf = None, package_paths = Vec::new(), collision_margin = 1e-3))]
+    #[pyo3(signature = (pairs, *, planner = "diffusion", criterion = None, k = None, tolerance = None, shortcut = false, smooth = None, strict = false, keep_rest = true, collisions = false, scene = None, srdf = None, package_paths = Vec::new(), collision_margin = 1e-3))]
     #[allow(clippy::too_many_arguments)]
     fn plan_batch(
         &self,
@@ -587,6 +595,7 @@ impl PyMap {
         k: Option<usize>,
         tolerance: Option<f64>,
         shortcut: bool,
+        smooth: Option<&Bound<'_, PyAny>>,
         strict: bool,
         keep_rest: bool,
         collisions: bool,
@@ -604,6 +613,7 @@ impl PyMap {
         }
         let options = PlanOptions {
             shortcut,
+            smooth: smooth.map(convert::smooth_mode).transpose()?.flatten(),
             strict,
             keep_rest,
         };
@@ -896,7 +906,27 @@ impl PyTrajectory {
             .collect()
     }
 
-    /// What each row is: `start`, `node`, `segment` or `target`.
+    /// What smoothing did (`smooth=`): `{"mode": …, "vias": moved corners, "nodes_cut": …,
+    /// "rounds": …, "tolerance": …, "before": …, "after": …}` (lengths on ζ, normalized);
+    /// else `None`.
+    #[getter]
+    fn smoothing<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, pyo3::types::PyDict>>> {
+        let Some(s) = self.inner.smoothing() else {
+            return Ok(None);
+        };
+        let d = pyo3::types::PyDict::new(py);
+        d.set_item("mode", s.mode.name())?;
+        d.set_item("vias", s.vias)?;
+        d.set_item("nodes_cut", s.nodes_cut)?;
+        d.set_item("rounds", s.rounds)?;
+        d.set_item("tolerance", s.tolerance)?;
+        d.set_item("before", s.before)?;
+        d.set_item("after", s.after)?;
+        Ok(Some(d))
+    }
+
+    /// What each row is: `start`, `node`, `segment`, `via` (a corner smoothing moved) or
+    /// `target`.
     #[getter]
     fn row_kinds(&self) -> Vec<&'static str> {
         self.inner.row_kinds().iter().map(|k| k.name()).collect()

@@ -210,3 +210,29 @@ def test_unknown_motion_strict_and_tolerance():
     with pytest.raises(stragen.ParameterError, match="tolerance"):
         m.plan({"x": 0.05}, {"x": 0.95}, planner="roadmap", tolerance=0)
     assert m.plan({"x": 0.05}, {"x": 0.95}).unknown is None  # diffusion: not measured
+
+
+def test_smoothing_modes():
+    """An L of babbled-like samples: smooth=True (length) and "corners" shorten the
+    roadmap plan inside the known set, keep its ends, and say what they did; "corners"
+    never adds a corner; an unknown mode is a ParameterError-like StragenError."""
+    layout = stragen.Layout({"pos": {"xy": [("x", "m"), ("y", "m")]}})
+    s = np.linspace(0, 1, 2000)
+    rows = np.concatenate([np.c_[s, np.zeros_like(s)], np.c_[np.ones_like(s), s]])
+    m = stragen.train(rows, layout, p=0.05)
+    a, b = {"x": 0.0, "y": 0.0}, {"x": 1.0, "y": 1.0}
+    plain = m.plan(a, b, planner="roadmap", shortcut=True)
+    assert plain.smoothing is None and "via" not in plain.row_kinds
+    for smooth, mode in [(True, "length"), ("length", "length"), ("corners", "corners")]:
+        t = m.plan(a, b, planner="roadmap", shortcut=True, smooth=smooth)
+        assert t.smoothing["mode"] == mode
+        assert t.smoothing["after"] < t.smoothing["before"]
+        assert t.row_kinds.count("via") == t.smoothing["vias"]
+        assert np.allclose(t.rows[0], plain.rows[0]) and np.allclose(t.rows[-1], plain.rows[-1])
+        if mode == "corners":
+            corners = t.row_kinds.count("via") + t.row_kinds.count("node")
+            assert corners <= plain.row_kinds.count("node")
+    with pytest.raises(stragen.StragenError, match="unknown smoothing mode `round`"):
+        m.plan(a, b, planner="roadmap", smooth="round")
+    with pytest.raises(TypeError, match="smooth"):
+        m.plan(a, b, planner="roadmap", smooth=3)

@@ -37,6 +37,8 @@ def test_the_walkthrough_runs(tmp_path, capsys):
     assert "7 B.theta2" in out
     assert scope["fast"].planner == "optimal (angles)"
     assert "264 1181 4" in out and "0.015" in out  # the recorded Panda, bag to plan
+    assert "True True" in out and "1.7 % shorter on the angles" in out  # and smoothed
+    assert "corners 0.8 %" in out
 
 
 def test_the_readme_example_runs(tmp_path):

@@ -75,6 +75,8 @@ class Trajectory:
     @property
     def hop_kinds(self) -> list[str]: ...
     @property
+    def smoothing(self) -> dict[str, Any] | None: ...
+    @property
     def row_kinds(self) -> list[str]: ...
     @property
     def robot(self) -> str | None: ...
@@ -136,6 +138,7 @@ class Map:
         k: int | None = None,
         tolerance: float | None = None,
         shortcut: bool = False,
+        smooth: bool | Literal["length", "corners"] = False,
         strict: bool = False,
         keep_rest: bool = True,
         collisions: bool = False,
@@ -153,6 +156,7 @@ class Map:
         k: int | None = None,
         tolerance: float | None = None,
         shortcut: bool = False,
+        smooth: bool | Literal["length", "corners"] = False,
         strict: bool = False,
         keep_rest: bool = True,
         collisions: bool = False,
