@@ -16,7 +16,7 @@ use serde_json::{Value, json};
 use std::time::Instant;
 use stragen_map::Map;
 use stragen_plan::metrics::{SampleGraph, normalized_rows};
-use stragen_plan::{Criterion, Method, PlanOptions, Planner, Query};
+use stragen_plan::{Criterion, Method, PlanOptions, Planner, Query, SmoothMode};
 use urdf_data::ANGLES;
 
 const HELP: &str = "\
@@ -136,32 +136,41 @@ fn arm(
             (a, b)
         })
         .collect();
-    // Ours: the roadmap (k = 24) with shortcutting, on the angles.
+    // Ours: the roadmap (k = 24) with shortcutting, on the angles; then also smoothed.
     let planner = Planner::new(map.clone())?;
     let method = Method::roadmap(Criterion::named(&layout, ANGLES)?, stragen_plan::DEFAULT_K)
         .with_tolerance(tolerance)?;
-    let options = PlanOptions {
-        shortcut: true,
-        ..PlanOptions::default()
-    };
     let t0 = Instant::now();
     planner.roadmap_with_tolerance(stragen_plan::DEFAULT_K, tolerance)?;
     let build = t0.elapsed().as_secs_f64();
-    let mut ours = Vec::new();
-    for &(a, b) in &chosen {
-        let (from, to) = (
-            Query::full(&layout, &rows[a])?,
-            Query::full(&layout, &rows[b])?,
-        );
-        let t0 = Instant::now();
-        let t = planner.plan_with(&from, &to, &method, options)?;
-        let ms = t0.elapsed().as_secs_f64() * 1e3;
-        let angles_rows: Vec<Vec<f64>> = normalized_rows(&map, t.rows())
-            .into_iter()
-            .map(|r| r[range.clone()].to_vec())
-            .collect();
-        ours.push((measure(&map, &angles_rows, tolerance), ms));
+    // Per variant (shortcut; + smooth corners; + smooth length, ours below), per pair:
+    // ((length, outside), ms).
+    let mut variants: Vec<Vec<((f64, f64), f64)>> = Vec::new();
+    for smooth in [None, Some(SmoothMode::Corners), Some(SmoothMode::Length)] {
+        let options = PlanOptions {
+            shortcut: true,
+            smooth,
+            ..PlanOptions::default()
+        };
+        let mut ours = Vec::new();
+        for &(a, b) in &chosen {
+            let (from, to) = (
+                Query::full(&layout, &rows[a])?,
+                Query::full(&layout, &rows[b])?,
+            );
+            let t0 = Instant::now();
+            let t = planner.plan_with(&from, &to, &method, options)?;
+            let ms = t0.elapsed().as_secs_f64() * 1e3;
+            let angles_rows: Vec<Vec<f64>> = normalized_rows(&map, t.rows())
+                .into_iter()
+                .map(|r| r[range.clone()].to_vec())
+                .collect();
+            ours.push((measure(&map, &angles_rows, tolerance), ms));
+        }
+        variants.push(ours);
     }
+    let shortcut_lengths: Vec<f64> = variants[0].iter().map(|o| o.0.0).collect();
+    let ours = variants.pop().expect("the variant smoothed for length");
     // The samples' geodesic through the known set (part 6): each row joined to its 10
     // nearest and every row within the threshold where the straight segment is known.
     let normalized = normalized_rows(&map, &rows);
@@ -218,7 +227,7 @@ fn arm(
             .unwrap_or_default()
     };
     println!(
-        "ours: the roadmap (k = {}, built in {build:.2} s) + shortcut; OMPL: {budget} s per pair and planner, simplified with simplifySolution; known: within {tolerance} × the threshold",
+        "ours: the roadmap (k = {}, built in {build:.2} s) + shortcut + smooth length (ours / it: smoothed, and in brackets shortcut alone); OMPL: {budget} s per pair and planner, simplified with simplifySolution; known: within {tolerance} × the threshold",
         stragen_plan::DEFAULT_K
     );
     println!();
@@ -227,10 +236,6 @@ fn arm(
     );
     println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     let our_lengths: Vec<f64> = ours.iter().map(|o| o.0.0).collect();
-    let mut sorted = our_lengths.clone();
-    sorted.sort_by(f64::total_cmp);
-    let mut unknown: Vec<f64> = ours.iter().map(|o| o.0.1).collect();
-    unknown.sort_by(f64::total_cmp);
     let unsolved: Vec<usize> = (0..answers.len())
         .filter(|&k| {
             ["PRMstar", "RRTConnect"]
@@ -240,22 +245,33 @@ fn arm(
         .collect();
     let mut unsolved_unknown: Vec<f64> = unsolved.iter().map(|&k| ours[k].0.1).collect();
     unsolved_unknown.sort_by(f64::total_cmp);
-    let mut times: Vec<f64> = ours.iter().map(|o| o.1).collect();
-    times.sort_by(f64::total_cmp);
-    println!(
-        "| STRAGEN roadmap + shortcut | {} | {:.3} | – | – | – | {:.4} / {:.4} | {} | {:.2} ms |",
-        ours.len(),
-        percentile(&sorted, 0.5),
-        percentile(&unknown, 0.5),
-        unknown.last().copied().unwrap_or(f64::NAN),
-        unknown.iter().filter(|&&u| u > 0.0).count(),
-        percentile(&times, 0.5)
-    );
+    for (name, variant) in [
+        ("", &variants[0]),
+        (" + smooth corners", &variants[1]),
+        (" + smooth length", &ours),
+    ] {
+        let mut lengths: Vec<f64> = variant.iter().map(|o| o.0.0).collect();
+        lengths.sort_by(f64::total_cmp);
+        let mut unknown: Vec<f64> = variant.iter().map(|o| o.0.1).collect();
+        unknown.sort_by(f64::total_cmp);
+        let mut times: Vec<f64> = variant.iter().map(|o| o.1).collect();
+        times.sort_by(f64::total_cmp);
+        println!(
+            "| STRAGEN roadmap + shortcut{name} | {} | {:.3} | – | – | – | {:.4} / {:.4} | {} | {:.2} ms |",
+            variant.len(),
+            percentile(&lengths, 0.5),
+            percentile(&unknown, 0.5),
+            unknown.last().copied().unwrap_or(f64::NAN),
+            unknown.iter().filter(|&&u| u > 0.0).count(),
+            percentile(&times, 0.5)
+        );
+    }
     for planner in ["PRMstar", "RRTConnect"] {
         for simplified in [false, true] {
             let (mut lengths, mut ratios, mut unknowns, mut secs) =
                 (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-            let mut known_ratios = Vec::new();
+            let (mut known_ratios, mut plain_ratios, mut plain_known) =
+                (Vec::new(), Vec::new(), Vec::new());
             for (k, entry) in answers.iter().enumerate() {
                 let r = &entry[planner];
                 if r["solved"].as_bool() != Some(true) {
@@ -266,8 +282,10 @@ fn arm(
                 lengths.push(length);
                 unknowns.push(outside);
                 ratios.push(our_lengths[k] / length);
+                plain_ratios.push(shortcut_lengths[k] / length);
                 if outside == 0.0 {
                     known_ratios.push(our_lengths[k] / length);
+                    plain_known.push(shortcut_lengths[k] / length);
                 }
                 secs.push(
                     r["seconds"].as_f64().unwrap_or(f64::NAN)
@@ -278,7 +296,13 @@ fn arm(
                         },
                 );
             }
-            for v in [&mut lengths, &mut ratios, &mut unknowns, &mut secs] {
+            for v in [
+                &mut lengths,
+                &mut ratios,
+                &mut unknowns,
+                &mut secs,
+                &mut plain_ratios,
+            ] {
                 v.sort_by(f64::total_cmp);
             }
             if lengths.is_empty() {
@@ -294,7 +318,7 @@ fn arm(
                 continue;
             }
             println!(
-                "| OMPL {planner}{} | {} | {:.3} | {:.3} | {:.3} | {} | {:.4} / {:.4} | {} | {:.2} s |",
+                "| OMPL {planner}{} | {} | {:.3} | {:.3} ({:.3}) | {:.4} ({:.4}) | {} | {:.4} / {:.4} | {} | {:.2} s |",
                 if simplified {
                     " + simplifySolution"
                 } else {
@@ -303,10 +327,16 @@ fn arm(
                 lengths.len(),
                 percentile(&lengths, 0.5),
                 percentile(&ratios, 0.5),
+                percentile(&plain_ratios, 0.5),
                 ratios.last().copied().unwrap_or(f64::NAN),
+                plain_ratios.last().copied().unwrap_or(f64::NAN),
                 known_ratios.iter().copied().reduce(f64::max).map_or_else(
                     || "none known".to_owned(),
-                    |r| format!("{r:.3} ({} paths)", known_ratios.len())
+                    |r| format!(
+                        "{r:.4} ({:.4}; {} paths)",
+                        plain_known.iter().copied().fold(f64::NAN, f64::max),
+                        known_ratios.len()
+                    )
                 ),
                 percentile(&unknowns, 0.5),
                 unknowns.last().copied().unwrap_or(f64::NAN),
@@ -315,6 +345,18 @@ fn arm(
             );
         }
     }
+    let mut gains: Vec<f64> = our_lengths
+        .iter()
+        .zip(&shortcut_lengths)
+        .map(|(s, p)| 1.0 - s / p)
+        .collect();
+    gains.sort_by(f64::total_cmp);
+    println!(
+        "smoothing shortened our plans by median {:.2} %, at most {:.2} %, at least {:.2} %",
+        100.0 * percentile(&gains, 0.5),
+        100.0 * gains.last().copied().unwrap_or(f64::NAN),
+        100.0 * gains.first().copied().unwrap_or(f64::NAN)
+    );
     let mut to_geodesic: Vec<(f64, usize)> = geodesics
         .iter()
         .enumerate()

@@ -12,7 +12,9 @@ use std::time::Instant;
 use stragen_plan::metrics::{
     SampleGraph, largest_normalized_step, normalized_rows, normalized_travel,
 };
-use stragen_plan::{Criterion, Method, PlanError, PlanOptions, Planner, Query, Roadmap};
+use stragen_plan::{
+    Criterion, Method, PlanError, PlanOptions, Planner, Query, Roadmap, SmoothMode,
+};
 use urdf_data::ANGLES;
 
 const HELP: &str = "\
@@ -124,15 +126,23 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
     let criterion = Criterion::named(&layout, ANGLES)?;
     println!();
     println!(
-        "| planner | build s | planned | no route | with map edges | median rows | median ms | p90 ms | median joint travel / geodesic | worst | median tip travel / straight | largest step / threshold | same, plans on known hops only | unknown length median / worst | points 16× finer beyond the threshold, worst ratio |"
+        "| planner | build s | planned | no route | with map edges | median rows | median ms | p90 ms | median joint travel / geodesic | worst | median tip travel / straight | largest step / threshold | same, plans on known hops only | unknown length median / worst | points 16× finer beyond the threshold, worst ratio | median duration s, rest to rest (1 rad/s, 5 rad/s²) |"
     );
-    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
-    let mut runs: Vec<(String, Method, bool, f64)> = vec![
-        ("diffusion".to_owned(), Method::diffusion(), false, 0.0),
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    // (name, method, shortcut, smooth, build seconds)
+    let mut runs: Vec<(String, Method, bool, Option<SmoothMode>, f64)> = vec![
+        (
+            "diffusion".to_owned(),
+            Method::diffusion(),
+            false,
+            None,
+            0.0,
+        ),
         (
             "diffusion + shortcut".to_owned(),
             Method::diffusion(),
             true,
+            None,
             0.0,
         ),
     ];
@@ -146,19 +156,43 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             r.edge_count(),
             r.component_count()
         );
-        for short in [false, true] {
-            let name = format!("roadmap k = {k}{}", if short { " + shortcut" } else { "" });
-            runs.push((name, Method::roadmap(criterion.clone(), k), short, build));
+        for (short, smooth) in [
+            (false, None),
+            (true, None),
+            (true, Some(SmoothMode::Corners)),
+            (true, Some(SmoothMode::Length)),
+        ] {
+            let name = format!(
+                "roadmap k = {k}{}{}",
+                if short { " + shortcut" } else { "" },
+                smooth.map_or(String::new(), |m| format!(" + smooth {}", m.name()))
+            );
+            runs.push((
+                name,
+                Method::roadmap(criterion.clone(), k),
+                short,
+                smooth,
+                build,
+            ));
         }
     }
     let threshold = map.threshold_distances()[0];
-    for (name, method, short, build) in &runs {
+    let joints: Vec<usize> = layout.group(angles).range().collect();
+    let limits = vec![
+        stragen_plan::JointLimit {
+            velocity: 1.0,
+            acceleration: 5.0,
+        };
+        joints.len()
+    ];
+    for (name, method, short, smooth, build) in &runs {
         let planner = match method {
             Method::Roadmap(o) => Planner::with_roadmap(map.clone(), Roadmap::build(&map, o.k)?)?,
             _ => Planner::new(map.clone())?,
         };
         let options = PlanOptions {
             shortcut: *short,
+            smooth: *smooth,
             strict: false,
             ..PlanOptions::default()
         };
@@ -166,6 +200,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             (Vec::new(), Vec::new(), Vec::new(), Vec::new(), 0.0f64);
         let (mut no_route, mut with_map_edges, mut known_steps) = (0, 0, 0.0f64);
         let (mut unknown, mut beyond, mut points, mut worst_ratio) = (Vec::new(), 0, 0, 0.0f64);
+        let mut durations = Vec::new();
         for (q, &(a, b)) in pairs.iter().enumerate() {
             let (from, to) = (query(a)?, query(b)?);
             let t0 = Instant::now();
@@ -179,6 +214,9 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             };
             times.push(t0.elapsed().as_secs_f64() * 1e3);
             lens.push(t.rows().len() as f64);
+            let mut timed = t.clone();
+            let profile = timed.time_by_limits(&joints, &limits)?;
+            durations.push(profile.timing.row_times.last().copied().unwrap_or(0.0));
             let f = travel(&map, t.rows());
             if let Some(&Some(g)) = references.get(q)
                 && g > 0.0
@@ -201,11 +239,18 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
                 known_steps = known_steps.max(largest);
             }
         }
-        for v in [&mut times, &mut lens, &mut ratios, &mut tips, &mut unknown] {
+        for v in [
+            &mut times,
+            &mut lens,
+            &mut ratios,
+            &mut tips,
+            &mut unknown,
+            &mut durations,
+        ] {
             v.sort_by(f64::total_cmp);
         }
         println!(
-            "| {name} | {} | {} | {no_route} | {with_map_edges} | {:.0} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1} | {:.3} | {:.3} | {:.3} / {:.3} | {:.2} %, {:.3} |",
+            "| {name} | {} | {} | {no_route} | {with_map_edges} | {:.0} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1} | {:.3} | {:.3} | {:.3} / {:.3} | {:.2} %, {:.3} | {:.2} |",
             if *build > 0.0 {
                 format!("{build:.2}")
             } else {
@@ -223,7 +268,8 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             percentile(&unknown, 0.5),
             unknown.last().copied().unwrap_or(f64::NAN),
             100.0 * beyond as f64 / points.max(1) as f64,
-            worst_ratio
+            worst_ratio,
+            percentile(&durations, 0.5)
         );
     }
     println!("peak memory {}", peak_rss_mib());
