@@ -320,10 +320,10 @@ fn smoothing_tightens_the_path_inside_the_known_set_only() {
     }
 }
 
-#[test]
-fn smoothing_keeps_a_data_hop_the_map_does_not_know() {
+/// Two clusters on a line (nodes at 0, 0.02, 0.04 and 0.9, 0.92, 0.94), one map edge
+/// across the gap (P = 2 %: threshold 0.028).
+fn two_clusters() -> (Layout, Map) {
     use stragen_groups::Normalization;
-    // Two clusters on a line, one map edge across the gap.
     let layout = Layout::from_json(
         r#"{"groups": [{"name": "pos", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": "m"}]}]}]}"#,
     )
@@ -333,6 +333,12 @@ fn smoothing_keeps_a_data_hop_the_map_does_not_know() {
     let weights = [0.0, 0.02, 0.04, 0.9, 0.92, 0.94];
     let edges = [(0, 1), (1, 2), (2, 3), (3, 4), (4, 5)];
     let map = Map::from_parts(layout.clone(), norm, params, weights.to_vec(), &edges).unwrap();
+    (layout, map)
+}
+
+#[test]
+fn smoothing_keeps_a_data_hop_the_map_does_not_know() {
+    let (layout, map) = two_clusters();
     let q = |x: f64| Query::group(&layout, "pos", &[x]).unwrap();
     let planner = Planner::new(map).unwrap();
     let method = Method::roadmap(Criterion::group(&layout, GroupId(0)).unwrap(), 2);
@@ -449,19 +455,9 @@ fn a_far_query_is_a_warning_or_with_strict_an_error() {
 
 #[test]
 fn where_known_segments_do_not_join_the_ends_the_map_edges_fill_in_with_a_warning() {
-    use stragen_groups::Normalization;
     use stragen_map::NodeId;
     use stragen_plan::{Roadmap, roadmap_path};
-    // Two clusters on a line, one map edge across the gap (P = 2 %: threshold 0.028).
-    let layout = Layout::from_json(
-        r#"{"groups": [{"name": "pos", "subgroups": [{"name": "a", "columns": [{"name": "x", "unit": "m"}]}]}]}"#,
-    )
-    .unwrap();
-    let norm = Normalization::from_bounds(vec![0.0], vec![1.0]).unwrap();
-    let params = MapParams::default().with_p(0.02).check(&layout).unwrap();
-    let weights = [0.0, 0.02, 0.04, 0.9, 0.92, 0.94];
-    let edges = [(0, 1), (1, 2), (2, 3), (3, 4), (4, 5)];
-    let map = Map::from_parts(layout.clone(), norm, params, weights.to_vec(), &edges).unwrap();
+    let (layout, map) = two_clusters();
     let roadmap = Roadmap::build(&map, 2).unwrap();
     assert_eq!(roadmap.component_count(), 2);
     assert_eq!(roadmap.joined_component_count(), 1);

@@ -129,7 +129,10 @@ fn plans_with_collisions_on_are_collision_free_and_say_what_blocked() {
         "{blocked}; {planned} planned ({smoothed} shortened by smoothing), {colliding_without} colliding without"
     );
     assert!(planned >= 3 * free_rows.len(), "{planned} planned");
-    assert!(smoothed > 0, "smoothing, collision-free, shortens some plans");
+    assert!(
+        smoothed > 0,
+        "smoothing, collision-free, shortens some plans"
+    );
     assert!(
         colliding_without > 0,
         "without collisions, some plans collide"
