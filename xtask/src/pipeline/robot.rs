@@ -9,7 +9,9 @@ use std::fmt::Write;
 use stragen_groups::table::layout_path_for;
 use stragen_map::{MapParams, TrainingSet};
 use stragen_plan::metrics::{self, largest_normalized_step, normalized_rows, normalized_travel};
-use stragen_plan::{Criterion, DEFAULT_K, DiffusionOptions, Method, PlanOptions, Query};
+use stragen_plan::{
+    Criterion, DEFAULT_K, DiffusionOptions, Method, PlanOptions, Query, SmoothMode,
+};
 use urdf_data::{ANGLES, DatasetParams, Mode};
 
 /// P for the angles group (8 columns).
@@ -69,30 +71,41 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
             "diffusion",
             Method::Diffusion(DiffusionOptions::default()),
             false,
+            None,
         ),
         (
             "diffusion-shortcut",
             Method::Diffusion(DiffusionOptions::default()),
             true,
+            None,
         ),
-        ("optimal", Method::Optimal(criterion.clone()), false),
+        ("optimal", Method::Optimal(criterion.clone()), false, None),
         (
             "roadmap",
             Method::roadmap(criterion.clone(), DEFAULT_K),
             false,
+            None,
         ),
         (
             "roadmap-shortcut",
+            Method::roadmap(criterion.clone(), DEFAULT_K),
+            true,
+            None,
+        ),
+        (
+            "roadmap-shortcut-smooth",
             Method::roadmap(criterion, DEFAULT_K),
             true,
+            Some(SmoothMode::Corners),
         ),
     ];
     // Every line of the table: (what, its rows, its hops); written once the references
     // (the straight line, the data's geodesic) are known, each plan beside them.
     let mut lines: Vec<(String, Vec<Vec<f64>>, String)> = Vec::new();
-    for (name, method, shortcut) in plans {
+    for (name, method, shortcut, smooth) in plans {
         let options = PlanOptions {
             shortcut,
+            smooth,
             ..PlanOptions::default()
         };
         let mut t = planner.plan_with(&from, &to, &method, options)?;
@@ -100,7 +113,10 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
         t.write_csv(dir.join(format!("panda-{name}.csv")))?;
         t.write_json(dir.join(format!("panda-{name}.json")))?;
         lines.push((
-            t.path().planner.clone(),
+            match t.smoothing() {
+                Some(sm) => format!("{} + smooth {}", t.path().planner, sm.mode.name()),
+                None => t.path().planner.clone(),
+            },
             t.rows().to_vec(),
             t.path().hops.to_string(),
         ));
@@ -229,7 +245,11 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
          the data's own geodesic ({:.3}), every row known to the map. Rows on its known \
          segments are sampled at most half the map's threshold distance ({:.4}) apart; its \
          {} data hops (the map's own edges, where no known segment joins) are single steps, \
-         {:.3} of its travel outside the known set (the largest step between rows: {:.4}).\n\n{plots}\n",
+         {:.3} of its travel outside the known set (the largest step between rows: {:.4}). \
+         Smoothed as well (`--smooth corners`: its corners dropped or slid inside the known \
+         set, never more of them; `panda/panda-roadmap-shortcut-smooth.csv`), it travels \
+         {:.3}, {:.1} % less, through {} via rows, with the same motion outside the known set \
+         ({:.3}).\n\n{plots}\n",
         P * 100.0,
         report.after_isolated.nodes,
         report.after_isolated.edges,
@@ -245,5 +265,12 @@ pub(crate) fn run(options: &Options, viewed: &mut Vec<super::viewer::Viewed>) ->
         planned[4].path().map_edges(),
         planned[4].path().unknown.as_ref().map_or(0.0, |u| u.length),
         largest_normalized_step(&map, planned[4].rows(), angles),
+        normalized_travel(&map, planned[5].rows(), angles),
+        100.0
+            * (1.0
+                - normalized_travel(&map, planned[5].rows(), angles)
+                    / normalized_travel(&map, planned[4].rows(), angles)),
+        planned[5].smoothing().map_or(0, |s| s.vias),
+        planned[5].path().unknown.as_ref().map_or(0.0, |u| u.length),
     ))
 }
