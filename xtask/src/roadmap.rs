@@ -204,7 +204,7 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
         for (q, &(a, b)) in pairs.iter().enumerate() {
             let (from, to) = (query(a)?, query(b)?);
             let t0 = Instant::now();
-            let t = match planner.plan_with(&from, &to, method, options) {
+            let mut t = match planner.plan_with(&from, &to, method, options) {
                 Ok(t) => t,
                 Err(PlanError::NoRoute { .. }) => {
                     no_route += 1;
@@ -214,8 +214,8 @@ pub(crate) fn run(args: &[String]) -> Result<()> {
             };
             times.push(t0.elapsed().as_secs_f64() * 1e3);
             lens.push(t.rows().len() as f64);
-            let mut timed = t.clone();
-            let profile = timed.time_by_limits(&joints, &limits)?;
+            // Timing sets the row times only: the rows measured below stay as planned.
+            let profile = t.time_by_limits(&joints, &limits)?;
             durations.push(profile.timing.row_times.last().copied().unwrap_or(0.0));
             let f = travel(&map, t.rows());
             if let Some(&Some(g)) = references.get(q)

@@ -11,7 +11,7 @@ use crate::trajectory::{End, RowKind, Smooth, TIES_WORTH_A_WARNING};
 use crate::validity::{Blocked, BlockedSummary, Validity};
 use crate::{
     Criterion, DiffusionOptions, Path, PlanError, Query, Roadmap, Trajectory, diffusion_path,
-    match_query, roadmap_path, shortcut,
+    match_query, roadmap_path,
 };
 use rayon::prelude::*;
 use std::str::FromStr;
@@ -91,7 +91,7 @@ pub struct RoadmapOptions {
 /// How queries become trajectories, whatever the planner.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PlanOptions {
-    /// Shortcut the path ([`shortcut`]): rows then stay on known states.
+    /// Shortcut the path ([`shortcut`](crate::shortcut())): rows then stay on known states.
     pub shortcut: bool,
     /// Smooth the trajectory ([`crate::smooth_polyline`]): move its corners wherever the
     /// new segments are known (at the roadmap's tolerance, else training's test) and, with
@@ -658,13 +658,14 @@ impl Planner {
         let (target, target_state) = self.end("target", &to.0, to.1, options, &mut warnings)?;
         let path = self.path(start.node, target.node, method)?;
         let plain = path.clone();
+        // What counts as known for the shortcut and the smoothing: the roadmap's tolerance,
+        // training's own test for the other planners.
+        let tolerance = match method {
+            Method::Roadmap(r) => r.tolerance,
+            _ => 1.0,
+        };
         let path = if options.shortcut {
-            match method {
-                Method::Roadmap(r) => {
-                    crate::shortcut::shortcut_with_tolerance(map, &path, r.tolerance)
-                }
-                _ => shortcut(map, &path),
-            }
+            crate::shortcut::shortcut_with_tolerance(map, &path, tolerance)
         } else {
             path
         };
@@ -702,54 +703,47 @@ impl Planner {
                 smooth,
             )
         };
+        let Some(valid) = &self.valid else {
+            let smooth = options.smooth.map(|mode| Smooth {
+                mode,
+                tolerance,
+                valid: None,
+            });
+            let mut t = build(path, smooth)?;
+            t.warnings = warnings;
+            return Ok(t);
+        };
+        // Every segment between consecutive rows, checked; a shortcut that leaves the valid
+        // states is given up for the path it shortened, a smoothing for the path it smoothed.
         let shortcut_taken = path.nodes != plain.nodes || path.straight != plain.straight;
         let mut t = build(path, None)?;
-        if let Some(valid) = &self.valid {
-            // Every segment between consecutive rows, checked; a shortcut that leaves the
-            // valid states is given up for the path it shortened.
-            if let Some(blocked) = self.first_blocked(valid, &t)? {
-                if !shortcut_taken {
-                    return Err(blocked);
-                }
-                t = build(plain, None)?;
-                if let Some(blocked) = self.first_blocked(valid, &t)? {
-                    return Err(blocked);
-                }
-                warnings.push(
-                    "shortcutting was given up: a shortcut's segment is not collision-free"
-                        .to_owned(),
-                );
+        if let Some(blocked) = self.first_blocked(valid, &t)? {
+            if !shortcut_taken {
+                return Err(blocked);
             }
+            t = build(plain, None)?;
+            if let Some(blocked) = self.first_blocked(valid, &t)? {
+                return Err(blocked);
+            }
+            warnings.push(
+                "shortcutting was given up: a shortcut's segment is not collision-free".to_owned(),
+            );
         }
         if let Some(mode) = options.smooth {
-            let tolerance = match method {
-                Method::Roadmap(r) => r.tolerance,
-                _ => 1.0,
-            };
-            let valid_segment = |valid: &Valid, a: &[f64], b: &[f64]| -> Result<bool, PlanError> {
+            let valid_segment = |a: &[f64], b: &[f64]| -> Result<bool, PlanError> {
                 Ok(valid
                     .test
                     .segment(a, b)
                     .map_err(|e| valid.refused(e))?
                     .is_none())
             };
-            let validity = self
-                .valid
-                .as_ref()
-                .map(|valid| move |a: &[f64], b: &[f64]| valid_segment(valid, a, b));
             let smooth = Smooth {
                 mode,
                 tolerance,
-                valid: validity
-                    .as_ref()
-                    .map(|f| f as &crate::trajectory::SegmentTest<'_>),
+                valid: Some(&valid_segment),
             };
             let smoothed = build(t.path().clone(), Some(smooth))?;
-            let blocked = match &self.valid {
-                Some(valid) => self.first_blocked(valid, &smoothed)?.is_some(),
-                None => false,
-            };
-            if blocked {
+            if self.first_blocked(valid, &smoothed)?.is_some() {
                 warnings.push(
                     "smoothing was given up: a smoothed segment is not collision-free between its rows"
                         .to_owned(),

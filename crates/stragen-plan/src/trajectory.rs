@@ -439,37 +439,33 @@ pub(crate) struct Smooth<'a> {
 }
 
 /// A vertex of a trajectory's polyline: a row that is an end, a node (its id and place
-/// in the path) or a corner smoothing moved, and which given vertex it is (smoothing's origin).
+/// in the path) or a corner smoothing moved.
 #[derive(Clone, Debug)]
 struct Vertex {
     row: Vec<f64>,
     kind: RowKind,
     node: Option<(NodeId, usize)>,
-    given: Option<usize>,
 }
 
 impl Vertex {
     fn new(row: Vec<f64>, kind: RowKind, node: Option<(NodeId, usize)>) -> Vertex {
-        Vertex {
-            row,
-            kind,
-            node,
-            given: None,
-        }
+        Vertex { row, kind, node }
     }
 }
 
 /// The vertices smoothed ([`smooth_polyline`]) on the rows as planned: new corners are
 /// interpolations of the rows on every column (the known test's, as for a segment's
 /// points; the model recomputes its columns later), lengths on ζ normalized, each new segment
-/// known at the tolerance (exactly) and valid.
+/// known at the tolerance (exactly) and valid. Returns the vertices, whether each side is
+/// sampled (a given side as `sampled` said, every new one), and the report.
 fn smooth_vertices(
     map: &Map,
     states: &States,
     vertices: &[Vertex],
+    sampled: &[bool],
     how: Smooth<'_>,
     path_nodes: usize,
-) -> Result<(Vec<Vertex>, Smoothing), PlanError> {
+) -> Result<(Vec<Vertex>, Vec<bool>, Smoothing), PlanError> {
     let normalization = map.normalization();
     let dim = map.layout().dim();
     let zeta = map.layout().group(map.params().given().zeta).range();
@@ -519,17 +515,12 @@ fn smooth_vertices(
         .iter()
         .zip(&smoothed.origin)
         .map(|(row, &given)| match given {
-            Some(i) => Vertex {
-                given: Some(i),
-                ..vertices[i].clone()
-            },
-            None => Vertex {
-                row: row.clone(),
-                kind: RowKind::Via,
-                node: None,
-                given: None,
-            },
+            Some(i) => vertices[i].clone(),
+            None => Vertex::new(row.clone(), RowKind::Via, None),
         })
+        .collect();
+    let sides = (0..out.len() - 1)
+        .map(|j| smoothed.kept_segment(j).is_none_or(|i| sampled[i]))
         .collect();
     let nodes_kept = out.iter().filter(|v| v.node.is_some()).count();
     let report = Smoothing {
@@ -541,7 +532,7 @@ fn smooth_vertices(
         before: smoothed.before,
         after: smoothed.after,
     };
-    Ok((out, report))
+    Ok((out, sides, report))
 }
 
 impl Trajectory {
@@ -609,15 +600,9 @@ impl Trajectory {
         }
         let smoothing = match smooth {
             Some(how) => {
-                let (smoothed, report) =
-                    smooth_vertices(map, states, &vertices, how, path.nodes.len())?;
-                sampled = (0..smoothed.len() - 1)
-                    .map(|j| match (smoothed[j].given, smoothed[j + 1].given) {
-                        (Some(a), Some(b)) if b == a + 1 => sampled[a],
-                        _ => true,
-                    })
-                    .collect();
-                vertices = smoothed;
+                let report;
+                (vertices, sampled, report) =
+                    smooth_vertices(map, states, &vertices, &sampled, how, path.nodes.len())?;
                 Some(report)
             }
             None => None,
